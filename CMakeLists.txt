@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(shardkit VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Determinism: no fused multiply-add contraction, so the same source gives the same
+# bits on every machine that runs this build. --version prints these flags.
+set(SHARDKIT_DETERMINISM_FLAGS "-ffp-contract=off")
+add_compile_options(-ffp-contract=off -Wall -Wextra)
+
+option(SHARDKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# Dependencies: names and pitfalls are in ../shared/notes/dependencies.md.
+find_package(PkgConfig REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)  # only for its header; we compile our own TU with Draco
+find_package(draco CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+configure_file(formats/include/shardkit/build_info.h.in
+               ${CMAKE_BINARY_DIR}/generated/shardkit/build_info.h @ONLY)
+
+add_subdirectory(formats)
+add_subdirectory(libfracture)
+add_subdirectory(cli)
+
+if(SHARDKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,18 @@
+// Output files are written whole or not at all: the bytes go to a temporary file in
+// the destination's directory, which is then renamed over the destination.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "shardkit/result.h"
+
+namespace shardkit::io {
+
+// path "-" writes to standard output.
+Status write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
+Status write_file_atomically(const std::string& path, std::string_view text);
+
+}  // namespace shardkit::io

@@ -1,0 +1,22 @@
+// Writes a PartsScene as glTF 2.0: GLB, or .gltf with an embedded buffer when the
+// output name ends in .gltf. The layout is the contract in docs/fracture.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shardkit/model.h"
+#include "shardkit/result.h"
+
+namespace shardkit::io {
+
+enum class GltfContainer { Glb, Gltf };
+
+// Serialises to memory; byte-identical output for identical scenes.
+Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene, GltfContainer container);
+
+// Writes whole or not at all (temp file + rename). "-" writes GLB to standard output.
+Status write_parts_scene(const PartsScene& scene, const std::string& path);
+
+}  // namespace shardkit::io

@@ -1,0 +1,13 @@
+# Cutting, caps, components, mass properties. CGAL lives in exactly two translation
+# units (exact_predicates.cpp, cap_triangulation.cpp): it is the build's biggest cost.
+add_library(shardkit_fracture STATIC
+  src/exact_predicates.cpp
+  src/cap_triangulation.cpp
+  src/plane_cut.cpp
+  src/components.cpp
+  src/mass_properties.cpp
+  src/mesh_topology.cpp
+  src/weld.cpp
+  src/fracture.cpp)
+target_include_directories(shardkit_fracture PUBLIC include PRIVATE src)
+target_link_libraries(shardkit_fracture PUBLIC shardkit_model PRIVATE CGAL::CGAL)

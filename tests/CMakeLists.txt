@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared test helpers: procedural shapes, mesh invariants, the glTF validator.
+add_library(shardkit_test_support STATIC
+  support/shapes.cpp
+  support/invariants.cpp
+  support/gltf_validator.cpp)
+target_include_directories(shardkit_test_support PUBLIC support)
+target_link_libraries(shardkit_test_support PUBLIC shardkit_model GTest::gtest)
+target_compile_definitions(shardkit_test_support PUBLIC
+  SHARDKIT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-outputs"
+  SHARDKIT_VALIDATOR="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs"
+  SHARDKIT_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
+  SHARDKIT_FRACTURE_EXE="$<TARGET_FILE:fracture>")
+add_dependencies(shardkit_test_support fracture)
+
+function(shardkit_test_binary name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE shardkit_test_support ${ARGN} GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+shardkit_test_binary(formats_tests formats shardkit_formats)
+shardkit_test_binary(fracture_tests fracture shardkit_fracture)
+shardkit_test_binary(pipeline_tests pipeline shardkit_fracture shardkit_formats)
