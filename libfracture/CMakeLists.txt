@@ -8,6 +8,8 @@ add_library(shardkit_fracture STATIC
   src/mass_properties.cpp
   src/mesh_topology.cpp
   src/weld.cpp
+  src/work_mesh.cpp
+  src/normals.cpp
   src/fracture.cpp)
 target_include_directories(shardkit_fracture PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_fracture PUBLIC shardkit_model PRIVATE CGAL::CGAL)

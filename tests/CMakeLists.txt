@@ -11,9 +11,7 @@ target_link_libraries(shardkit_test_support PUBLIC shardkit_model GTest::gtest)
 target_compile_definitions(shardkit_test_support PUBLIC
   SHARDKIT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-outputs"
   SHARDKIT_VALIDATOR="${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_gltf.mjs"
-  SHARDKIT_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/data/meshes"
-  SHARDKIT_FRACTURE_EXE="$<TARGET_FILE:fracture>")
-add_dependencies(shardkit_test_support fracture)
+  SHARDKIT_SHARED_MESHES="${CMAKE_SOURCE_DIR}/../shared/data/meshes")
 
 function(shardkit_test_binary name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -28,3 +26,10 @@ endfunction()
 shardkit_test_binary(formats_tests formats shardkit_formats)
 shardkit_test_binary(fracture_tests fracture shardkit_fracture)
 shardkit_test_binary(pipeline_tests pipeline shardkit_fracture shardkit_formats)
+if(TARGET pipeline_tests)
+  # Pipeline tests run the real command line.
+  target_compile_definitions(pipeline_tests PRIVATE
+    SHARDKIT_FRACTURE_EXE="$<TARGET_FILE:fracture>"
+    SHARDKIT_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+  add_dependencies(pipeline_tests fracture)
+endif()

@@ -1,1 +1,190 @@
-// placeholder
+#include "settings.h"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "shardkit/build_info.h"
+
+namespace shardkit::cli {
+namespace {
+
+Result<double> parse_number(const std::string& text, const std::string& what) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value))
+    return input_error(what + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+Result<std::vector<double>> parse_list(const std::string& text, std::size_t count, const std::string& what) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (true) {
+    std::size_t comma = text.find(',', start);
+    std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    Result<double> v = parse_number(item, what);
+    if (!v) return v.error();
+    values.push_back(*v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (values.size() != count)
+    return input_error(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+  return values;
+}
+
+Result<fracture::Plane> parse_plane(const std::string& text) {
+  Result<std::vector<double>> v = parse_list(text, 4, "--plane");
+  if (!v) return v.error();
+  fracture::Plane p{(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
+  if (p.a == 0 && p.b == 0 && p.c == 0)
+    return input_error("--plane " + text + ": A, B and C are all zero, so it is not a plane");
+  return p;
+}
+
+Result<double> parse_positive(const std::string& text, const std::string& what) {
+  Result<double> v = parse_number(text, what);
+  if (v && !(*v > 0)) return input_error(what + ": must be greater than 0, got " + text);
+  return v;
+}
+
+bool is_gltf_output(const std::string& path) {
+  auto ends_with = [&](const std::string& suffix) {
+    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return path == "-" || ends_with(".glb") || ends_with(".gltf") || ends_with(".GLB") || ends_with(".GLTF");
+}
+
+}  // namespace
+
+std::string fracture_usage() {
+  return R"(Usage: fracture INPUT -o OUTPUT.glb --plane A,B,C,D [--plane A,B,C,D ...] [options]
+
+Cuts a mesh by planes Ax+By+Cz+D=0 (in the input's world units), closes every cut
+with a triangulated cap and writes one glTF node per connected part.
+
+Input: .obj (+.mtl), .ply, .stl, .off, .gltf, .glb, .drc; '-' reads standard input.
+Output: .glb, or .gltf with an embedded buffer; '-' writes GLB to standard output.
+
+Options:
+  -o, --output FILE           output file (required)
+  --plane A,B,C,D             a cutting plane; repeat for more, applied in order
+  --density RHO               mass per cubic world unit (default 1)
+  --interior-material NAME    name of the caps' material (default interior)
+  --interior-color R,G,B      linear base colour of the caps (default 0.8,0.35,0.25)
+  --cap-uv-scale S            cap UVs: 1 UV unit = 1/S world units (default 1)
+  --report FILE.json          a JSON report of parts, checks and timings ('-' = stdout)
+  --format FMT                input format: obj, ply, stl, off, gltf, glb, drc
+  --seed N                    recorded; plane cuts use no randomness
+  -q, --quiet                 no warnings on stderr
+  -v, --verbose               a summary and timings on stderr
+  -h, --help                  this text
+  --version                   version and the build flags that affect determinism
+
+Exit codes: 0 success, 1 internal error, 2 usage or input error.
+)";
+}
+
+std::string fracture_version() {
+  return std::string("fracture (shardkit) ") + kVersion + "\nbuild: " + kBuildType + ", " + kCompiler + ", " +
+         kDeterminismFlags + ", single-threaded\n";
+}
+
+Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& args) {
+  FractureCommand cmd;
+  cmd.arguments = args;
+  std::vector<std::string> positional;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string arg = args[i], inline_value;
+    bool has_inline = false;
+    if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
+      inline_value = arg.substr(arg.find('=') + 1);
+      arg = arg.substr(0, arg.find('='));
+      has_inline = true;
+    }
+    auto value = [&]() -> Result<std::string> {
+      if (has_inline) return inline_value;
+      if (i + 1 >= args.size()) return input_error(arg + " needs a value (see fracture --help)");
+      return args[++i];
+    };
+    Status status;
+    auto take = [&](auto&& apply) {
+      Result<std::string> v = value();
+      if (!v) {
+        status = v.error();
+        return;
+      }
+      status = apply(*v);
+    };
+    if (arg == "-h" || arg == "--help") cmd.show_help = true;
+    else if (arg == "--version") cmd.show_version = true;
+    else if (arg == "-q" || arg == "--quiet") cmd.verbosity = Verbosity::Quiet;
+    else if (arg == "-v" || arg == "--verbose") cmd.verbosity = Verbosity::Verbose;
+    else if (arg == "-o" || arg == "--output") take([&](const std::string& v) { cmd.output = v; return Status{}; });
+    else if (arg == "--report") take([&](const std::string& v) { cmd.report = v; return Status{}; });
+    else if (arg == "--format") take([&](const std::string& v) { cmd.input_format = v; return Status{}; });
+    else if (arg == "--interior-material")
+      take([&](const std::string& v) {
+        if (v.empty()) return Status(input_error("--interior-material: the name is empty"));
+        cmd.fracture.interior_material_name = v;
+        return Status{};
+      });
+    else if (arg == "--plane")
+      take([&](const std::string& v) {
+        Result<fracture::Plane> p = parse_plane(v);
+        if (!p) return Status(p.error());
+        cmd.fracture.planes.push_back(*p);
+        return Status{};
+      });
+    else if (arg == "--density")
+      take([&](const std::string& v) {
+        Result<double> d = parse_positive(v, "--density");
+        if (!d) return Status(d.error());
+        cmd.fracture.density = *d;
+        return Status{};
+      });
+    else if (arg == "--cap-uv-scale")
+      take([&](const std::string& v) {
+        Result<double> d = parse_positive(v, "--cap-uv-scale");
+        if (!d) return Status(d.error());
+        cmd.fracture.cap_uv_scale = *d;
+        return Status{};
+      });
+    else if (arg == "--interior-color")
+      take([&](const std::string& v) {
+        Result<std::vector<double>> c = parse_list(v, 3, "--interior-color");
+        if (!c) return Status(c.error());
+        for (double x : *c)
+          if (x < 0 || x > 1) return Status(input_error("--interior-color: components must be in 0..1, got " + v));
+        cmd.fracture.interior_color = {(*c)[0], (*c)[1], (*c)[2]};
+        return Status{};
+      });
+    else if (arg == "--seed")
+      take([&](const std::string& v) {
+        const char* end = v.data() + v.size();
+        auto [ptr, ec] = std::from_chars(v.data(), end, cmd.seed);
+        if (ec != std::errc() || ptr != end)
+          return Status(input_error("--seed: '" + v + "' is not a non-negative integer"));
+        return Status{};
+      });
+    else if (arg.size() > 1 && arg[0] == '-')
+      return input_error("unknown option " + arg + " (see fracture --help)");
+    else positional.push_back(arg);
+    if (!status) return status.error();
+  }
+  if (cmd.show_help || cmd.show_version) return cmd;
+  if (positional.empty()) return input_error("no input file given (see fracture --help)");
+  if (positional.size() > 1) return input_error("more than one input file given: " + positional[1]);
+  cmd.input = positional[0];
+  if (cmd.output.empty()) return input_error("no output given: use -o OUTPUT.glb");
+  if (!is_gltf_output(cmd.output))
+    return input_error("-o " + cmd.output + ": the output must end in .glb or .gltf (or be '-')");
+  if (cmd.output == "-" && cmd.report == "-")
+    return input_error("--report - and -o - would both write to standard output");
+  return cmd;
+}
+
+}  // namespace shardkit::cli

@@ -1,1 +1,283 @@
-// placeholder
+#include "shardkit/fracture/fracture.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+
+#include "components.h"
+#include "exact_predicates.h"
+#include "mass_properties.h"
+#include "mesh_topology.h"
+#include "normals.h"
+#include "plane_cut.h"
+#include "weld.h"
+
+namespace shardkit::fracture {
+namespace {
+
+using namespace detail;
+
+// Phase timings for the report. Wall-clock time never reaches the parts.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(std::vector<std::pair<std::string, double>>& out) : out_(out) {}
+  void add(const std::string& phase, double ms) {
+    for (auto& [name, total] : out_)
+      if (name == phase) {
+        total += ms;
+        return;
+      }
+    out_.push_back({phase, ms});
+  }
+  template <class F>
+  auto time(const std::string& phase, F&& f) {
+    auto start = std::chrono::steady_clock::now();
+    if constexpr (std::is_void_v<decltype(f())>) {
+      f();
+      add(phase, elapsed(start));
+    } else {
+      auto value = f();
+      add(phase, elapsed(start));
+      return value;
+    }
+  }
+
+ private:
+  static double elapsed(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+  std::vector<std::pair<std::string, double>>& out_;
+};
+
+std::string format_plane(const Plane& p) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g,%.17g", p.a, p.b, p.c, p.d);
+  return text;
+}
+
+Status validate(const Model& model, const FractureSettings& settings) {
+  const Mesh& mesh = model.mesh;
+  if (mesh.triangles.empty()) return input_error("the mesh has no faces");
+  const std::size_t materials = std::max<std::size_t>(model.materials.size(), 1);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (std::uint32_t v : mesh.triangles[t]) {
+      if (v >= mesh.positions.size())
+        return input_error("triangle " + std::to_string(t) + " uses vertex " + std::to_string(v) + " of " +
+                           std::to_string(mesh.positions.size()));
+      if (!is_finite(mesh.positions[v]))
+        return input_error("vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or Inf)");
+    }
+    if (t < mesh.triangle_material.size() && mesh.triangle_material[t] >= materials)
+      return input_error("triangle " + std::to_string(t) + " uses material " +
+                         std::to_string(mesh.triangle_material[t]) + " of " + std::to_string(materials));
+  }
+  if ((mesh.has_normals() && mesh.corner_normals.size() != 3 * mesh.triangles.size()) ||
+      (mesh.has_uvs() && mesh.corner_uvs.size() != 3 * mesh.triangles.size()))
+    return internal_error("corner attributes do not match the triangle count");
+  for (std::size_t i = 0; i < settings.planes.size(); ++i) {
+    const Plane& p = settings.planes[i];
+    std::string name = "plane " + std::to_string(i + 1) + " (" + format_plane(p) + ")";
+    if (!std::isfinite(p.a) || !std::isfinite(p.b) || !std::isfinite(p.c) || !std::isfinite(p.d))
+      return input_error(name + " has a non-finite coefficient");
+    if (p.a == 0 && p.b == 0 && p.c == 0) return input_error(name + ": A, B and C are all zero");
+  }
+  if (!(settings.density > 0) || !std::isfinite(settings.density))
+    return input_error("density must be a positive number");
+  if (!(settings.cap_uv_scale > 0) || !std::isfinite(settings.cap_uv_scale))
+    return input_error("cap UV scale must be a positive number");
+  return {};
+}
+
+// Identical planes (either orientation) share an id, so vertices built on one are
+// "on" the other exactly.
+std::vector<std::uint32_t> canonical_plane_ids(const std::vector<Plane>& planes) {
+  std::vector<std::uint32_t> ids(planes.size());
+  for (std::size_t j = 0; j < planes.size(); ++j) {
+    ids[j] = static_cast<std::uint32_t>(j);
+    for (std::size_t i = 0; i < j; ++i)
+      if (same_plane(planes[i], planes[j])) {
+        ids[j] = ids[i];
+        break;
+      }
+  }
+  return ids;
+}
+
+std::size_t count_cap_groups(const WorkMesh& m, std::uint32_t cap_material) {
+  std::vector<std::uint32_t> caps, labels;
+  for (std::uint32_t f = 0; f < m.triangles.size(); ++f)
+    if (m.materials[f] == cap_material) caps.push_back(f);
+  if (caps.empty()) return 0;
+  return label_components(m.triangles, caps, m.positions.size(), labels);
+}
+
+Part make_part(const WorkMesh& m, const FractureSettings& settings, std::uint32_t cap_material) {
+  Part part;
+  part.closed = count_edges(m.triangles, m.positions.size()).closed();
+  MassProperties mp = mass_properties(m.positions, m.triangles);
+  part.area = mp.area;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  part.bbox_min = {inf, inf, inf};
+  part.bbox_max = {-inf, -inf, -inf};
+  for (const Vec3& p : m.positions)
+    for (int k = 0; k < 3; ++k) {
+      part.bbox_min[k] = std::min(part.bbox_min[k], p[k]);
+      part.bbox_max[k] = std::max(part.bbox_max[k], p[k]);
+    }
+  if (part.closed) {
+    part.volume = mp.volume;
+    part.mass = mp.volume * settings.density;
+    for (int i = 0; i < 9; ++i) part.inertia[i] = mp.inertia[i] * settings.density;
+    part.centre_of_mass = mp.centroid;
+  } else {
+    // An open surface encloses no volume: no mass, pivot at the bounding-box centre.
+    part.centre_of_mass = (part.bbox_min + part.bbox_max) * 0.5;
+  }
+  for (std::uint32_t i : m.cut_by) {
+    const Plane& p = settings.planes[i];
+    part.planes.push_back({p.a, p.b, p.c, p.d});
+  }
+  part.cap_count = static_cast<int>(count_cap_groups(m, cap_material));
+  part.mesh.positions.reserve(m.positions.size());
+  for (const Vec3& p : m.positions) part.mesh.positions.push_back(p - part.centre_of_mass);
+  part.mesh.triangles = m.triangles;
+  part.mesh.triangle_material = m.materials;
+  part.mesh.corner_normals = m.corner_normals;
+  part.mesh.corner_uvs = m.corner_uvs;
+  return part;
+}
+
+// Parts in a documented, input-independent order: by centre of mass (x, then y,
+// then z), then by volume; ties keep the order in which cutting produced them.
+void order_parts(std::vector<Part>& parts) {
+  std::stable_sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) {
+    const Vec3 &p = a.centre_of_mass, &q = b.centre_of_mass;
+    if (p.x != q.x) return p.x < q.x;
+    if (p.y != q.y) return p.y < q.y;
+    if (p.z != q.z) return p.z < q.z;
+    return a.volume < b.volume;
+  });
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "part_%03zu", i);
+    parts[i].name = name;
+  }
+}
+
+void describe_input(const Model& model, const WorkMesh& mesh, const WeldStats& weld, const EdgeCounts& edges,
+                    FractureOutput& out) {
+  InputDiagnostics& d = out.input;
+  d.input_triangles = model.mesh.triangles.size();
+  d.welded_vertices = weld.merged_vertices;
+  d.unreferenced_vertices = weld.unreferenced_vertices;
+  d.degenerate_triangles = weld.degenerate_triangles;
+  d.open_boundary_edges = edges.boundary;
+  d.non_manifold_edges = edges.non_manifold;
+  d.closed = edges.closed();
+  MassProperties mp = mass_properties(mesh.positions, mesh.triangles);
+  d.volume = mp.volume;
+  d.area = mp.area;
+  if (weld.degenerate_triangles > 0)
+    out.warnings.push_back(std::to_string(weld.degenerate_triangles) +
+                           " degenerate triangles (a repeated vertex after welding) were dropped");
+  if (!d.closed)
+    out.warnings.push_back("the mesh is not closed (" + std::to_string(edges.boundary) + " open edges, " +
+                           std::to_string(edges.non_manifold) +
+                           " non-manifold edges): it is cut as a surface and capped only where cut loops close");
+}
+
+Result<FractureOutput> run(const Model& model, const FractureSettings& settings) {
+  if (Status s = validate(model, settings); !s) return s.error();
+  FractureOutput out;
+  PhaseTimer timer(out.timings_ms);
+
+  WeldStats weld;
+  WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld); });
+  if (mesh.triangles.empty()) return input_error("the mesh has no faces left after dropping degenerate triangles");
+  EdgeCounts edges = count_edges(mesh.triangles, mesh.positions.size());
+  if (edges.closed()) {
+    out.input.reoriented_shells = orient_outward(mesh);
+    if (out.input.reoriented_shells > 0)
+      out.warnings.push_back(std::to_string(out.input.reoriented_shells) +
+                             " inside-out shells were flipped to face outward");
+  }
+  describe_input(model, mesh, weld, edges, out);
+  timer.time("prepare", [&] {
+    if (!mesh.has_normals) generate_corner_normals(mesh);
+    if (!mesh.has_uvs) {  // caps always get UVs; the surface keeps (0, 0)
+      mesh.corner_uvs.assign(3 * mesh.triangles.size(), Vec2{});
+      mesh.has_uvs = true;
+    }
+  });
+
+  const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
+  const CapStyle style{cap_material, settings.cap_uv_scale};
+  const bool closed = edges.closed();
+  std::vector<WorkMesh> parts = timer.time("components", [&] { return split_into_solids(mesh, closed); });
+  const std::vector<std::uint32_t> plane_ids = canonical_plane_ids(settings.planes);
+  for (std::uint32_t i = 0; i < settings.planes.size(); ++i) {
+    std::vector<WorkMesh> next;
+    for (WorkMesh& part : parts) {
+      CutResult cut = cut_by_plane(part, settings.planes[i], plane_ids[i], i, style);
+      timer.add("cut", cut.cut_ms);
+      timer.add("cap", cut.cap_ms);
+      out.open_cut_chains += cut.open_chains;
+      if (cut.cap_defects > 0)
+        out.warnings.push_back("plane " + std::to_string(i + 1) + ": " + std::to_string(cut.cap_defects) +
+                               " cap points were merged or added where cut loops overlap");
+      if (!cut.crossed) {
+        next.push_back(std::move(part));
+        continue;
+      }
+      timer.time("components", [&] {
+        for (WorkMesh* side : {&cut.positive, &cut.negative})
+          for (WorkMesh& solid : split_into_solids(*side, closed)) next.push_back(std::move(solid));
+      });
+    }
+    parts = std::move(next);
+  }
+  if (out.open_cut_chains > 0)
+    out.warnings.push_back(std::to_string(out.open_cut_chains) +
+                           " cut chains end on an open boundary of the mesh and were left uncapped");
+
+  PartsScene& scene = out.scene;
+  scene.root_name = model.name;
+  scene.materials = model.materials;
+  if (scene.materials.empty()) scene.materials.push_back(Material{.name = "default"});
+  scene.images = model.images;
+  Material interior;
+  interior.name = settings.interior_material_name;
+  interior.base_color = {settings.interior_color[0], settings.interior_color[1], settings.interior_color[2], 1.0};
+  interior.roughness = 0.9;
+  scene.materials.push_back(interior);
+  scene.interior_material = static_cast<int>(cap_material);
+
+  timer.time("mass", [&] {
+    for (const WorkMesh& m : parts) scene.parts.push_back(make_part(m, settings, cap_material));
+    order_parts(scene.parts);
+  });
+  for (const Part& p : scene.parts) out.part_volume_sum += p.volume;
+  if (out.input.closed && out.input.volume != 0)
+    out.volume_error = std::fabs(out.part_volume_sum - out.input.volume) / std::fabs(out.input.volume);
+  out.warnings.insert(out.warnings.begin(), model.warnings.begin(), model.warnings.end());
+  return out;
+}
+
+}  // namespace
+
+Result<FractureOutput> fracture_model(const Model& model, const FractureSettings& settings) {
+  try {
+    return run(model, settings);
+  } catch (const std::bad_alloc&) {
+    return internal_error("out of memory");
+  } catch (const std::exception& e) {
+    return internal_error(std::string("internal error: ") + e.what());
+  } catch (...) {
+    return internal_error("internal error");
+  }
+}
+
+}  // namespace shardkit::fracture

@@ -1,1 +1,115 @@
-// placeholder
+#include "mesh_topology.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace shardkit::fracture::detail {
+namespace {
+
+// One directed edge of a triangle, bucketed under its lower vertex.
+struct HalfEdge {
+  std::uint32_t other;  // the higher vertex
+  std::uint32_t face;   // index into the face list
+  bool forward;         // lower -> higher in the triangle's winding
+};
+
+// Half-edges grouped by lower vertex (a counting sort: linear time, deterministic).
+struct EdgeBuckets {
+  std::vector<std::uint32_t> start;  // vertex_count + 1 offsets
+  std::vector<HalfEdge> edges;
+};
+
+EdgeBuckets bucket_edges(const std::vector<Triangle>& triangles, const std::vector<std::uint32_t>* faces,
+                         std::size_t vertex_count) {
+  const std::size_t n = faces ? faces->size() : triangles.size();
+  auto tri = [&](std::size_t i) -> const Triangle& { return triangles[faces ? (*faces)[i] : i]; };
+  EdgeBuckets b;
+  b.start.assign(vertex_count + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) ++b.start[std::min(tri(i)[c], tri(i)[(c + 1) % 3]) + 1];
+  std::partial_sum(b.start.begin(), b.start.end(), b.start.begin());
+  b.edges.resize(3 * n);
+  std::vector<std::uint32_t> fill(b.start.begin(), b.start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      std::uint32_t u = tri(i)[c], v = tri(i)[(c + 1) % 3];
+      std::uint32_t lo = std::min(u, v), hi = std::max(u, v);
+      b.edges[fill[lo]++] = {hi, static_cast<std::uint32_t>(i), u == lo};
+    }
+  }
+  return b;
+}
+
+// Calls visit(first, last) for each run of half-edges with the same endpoints.
+template <class Visit>
+void for_each_edge(EdgeBuckets& b, Visit visit) {
+  for (std::size_t v = 0; v + 1 < b.start.size(); ++v) {
+    auto first = b.edges.begin() + b.start[v], last = b.edges.begin() + b.start[v + 1];
+    std::sort(first, last, [](const HalfEdge& x, const HalfEdge& y) {
+      return x.other != y.other ? x.other < y.other : x.face < y.face;
+    });
+    for (auto run = first; run != last;) {
+      auto end = std::find_if(run, last, [&](const HalfEdge& e) { return e.other != run->other; });
+      visit(run, end);
+      run = end;
+    }
+  }
+}
+
+struct UnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+std::uint32_t label(const std::vector<Triangle>& triangles, const std::vector<std::uint32_t>* faces,
+                    std::size_t vertex_count, std::vector<std::uint32_t>& labels) {
+  const std::size_t n = faces ? faces->size() : triangles.size();
+  EdgeBuckets b = bucket_edges(triangles, faces, vertex_count);
+  UnionFind sets(n);
+  for_each_edge(b, [&](auto first, auto last) {
+    if (last - first == 2 && first[0].forward != first[1].forward) sets.unite(first[0].face, first[1].face);
+  });
+  labels.assign(n, 0);
+  std::vector<std::uint32_t> root_label(n, 0xffffffffu);
+  std::uint32_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t r = sets.find(static_cast<std::uint32_t>(i));
+    if (root_label[r] == 0xffffffffu) root_label[r] = count++;
+    labels[i] = root_label[r];
+  }
+  return count;
+}
+
+}  // namespace
+
+EdgeCounts count_edges(const std::vector<Triangle>& triangles, std::size_t vertex_count) {
+  EdgeBuckets b = bucket_edges(triangles, nullptr, vertex_count);
+  EdgeCounts counts;
+  for_each_edge(b, [&](auto first, auto last) {
+    ++counts.edges;
+    auto uses = last - first;
+    if (uses == 1) ++counts.boundary;
+    else if (uses > 2 || first[0].forward == first[1].forward) ++counts.non_manifold;
+  });
+  return counts;
+}
+
+std::uint32_t label_components(const std::vector<Triangle>& triangles, std::size_t vertex_count,
+                               std::vector<std::uint32_t>& labels) {
+  return label(triangles, nullptr, vertex_count, labels);
+}
+
+std::uint32_t label_components(const std::vector<Triangle>& triangles, const std::vector<std::uint32_t>& faces,
+                               std::size_t vertex_count, std::vector<std::uint32_t>& labels) {
+  return label(triangles, &faces, vertex_count, labels);
+}
+
+}  // namespace shardkit::fracture::detail

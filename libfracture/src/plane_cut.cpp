@@ -1,1 +1,420 @@
-// placeholder
+#include "plane_cut.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "cap_triangulation.h"
+#include "exact_predicates.h"
+
+namespace shardkit::fracture::detail {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double evaluate(const Plane& p, const Vec3& v) { return p.a * v.x + p.b * v.y + p.c * v.z + p.d; }
+
+// A point of a split triangle: an original corner, or a new vertex on one of its edges.
+struct Corner {
+  std::uint32_t vertex;
+  int from, to;  // corner indices (0..2) in the source triangle; from == to for an original corner
+  double t;      // position from `from` to `to`
+};
+
+class Splitter {
+ public:
+  Splitter(const WorkMesh& mesh, const Plane& plane, std::uint32_t plane_id)
+      : mesh_(mesh), plane_(plane), plane_id_(plane_id) {
+    classify_points(plane, mesh.positions, sign_);
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+      if (mesh.on_planes[v].has(plane_id)) sign_[v] = 0;
+    positions_ = mesh.positions;
+    on_planes_ = mesh.on_planes;
+  }
+
+  bool crosses() const {
+    bool pos = false, neg = false;
+    for (const Triangle& t : mesh_.triangles)
+      for (std::uint32_t v : t) {
+        pos |= sign_[v] > 0;
+        neg |= sign_[v] < 0;
+      }
+    return pos && neg;
+  }
+
+  void split_all(WorkMesh& positive, WorkMesh& negative) {
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) split(t, positive, negative);
+  }
+
+  std::vector<Vec3>& positions() { return positions_; }
+  std::vector<OnPlanes>& on_planes() { return on_planes_; }
+  bool on_plane(std::uint32_t v) const { return v >= sign_.size() || sign_[v] == 0; }
+
+ private:
+  // The one vertex where edge (u, v) crosses the plane, shared by both its triangles.
+  std::uint32_t crossing_vertex(std::uint32_t u, std::uint32_t v, double& t_from_u) {
+    std::uint32_t lo = std::min(u, v), hi = std::max(u, v);
+    std::uint64_t key = (std::uint64_t(lo) << 32) | hi;
+    double dlo = evaluate(plane_, positions_[lo]), dhi = evaluate(plane_, positions_[hi]);
+    double t = dlo - dhi != 0 ? dlo / (dlo - dhi) : 0.5;
+    t = std::clamp(t, 0.0, 1.0);
+    t_from_u = u == lo ? t : 1 - t;
+    auto [it, inserted] = edge_vertex_.try_emplace(key, 0);
+    if (!inserted) return it->second;
+    // Interpolate from the nearer end so the rounding error stays small.
+    Vec3 p = t <= 0.5 ? lerp(positions_[lo], positions_[hi], t) : lerp(positions_[hi], positions_[lo], 1 - t);
+    OnPlanes on;
+    on.add(plane_id_);
+    for (std::uint32_t id : on_planes_[lo].ids)
+      if (id != kNoPlane && on_planes_[hi].has(id)) on.add(id);
+    it->second = static_cast<std::uint32_t>(positions_.size());
+    positions_.push_back(p);
+    on_planes_.push_back(on);
+    return it->second;
+  }
+
+  void emit(std::size_t t, const Corner& a, const Corner& b, const Corner& c, WorkMesh& out) {
+    out.triangles.push_back({a.vertex, b.vertex, c.vertex});
+    out.materials.push_back(mesh_.materials[t]);
+    for (const Corner* k : {&a, &b, &c}) {
+      if (mesh_.has_normals) {
+        const Vec3* n = &mesh_.corner_normals[3 * t];
+        out.corner_normals.push_back(k->from == k->to ? n[k->from] : normalized(lerp(n[k->from], n[k->to], k->t)));
+      }
+      if (mesh_.has_uvs) {
+        const Vec2* uv = &mesh_.corner_uvs[3 * t];
+        out.corner_uvs.push_back(k->from == k->to ? uv[k->from] : lerp(uv[k->from], uv[k->to], k->t));
+      }
+    }
+  }
+
+  Corner original(const Triangle& tri, int c) const { return {tri[c], c, c, 0.0}; }
+  Corner on_edge(const Triangle& tri, int c0, int c1) {
+    double t;
+    std::uint32_t v = crossing_vertex(tri[c0], tri[c1], t);
+    return {v, c0, c1, t};
+  }
+
+  // A triangle wholly in the plane belongs to the side its outward normal faces away
+  // from: that is where its solid is.
+  bool coplanar_goes_positive(const Triangle& tri) const {
+    Vec3 n = cross(positions_[tri[1]] - positions_[tri[0]], positions_[tri[2]] - positions_[tri[0]]);
+    return n.x * plane_.a + n.y * plane_.b + n.z * plane_.c < 0;
+  }
+
+  void split(std::size_t t, WorkMesh& positive, WorkMesh& negative) {
+    const Triangle& tri = mesh_.triangles[t];
+    int s[3] = {sign_[tri[0]], sign_[tri[1]], sign_[tri[2]]};
+    bool has_pos = s[0] > 0 || s[1] > 0 || s[2] > 0;
+    bool has_neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
+    if (!has_pos || !has_neg) {
+      bool to_positive = has_pos || (!has_neg && coplanar_goes_positive(tri));
+      copy_triangle(mesh_, t, to_positive ? positive : negative);
+      return;
+    }
+    auto side = [&](int sign) -> WorkMesh& { return sign > 0 ? positive : negative; };
+    // One corner on the plane, the other two on opposite sides: two triangles.
+    for (int c = 0; c < 3; ++c) {
+      if (s[c] != 0) continue;
+      int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+      Corner q = on_edge(tri, c1, c2);
+      emit(t, original(tri, c), original(tri, c1), q, side(s[c1]));
+      emit(t, original(tri, c), q, original(tri, c2), side(s[c2]));
+      return;
+    }
+    // No corner on the plane: one corner alone on its side, a triangle and a quad.
+    int lone = s[0] == s[1] ? 2 : (s[0] == s[2] ? 1 : 0);
+    int c1 = (lone + 1) % 3, c2 = (lone + 2) % 3;
+    Corner a = on_edge(tri, lone, c1), b = on_edge(tri, lone, c2);
+    emit(t, original(tri, lone), a, b, side(s[lone]));
+    WorkMesh& other = side(s[c1]);
+    // Split the quad a, c1, c2, b along its shorter diagonal.
+    Vec3 pa = positions_[a.vertex], pb = positions_[b.vertex];
+    Vec3 p1 = positions_[tri[c1]], p2 = positions_[tri[c2]];
+    if (dot(pa - p2, pa - p2) <= dot(pb - p1, pb - p1)) {
+      emit(t, a, original(tri, c1), original(tri, c2), other);
+      emit(t, a, original(tri, c2), b, other);
+    } else {
+      emit(t, a, original(tri, c1), b, other);
+      emit(t, b, original(tri, c1), original(tri, c2), other);
+    }
+  }
+
+  const WorkMesh& mesh_;
+  Plane plane_;
+  std::uint32_t plane_id_;
+  std::vector<std::int8_t> sign_;
+  std::vector<Vec3> positions_;
+  std::vector<OnPlanes> on_planes_;
+  // Looked up only, never iterated, so its order cannot reach the output.
+  std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex_;
+};
+
+using Edge = std::array<std::uint32_t, 2>;
+
+// The directed edges in the plane that bound `side`'s surface: those whose opposite
+// half-edge the side does not have (counted with multiplicity).
+std::vector<Edge> open_plane_edges(const WorkMesh& side, const Splitter& splitter) {
+  std::vector<std::pair<Edge, int>> counted;
+  for (const Triangle& t : side.triangles)
+    for (int c = 0; c < 3; ++c) {
+      std::uint32_t u = t[c], v = t[(c + 1) % 3];
+      if (!splitter.on_plane(u) || !splitter.on_plane(v)) continue;
+      counted.push_back(u < v ? std::pair{Edge{u, v}, 1} : std::pair{Edge{v, u}, -1});
+    }
+  std::sort(counted.begin(), counted.end());
+  std::vector<Edge> open;
+  for (std::size_t i = 0; i < counted.size();) {
+    std::size_t j = i;
+    int net = 0;
+    for (; j < counted.size() && counted[j].first == counted[i].first; ++j) net += counted[j].second;
+    Edge e = counted[i].first;
+    for (int k = 0; k < std::abs(net); ++k) open.push_back(net > 0 ? e : Edge{e[1], e[0]});
+    i = j;
+  }
+  return open;
+}
+
+// Chains directed edges into closed loops; edges of chains that cannot close (the cut
+// ran into an open boundary of the input) are dropped and counted.
+std::vector<Edge> closed_loop_edges(std::vector<Edge> edges, std::size_t& open_chains) {
+  std::sort(edges.begin(), edges.end());
+  std::vector<bool> used(edges.size(), false);
+  auto next_unused = [&](std::uint32_t from) -> std::ptrdiff_t {
+    auto it = std::lower_bound(edges.begin(), edges.end(), Edge{from, 0});
+    for (; it != edges.end() && (*it)[0] == from; ++it)
+      if (!used[it - edges.begin()]) return it - edges.begin();
+    return -1;
+  };
+  // Chains that can only be open start where a vertex has more out- than in-edges.
+  std::vector<std::pair<std::uint32_t, int>> balance;
+  for (const Edge& e : edges) {
+    balance.push_back({e[0], 1});
+    balance.push_back({e[1], -1});
+  }
+  std::sort(balance.begin(), balance.end());
+  std::vector<std::uint32_t> starts;
+  for (std::size_t i = 0; i < balance.size();) {
+    int net = 0;
+    std::size_t j = i;
+    for (; j < balance.size() && balance[j].first == balance[i].first; ++j) net += balance[j].second;
+    for (int k = 0; k < net; ++k) starts.push_back(balance[i].first);
+    i = j;
+  }
+  for (const Edge& e : edges) starts.push_back(e[0]);
+
+  std::vector<Edge> closed;
+  for (std::uint32_t start : starts) {
+    std::ptrdiff_t first = next_unused(start);
+    if (first < 0) continue;
+    std::vector<std::ptrdiff_t> chain;
+    std::uint32_t at = start;
+    for (std::ptrdiff_t e = first; e >= 0; e = next_unused(at)) {
+      used[e] = true;
+      chain.push_back(e);
+      at = edges[e][1];
+      if (at == start) break;
+    }
+    if (at != start) {
+      ++open_chains;
+      continue;
+    }
+    for (std::ptrdiff_t e : chain) closed.push_back(edges[e]);
+  }
+  return closed;
+}
+
+// Builds the cap triangles for one side from the loops of its open plane edges.
+class CapBuilder {
+ public:
+  CapBuilder(const Plane& plane, std::uint32_t plane_id, const CapStyle& style, Splitter& splitter)
+      : plane_(plane), plane_id_(plane_id), style_(style), splitter_(splitter) {
+    Vec3 n{plane.a, plane.b, plane.c};
+    normal_ = normalized(n);
+    axis_ = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::fabs(n[k]) > std::fabs(n[axis_])) axis_ = k;
+    int ref = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::fabs(normal_[k]) < std::fabs(normal_[ref])) ref = k;
+    Vec3 e{};
+    e[ref] = 1;
+    u_ = normalized(cross(normal_, e));
+    v_ = cross(normal_, u_);
+  }
+
+  // Pairs (vertex, the vertex it must become) for points the triangulation merged.
+  const std::vector<Edge>& merges() const { return merges_; }
+
+  // outward: +1 when the side's outward cap normal is the plane normal (the negative side).
+  void add_cap(const std::vector<Edge>& loop_edges, double outward, WorkMesh& side, std::size_t& defects) {
+    if (loop_edges.empty()) return;
+    std::vector<std::uint32_t> vertices;
+    for (const Edge& e : loop_edges) vertices.insert(vertices.end(), e.begin(), e.end());
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    auto local = [&](std::uint32_t v) {
+      return static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
+    };
+    std::vector<Vec2> points;
+    points.reserve(vertices.size());
+    for (std::uint32_t v : vertices) points.push_back(project(splitter_.positions()[v]));
+    std::vector<std::array<std::uint32_t, 2>> segments;
+    for (const Edge& e : loop_edges) segments.push_back({local(e[0]), local(e[1])});
+
+    CapTriangulation cap = triangulate_cap(points, segments);
+    defects += cap.extra_points.size();
+    for (const auto& [from, to] : cap.merged) merges_.push_back({vertices[from], vertices[to]});
+    for (const Vec2& q : cap.extra_points) vertices.push_back(lift(q));
+    // CCW in the 2D coordinates faces +axis; flip where the outward normal does not.
+    bool flip = outward * (plane_[axis_]) < 0;
+    Vec3 n = normal_ * outward;
+    for (const auto& t : cap.triangles) {
+      Triangle tri{vertices[t[0]], vertices[t[1]], vertices[t[2]]};
+      if (flip) std::swap(tri[1], tri[2]);
+      side.triangles.push_back(tri);
+      side.materials.push_back(style_.material);
+      for (std::uint32_t v : tri) {
+        if (side.has_normals) side.corner_normals.push_back(n);
+        if (side.has_uvs) side.corner_uvs.push_back(planar_uv(splitter_.positions()[v]));
+      }
+    }
+  }
+
+ private:
+  struct PlaneCoefficients {
+    const Plane& p;
+    double operator[](int k) const { return k == 0 ? p.a : (k == 1 ? p.b : p.c); }
+  };
+
+  Vec2 project(const Vec3& p) const { return {p[(axis_ + 1) % 3], p[(axis_ + 2) % 3]}; }
+
+  // A point CGAL added in 2D, put back on the plane.
+  std::uint32_t lift(const Vec2& q) {
+    Vec3 p;
+    int k1 = (axis_ + 1) % 3, k2 = (axis_ + 2) % 3;
+    p[k1] = q.x;
+    p[k2] = q.y;
+    p[axis_] = -(plane_[k1] * q.x + plane_[k2] * q.y + plane_.p.d) / plane_[axis_];
+    OnPlanes on;
+    on.add(plane_id_);
+    splitter_.positions().push_back(p);
+    splitter_.on_planes().push_back(on);
+    return static_cast<std::uint32_t>(splitter_.positions().size() - 1);
+  }
+
+  // World-scale planar UVs: the same world point gets the same UV on both caps, so
+  // an interior texture continues across the crack.
+  Vec2 planar_uv(const Vec3& p) const { return {dot(p, u_) * style_.uv_scale, dot(p, v_) * style_.uv_scale}; }
+
+  PlaneCoefficients plane_;
+  std::uint32_t plane_id_;
+  CapStyle style_;
+  Splitter& splitter_;
+  Vec3 normal_, u_, v_;
+  int axis_;
+  std::vector<Edge> merges_;
+};
+
+// Renames merged vertices and drops the triangles that collapse: the tiny edges
+// between merged points disappear as in an edge collapse.
+void apply_merges(const std::vector<Edge>& merges, WorkMesh& side) {
+  if (merges.empty()) return;
+  std::vector<Edge> sorted = merges;
+  std::sort(sorted.begin(), sorted.end());
+  auto target = [&](std::uint32_t v) {
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), Edge{v, 0});
+    return it != sorted.end() && (*it)[0] == v ? (*it)[1] : v;
+  };
+  WorkMesh kept;
+  kept.has_normals = side.has_normals;
+  kept.has_uvs = side.has_uvs;
+  for (std::size_t t = 0; t < side.triangles.size(); ++t) {
+    Triangle tri = side.triangles[t];
+    for (std::uint32_t& v : tri) v = target(v);
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) continue;
+    copy_triangle(side, t, kept);
+    kept.triangles.back() = tri;
+  }
+  side.triangles = std::move(kept.triangles);
+  side.materials = std::move(kept.materials);
+  side.corner_normals = std::move(kept.corner_normals);
+  side.corner_uvs = std::move(kept.corner_uvs);
+}
+
+void prepare_side(const WorkMesh& mesh, std::uint32_t plane_index, WorkMesh& side) {
+  side.has_normals = mesh.has_normals;
+  side.has_uvs = mesh.has_uvs;
+  side.cut_by = mesh.cut_by;
+  side.cut_by.push_back(plane_index);
+}
+
+bool is_reverse_of(std::vector<Edge> a, std::vector<Edge> b) {
+  for (Edge& e : b) std::swap(e[0], e[1]);
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  return a == b;
+}
+
+}  // namespace
+
+CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t plane_id,
+                       std::uint32_t plane_index, const CapStyle& style) {
+  CutResult result;
+  auto start = std::chrono::steady_clock::now();
+  Splitter splitter(mesh, plane, plane_id);
+  if (!splitter.crosses()) {
+    result.cut_ms = ms_since(start);
+    return result;
+  }
+  result.crossed = true;
+  prepare_side(mesh, plane_index, result.positive);
+  prepare_side(mesh, plane_index, result.negative);
+  splitter.split_all(result.positive, result.negative);
+  result.cut_ms = ms_since(start);
+
+  start = std::chrono::steady_clock::now();
+  std::vector<Edge> pos_open = open_plane_edges(result.positive, splitter);
+  std::vector<Edge> neg_open = open_plane_edges(result.negative, splitter);
+  bool mirrored = is_reverse_of(pos_open, neg_open);
+  std::vector<Edge> pos_loops = closed_loop_edges(pos_open, result.open_chains);
+  std::vector<Edge> neg_loops = mirrored ? std::vector<Edge>{} : closed_loop_edges(neg_open, result.open_chains);
+  if (mirrored) {
+    // The usual case (a closed input): one triangulation serves both caps.
+    WorkMesh cap;
+    cap.has_normals = result.positive.has_normals;
+    cap.has_uvs = result.positive.has_uvs;
+    CapBuilder builder(plane, plane_id, style, splitter);
+    builder.add_cap(pos_loops, -1.0, cap, result.cap_defects);
+    apply_merges(builder.merges(), result.positive);
+    apply_merges(builder.merges(), result.negative);
+    for (std::size_t t = 0; t < cap.triangles.size(); ++t) copy_triangle(cap, t, result.positive);
+    for (std::size_t t = 0; t < cap.triangles.size(); ++t) {
+      Triangle tri = cap.triangles[t];
+      result.negative.triangles.push_back({tri[0], tri[2], tri[1]});
+      result.negative.materials.push_back(style.material);
+      for (int c : {0, 2, 1}) {
+        if (cap.has_normals) result.negative.corner_normals.push_back(-cap.corner_normals[3 * t + c]);
+        if (cap.has_uvs) result.negative.corner_uvs.push_back(cap.corner_uvs[3 * t + c]);
+      }
+    }
+  } else {
+    CapBuilder positive_caps(plane, plane_id, style, splitter);
+    positive_caps.add_cap(pos_loops, -1.0, result.positive, result.cap_defects);
+    apply_merges(positive_caps.merges(), result.positive);
+    CapBuilder negative_caps(plane, plane_id, style, splitter);
+    negative_caps.add_cap(neg_loops, +1.0, result.negative, result.cap_defects);
+    apply_merges(negative_caps.merges(), result.negative);
+  }
+  result.positive.positions = splitter.positions();
+  result.positive.on_planes = splitter.on_planes();
+  result.negative.positions = std::move(splitter.positions());
+  result.negative.on_planes = std::move(splitter.on_planes());
+  result.cap_ms = ms_since(start);
+  return result;
+}
+
+}  // namespace shardkit::fracture::detail

@@ -1,0 +1,54 @@
+#include "report.h"
+
+#include <nlohmann/json.hpp>
+
+#include "shardkit/build_info.h"
+
+namespace shardkit::cli {
+
+std::string fracture_report_json(const FractureCommand& cmd, const fracture::FractureOutput& out) {
+  using json = nlohmann::ordered_json;
+  const fracture::InputDiagnostics& in = out.input;
+  json report;
+  report["tool"] = "fracture";
+  report["version"] = kVersion;
+  report["input"] = cmd.input;
+  report["output"] = cmd.output;
+  report["part_count"] = out.scene.parts.size();
+  report["input_volume"] = in.volume;
+  report["part_volume_sum"] = out.part_volume_sum;
+  report["volume_error"] = out.volume_error;
+  report["mesh"] = {
+      {"triangles", in.input_triangles},
+      {"closed", in.closed},
+      {"open_boundary_edges", in.open_boundary_edges},
+      {"non_manifold_edges", in.non_manifold_edges},
+      {"welded_vertices", in.welded_vertices},
+      {"unreferenced_vertices", in.unreferenced_vertices},
+      {"degenerate_triangles", in.degenerate_triangles},
+      {"reoriented_shells", in.reoriented_shells},
+      {"area", in.area},
+  };
+  report["open_cut_chains"] = out.open_cut_chains;
+  json parts = json::array();
+  for (const Part& p : out.scene.parts) {
+    parts.push_back({
+        {"name", p.name},
+        {"volume", p.volume},
+        {"area", p.area},
+        {"mass", p.mass},
+        {"closed", p.closed},
+        {"cap_count", p.cap_count},
+        {"triangles", p.mesh.triangles.size()},
+        {"centre_of_mass", {p.centre_of_mass.x, p.centre_of_mass.y, p.centre_of_mass.z}},
+    });
+  }
+  report["parts"] = parts;
+  report["warnings"] = out.warnings;
+  json timings = json::object();
+  for (const auto& [phase, ms] : out.timings_ms) timings[phase] = ms;
+  report["timings"] = timings;
+  return report.dump(2) + "\n";
+}
+
+}  // namespace shardkit::cli

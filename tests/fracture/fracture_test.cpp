@@ -1,0 +1,358 @@
+// Behaviour of plane fracture on procedural shapes with known answers.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "invariants.h"
+#include "shapes.h"
+#include "shardkit/fracture/fracture.h"
+
+namespace shardkit::test {
+namespace {
+
+using fracture::FractureOutput;
+using fracture::FractureSettings;
+using fracture::Plane;
+
+FractureOutput cut(const Mesh& mesh, std::vector<Plane> planes, FractureSettings settings = {}) {
+  settings.planes = std::move(planes);
+  Result<FractureOutput> out = fracture::fracture_model(as_model(mesh), settings);
+  EXPECT_TRUE(out.ok()) << (out.ok() ? "" : out.error().message);
+  return out.ok() ? std::move(out.value()) : FractureOutput{};
+}
+
+std::vector<double> sorted_volumes(const FractureOutput& out) {
+  std::vector<double> v;
+  for (const Part& p : out.scene.parts) v.push_back(p.volume);
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// Every part: closed, oriented, positive volume that matches its mesh, caps present.
+void expect_valid_parts(const FractureOutput& out) {
+  for (const Part& p : out.scene.parts) {
+    EXPECT_TRUE(IsClosedOriented(p.mesh)) << p.name;
+    EXPECT_TRUE(p.closed) << p.name;
+    EXPECT_GT(p.volume, 0) << p.name;
+    EXPECT_NEAR(signed_volume(p.mesh), p.volume, 1e-9 * std::fabs(p.volume)) << p.name;
+  }
+  EXPECT_LE(out.volume_error, 1e-9);
+}
+
+double cap_area(const Part& p, std::uint32_t cap_material) {
+  Mesh caps = p.mesh;
+  caps.triangles.clear();
+  for (std::size_t t = 0; t < p.mesh.triangles.size(); ++t)
+    if (p.mesh.triangle_material[t] == cap_material) caps.triangles.push_back(p.mesh.triangles[t]);
+  return surface_area(caps);
+}
+
+double regular_polygon_area(int n, double radius) { return 0.5 * n * radius * radius * std::sin(2 * std::numbers::pi / n); }
+
+TEST(PlaneFracture, CubeHalvesHaveAnalyticMassProperties) {
+  FractureSettings settings;
+  settings.density = 2.0;
+  FractureOutput out = cut(cube_mesh({0, 0, 0}, {1, 1, 1}), {{0, 0, 1, -0.5}}, settings);
+  ASSERT_EQ(out.scene.parts.size(), 2u);
+  expect_valid_parts(out);
+  for (const Part& p : out.scene.parts) {
+    EXPECT_NEAR(p.volume, 0.5, 1e-15);
+    EXPECT_NEAR(p.mass, 1.0, 1e-15);
+    EXPECT_EQ(p.cap_count, 1);
+    EXPECT_NEAR(p.centre_of_mass.x, 0.5, 1e-15);
+    EXPECT_NEAR(p.centre_of_mass.y, 0.5, 1e-15);
+    // A 1 x 1 x 0.5 box of mass 1: I = m (b^2 + c^2) / 12.
+    EXPECT_NEAR(p.inertia[0], (1 + 0.25) / 12, 1e-14);
+    EXPECT_NEAR(p.inertia[4], (1 + 0.25) / 12, 1e-14);
+    EXPECT_NEAR(p.inertia[8], (1 + 1) / 12.0, 1e-14);
+    for (int off : {1, 2, 3, 5, 6, 7}) EXPECT_NEAR(p.inertia[off], 0, 1e-15);
+    ASSERT_EQ(p.planes.size(), 1u);
+    EXPECT_EQ(p.planes[0], (std::array<double, 4>{0, 0, 1, -0.5}));
+  }
+  // Ordered by centre of mass: the lower half first.
+  EXPECT_NEAR(out.scene.parts[0].centre_of_mass.z, 0.25, 1e-15);
+  EXPECT_NEAR(out.scene.parts[1].centre_of_mass.z, 0.75, 1e-15);
+  EXPECT_EQ(out.scene.parts[0].name, "part_000");
+  EXPECT_EQ(out.scene.parts[1].name, "part_001");
+}
+
+TEST(PlaneFracture, UncutCubeInertiaAndPivot) {
+  FractureOutput out = cut(cube_mesh({1, 2, 3}, {3, 4, 5}), {});
+  ASSERT_EQ(out.scene.parts.size(), 1u);
+  const Part& p = out.scene.parts[0];
+  EXPECT_DOUBLE_EQ(p.volume, 8);
+  EXPECT_EQ(p.centre_of_mass, (Vec3{2, 3, 4}));
+  EXPECT_NEAR(p.inertia[0], 8 * (4 + 4) / 12.0, 1e-12);
+  EXPECT_EQ(p.cap_count, 0);
+  // Positions are relative to the centre of mass.
+  for (const Vec3& v : p.mesh.positions) EXPECT_EQ(std::fabs(v.x), 1.0);
+}
+
+TEST(PlaneFracture, SphereConservesVolume) {
+  Mesh sphere = uv_sphere_mesh({0.1, 0.2, 0.3}, 1.0, 24, 32);
+  FractureOutput out = cut(sphere, {{1, 2, 3, -0.4}, {-3, 1, 0.5, 0.2}, {0, 0, 1, -0.31}});
+  EXPECT_GE(out.scene.parts.size(), 6u);
+  expect_valid_parts(out);
+  EXPECT_NEAR(out.part_volume_sum, signed_volume(sphere), 1e-9 * signed_volume(sphere));
+}
+
+TEST(PlaneFracture, TorusCutAcrossTheTubeGivesAnnulusCaps) {
+  const int n = 48, m = 16;
+  const double R = 2, r = 0.5;
+  FractureOutput out = cut(torus_mesh(R, r, n, m), {{0, 0, 1, 0}});
+  ASSERT_EQ(out.scene.parts.size(), 2u);
+  expect_valid_parts(out);
+  const double annulus = regular_polygon_area(n, R + r) - regular_polygon_area(n, R - r);
+  for (const Part& p : out.scene.parts) {
+    EXPECT_EQ(p.cap_count, 1);
+    EXPECT_NEAR(cap_area(p, out.scene.interior_material), annulus, 1e-12 * annulus);
+  }
+}
+
+TEST(PlaneFracture, TorusCutThroughTheAxisGivesTwoArcsWithTwoCapsEach) {
+  FractureOutput out = cut(torus_mesh(2, 0.5, 48, 16), {{1, 0, 0, 0.013}});
+  ASSERT_EQ(out.scene.parts.size(), 2u);
+  expect_valid_parts(out);
+  for (const Part& p : out.scene.parts) EXPECT_EQ(p.cap_count, 2);
+}
+
+TEST(PlaneFracture, HollowSphereKeepsItsVoid) {
+  Mesh hollow = hollow_sphere_mesh(1.0, 0.5, 16, 24);
+  FractureOutput whole = cut(hollow, {});
+  ASSERT_EQ(whole.scene.parts.size(), 1u);
+  EXPECT_NEAR(whole.scene.parts[0].volume, signed_volume(hollow), 1e-12);
+
+  // A plane that misses the void: the lower part keeps it.
+  FractureOutput capped = cut(hollow, {{0, 0, 1, -0.8}});
+  ASSERT_EQ(capped.scene.parts.size(), 2u);
+  expect_valid_parts(capped);
+  EXPECT_EQ(capped.scene.parts[0].cap_count, 1);
+}
+
+TEST(PlaneFracture, HollowSphereThroughTheVoidGivesAnnulusCaps) {
+  FractureOutput out = cut(hollow_sphere_mesh(1.0, 0.5, 16, 24), {{0, 0, 1, 0}});  // through vertices
+  ASSERT_EQ(out.scene.parts.size(), 2u);
+  expect_valid_parts(out);
+  const double annulus = regular_polygon_area(24, 1.0) - regular_polygon_area(24, 0.5);
+  for (const Part& p : out.scene.parts) {
+    EXPECT_EQ(p.cap_count, 1);
+    EXPECT_NEAR(cap_area(p, out.scene.interior_material), annulus, 1e-12);
+  }
+}
+
+TEST(PlaneFracture, BallInsideAVoidGivesIslandCaps) {
+  // Three nested shells: outer solid, void, a core. Caps: an annulus and an island disc.
+  Mesh nested = merged(hollow_sphere_mesh(1.0, 0.6, 16, 24), uv_sphere_mesh({}, 0.3, 16, 24));
+  FractureOutput out = cut(nested, {{0, 0, 1, -0.05}});
+  ASSERT_EQ(out.scene.parts.size(), 4u);
+  expect_valid_parts(out);
+  for (const Part& p : out.scene.parts) EXPECT_EQ(p.cap_count, 1);
+}
+
+TEST(PlaneFracture, UShapeCutAcrossBothArmsGivesThreeParts) {
+  FractureOutput out = cut(u_shape_mesh(), {{0, 0, 1, -1.5}});
+  ASSERT_EQ(out.scene.parts.size(), 3u);
+  expect_valid_parts(out);
+  EXPECT_EQ(sorted_volumes(out), (std::vector<double>{1.5, 1.5, 4}));
+}
+
+TEST(PlaneFracture, PlaneContainingFacesSplitsAlongThem) {
+  // z = 1 holds the floor between the arms and the top of the base.
+  FractureOutput out = cut(u_shape_mesh(), {{0, 0, 1, -1}});
+  ASSERT_EQ(out.scene.parts.size(), 3u);
+  expect_valid_parts(out);
+  EXPECT_EQ(sorted_volumes(out), (std::vector<double>{2, 2, 3}));
+  for (const Part& p : out.scene.parts) EXPECT_EQ(p.cap_count, p.volume == 3 ? 2 : 1);
+}
+
+TEST(PlaneFracture, PlaneTouchingOnlyAFaceCutsNothing) {
+  FractureOutput out = cut(cube_mesh({0, 0, 0}, {1, 1, 1}), {{0, 0, 1, -1}, {1, 0, 0, 0}});
+  ASSERT_EQ(out.scene.parts.size(), 1u);
+  EXPECT_TRUE(out.scene.parts[0].planes.empty());
+}
+
+TEST(PlaneFracture, DiagonalPlaneThroughEdgesAndVertices) {
+  FractureOutput out = cut(cube_mesh({0, 0, 0}, {1, 1, 1}), {{1, 1, 0, -1}, {1, -1, 0, 0}});
+  ASSERT_EQ(out.scene.parts.size(), 4u);
+  expect_valid_parts(out);
+  for (double v : sorted_volumes(out)) EXPECT_NEAR(v, 0.25, 1e-15);
+}
+
+TEST(PlaneFracture, RepeatedPlaneMakesNoSlivers) {
+  Mesh sphere = uv_sphere_mesh({}, 1.0, 12, 16);
+  Plane p{0.3, -0.2, 1, -0.1};
+  FractureOutput once = cut(sphere, {p});
+  FractureOutput thrice = cut(sphere, {p, p, {-0.6, 0.4, -2, 0.2}});
+  ASSERT_EQ(once.scene.parts.size(), 2u);
+  ASSERT_EQ(thrice.scene.parts.size(), 2u);
+  EXPECT_EQ(sorted_volumes(once), sorted_volumes(thrice));
+}
+
+// Planes through vertices, along edges and containing faces give the same parts at
+// any scale. No offset: lattice points times a scale stay exactly on the scaled planes.
+TEST(PlaneFracture, ScaleInvarianceOnDegeneratePlanes) {
+  const Mesh base = u_shape_mesh();
+  const Plane planes[] = {{0, 0, 1, -1.5}, {1, 0, 0, -1}, {1, 1, 1, -2}};
+  std::vector<double> reference;
+  for (double scale : {1.0, 1e-4, 1e4}) {
+    std::vector<Plane> scaled;
+    for (const Plane& p : planes) scaled.push_back({p.a, p.b, p.c, p.d * scale});
+    FractureOutput out = cut(transformed(base, scale, {}), scaled);
+    expect_valid_parts(out);
+    std::vector<double> volumes = sorted_volumes(out);
+    for (double& v : volumes) v /= scale * scale * scale;
+    if (reference.empty()) reference = volumes;
+    ASSERT_EQ(volumes.size(), reference.size()) << "scale " << scale;
+    for (std::size_t i = 0; i < volumes.size(); ++i) EXPECT_NEAR(volumes[i], reference[i], 1e-9 * reference[i]);
+  }
+  EXPECT_EQ(reference.size(), 7u);
+}
+
+// Far from the origin and at tiny or huge scales, general planes keep every part
+// closed and the volume conserved.
+TEST(PlaneFracture, ScaleInvarianceFarFromTheOrigin) {
+  const Mesh base = uv_sphere_mesh({}, 1.0, 16, 24);
+  const Plane planes[] = {{0.3, 1, 0.2, -0.1}, {1, -0.4, 0.1, 0.25}};
+  std::size_t reference = 0;
+  for (double scale : {1.0, 1e-4, 1e4}) {
+    const Vec3 offset{1000 * scale, -70 * scale, 11 * scale};
+    std::vector<Plane> moved;
+    for (const Plane& p : planes)
+      moved.push_back({p.a, p.b, p.c, p.d * scale - (p.a * offset.x + p.b * offset.y + p.c * offset.z)});
+    FractureOutput out = cut(transformed(base, scale, offset), moved);
+    expect_valid_parts(out);
+    if (reference == 0) reference = out.scene.parts.size();
+    EXPECT_EQ(out.scene.parts.size(), reference) << "scale " << scale;
+  }
+  EXPECT_EQ(reference, 4u);
+}
+
+TEST(PlaneFracture, ThinWallStaysClosed) {
+  FractureOutput out = cut(cube_mesh({0, 0, 0}, {1, 1, 1e-3}), {{1, 0, 0, -0.5}, {0, 1, 0, -0.25}});
+  ASSERT_EQ(out.scene.parts.size(), 4u);
+  expect_valid_parts(out);
+}
+
+TEST(PlaneFracture, CapsHaveTheInteriorMaterialFlatNormalsAndWorldScaleUvs) {
+  FractureSettings settings;
+  settings.interior_material_name = "stone";
+  settings.interior_color = {0.1, 0.2, 0.3};
+  settings.cap_uv_scale = 4;
+  FractureOutput out = cut(cube_mesh({0, 0, 0}, {2, 2, 2}), {{0, 0, 1, -1}}, settings);
+  ASSERT_EQ(out.scene.parts.size(), 2u);
+  const PartsScene& scene = out.scene;
+  ASSERT_EQ(scene.materials.size(), 2u);
+  EXPECT_EQ(scene.interior_material, 1);
+  EXPECT_EQ(scene.materials[1].name, "stone");
+  EXPECT_EQ(scene.materials[1].base_color, (std::array<double, 4>{0.1, 0.2, 0.3, 1}));
+  for (const Part& p : scene.parts) {
+    double outward = p.centre_of_mass.z < 1 ? 1 : -1;  // the lower half's cap faces up
+    double u_min = 1e9, u_max = -1e9;
+    int caps = 0;
+    for (std::size_t t = 0; t < p.mesh.triangles.size(); ++t) {
+      if (p.mesh.triangle_material[t] != 1) continue;
+      ++caps;
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(p.mesh.corner_normals[3 * t + c], (Vec3{0, 0, outward}));
+        u_min = std::min(u_min, p.mesh.corner_uvs[3 * t + c].x);
+        u_max = std::max(u_max, p.mesh.corner_uvs[3 * t + c].x);
+      }
+    }
+    EXPECT_GT(caps, 0);
+    EXPECT_NEAR(cap_area(p, 1), 4, 1e-12);
+    EXPECT_NEAR(u_max - u_min, 2 * 4, 1e-12);  // a 2-unit cap at 4 UV units per unit
+  }
+}
+
+TEST(PlaneFracture, InterpolatesSurfaceAttributesAlongCutEdges) {
+  Mesh cube = cube_mesh({0, 0, 0}, {1, 1, 1});
+  for (std::size_t t = 0; t < cube.triangles.size(); ++t)
+    for (std::uint32_t v : cube.triangles[t]) {
+      cube.corner_uvs.push_back({cube.positions[v].z, 0});  // u = height
+      cube.corner_normals.push_back({0, 0, 1});
+    }
+  FractureOutput out = cut(cube, {{0, 0, 1, -0.25}});
+  for (const Part& p : out.scene.parts)
+    for (std::size_t t = 0; t < p.mesh.triangles.size(); ++t) {
+      if (p.mesh.triangle_material[t] != 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        double z = p.mesh.positions[p.mesh.triangles[t][c]].z + p.centre_of_mass.z;
+        EXPECT_NEAR(p.mesh.corner_uvs[3 * t + c].x, z, 1e-15);
+      }
+    }
+}
+
+TEST(PlaneFracture, SeparateInputSolidsAreSeparateParts) {
+  Mesh two = merged(cube_mesh({0, 0, 0}, {1, 1, 1}), cube_mesh({2, 0, 0}, {3, 1, 1}));
+  EXPECT_EQ(cut(two, {}).scene.parts.size(), 2u);
+  EXPECT_EQ(cut(two, {{0, 1, 0, -0.5}}).scene.parts.size(), 4u);
+}
+
+TEST(PlaneFracture, InsideOutInputIsReoriented) {
+  Mesh cube = cube_mesh({0, 0, 0}, {1, 1, 1});
+  for (auto& t : cube.triangles) std::swap(t[1], t[2]);
+  FractureOutput out = cut(cube, {{1, 0, 0, -0.5}});
+  EXPECT_EQ(out.input.reoriented_shells, 1u);
+  EXPECT_NEAR(out.input.volume, 1.0, 1e-15);
+  expect_valid_parts(out);
+}
+
+TEST(PlaneFracture, OpenBoxIsCutAsASurface) {
+  Mesh box = cube_mesh({0, 0, 0}, {1, 1, 1});
+  box.triangles.erase(box.triangles.begin() + 2, box.triangles.begin() + 4);  // no top
+  box.triangle_material.resize(box.triangles.size());
+  FractureOutput out = cut(box, {{0, 0, 1, -0.5}});
+  EXPECT_FALSE(out.input.closed);
+  EXPECT_EQ(out.input.open_boundary_edges, 4u);
+  ASSERT_EQ(out.scene.parts.size(), 2u);
+  // The cut loop around the walls closes, so both sides get a cap: the bottom is now a closed box.
+  EXPECT_TRUE(out.scene.parts[0].closed);
+  EXPECT_FALSE(out.scene.parts[1].closed);
+  EXPECT_EQ(out.scene.parts[1].cap_count, 1);
+  EXPECT_FALSE(out.warnings.empty());
+}
+
+TEST(PlaneFracture, OpenSheetChainsAreNotCapped) {
+  Mesh sheet;
+  sheet.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  sheet.triangle_material = {0, 0};
+  FractureOutput out = cut(sheet, {{1, 0, 0, -0.5}});
+  EXPECT_EQ(out.scene.parts.size(), 2u);
+  EXPECT_EQ(out.open_cut_chains, 1u);  // one chain, seen from both sides
+  for (const Part& p : out.scene.parts) EXPECT_EQ(p.cap_count, 0);
+}
+
+TEST(PlaneFracture, Determinism) {
+  Mesh sphere = uv_sphere_mesh({0.1, 0.2, 0.3}, 1.0, 20, 28);
+  std::vector<Plane> planes{{1, 2, 3, -0.4}, {-3, 1, 0.5, 0.2}};
+  FractureOutput a = cut(sphere, planes), b = cut(sphere, planes);
+  ASSERT_EQ(a.scene.parts.size(), b.scene.parts.size());
+  for (std::size_t i = 0; i < a.scene.parts.size(); ++i) {
+    EXPECT_EQ(a.scene.parts[i].mesh.positions, b.scene.parts[i].mesh.positions);
+    EXPECT_EQ(a.scene.parts[i].mesh.triangles, b.scene.parts[i].mesh.triangles);
+  }
+}
+
+TEST(PlaneFractureErrors, RejectsBadInput) {
+  auto error_of = [](Model model, std::vector<Plane> planes) {
+    FractureSettings s;
+    s.planes = std::move(planes);
+    Result<fracture::FractureOutput> out = fracture::fracture_model(model, s);
+    EXPECT_FALSE(out.ok());
+    return out.ok() ? std::string() : out.error().message;
+  };
+  Model cube = as_model(cube_mesh({0, 0, 0}, {1, 1, 1}));
+  EXPECT_EQ(error_of(cube, {{0, 0, 0, 1}}), "plane 1 (0,0,0,1): A, B and C are all zero");
+  EXPECT_EQ(error_of(as_model(Mesh{}), {}), "the mesh has no faces");
+  Model nan = cube;
+  nan.mesh.positions[3].y = std::nan("");
+  EXPECT_EQ(error_of(nan, {}), "vertex 3 has a non-finite coordinate (NaN or Inf)");
+  Model degenerate = as_model(Mesh{{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, {{0, 1, 2}}, {0}, {}, {}});
+  EXPECT_EQ(error_of(degenerate, {}), "the mesh has no faces left after dropping degenerate triangles");
+}
+
+}  // namespace
+}  // namespace shardkit::test
