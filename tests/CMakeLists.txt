@@ -33,3 +33,7 @@ if(TARGET pipeline_tests)
     SHARDKIT_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
   add_dependencies(pipeline_tests fracture)
 endif()
+
+# Benchmarks: built by `make bench`, never timed in tests.
+add_executable(fracture_bench EXCLUDE_FROM_ALL bench/fracture_bench.cpp)
+target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_formats)

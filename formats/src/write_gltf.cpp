@@ -1,1 +1,635 @@
-// placeholder
+// Writes a PartsScene as glTF 2.0: GLB, or .gltf with the buffer embedded as a data URI.
+// The layout is the output contract (docs/fracture-output-contract.md).
+//
+// The JSON is built with nlohmann::ordered_json instead of tinygltf's writer, so this file
+// alone fixes the key order, which defaults are written and how numbers are printed.
+// nlohmann prints a double in the shortest form that parses back to the same bits, which
+// is what lets a reader get the exact extras values back.
+#include "shardkit/io/write_gltf.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <new>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "shardkit/io/atomic_file.h"
+
+namespace shardkit::io {
+namespace {
+
+static_assert(std::endian::native == std::endian::little,
+              "the binary chunk is written by copying host floats and integers");
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kArrayBuffer = 34962;
+constexpr int kElementArrayBuffer = 34963;
+constexpr int kFloat = 5126;
+constexpr int kUnsignedShort = 5123;
+constexpr int kUnsignedInt = 5125;
+constexpr int kTriangles = 4;
+constexpr int kLinear = 9729;
+constexpr int kLinearMipmapLinear = 9987;
+constexpr int kRepeat = 10497;
+
+// ---------------------------------------------------------------------------------------
+// Input checks. A scene that breaks them is a bug upstream, so they are internal errors;
+// catching them here keeps an invalid file from ever being written.
+
+Status check_finite(double v, const std::string& what) {
+  if (std::isfinite(v)) return {};
+  return internal_error(what + " is not finite");
+}
+
+Status check_finite(const double* v, std::size_t n, const std::string& what) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (Status s = check_finite(v[i], what); !s) return s;
+  }
+  return {};
+}
+
+// Positions must also fit a float, the type they are written as.
+Status check_positions(const Mesh& mesh, const std::string& name) {
+  constexpr double kFloatMax = std::numeric_limits<float>::max();
+  for (const Vec3& p : mesh.positions) {
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(p[k]) || std::abs(p[k]) > kFloatMax) {
+        return internal_error(name + ": vertex position is not a finite float");
+      }
+    }
+  }
+  return {};
+}
+
+Status check_mesh(const Mesh& mesh, std::size_t material_count, const std::string& name) {
+  const std::size_t n = mesh.triangles.size();
+  if (mesh.triangle_material.size() != n) {
+    return internal_error(name + ": triangle_material has " +
+                          std::to_string(mesh.triangle_material.size()) + " entries for " +
+                          std::to_string(n) + " triangles");
+  }
+  if (mesh.has_normals() && mesh.corner_normals.size() != 3 * n) {
+    return internal_error(name + ": corner_normals is not 3 per triangle");
+  }
+  if (mesh.has_uvs() && mesh.corner_uvs.size() != 3 * n) {
+    return internal_error(name + ": corner_uvs is not 3 per triangle");
+  }
+  for (std::size_t t = 0; t < n; ++t) {
+    for (std::uint32_t v : mesh.triangles[t]) {
+      if (v >= mesh.positions.size()) {
+        return internal_error(name + ": triangle " + std::to_string(t) +
+                              " uses a vertex index out of range");
+      }
+    }
+    if (mesh.triangle_material[t] >= material_count) {
+      return internal_error(name + ": triangle " + std::to_string(t) +
+                            " uses a material index out of range");
+    }
+  }
+  for (const Vec2& uv : mesh.corner_uvs) {
+    if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) {
+      return internal_error(name + ": texture coordinate is not finite");
+    }
+  }
+  return check_positions(mesh, name);
+}
+
+Status check_part(const Part& part, std::size_t material_count) {
+  const std::string& n = part.name;
+  const std::array<double, 3> scalars{part.volume, part.area, part.mass};
+  if (Status s = check_finite(scalars.data(), 3, n + ": volume, area or mass"); !s) return s;
+  if (Status s = check_finite(part.inertia.data(), 9, n + ": inertia"); !s) return s;
+  for (const Vec3& v : {part.centre_of_mass, part.bbox_min, part.bbox_max}) {
+    if (!is_finite(v)) return internal_error(n + ": centre of mass or bounding box is not finite");
+  }
+  for (const auto& plane : part.planes) {
+    if (Status s = check_finite(plane.data(), 4, n + ": cut plane"); !s) return s;
+  }
+  return check_mesh(part.mesh, material_count, n);
+}
+
+Status check_scene(const PartsScene& scene) {
+  for (const Material& m : scene.materials) {
+    const std::string what = "material '" + m.name + "'";
+    if (Status s = check_finite(m.base_color.data(), 4, what + ": base colour"); !s) return s;
+    if (Status s = check_finite(m.metallic, what + ": metallic"); !s) return s;
+    if (Status s = check_finite(m.roughness, what + ": roughness"); !s) return s;
+    if (m.base_color_image >= static_cast<int>(scene.images.size())) {
+      return internal_error(what + ": image index out of range");
+    }
+  }
+  for (const Image& image : scene.images) {
+    if (image.bytes.empty()) return internal_error("image '" + image.name + "' has no bytes");
+    if (image.mime_type != "image/png" && image.mime_type != "image/jpeg") {
+      return internal_error("image '" + image.name + "' has MIME type '" + image.mime_type +
+                            "', not image/png or image/jpeg");
+    }
+  }
+  for (const Part& part : scene.parts) {
+    if (Status s = check_part(part, scene.materials.size()); !s) return s;
+  }
+  return {};
+}
+
+// ---------------------------------------------------------------------------------------
+// The binary buffer: one bufferView per accessor or image, each starting 4-aligned.
+// One view per accessor because views shared by vertex attributes would need byteStride.
+
+struct BinaryBuffer {
+  std::vector<std::uint8_t> bytes;
+  Json views = Json::array();
+
+  int add_view(const void* data, std::size_t size, int target) {
+    bytes.resize((bytes.size() + 3) & ~std::size_t{3}, 0);
+    Json view{{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
+    if (target != 0) view["target"] = target;
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    bytes.insert(bytes.end(), p, p + size);
+    views.push_back(std::move(view));
+    return static_cast<int>(views.size()) - 1;
+  }
+
+  template <class T>
+  int add_view(const std::vector<T>& values, int target) {
+    return add_view(values.data(), values.size() * sizeof(T), target);
+  }
+};
+
+struct Accessors {
+  Json list = Json::array();
+
+  int add(int view, int component_type, std::size_t count, const char* type) {
+    list.push_back(
+        Json{{"bufferView", view}, {"componentType", component_type}, {"count", count},
+             {"type", type}});
+    return static_cast<int>(list.size()) - 1;
+  }
+};
+
+// ---------------------------------------------------------------------------------------
+// Per-corner normals, made unit length in float: the validator rejects non-unit normals.
+
+// Scales by the largest component first so huge or tiny vectors don't overflow to inf
+// or underflow to zero in the dot product.
+bool unit_float(Vec3 v, std::array<float, 3>& out) {
+  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!(m > 0) || !std::isfinite(m)) return false;
+  v = v / m;
+  v = v / length(v);
+  out = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+  return true;
+}
+
+std::array<float, 3> face_normal(const Mesh& mesh, std::size_t t) {
+  const auto& tri = mesh.triangles[t];
+  const Vec3 p0 = mesh.positions[tri[0]];
+  std::array<float, 3> n;
+  if (unit_float(cross(mesh.positions[tri[1]] - p0, mesh.positions[tri[2]] - p0), n)) return n;
+  return {0.0f, 0.0f, 1.0f};  // degenerate face: any unit vector validates
+}
+
+std::vector<std::array<float, 3>> corner_normals(const Mesh& mesh) {
+  std::vector<std::array<float, 3>> out(mesh.corner_normals.size());
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    if (!unit_float(mesh.corner_normals[c], out[c])) out[c] = face_normal(mesh, c / 3);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// Primitive vertices: corners de-duplicated on (position index, normal bits, uv bits).
+// Corners are bucketed by position index (a counting sort, linear time) and matched
+// within each bucket, so nothing depends on a hash or container iteration order.
+// Vertices are numbered in order of first use, so the index buffer reads front to back.
+
+using CornerAttributes = std::array<std::uint32_t, 5>;  // normal bits, then uv bits
+
+struct PrimitiveArrays {
+  std::vector<float> positions, normals, uvs;
+  std::vector<std::uint32_t> indices;
+  std::size_t vertex_count = 0;
+};
+
+struct CornerData {
+  const Mesh& mesh;
+  const std::vector<std::array<float, 3>>& normals;  // empty when the mesh has none
+  bool write_uvs;  // the mesh has UVs, or the material's texture needs TEXCOORD_0
+};
+
+std::array<float, 2> corner_uv(const CornerData& data, std::size_t c) {
+  if (!data.mesh.has_uvs()) return {0.0f, 0.0f};
+  const Vec2 uv = data.mesh.corner_uvs[c];
+  return {static_cast<float>(uv.x), static_cast<float>(uv.y)};
+}
+
+// Mesh corner index, and position index, of the primitive's corner k.
+std::size_t mesh_corner(const std::vector<std::uint32_t>& triangles, std::size_t k) {
+  return 3 * std::size_t{triangles[k / 3]} + k % 3;
+}
+
+std::uint32_t corner_position(const Mesh& mesh, const std::vector<std::uint32_t>& triangles,
+                              std::size_t k) {
+  return mesh.triangles[triangles[k / 3]][k % 3];
+}
+
+std::vector<CornerAttributes> corner_attributes(const CornerData& data,
+                                                const std::vector<std::uint32_t>& triangles) {
+  std::vector<CornerAttributes> out(3 * triangles.size(), CornerAttributes{});
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const std::size_t c = mesh_corner(triangles, k);
+    if (!data.normals.empty()) {
+      for (int i = 0; i < 3; ++i) out[k][i] = std::bit_cast<std::uint32_t>(data.normals[c][i]);
+    }
+    if (data.write_uvs) {
+      const auto uv = corner_uv(data, c);
+      out[k][3] = std::bit_cast<std::uint32_t>(uv[0]);
+      out[k][4] = std::bit_cast<std::uint32_t>(uv[1]);
+    }
+  }
+  return out;
+}
+
+// Within one position's bucket, labels each corner with a representative corner of
+// its attribute class (group[k]); any label shared by exactly the equal corners will
+// do, since vertices are numbered by first use afterwards. Small buckets are scanned;
+// large ones (a fan's centre) are sorted so the cost stays n log n.
+void match_bucket(std::uint32_t* begin, std::uint32_t* end,
+                  const std::vector<CornerAttributes>& attrs, std::vector<std::uint32_t>& group) {
+  if (end - begin <= 16) {
+    for (std::uint32_t* i = begin; i != end; ++i) {
+      group[*i] = *i;
+      for (std::uint32_t* j = begin; j != i; ++j) {
+        if (attrs[*j] == attrs[*i]) {
+          group[*i] = group[*j];
+          break;
+        }
+      }
+    }
+    return;
+  }
+  std::sort(begin, end, [&](std::uint32_t a, std::uint32_t b) { return attrs[a] < attrs[b]; });
+  for (std::uint32_t* i = begin; i != end; ++i) {
+    const bool same = i != begin && attrs[*i] == attrs[*(i - 1)];
+    group[*i] = same ? group[*(i - 1)] : *i;
+  }
+}
+
+// group[k] for every corner of the primitive: equal labels exactly for equal keys.
+std::vector<std::uint32_t> corner_groups(const CornerData& data,
+                                         const std::vector<std::uint32_t>& triangles) {
+  const std::vector<CornerAttributes> attrs = corner_attributes(data, triangles);
+  const std::size_t n = attrs.size();
+  // Counting sort of the corners by position index: bucket p is order[start[p], start[p+1]).
+  std::vector<std::uint32_t> start(data.mesh.positions.size() + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) ++start[corner_position(data.mesh, triangles, k) + 1];
+  for (std::size_t p = 1; p < start.size(); ++p) start[p] += start[p - 1];
+  std::vector<std::uint32_t> order(n), fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    order[fill[corner_position(data.mesh, triangles, k)]++] = static_cast<std::uint32_t>(k);
+  }
+  std::vector<std::uint32_t> group(n);
+  for (std::size_t p = 0; p + 1 < start.size(); ++p) {
+    match_bucket(order.data() + start[p], order.data() + start[p + 1], attrs, group);
+  }
+  return group;
+}
+
+void append_vertex(const CornerData& data, std::size_t c, std::uint32_t position,
+                   PrimitiveArrays& out) {
+  const Vec3 p = data.mesh.positions[position];
+  out.positions.insert(out.positions.end(),
+                       {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+  if (!data.normals.empty()) {
+    out.normals.insert(out.normals.end(), data.normals[c].begin(), data.normals[c].end());
+  }
+  if (data.write_uvs) {
+    const auto uv = corner_uv(data, c);
+    out.uvs.insert(out.uvs.end(), uv.begin(), uv.end());
+  }
+  ++out.vertex_count;
+}
+
+// `triangles` are indices into data.mesh.triangles, all of one material.
+PrimitiveArrays build_primitive(const CornerData& data,
+                                const std::vector<std::uint32_t>& triangles) {
+  const std::vector<std::uint32_t> group = corner_groups(data, triangles);
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> vertex_of(group.size(), kNone);  // indexed by group label
+  PrimitiveArrays out;
+  out.indices.resize(group.size());
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    std::uint32_t& v = vertex_of[group[k]];
+    if (v == kNone) {
+      v = static_cast<std::uint32_t>(out.vertex_count);
+      append_vertex(data, mesh_corner(triangles, k), corner_position(data.mesh, triangles, k), out);
+    }
+    out.indices[k] = v;
+  }
+  return out;
+}
+
+// POSITION needs min and max (the spec requires them), taken from the floats written.
+Json float_bounds(const std::vector<float>& xyz, bool want_max) {
+  std::array<float, 3> b{xyz[0], xyz[1], xyz[2]};
+  for (std::size_t i = 3; i < xyz.size(); ++i) {
+    float& e = b[i % 3];
+    e = want_max ? std::max(e, xyz[i]) : std::min(e, xyz[i]);
+  }
+  return Json{static_cast<double>(b[0]), static_cast<double>(b[1]), static_cast<double>(b[2])};
+}
+
+int add_indices(const PrimitiveArrays& p, BinaryBuffer& buffer, Accessors& accessors) {
+  // Below 65536 vertices no index reaches 65535, UNSIGNED_SHORT's primitive-restart value.
+  if (p.vertex_count < 65536) {
+    std::vector<std::uint16_t> narrow(p.indices.begin(), p.indices.end());
+    return accessors.add(buffer.add_view(narrow, kElementArrayBuffer), kUnsignedShort,
+                         narrow.size(), "SCALAR");
+  }
+  return accessors.add(buffer.add_view(p.indices, kElementArrayBuffer), kUnsignedInt,
+                       p.indices.size(), "SCALAR");
+}
+
+Json primitive_json(const PrimitiveArrays& p, int material, BinaryBuffer& buffer,
+                    Accessors& accessors) {
+  Json attributes = Json::object();
+  const int pos = accessors.add(buffer.add_view(p.positions, kArrayBuffer), kFloat,
+                                p.vertex_count, "VEC3");
+  accessors.list[pos]["min"] = float_bounds(p.positions, false);
+  accessors.list[pos]["max"] = float_bounds(p.positions, true);
+  attributes["POSITION"] = pos;
+  if (!p.normals.empty()) {
+    attributes["NORMAL"] =
+        accessors.add(buffer.add_view(p.normals, kArrayBuffer), kFloat, p.vertex_count, "VEC3");
+  }
+  if (!p.uvs.empty()) {
+    attributes["TEXCOORD_0"] =
+        accessors.add(buffer.add_view(p.uvs, kArrayBuffer), kFloat, p.vertex_count, "VEC2");
+  }
+  const int indices = add_indices(p, buffer, accessors);
+  return Json{{"attributes", std::move(attributes)},
+              {"indices", indices},
+              {"material", material},
+              {"mode", kTriangles}};
+}
+
+// One primitive per material used, in ascending material index: the interior material
+// is the scene's last, so cap primitives come last.
+Json mesh_json(const Part& part, const PartsScene& scene, BinaryBuffer& buffer,
+               Accessors& accessors) {
+  const Mesh& mesh = part.mesh;
+  std::vector<std::vector<std::uint32_t>> by_material(scene.materials.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    by_material[mesh.triangle_material[t]].push_back(static_cast<std::uint32_t>(t));
+  }
+  const auto normals = corner_normals(mesh);
+  Json primitives = Json::array();
+  for (std::size_t m = 0; m < by_material.size(); ++m) {
+    if (by_material[m].empty()) continue;
+    // A texture without TEXCOORD_0 is a validation error, so such a primitive gets
+    // (0, 0) texture coordinates when the mesh has none.
+    const bool textured = scene.materials[m].base_color_image >= 0;
+    const CornerData data{mesh, normals, mesh.has_uvs() || textured};
+    primitives.push_back(primitive_json(build_primitive(data, by_material[m]),
+                                        static_cast<int>(m), buffer, accessors));
+  }
+  return Json{{"name", part.name}, {"primitives", std::move(primitives)}};
+}
+
+// ---------------------------------------------------------------------------------------
+// Nodes, materials, images, asset.
+
+Json vec3_json(const Vec3& v) { return Json{v.x, v.y, v.z}; }
+
+Json part_extras(const Part& part) {
+  Json planes = Json::array();
+  for (const auto& plane : part.planes) {
+    planes.push_back(Json{plane[0], plane[1], plane[2], plane[3]});
+  }
+  Json inertia = Json::array();
+  for (double v : part.inertia) inertia.push_back(v);
+  return Json{{"volume", part.volume},
+              {"area", part.area},
+              {"mass", part.mass},
+              {"centre_of_mass", vec3_json(part.centre_of_mass)},
+              {"inertia", std::move(inertia)},
+              {"bbox_min", vec3_json(part.bbox_min)},
+              {"bbox_max", vec3_json(part.bbox_max)},
+              {"planes", std::move(planes)},
+              {"closed", part.closed},
+              {"cap_count", part.cap_count}};
+}
+
+// A material value outside [0, 1] is a validation error; clamping is the least surprise.
+double unit_interval(double v) { return std::clamp(v, 0.0, 1.0); }
+
+Json material_json(const Material& m) {
+  Json pbr = Json::object();
+  pbr["baseColorFactor"] = Json::array();
+  for (double c : m.base_color) pbr["baseColorFactor"].push_back(unit_interval(c));
+  if (m.base_color_image >= 0) pbr["baseColorTexture"] = Json{{"index", m.base_color_image}};
+  pbr["metallicFactor"] = unit_interval(m.metallic);
+  pbr["roughnessFactor"] = unit_interval(m.roughness);
+  return Json{{"name", m.name},
+              {"pbrMetallicRoughness", std::move(pbr)},
+              {"doubleSided", m.double_sided}};
+}
+
+// Texture i samples image i; every image is embedded in the buffer.
+void add_images(const PartsScene& scene, BinaryBuffer& buffer, Json& gltf) {
+  if (scene.images.empty()) return;
+  Json images = Json::array(), textures = Json::array();
+  for (std::size_t i = 0; i < scene.images.size(); ++i) {
+    const Image& image = scene.images[i];
+    images.push_back(Json{{"name", image.name},
+                          {"bufferView", buffer.add_view(image.bytes, 0)},
+                          {"mimeType", image.mime_type}});
+    textures.push_back(Json{{"sampler", 0}, {"source", i}});
+  }
+  gltf["textures"] = std::move(textures);
+  gltf["samplers"] = Json::array({Json{{"magFilter", kLinear},
+                                       {"minFilter", kLinearMipmapLinear},
+                                       {"wrapS", kRepeat},
+                                       {"wrapT", kRepeat}}});
+  gltf["images"] = std::move(images);
+}
+
+Json asset_json(const PartsScene& scene) {
+  return Json{{"generator", "shardkit fracture " + scene.tool_version},
+              {"version", "2.0"},
+              {"extras", Json{{"tool_version", scene.tool_version},
+                              {"arguments", scene.arguments},
+                              {"input_hash", scene.input_hash}}}};
+}
+
+// Node 0 is the root; node 1 + i is part i. A part without triangles gets no mesh
+// (a glTF mesh needs at least one primitive) but keeps its node and extras.
+void add_nodes(const PartsScene& scene, BinaryBuffer& buffer, Accessors& accessors, Json& gltf) {
+  Json root{{"name", scene.root_name}};
+  Json nodes = Json::array(), meshes = Json::array(), children = Json::array();
+  nodes.push_back(Json());  // the root, filled in below
+  for (const Part& part : scene.parts) {
+    Json node{{"name", part.name}};
+    if (!part.mesh.triangles.empty()) {
+      meshes.push_back(mesh_json(part, scene, buffer, accessors));
+      node["mesh"] = meshes.size() - 1;
+    }
+    node["translation"] = vec3_json(part.centre_of_mass);
+    node["extras"] = part_extras(part);
+    children.push_back(nodes.size());
+    nodes.push_back(std::move(node));
+  }
+  if (!children.empty()) root["children"] = std::move(children);
+  nodes[0] = std::move(root);
+  gltf["nodes"] = std::move(nodes);
+  if (!meshes.empty()) gltf["meshes"] = std::move(meshes);
+}
+
+// ---------------------------------------------------------------------------------------
+// Containers.
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+  static constexpr char kDigits[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = std::uint32_t{bytes[i]} << 16;
+    if (n > 1) v |= std::uint32_t{bytes[i + 1]} << 8;
+    if (n > 2) v |= bytes[i + 2];
+    for (std::size_t k = 0; k < 4; ++k) {
+      out += k <= n ? kDigits[(v >> (18 - 6 * k)) & 63] : '=';
+    }
+  }
+  return out;
+}
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+
+void put_chunk(std::vector<std::uint8_t>& out, std::uint32_t type, const std::uint8_t* data,
+               std::size_t size, std::uint8_t pad) {
+  const std::size_t padded = (size + 3) & ~std::size_t{3};
+  put_u32(out, static_cast<std::uint32_t>(padded));
+  put_u32(out, type);
+  out.insert(out.end(), data, data + size);
+  out.resize(out.size() + (padded - size), pad);
+}
+
+Result<std::vector<std::uint8_t>> glb(const std::string& json,
+                                      const std::vector<std::uint8_t>& bin) {
+  // Each chunk's length field and the header's total are 32-bit.
+  constexpr std::size_t kLimit = std::numeric_limits<std::uint32_t>::max() - 64;
+  if (json.size() + bin.size() > kLimit) {
+    return internal_error("scene is too large for a GLB file (4 GiB)");
+  }
+  std::vector<std::uint8_t> out;
+  out.reserve(12 + 8 + json.size() + 3 + 8 + bin.size() + 3);
+  put_u32(out, 0x46546C67);  // "glTF"
+  put_u32(out, 2);
+  put_u32(out, 0);           // total length, patched below
+  put_chunk(out, 0x4E4F534A, reinterpret_cast<const std::uint8_t*>(json.data()), json.size(), ' ');
+  if (!bin.empty()) put_chunk(out, 0x004E4942, bin.data(), bin.size(), 0);
+  const auto total = static_cast<std::uint32_t>(out.size());
+  for (int i = 0; i < 4; ++i) out[8 + i] = static_cast<std::uint8_t>(total >> (8 * i));
+  return out;
+}
+
+Json build_document(const PartsScene& scene, BinaryBuffer& buffer) {
+  Json gltf = Json::object();
+  gltf["asset"] = asset_json(scene);
+  gltf["scene"] = 0;
+  gltf["scenes"] = Json::array({Json{{"nodes", Json::array({0})}}});
+  Accessors accessors;
+  add_nodes(scene, buffer, accessors, gltf);
+  if (!scene.materials.empty()) {
+    Json materials = Json::array();
+    for (const Material& m : scene.materials) materials.push_back(material_json(m));
+    gltf["materials"] = std::move(materials);
+  }
+  add_images(scene, buffer, gltf);
+  // The buffer's length is a multiple of 4, so the GLB chunk carries no extra padding.
+  buffer.bytes.resize((buffer.bytes.size() + 3) & ~std::size_t{3}, 0);
+  if (!accessors.list.empty()) gltf["accessors"] = std::move(accessors.list);
+  if (!buffer.views.empty()) gltf["bufferViews"] = std::move(buffer.views);
+  return gltf;
+}
+
+std::string dump(const Json& json, int indent) {
+  // Names come from file names, which need not be UTF-8: replace bad bytes, don't throw.
+  return json.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
+
+Result<std::vector<std::uint8_t>> encode(const PartsScene& scene, GltfContainer container) {
+  if (Status s = check_scene(scene); !s) return s.error();
+  BinaryBuffer buffer;
+  Json gltf = build_document(scene, buffer);
+  if (container == GltfContainer::Glb) {
+    if (!buffer.bytes.empty()) {
+      gltf["buffers"] = Json::array({Json{{"byteLength", buffer.bytes.size()}}});
+    }
+    return glb(dump(gltf, -1), buffer.bytes);
+  }
+  if (!buffer.bytes.empty()) {
+    gltf["buffers"] = Json::array(
+        {Json{{"byteLength", buffer.bytes.size()},
+              {"uri", "data:application/octet-stream;base64," + base64(buffer.bytes)}}});
+  }
+  const std::string text = dump(gltf, 2) + "\n";
+  return std::vector<std::uint8_t>(text.begin(), text.end());
+}
+
+bool ends_with_gltf(const std::string& path) {
+  constexpr std::string_view kExt = ".gltf";
+  if (path.size() < kExt.size()) return false;
+  for (std::size_t i = 0; i < kExt.size(); ++i) {
+    const char c = path[path.size() - kExt.size() + i];
+    if (std::tolower(static_cast<unsigned char>(c)) != kExt[i]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene,
+                                                     GltfContainer container) {
+  try {
+    return encode(scene, container);
+  } catch (const std::bad_alloc&) {
+    return internal_error("out of memory while encoding glTF");
+  } catch (const std::exception& e) {
+    return internal_error(std::string("cannot encode glTF: ") + e.what());
+  } catch (...) {
+    return internal_error("cannot encode glTF: unknown exception");
+  }
+}
+
+Status write_parts_scene(const PartsScene& scene, const std::string& path) {
+  try {
+    const GltfContainer container =
+        path != "-" && ends_with_gltf(path) ? GltfContainer::Gltf : GltfContainer::Glb;
+    auto bytes = encode_parts_scene(scene, container);
+    if (!bytes) {
+      const std::string name = path == "-" ? "<stdout>" : path;
+      return Error{bytes.error().kind, name + ": " + bytes.error().message};
+    }
+    return write_file_atomically(path, *bytes);
+  } catch (const std::exception& e) {
+    return internal_error(path + ": cannot write: " + e.what());
+  } catch (...) {
+    return internal_error(path + ": cannot write: unknown exception");
+  }
+}
+
+}  // namespace shardkit::io

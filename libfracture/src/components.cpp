@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "mass_properties.h"
-#include "mesh_topology.h"
 
 namespace shardkit::fracture::detail {
 namespace {
@@ -12,22 +11,23 @@ namespace {
 struct Shell {
   std::vector<std::uint32_t> faces;
   double volume = 0;
+  bool closed = false;
   int owner = -1;  // for a void: the index of the enclosing solid shell
 };
 
-std::vector<Shell> find_shells(const WorkMesh& mesh) {
-  std::vector<std::uint32_t> labels;
-  std::uint32_t count = label_components(mesh.triangles, mesh.positions.size(), labels);
-  std::vector<Shell> shells(count);
-  for (std::uint32_t f = 0; f < labels.size(); ++f) shells[labels[f]].faces.push_back(f);
-  for (Shell& s : shells) {
+std::vector<Shell> find_shells(const WorkMesh& mesh, const Topology& topo) {
+  std::vector<Shell> shells(topo.count);
+  for (std::uint32_t f = 0; f < topo.labels.size(); ++f) shells[topo.labels[f]].faces.push_back(f);
+  for (std::uint32_t i = 0; i < topo.count; ++i) {
+    Shell& s = shells[i];
+    s.closed = topo.component_edges[i].closed();
     Vec3 origin = mesh.positions[mesh.triangles[s.faces[0]][0]];
     s.volume = signed_volume(mesh.positions, mesh.triangles, s.faces, origin);
   }
   return shells;
 }
 
-// A point strictly inside shell s's first triangle, to test where the shell lies.
+// A point inside shell s's first triangle, to test where the shell lies.
 Vec3 probe_point(const WorkMesh& mesh, const Shell& s) {
   const Triangle& t = mesh.triangles[s.faces[0]];
   return (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
@@ -51,46 +51,74 @@ void assign_voids(const WorkMesh& mesh, std::vector<Shell>& shells) {
   }
 }
 
+void flip(WorkMesh& mesh, Shell& s) {
+  for (std::uint32_t f : s.faces) {
+    std::swap(mesh.triangles[f][1], mesh.triangles[f][2]);
+    if (mesh.has_normals) std::swap(mesh.corner_normals[3 * f + 1], mesh.corner_normals[3 * f + 2]);
+    if (mesh.has_uvs) std::swap(mesh.corner_uvs[3 * f + 1], mesh.corner_uvs[3 * f + 2]);
+  }
+  s.volume = -s.volume;
+}
+
+// True when the vertices are already numbered in order of first use with none unused,
+// so compacting would copy the mesh unchanged.
+bool is_compact(const WorkMesh& mesh) {
+  std::uint32_t next = 0;
+  for (const Triangle& t : mesh.triangles)
+    for (std::uint32_t v : t) {
+      if (v > next) return false;
+      if (v == next) ++next;
+    }
+  return next == mesh.positions.size();
+}
+
 }  // namespace
 
-std::vector<WorkMesh> split_into_solids(const WorkMesh& mesh, bool closed_input) {
-  std::vector<Shell> shells = find_shells(mesh);
-  if (closed_input) assign_voids(mesh, shells);
+Solids split_into_solids(WorkMesh mesh, bool flip_inside_out) {
+  Solids out;
+  Topology topo = analyze_topology(mesh.triangles, mesh.positions.size());
+  out.edges = topo.total;
+  std::vector<Shell> shells = find_shells(mesh, topo);
+  const bool closed = topo.total.closed();
+  if (closed) {
+    assign_voids(mesh, shells);
+    if (flip_inside_out)
+      for (Shell& s : shells)
+        if (s.volume < 0 && s.owner < 0) {
+          flip(mesh, s);
+          ++out.flipped;
+        }
+  }
+  for (const Shell& s : shells) out.volume += s.volume;
+
   std::vector<std::vector<std::uint32_t>> groups;
+  std::vector<bool> group_closed;
   std::vector<int> group_of(shells.size(), -1);
   for (std::size_t i = 0; i < shells.size(); ++i) {
     if (shells[i].owner >= 0) continue;
     group_of[i] = static_cast<int>(groups.size());
     groups.push_back(shells[i].faces);
+    group_closed.push_back(shells[i].closed);
   }
   for (std::size_t i = 0; i < shells.size(); ++i) {
     if (shells[i].owner < 0) continue;
-    auto& g = groups[group_of[shells[i].owner]];
-    g.insert(g.end(), shells[i].faces.begin(), shells[i].faces.end());
+    int g = group_of[shells[i].owner];
+    groups[g].insert(groups[g].end(), shells[i].faces.begin(), shells[i].faces.end());
+    group_closed[g] = group_closed[g] && shells[i].closed;
   }
-  std::vector<WorkMesh> solids;
-  solids.reserve(groups.size());
-  for (auto& g : groups) {
-    std::sort(g.begin(), g.end());  // keep the source's triangle order
-    solids.push_back(extract_triangles(mesh, g));
+  out.meshes.reserve(groups.size());
+  if (groups.size() == 1 && groups[0].size() == mesh.triangles.size()) {
+    // One solid made of every triangle: only unused vertices need dropping.
+    out.meshes.push_back(is_compact(mesh) ? std::move(mesh) : extract_triangles(mesh, {}));
+    out.meshes.back().closed = group_closed[0];
+    return out;
   }
-  return solids;
-}
-
-std::size_t orient_outward(WorkMesh& mesh) {
-  std::vector<Shell> shells = find_shells(mesh);
-  assign_voids(mesh, shells);
-  std::size_t flipped = 0;
-  for (const Shell& s : shells) {
-    if (s.volume >= 0 || s.owner >= 0) continue;
-    ++flipped;
-    for (std::uint32_t f : s.faces) {
-      std::swap(mesh.triangles[f][1], mesh.triangles[f][2]);
-      if (mesh.has_normals) std::swap(mesh.corner_normals[3 * f + 1], mesh.corner_normals[3 * f + 2]);
-      if (mesh.has_uvs) std::swap(mesh.corner_uvs[3 * f + 1], mesh.corner_uvs[3 * f + 2]);
-    }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    std::sort(groups[g].begin(), groups[g].end());  // keep the source's triangle order
+    out.meshes.push_back(extract_triangles(mesh, groups[g]));
+    out.meshes.back().closed = group_closed[g];
   }
-  return flipped;
+  return out;
 }
 
 }  // namespace shardkit::fracture::detail

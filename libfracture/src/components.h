@@ -4,16 +4,22 @@
 
 #include <vector>
 
+#include "mesh_topology.h"
 #include "work_mesh.h"
 
 namespace shardkit::fracture::detail {
 
-// closed_input: the shells are closed, so signed volumes and containment mean
-// something. For an open input every edge-connected surface is its own part.
-std::vector<WorkMesh> split_into_solids(const WorkMesh& mesh, bool closed_input);
+struct Solids {
+  std::vector<WorkMesh> meshes;  // each compacted, with `closed` set
+  EdgeCounts edges;              // of the whole input mesh
+  std::size_t flipped = 0;       // inside-out shells turned outward
+  double volume = 0;             // signed sum over the shells (after flipping)
+};
 
-// Flips closed shells that are inside out (negative volume) and not enclosed by
-// another shell, so every solid has positive volume. Returns how many it flipped.
-std::size_t orient_outward(WorkMesh& mesh);
+// When the mesh is closed, signed volumes and containment mean something: voids
+// join their enclosing solid, and with flip_inside_out a negative shell that nothing
+// encloses is turned outward. When it is not, every edge-connected surface is its
+// own part.
+Solids split_into_solids(WorkMesh mesh, bool flip_inside_out = false);
 
 }  // namespace shardkit::fracture::detail

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <future>
 #include <limits>
 
 #include "components.h"
@@ -114,9 +115,9 @@ std::size_t count_cap_groups(const WorkMesh& m, std::uint32_t cap_material) {
   return label_components(m.triangles, caps, m.positions.size(), labels);
 }
 
-Part make_part(const WorkMesh& m, const FractureSettings& settings, std::uint32_t cap_material) {
+Part make_part(WorkMesh&& m, const FractureSettings& settings, std::uint32_t cap_material) {
   Part part;
-  part.closed = count_edges(m.triangles, m.positions.size()).closed();
+  part.closed = m.closed;
   MassProperties mp = mass_properties(m.positions, m.triangles);
   part.area = mp.area;
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -143,10 +144,10 @@ Part make_part(const WorkMesh& m, const FractureSettings& settings, std::uint32_
   part.cap_count = static_cast<int>(count_cap_groups(m, cap_material));
   part.mesh.positions.reserve(m.positions.size());
   for (const Vec3& p : m.positions) part.mesh.positions.push_back(p - part.centre_of_mass);
-  part.mesh.triangles = m.triangles;
-  part.mesh.triangle_material = m.materials;
-  part.mesh.corner_normals = m.corner_normals;
-  part.mesh.corner_uvs = m.corner_uvs;
+  part.mesh.triangles = std::move(m.triangles);
+  part.mesh.triangle_material = std::move(m.materials);
+  part.mesh.corner_normals = std::move(m.corner_normals);
+  part.mesh.corner_uvs = std::move(m.corner_uvs);
   return part;
 }
 
@@ -167,83 +168,58 @@ void order_parts(std::vector<Part>& parts) {
   }
 }
 
-void describe_input(const Model& model, const WorkMesh& mesh, const WeldStats& weld, const EdgeCounts& edges,
-                    FractureOutput& out) {
+// The two sides of a cut are independent, so a large one is split on a second
+// thread. Results land in fixed slots: the output does not depend on the timing.
+std::pair<Solids, Solids> split_sides(CutResult&& cut, unsigned threads) {
+  constexpr std::size_t kWorthAThread = 20000;  // triangles
+  if (threads == 1 || cut.positive.triangles.size() + cut.negative.triangles.size() < kWorthAThread)
+    return {split_into_solids(std::move(cut.positive)), split_into_solids(std::move(cut.negative))};
+  auto positive = std::async(std::launch::async, [&] { return split_into_solids(std::move(cut.positive)); });
+  Solids negative = split_into_solids(std::move(cut.negative));
+  return {positive.get(), std::move(negative)};
+}
+
+double surface_area(const WorkMesh& mesh) {
+  double area = 0;
+  for (const Triangle& t : mesh.triangles)
+    area += 0.5 * length(cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]));
+  return area;
+}
+
+void describe_input(const Model& model, const WeldStats& weld, const Solids& solids, FractureOutput& out) {
   InputDiagnostics& d = out.input;
   d.input_triangles = model.mesh.triangles.size();
   d.welded_vertices = weld.merged_vertices;
   d.unreferenced_vertices = weld.unreferenced_vertices;
   d.degenerate_triangles = weld.degenerate_triangles;
-  d.open_boundary_edges = edges.boundary;
-  d.non_manifold_edges = edges.non_manifold;
-  d.closed = edges.closed();
-  MassProperties mp = mass_properties(mesh.positions, mesh.triangles);
-  d.volume = mp.volume;
-  d.area = mp.area;
+  d.open_boundary_edges = solids.edges.boundary;
+  d.non_manifold_edges = solids.edges.non_manifold;
+  d.closed = solids.edges.closed();
+  d.reoriented_shells = solids.flipped;
+  d.volume = solids.volume;
   if (weld.degenerate_triangles > 0)
     out.warnings.push_back(std::to_string(weld.degenerate_triangles) +
                            " degenerate triangles (a repeated vertex after welding) were dropped");
+  if (solids.flipped > 0)
+    out.warnings.push_back(std::to_string(solids.flipped) + " inside-out shells were flipped to face outward");
   if (!d.closed)
-    out.warnings.push_back("the mesh is not closed (" + std::to_string(edges.boundary) + " open edges, " +
-                           std::to_string(edges.non_manifold) +
+    out.warnings.push_back("the mesh is not closed (" + std::to_string(d.open_boundary_edges) + " open edges, " +
+                           std::to_string(d.non_manifold_edges) +
                            " non-manifold edges): it is cut as a surface and capped only where cut loops close");
 }
 
-Result<FractureOutput> run(const Model& model, const FractureSettings& settings) {
-  if (Status s = validate(model, settings); !s) return s.error();
-  FractureOutput out;
-  PhaseTimer timer(out.timings_ms);
-
-  WeldStats weld;
-  WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld); });
-  if (mesh.triangles.empty()) return input_error("the mesh has no faces left after dropping degenerate triangles");
-  EdgeCounts edges = count_edges(mesh.triangles, mesh.positions.size());
-  if (edges.closed()) {
-    out.input.reoriented_shells = orient_outward(mesh);
-    if (out.input.reoriented_shells > 0)
-      out.warnings.push_back(std::to_string(out.input.reoriented_shells) +
-                             " inside-out shells were flipped to face outward");
+// Surfaces without normals get generated ones, and without UVs get (0, 0), so the
+// caps' flat normals and planar UVs have attributes to sit beside.
+void complete_attributes(WorkMesh& mesh) {
+  if (!mesh.has_normals) generate_corner_normals(mesh);
+  if (!mesh.has_uvs) {
+    mesh.corner_uvs.assign(3 * mesh.triangles.size(), Vec2{});
+    mesh.has_uvs = true;
   }
-  describe_input(model, mesh, weld, edges, out);
-  timer.time("prepare", [&] {
-    if (!mesh.has_normals) generate_corner_normals(mesh);
-    if (!mesh.has_uvs) {  // caps always get UVs; the surface keeps (0, 0)
-      mesh.corner_uvs.assign(3 * mesh.triangles.size(), Vec2{});
-      mesh.has_uvs = true;
-    }
-  });
+}
 
-  const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
-  const CapStyle style{cap_material, settings.cap_uv_scale};
-  const bool closed = edges.closed();
-  std::vector<WorkMesh> parts = timer.time("components", [&] { return split_into_solids(mesh, closed); });
-  const std::vector<std::uint32_t> plane_ids = canonical_plane_ids(settings.planes);
-  for (std::uint32_t i = 0; i < settings.planes.size(); ++i) {
-    std::vector<WorkMesh> next;
-    for (WorkMesh& part : parts) {
-      CutResult cut = cut_by_plane(part, settings.planes[i], plane_ids[i], i, style);
-      timer.add("cut", cut.cut_ms);
-      timer.add("cap", cut.cap_ms);
-      out.open_cut_chains += cut.open_chains;
-      if (cut.cap_defects > 0)
-        out.warnings.push_back("plane " + std::to_string(i + 1) + ": " + std::to_string(cut.cap_defects) +
-                               " cap points were merged or added where cut loops overlap");
-      if (!cut.crossed) {
-        next.push_back(std::move(part));
-        continue;
-      }
-      timer.time("components", [&] {
-        for (WorkMesh* side : {&cut.positive, &cut.negative})
-          for (WorkMesh& solid : split_into_solids(*side, closed)) next.push_back(std::move(solid));
-      });
-    }
-    parts = std::move(next);
-  }
-  if (out.open_cut_chains > 0)
-    out.warnings.push_back(std::to_string(out.open_cut_chains) +
-                           " cut chains end on an open boundary of the mesh and were left uncapped");
-
-  PartsScene& scene = out.scene;
+PartsScene make_scene(const Model& model, const FractureSettings& settings, std::uint32_t cap_material) {
+  PartsScene scene;
   scene.root_name = model.name;
   scene.materials = model.materials;
   if (scene.materials.empty()) scene.materials.push_back(Material{.name = "default"});
@@ -254,12 +230,60 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
   interior.roughness = 0.9;
   scene.materials.push_back(interior);
   scene.interior_material = static_cast<int>(cap_material);
+  return scene;
+}
 
-  timer.time("mass", [&] {
-    for (const WorkMesh& m : parts) scene.parts.push_back(make_part(m, settings, cap_material));
-    order_parts(scene.parts);
+Result<FractureOutput> run(const Model& model, const FractureSettings& settings) {
+  if (Status s = validate(model, settings); !s) return s.error();
+  FractureOutput out;
+  PhaseTimer timer(out.timings_ms);
+
+  WeldStats weld;
+  WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld); });
+  if (mesh.triangles.empty()) return input_error("the mesh has no faces left after dropping degenerate triangles");
+  out.input.area = surface_area(mesh);
+  Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true); });
+  describe_input(model, weld, input, out);
+  std::vector<WorkMesh> parts = std::move(input.meshes);
+  timer.time("prepare", [&] {
+    for (WorkMesh& part : parts) complete_attributes(part);
   });
-  for (const Part& p : scene.parts) out.part_volume_sum += p.volume;
+
+  const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
+  const CapStyle style{cap_material, settings.cap_uv_scale};
+  const std::vector<std::uint32_t> plane_ids = canonical_plane_ids(settings.planes);
+  for (std::uint32_t i = 0; i < settings.planes.size(); ++i) {
+    std::vector<WorkMesh> next;
+    for (WorkMesh& part : parts) {
+      CutResult cut = cut_by_plane(part, settings.planes[i], plane_ids[i], i, style);
+      timer.add("cut", cut.cut_ms);
+      timer.add("cap", cut.cap_ms);
+      out.open_cut_chains += cut.open_chains;
+      if (cut.cap_defects > 0)
+        out.warnings.push_back("plane " + std::to_string(i + 1) + ": " + std::to_string(cut.cap_defects) +
+                               " cap points were added where cut loops cross");
+      if (!cut.crossed) {
+        next.push_back(std::move(part));
+        continue;
+      }
+      timer.time("components", [&] {
+        auto [positive, negative] = split_sides(std::move(cut), settings.threads);
+        for (auto* solids : {&positive, &negative})
+          for (WorkMesh& solid : solids->meshes) next.push_back(std::move(solid));
+      });
+    }
+    parts = std::move(next);
+  }
+  if (out.open_cut_chains > 0)
+    out.warnings.push_back(std::to_string(out.open_cut_chains) +
+                           " cut chains end on an open boundary of the mesh and were left uncapped");
+
+  out.scene = make_scene(model, settings, cap_material);
+  timer.time("mass", [&] {
+    for (WorkMesh& m : parts) out.scene.parts.push_back(make_part(std::move(m), settings, cap_material));
+    order_parts(out.scene.parts);
+  });
+  for (const Part& p : out.scene.parts) out.part_volume_sum += p.volume;
   if (out.input.closed && out.input.volume != 0)
     out.volume_error = std::fabs(out.part_volume_sum - out.input.volume) / std::fabs(out.input.volume);
   out.warnings.insert(out.warnings.begin(), model.warnings.begin(), model.warnings.end());

@@ -40,14 +40,23 @@ EdgeBuckets bucket_edges(const std::vector<Triangle>& triangles, const std::vect
   return b;
 }
 
-// Calls visit(first, last) for each run of half-edges with the same endpoints.
-template <class Visit>
-void for_each_edge(EdgeBuckets& b, Visit visit) {
+// Sorts each bucket so half-edges with the same endpoints are adjacent.
+void sort_buckets(EdgeBuckets& b) {
   for (std::size_t v = 0; v + 1 < b.start.size(); ++v) {
     auto first = b.edges.begin() + b.start[v], last = b.edges.begin() + b.start[v + 1];
+    if (last - first < 2) continue;
     std::sort(first, last, [](const HalfEdge& x, const HalfEdge& y) {
       return x.other != y.other ? x.other < y.other : x.face < y.face;
     });
+  }
+}
+
+// Calls visit(first, last) for each run of half-edges with the same endpoints
+// (buckets already sorted).
+template <class Visit>
+void for_each_edge(const EdgeBuckets& b, Visit visit) {
+  for (std::size_t v = 0; v + 1 < b.start.size(); ++v) {
+    auto first = b.edges.begin() + b.start[v], last = b.edges.begin() + b.start[v + 1];
     for (auto run = first; run != last;) {
       auto end = std::find_if(run, last, [&](const HalfEdge& e) { return e.other != run->other; });
       visit(run, end);
@@ -73,6 +82,7 @@ std::uint32_t label(const std::vector<Triangle>& triangles, const std::vector<st
                     std::size_t vertex_count, std::vector<std::uint32_t>& labels) {
   const std::size_t n = faces ? faces->size() : triangles.size();
   EdgeBuckets b = bucket_edges(triangles, faces, vertex_count);
+  sort_buckets(b);
   UnionFind sets(n);
   for_each_edge(b, [&](auto first, auto last) {
     if (last - first == 2 && first[0].forward != first[1].forward) sets.unite(first[0].face, first[1].face);
@@ -88,18 +98,52 @@ std::uint32_t label(const std::vector<Triangle>& triangles, const std::vector<st
   return count;
 }
 
+void count_edge(EdgeCounts& counts, std::ptrdiff_t uses, bool opposite) {
+  ++counts.edges;
+  if (uses == 1) ++counts.boundary;
+  else if (uses > 2 || !opposite) ++counts.non_manifold;
+}
+
 }  // namespace
 
 EdgeCounts count_edges(const std::vector<Triangle>& triangles, std::size_t vertex_count) {
   EdgeBuckets b = bucket_edges(triangles, nullptr, vertex_count);
+  sort_buckets(b);
   EdgeCounts counts;
   for_each_edge(b, [&](auto first, auto last) {
-    ++counts.edges;
-    auto uses = last - first;
-    if (uses == 1) ++counts.boundary;
-    else if (uses > 2 || first[0].forward == first[1].forward) ++counts.non_manifold;
+    count_edge(counts, last - first, last - first == 2 && first[0].forward != first[1].forward);
   });
   return counts;
+}
+
+Topology analyze_topology(const std::vector<Triangle>& triangles, std::size_t vertex_count) {
+  Topology topo;
+  EdgeBuckets b = bucket_edges(triangles, nullptr, vertex_count);
+  sort_buckets(b);
+  UnionFind sets(triangles.size());
+  for_each_edge(b, [&](auto first, auto last) {
+    if (last - first == 2 && first[0].forward != first[1].forward) sets.unite(first[0].face, first[1].face);
+  });
+  topo.labels.assign(triangles.size(), 0);
+  std::vector<std::uint32_t> root_label(triangles.size(), 0xffffffffu);
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    std::uint32_t r = sets.find(static_cast<std::uint32_t>(i));
+    if (root_label[r] == 0xffffffffu) root_label[r] = topo.count++;
+    topo.labels[i] = root_label[r];
+  }
+  topo.component_edges.assign(topo.count, EdgeCounts{});
+  for_each_edge(b, [&](auto first, auto last) {
+    bool opposite = last - first == 2 && first[0].forward != first[1].forward;
+    count_edge(topo.total, last - first, opposite);
+    // A non-manifold edge counts against every component that uses it.
+    std::uint32_t previous = 0xffffffffu;
+    for (auto e = first; e != last; ++e) {
+      std::uint32_t c = topo.labels[e->face];
+      if (c != previous) count_edge(topo.component_edges[c], last - first, opposite);
+      previous = c;
+    }
+  });
+  return topo;
 }
 
 std::uint32_t label_components(const std::vector<Triangle>& triangles, std::size_t vertex_count,

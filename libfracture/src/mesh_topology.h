@@ -18,6 +18,15 @@ struct EdgeCounts {
 
 EdgeCounts count_edges(const std::vector<Triangle>& triangles, std::size_t vertex_count);
 
+// Components and their edge counts in one pass over the edges.
+struct Topology {
+  std::vector<std::uint32_t> labels;        // per triangle, as label_components gives them
+  std::uint32_t count = 0;
+  std::vector<EdgeCounts> component_edges;  // per component
+  EdgeCounts total;
+};
+Topology analyze_topology(const std::vector<Triangle>& triangles, std::size_t vertex_count);
+
 // Labels each triangle with its component: triangles are connected when they share
 // an edge used by exactly those two, in opposite directions. Solids that touch along
 // an edge or at a vertex therefore stay apart. Labels are numbered in order of the

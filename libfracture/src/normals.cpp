@@ -15,11 +15,12 @@ void generate_corner_normals(WorkMesh& mesh, double crease_degrees) {
     face_normal[f] = normalized(n);
     for (std::uint32_t v : t) vertex_normal[v] = vertex_normal[v] + n;
   }
+  for (Vec3& n : vertex_normal) n = normalized(n);
   const double min_cos = std::cos(crease_degrees * std::numbers::pi / 180.0);
   mesh.corner_normals.resize(3 * mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     for (int c = 0; c < 3; ++c) {
-      Vec3 smooth = normalized(vertex_normal[mesh.triangles[f][c]]);
+      const Vec3& smooth = vertex_normal[mesh.triangles[f][c]];
       mesh.corner_normals[3 * f + c] = dot(smooth, face_normal[f]) >= min_cos ? smooth : face_normal[f];
     }
   }

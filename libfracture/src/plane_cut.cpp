@@ -348,6 +348,13 @@ void apply_merges(const std::vector<Edge>& merges, WorkMesh& side) {
 void prepare_side(const WorkMesh& mesh, std::uint32_t plane_index, WorkMesh& side) {
   side.has_normals = mesh.has_normals;
   side.has_uvs = mesh.has_uvs;
+  // Room for every triangle on each side: growing by doubling would copy the
+  // corner attributes several times over.
+  const std::size_t room = mesh.triangles.size() + mesh.triangles.size() / 8 + 16;
+  side.triangles.reserve(room);
+  side.materials.reserve(room);
+  if (side.has_normals) side.corner_normals.reserve(3 * room);
+  if (side.has_uvs) side.corner_uvs.reserve(3 * room);
   side.cut_by = mesh.cut_by;
   side.cut_by.push_back(plane_index);
 }

@@ -2,29 +2,37 @@
 
 #include <algorithm>
 #include <numeric>
-#include <tuple>
 
 namespace shardkit::fracture::detail {
 namespace {
 
 double canonical_zero(double x) { return x == 0 ? 0.0 : x; }
 
+struct Keyed {
+  double x, y, z;
+  std::uint32_t index;
+};
+
 // For each input vertex, the index of its distinct position (in sorted order).
 std::vector<std::uint32_t> unique_position_ids(const std::vector<Vec3>& positions, std::vector<Vec3>& unique) {
-  std::vector<std::uint32_t> order(positions.size());
-  std::iota(order.begin(), order.end(), 0u);
-  auto key = [&](std::uint32_t i) {
+  std::vector<Keyed> keyed(positions.size());
+  for (std::uint32_t i = 0; i < positions.size(); ++i) {
     const Vec3& p = positions[i];
-    return std::make_tuple(canonical_zero(p.x), canonical_zero(p.y), canonical_zero(p.z));
-  };
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+    keyed[i] = {canonical_zero(p.x), canonical_zero(p.y), canonical_zero(p.z), i};
+  }
+  // The index breaks ties, so the order is total and the result deterministic.
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    if (a.z != b.z) return a.z < b.z;
+    return a.index < b.index;
+  });
   std::vector<std::uint32_t> id(positions.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    if (i == 0 || key(order[i]) != key(order[i - 1])) {
-      const Vec3& p = positions[order[i]];
-      unique.push_back({canonical_zero(p.x), canonical_zero(p.y), canonical_zero(p.z)});
-    }
-    id[order[i]] = static_cast<std::uint32_t>(unique.size() - 1);
+  for (std::size_t i = 0; i < keyed.size(); ++i) {
+    const Keyed& k = keyed[i];
+    if (i == 0 || k.x != keyed[i - 1].x || k.y != keyed[i - 1].y || k.z != keyed[i - 1].z)
+      unique.push_back({k.x, k.y, k.z});
+    id[k.index] = static_cast<std::uint32_t>(unique.size() - 1);
   }
   return id;
 }
@@ -40,6 +48,11 @@ WorkMesh weld_exact(const Mesh& mesh, WeldStats& stats) {
   out.has_uvs = mesh.has_uvs();
   // Renumber in order of first use so the output does not depend on sort order.
   std::vector<std::uint32_t> renumber(unique.size(), kNoPlane);
+  out.positions.reserve(unique.size());
+  out.triangles.reserve(mesh.triangles.size());
+  out.materials.reserve(mesh.triangles.size());
+  if (out.has_normals) out.corner_normals.reserve(mesh.corner_normals.size());
+  if (out.has_uvs) out.corner_uvs.reserve(mesh.corner_uvs.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     Triangle tri;
     for (int c = 0; c < 3; ++c) tri[c] = id[mesh.triangles[t][c]];

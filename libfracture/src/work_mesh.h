@@ -38,6 +38,7 @@ struct WorkMesh {
   std::vector<std::uint32_t> cut_by;        // indices of the settings' planes that split it
   bool has_normals = false;
   bool has_uvs = false;
+  bool closed = false;  // every edge shared by two opposite triangles (set by split_into_solids)
 
   std::size_t triangle_count() const { return triangles.size(); }
 };
@@ -52,8 +53,8 @@ inline void copy_triangle(const WorkMesh& from, std::size_t t, WorkMesh& to) {
     for (int c = 0; c < 3; ++c) to.corner_uvs.push_back(from.corner_uvs[3 * t + c]);
 }
 
-// A mesh made of the triangles `faces` of `from`, with only the vertices they use,
-// renumbered in order of first use.
+// A mesh made of the triangles `faces` of `from` (all of them when empty), with only
+// the vertices they use, renumbered in order of first use.
 WorkMesh extract_triangles(const WorkMesh& from, const std::vector<std::uint32_t>& faces);
 
 }  // namespace shardkit::fracture::detail

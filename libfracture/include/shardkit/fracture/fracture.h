@@ -25,6 +25,7 @@ struct FractureSettings {
   std::string interior_material_name = "interior";
   std::array<double, 3> interior_color{0.8, 0.35, 0.25};  // linear RGB of the caps
   double cap_uv_scale = 1.0;                     // UV units per world unit on caps
+  unsigned threads = 0;                          // 0: up to two; 1: none. Output is the same.
 };
 
 // Facts about the input mesh after welding.

@@ -1,0 +1,45 @@
+# Shardkit: `make demo` and `make test` work on a fresh Debian 12 machine as root.
+# Both install what is missing, configure (CMake + Ninja, Release) and build.
+
+BUILD_DIR ?= build
+CMAKE_FLAGS ?=
+# The one list of Debian packages the project needs to build, test and run its demo.
+DEBIAN_PACKAGES := build-essential cmake ninja-build pkg-config \
+  libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
+  libdraco-dev libtinyobjloader-dev libgtest-dev libgmock-dev nodejs npm
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: all deps configure build test demo bench clean
+
+all: build
+
+deps:
+	@missing=$$(for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing Debian packages:" $$missing; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+	@[ -d tests/tools/node_modules/gltf-validator ] || \
+	  (echo "Installing the Khronos glTF-Validator (npm)"; cd tests/tools && npm ci --no-audit --no-fund --loglevel=error)
+
+configure: deps
+	@[ -f $(BUILD_DIR)/build.ninja ] || cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD_DIR)
+
+test: build
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j2
+
+demo: build
+	examples/demo.sh $(BUILD_DIR)
+
+bench: configure
+	cmake --build $(BUILD_DIR) --target fracture_bench
+	tests/bench/run_benchmarks.sh $(BUILD_DIR)
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The default demo: break the bundled ring with three planes and say what came out.
+# Usage: examples/demo.sh [BUILD_DIR]
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+build="${1:-build}"
+fracture="$build/cli/fracture"
+out="out/demo"
+mkdir -p "$out"
+
+# z = 0.1 cuts across the tube (annulus caps with a hole), x = 0.3 and y = -0.2 cut
+# through the ring's sides, so the parts are separate arcs, not halves.
+"$fracture" "$here/data/ring.obj" -o "$out/ring_parts.glb" --report "$out/ring_report.json" \
+  --plane 0,0,1,-0.1 --plane 1,0,0,-0.3 --plane 0,1,0,0.2 --density 2.4
+
+node -e '
+const r = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+console.log(`fracture: ${r.input}: ${r.mesh.triangles} triangles -> ${r.part_count} closed parts`);
+console.log(`  output: ${process.argv[2]} (one node per part, caps in material "interior")`);
+console.log(`  report: ${process.argv[1]}`);
+console.log(`  volume: input ${r.input_volume.toFixed(6)}, parts ${r.part_volume_sum.toFixed(6)}, relative error ${r.volume_error.toExponential(2)}`);
+for (const p of r.parts)
+  console.log(`  ${p.name}: volume ${p.volume.toFixed(5)}, mass ${p.mass.toFixed(5)}, ${p.triangles} triangles, ${p.cap_count} caps, closed ${p.closed}`);
+' "$out/ring_report.json" "$out/ring_parts.glb"

@@ -1,0 +1,53 @@
+#!/usr/bin/env python3
+"""The peer for fracture_bench: trimesh's slice_plane(cap=True), once per half.
+
+Usage: trimesh_slice.py [MESH] [--plane A,B,C,D] [--runs N]
+Without MESH it builds the same 262,144-triangle torus as fracture_bench. Prints the
+median time for both halves (each a slice_plane call with cap=True) of N runs.
+"""
+import argparse
+import statistics
+import time
+
+import numpy as np
+import trimesh
+
+
+def torus(nu=512, nv=256):
+    i, j = np.meshgrid(np.arange(nu), np.arange(nv), indexing="ij")
+    u, v = 2 * np.pi * i / nu, 2 * np.pi * j / nv
+    r = 1.0 + 0.35 * np.cos(v)
+    vertices = np.stack([r * np.cos(u), r * np.sin(u), 0.35 * np.sin(v)], axis=-1).reshape(-1, 3)
+    at = lambda a, b: (a % nu) * nv + (b % nv)
+    a, b, c, d = at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)
+    faces = np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)])
+    return trimesh.Trimesh(vertices, faces, process=False)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("mesh", nargs="?")
+    ap.add_argument("--plane", default="0.05,0.02,1,-0.013")
+    ap.add_argument("--runs", type=int, default=7)
+    args = ap.parse_args()
+    a, b, c, d = (float(x) for x in args.plane.split(","))
+    mesh = trimesh.load(args.mesh, force="mesh") if args.mesh else torus()
+    normal = np.array([a, b, c])
+    # A point on the plane a.x + b.y + c.z + d = 0.
+    origin = -d * normal / normal.dot(normal)
+    times, volumes = [], None
+    for _ in range(args.runs):
+        start = time.perf_counter()
+        above = mesh.slice_plane(origin, normal, cap=True)
+        below = mesh.slice_plane(origin, -normal, cap=True)
+        times.append((time.perf_counter() - start) * 1000)
+        volumes = (above.volume, below.volume, above.is_watertight, below.is_watertight)
+    print(f"mesh {args.mesh or 'torus(512x256)'}: {len(mesh.faces)} triangles")
+    print(f"trimesh {trimesh.__version__} slice_plane(cap=True) both halves, median of {args.runs} runs: "
+          f"{statistics.median(times):.1f} ms")
+    print(f"  volumes {volumes[0]:.6f} + {volumes[1]:.6f} = {volumes[0] + volumes[1]:.6f} "
+          f"(input {mesh.volume:.6f}); watertight {volumes[2]}, {volumes[3]}")
+
+
+if __name__ == "__main__":
+    main()
