@@ -1,3 +1,8 @@
+# What every tool shares: the progress bar.
+add_library(shardkit_cli_common STATIC common/progress_bar.cpp)
+target_include_directories(shardkit_cli_common PUBLIC common)
+
 add_executable(fracture fracture/main.cpp fracture/settings.cpp fracture/report.cpp)
 target_include_directories(fracture PRIVATE fracture)
-target_link_libraries(fracture PRIVATE shardkit_fracture shardkit_formats nlohmann_json::nlohmann_json)
+target_link_libraries(fracture PRIVATE shardkit_fracture shardkit_formats shardkit_cli_common
+                                       nlohmann_json::nlohmann_json)

@@ -25,7 +25,7 @@ endfunction()
 
 shardkit_test_binary(formats_tests formats shardkit_formats)
 shardkit_test_binary(fracture_tests fracture shardkit_fracture)
-shardkit_test_binary(pipeline_tests pipeline shardkit_fracture shardkit_formats)
+shardkit_test_binary(pipeline_tests pipeline shardkit_fracture shardkit_formats nlohmann_json::nlohmann_json)
 if(TARGET pipeline_tests)
   # Pipeline tests run the real command line.
   target_compile_definitions(pipeline_tests PRIVATE

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "progress_bar.h"
 #include "report.h"
 #include "settings.h"
 #include "shardkit/fracture/fracture.h"
@@ -42,9 +43,14 @@ int run(const cli::FractureCommand& cmd) {
   if (format.empty()) format = io::sniff_format(*bytes);
   Result<Model> model = io::read_model_bytes(*bytes, display_name(cmd.input), base_dir, format);
   if (!model) return fail(model.error());
+  if (cmd.input == "-") model->name = "stdin";
   double read_ms = ms_since(start);
 
-  Result<fracture::FractureOutput> out = fracture::fracture_model(*model, cmd.fracture);
+  cli::ProgressBar bar("fracture", cmd.verbosity != cli::Verbosity::Quiet);
+  fracture::FractureSettings settings = cmd.fracture;
+  settings.on_progress = [&](std::size_t done, std::size_t total) { bar.update(double(done) / double(total)); };
+  Result<fracture::FractureOutput> out = fracture::fracture_model(*model, settings);
+  bar.finish();
   if (!out) return fail({out.error().kind, display_name(cmd.input) + ": " + out.error().message});
   out->timings_ms.insert(out->timings_ms.begin(), {"read", read_ms});
 

@@ -58,6 +58,22 @@ bool is_gltf_output(const std::string& path) {
   return path == "-" || ends_with(".glb") || ends_with(".gltf") || ends_with(".GLB") || ends_with(".GLTF");
 }
 
+// The arguments written into the output: those that shape it. Verbosity and the
+// thread count do not, and leaving them out keeps the bytes identical across them.
+std::vector<std::string> recorded_arguments(const std::vector<std::string>& args) {
+  std::vector<std::string> kept{"fracture"};
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-q" || a == "--quiet" || a == "-v" || a == "--verbose" || a.rfind("--threads=", 0) == 0) continue;
+    if (a == "--threads") {
+      ++i;
+      continue;
+    }
+    kept.push_back(a);
+  }
+  return kept;
+}
+
 }  // namespace
 
 std::string fracture_usage() {
@@ -79,6 +95,7 @@ Options:
   --report FILE.json          a JSON report of parts, checks and timings ('-' = stdout)
   --format FMT                input format: obj, ply, stl, off, gltf, glb, drc
   --seed N                    recorded; plane cuts use no randomness
+  --threads N                 worker threads (0 = up to 2, the default); the output is the same
   -q, --quiet                 no warnings on stderr
   -v, --verbose               a summary and timings on stderr
   -h, --help                  this text
@@ -90,12 +107,12 @@ Exit codes: 0 success, 1 internal error, 2 usage or input error.
 
 std::string fracture_version() {
   return std::string("fracture (shardkit) ") + kVersion + "\nbuild: " + kBuildType + ", " + kCompiler + ", " +
-         kDeterminismFlags + ", single-threaded\n";
+         kDeterminismFlags +
+         ", counter-based randomness only; output identical for any --threads\n";
 }
 
 Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& args) {
   FractureCommand cmd;
-  cmd.arguments = args;
   std::vector<std::string> positional;
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string arg = args[i], inline_value;
@@ -162,6 +179,14 @@ Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& a
         cmd.fracture.interior_color = {(*c)[0], (*c)[1], (*c)[2]};
         return Status{};
       });
+    else if (arg == "--threads")
+      take([&](const std::string& v) {
+        const char* end = v.data() + v.size();
+        auto [ptr, ec] = std::from_chars(v.data(), end, cmd.fracture.threads);
+        if (ec != std::errc() || ptr != end)
+          return Status(input_error("--threads: '" + v + "' is not a non-negative integer"));
+        return Status{};
+      });
     else if (arg == "--seed")
       take([&](const std::string& v) {
         const char* end = v.data() + v.size();
@@ -176,6 +201,7 @@ Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& a
     if (!status) return status.error();
   }
   if (cmd.show_help || cmd.show_version) return cmd;
+  cmd.arguments = recorded_arguments(args);
   if (positional.empty()) return input_error("no input file given (see fracture --help)");
   if (positional.size() > 1) return input_error("more than one input file given: " + positional[1]);
   cmd.input = positional[0];

@@ -21,7 +21,7 @@ struct FractureCommand {
   bool show_help = false;
   bool show_version = false;
   fracture::FractureSettings fracture;
-  std::vector<std::string> arguments;  // as given, recorded in the output's asset extras
+  std::vector<std::string> arguments;  // recorded in the output's asset extras (no -q/-v/--threads)
 };
 
 // Errors are usage errors: one line, exit code 2.

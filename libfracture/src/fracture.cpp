@@ -254,7 +254,10 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
   const std::vector<std::uint32_t> plane_ids = canonical_plane_ids(settings.planes);
   for (std::uint32_t i = 0; i < settings.planes.size(); ++i) {
     std::vector<WorkMesh> next;
-    for (WorkMesh& part : parts) {
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      WorkMesh& part = parts[k];
+      // Progress in planes, interpolated over this plane's parts.
+      if (settings.on_progress) settings.on_progress(i * parts.size() + k, settings.planes.size() * parts.size());
       CutResult cut = cut_by_plane(part, settings.planes[i], plane_ids[i], i, style);
       timer.add("cut", cut.cut_ms);
       timer.add("cap", cut.cap_ms);

@@ -1,0 +1,37 @@
+#include "progress_bar.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace shardkit::cli {
+
+ProgressBar::ProgressBar(std::string label, bool allowed)
+    : label_(std::move(label)), enabled_(allowed && ::isatty(STDERR_FILENO)),
+      start_(std::chrono::steady_clock::now()) {}
+
+ProgressBar::~ProgressBar() { finish(); }
+
+void ProgressBar::update(double fraction) {
+  if (!enabled_) return;
+  if (!drawn_ && std::chrono::steady_clock::now() - start_ < std::chrono::seconds(1)) return;
+  int percent = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100);
+  if (percent == last_percent_) return;
+  last_percent_ = percent;
+  constexpr int kWidth = 30;
+  std::string bar(kWidth * percent / 100, '#');
+  bar.resize(kWidth, '.');
+  std::fprintf(stderr, "\r%s [%s] %3d%%", label_.c_str(), bar.c_str(), percent);
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+void ProgressBar::finish() {
+  if (!drawn_) return;
+  std::fprintf(stderr, "\r\033[K");  // clear the line
+  std::fflush(stderr);
+  drawn_ = false;
+}
+
+}  // namespace shardkit::cli

@@ -1,0 +1,25 @@
+// Runs the real `fracture` executable and captures what a user would see.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace shardkit::test {
+
+struct CliRun {
+  int exit_code = -1;  // -1 when the process died on a signal
+  std::string out;
+  std::string err;
+};
+
+// Arguments are passed through a shell with single-quote escaping; stdin_file, when
+// given, is redirected to standard input.
+CliRun run_fracture(const std::vector<std::string>& args, const std::string& stdin_file = "");
+
+std::string read_text(const std::string& path);
+void write_text(const std::string& path, const std::string& text);
+bool file_exists(const std::string& path);
+// The names of dir's entries, sorted (temporary files included).
+std::vector<std::string> list_dir(const std::string& dir);
+
+}  // namespace shardkit::test
