@@ -13,6 +13,17 @@ add_library(shardkit_formats STATIC
   src/read_off.cpp
   src/read_draco.cpp
   src/read_gltf.cpp
+  src/mesh_builder.cpp
+  src/sniff.cpp
+  src/image_bytes.cpp
+  src/ply_format.cpp
+  src/gltf_load.cpp
+  src/gltf_accessor.cpp
+  src/gltf_materials.cpp
+  src/gltf_transform.cpp
+  src/gltf_draco.cpp
+  src/gltf_draco_json.cpp
+  src/draco_decode.cpp
   src/write_gltf.cpp
   src/tinygltf_impl.cpp)
 target_include_directories(shardkit_formats PUBLIC include PRIVATE src)

@@ -1,1 +1,125 @@
-// placeholder
+// Entry points: read the bytes, pick the format (name, extension, then content),
+// hand over to one reader, and keep every exception inside.
+#include "shardkit/io/read_model.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <new>
+
+#include "readers.h"
+#include "sniff.h"
+
+namespace shardkit::io {
+namespace {
+
+const char* const kExpected = "(expected .obj, .ply, .stl, .off, .gltf, .glb or .drc)";
+
+bool is_format(const std::string& f) {
+  return f == "obj" || f == "ply" || f == "stl" || f == "off" || f == "gltf" || f == "glb" ||
+         f == "drc";
+}
+
+Result<std::vector<std::uint8_t>> read_stream(std::FILE* file, const std::string& name) {
+  std::vector<std::uint8_t> bytes;
+  std::uint8_t chunk[1 << 16];
+  for (;;) {
+    std::size_t got = std::fread(chunk, 1, sizeof chunk, file);
+    bytes.insert(bytes.end(), chunk, chunk + got);
+    if (got < sizeof chunk) break;
+  }
+  if (std::ferror(file)) return input_error(name + ": cannot read: " + std::strerror(errno));
+  return bytes;
+}
+
+// The display name's stem; "stdin" for standard input.
+std::string model_name(const std::string& display_name) {
+  if (display_name == "-" || display_name == "stdin") return "stdin";
+  return std::filesystem::path(display_name).stem().string();
+}
+
+Result<Model> dispatch(const detail::Source& source, const std::string& format) {
+  if (format == "obj") return detail::read_obj(source);
+  if (format == "ply") return detail::read_ply(source);
+  if (format == "stl") return detail::read_stl(source);
+  if (format == "off") return detail::read_off(source);
+  if (format == "gltf") return detail::read_gltf(source, false);
+  if (format == "glb") return detail::read_gltf(source, true);
+  return detail::read_drc(source);
+}
+
+Result<Model> read_checked(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                           const std::string& base_dir, std::string format) {
+  if (format.empty()) format = format_from_extension(name);
+  if (format.empty()) format = sniff_format(bytes);
+  if (!is_format(format)) return input_error(name + ": unknown mesh format " + kExpected);
+  detail::Source source{bytes, name, base_dir};
+  Result<Model> model = dispatch(source, format);
+  if (model.ok()) model->name = model_name(name);
+  return model;
+}
+
+}  // namespace
+
+std::string format_from_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return is_format(ext) ? ext : std::string();
+}
+
+std::string sniff_format(const std::vector<std::uint8_t>& bytes) {
+  return detail::sniff(bytes);
+}
+
+Result<std::vector<std::uint8_t>> read_file_bytes(const std::string& path) {
+  try {
+    if (path == "-") return read_stream(stdin, "stdin");
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                         std::fclose);
+    if (!file) return input_error(path + ": cannot open: " + std::strerror(errno));
+    return read_stream(file.get(), path);
+  } catch (const std::bad_alloc&) {
+    return internal_error(path + ": out of memory while reading");
+  } catch (const std::exception& e) {
+    return internal_error(path + ": cannot read: " + e.what());
+  }
+}
+
+Result<Model> read_model_bytes(const std::vector<std::uint8_t>& bytes,
+                               const std::string& display_name, const std::string& base_dir,
+                               const std::string& format) {
+  try {
+    return read_checked(bytes, display_name, base_dir, format);
+  } catch (const std::bad_alloc&) {
+    return internal_error(display_name + ": out of memory while reading the mesh");
+  } catch (const std::exception& e) {
+    return internal_error(display_name + ": internal error while reading: " + e.what());
+  } catch (...) {
+    return internal_error(display_name + ": internal error while reading");
+  }
+}
+
+Result<Model> read_model(const std::string& path, const ReadOptions& options) {
+  try {
+    if (!options.format.empty() && !is_format(options.format)) {
+      return input_error(path + ": unknown mesh format '" + options.format + "' " + kExpected);
+    }
+    Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
+    if (!bytes) return bytes.error();
+    bool from_stdin = path == "-";
+    std::string name = from_stdin ? "stdin" : path;
+    std::string base_dir =
+        from_stdin ? "." : std::filesystem::path(path).parent_path().string();
+    if (base_dir.empty()) base_dir = ".";
+    return read_model_bytes(*bytes, name, base_dir, options.format);
+  } catch (const std::exception& e) {
+    return internal_error(path + ": internal error while reading: " + e.what());
+  }
+}
+
+}  // namespace shardkit::io

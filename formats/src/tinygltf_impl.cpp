@@ -1,9 +1,9 @@
-// The one translation unit that compiles tinygltf. Debian's libtinygltf.so is built
-// without Draco, so we compile the header ourselves with KHR_draco_mesh_compression
-// decoding on. Images are never decoded: readers keep the encoded bytes (see
-// read_gltf.cpp's image callback), so stb_image is only needed to satisfy the header.
+// The one translation unit that compiles tinygltf (Debian's libtinygltf.so is not
+// linked). Images are never decoded: readers keep the encoded bytes (see
+// gltf_load.cpp's image callback), so stb_image is not compiled in; other files
+// include tiny_gltf_config.h, which repeats those switches.
+// TINYGLTF_ENABLE_DRACO is deliberately off: tinygltf's Draco decoder indexes
+// accessors and decoded attributes without checks and crashes on damaged files, so
+// read_gltf decodes KHR_draco_mesh_compression itself (gltf_draco.cpp).
 #define TINYGLTF_IMPLEMENTATION
-#define TINYGLTF_ENABLE_DRACO
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#include <tiny_gltf.h>
+#include "tiny_gltf_config.h"

@@ -264,7 +264,7 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
       out.open_cut_chains += cut.open_chains;
       if (cut.cap_defects > 0)
         out.warnings.push_back("plane " + std::to_string(i + 1) + ": " + std::to_string(cut.cap_defects) +
-                               " cap points were added where cut loops cross");
+                               " cap points were added where cut loops cross (the mesh intersects itself)");
       if (!cut.crossed) {
         next.push_back(std::move(part));
         continue;
@@ -286,7 +286,14 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
     for (WorkMesh& m : parts) out.scene.parts.push_back(make_part(std::move(m), settings, cap_material));
     order_parts(out.scene.parts);
   });
-  for (const Part& p : out.scene.parts) out.part_volume_sum += p.volume;
+  std::size_t inverted = 0;
+  for (const Part& p : out.scene.parts) {
+    out.part_volume_sum += p.volume;
+    inverted += p.closed && p.volume < 0;
+  }
+  if (inverted > 0)
+    out.warnings.push_back(std::to_string(inverted) +
+                           " closed parts have negative volume: slivers where the mesh intersects itself");
   if (out.input.closed && out.input.volume != 0)
     out.volume_error = std::fabs(out.part_volume_sum - out.input.volume) / std::fabs(out.input.volume);
   out.warnings.insert(out.warnings.begin(), model.warnings.begin(), model.warnings.end());

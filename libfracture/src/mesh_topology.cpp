@@ -132,15 +132,21 @@ Topology analyze_topology(const std::vector<Triangle>& triangles, std::size_t ve
     topo.labels[i] = root_label[r];
   }
   topo.component_edges.assign(topo.count, EdgeCounts{});
+  std::vector<std::pair<std::uint32_t, bool>> uses;  // (component, forward) of one edge's half-edges
   for_each_edge(b, [&](auto first, auto last) {
     bool opposite = last - first == 2 && first[0].forward != first[1].forward;
     count_edge(topo.total, last - first, opposite);
-    // A non-manifold edge counts against every component that uses it.
-    std::uint32_t previous = 0xffffffffu;
-    for (auto e = first; e != last; ++e) {
-      std::uint32_t c = topo.labels[e->face];
-      if (c != previous) count_edge(topo.component_edges[c], last - first, opposite);
-      previous = c;
+    // Each component judges the edge by its own half-edges: two solids that touch
+    // along an edge are each closed once extracted.
+    uses.clear();
+    for (auto e = first; e != last; ++e) uses.push_back({topo.labels[e->face], e->forward});
+    std::sort(uses.begin(), uses.end());
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i;
+      while (j < uses.size() && uses[j].first == uses[i].first) ++j;
+      bool own_opposite = j - i == 2 && uses[i].second != uses[i + 1].second;
+      count_edge(topo.component_edges[uses[i].first], static_cast<std::ptrdiff_t>(j - i), own_opposite);
+      i = j;
     }
   });
   return topo;

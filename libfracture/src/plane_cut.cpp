@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <tuple>
 #include <unordered_map>
 
 #include "cap_triangulation.h"
@@ -248,9 +249,11 @@ class CapBuilder {
 
   // Pairs (vertex, the vertex it must become) for points the triangulation merged.
   const std::vector<Edge>& merges() const { return merges_; }
+  // Surface edges the cap passes through more points on: they must be split too.
+  const std::vector<CapTriangulation::SplitSegment>& splits() const { return splits_; }
 
-  // outward: +1 when the side's outward cap normal is the plane normal (the negative side).
-  void add_cap(const std::vector<Edge>& loop_edges, double outward, WorkMesh& side, std::size_t& defects) {
+  // loop_edges: the side's open half-edges in the plane; the cap runs each backwards.
+  void add_cap(const std::vector<Edge>& loop_edges, WorkMesh& side, std::size_t& defects) {
     if (loop_edges.empty()) return;
     std::vector<std::uint32_t> vertices;
     for (const Edge& e : loop_edges) vertices.insert(vertices.end(), e.begin(), e.end());
@@ -263,18 +266,24 @@ class CapBuilder {
     points.reserve(vertices.size());
     for (std::uint32_t v : vertices) points.push_back(project(splitter_.positions()[v]));
     std::vector<std::array<std::uint32_t, 2>> segments;
-    for (const Edge& e : loop_edges) segments.push_back({local(e[0]), local(e[1])});
+    for (const Edge& e : loop_edges) segments.push_back({local(e[1]), local(e[0])});
 
     CapTriangulation cap = triangulate_cap(points, segments);
     defects += cap.extra_points.size();
-    for (const auto& [from, to] : cap.merged) merges_.push_back({vertices[from], vertices[to]});
     for (const Vec2& q : cap.extra_points) vertices.push_back(lift(q));
-    // CCW in the 2D coordinates faces +axis; flip where the outward normal does not.
-    bool flip = outward * (plane_[axis_]) < 0;
-    Vec3 n = normal_ * outward;
-    for (const auto& t : cap.triangles) {
+    for (const auto& [from, to] : cap.merged) merges_.push_back({vertices[from], vertices[to]});
+    for (auto split : cap.split_segments) {
+      split.from = vertices[split.from];
+      split.to = vertices[split.to];
+      for (std::uint32_t& v : split.inner) v = vertices[v];
+      splits_.push_back(std::move(split));
+    }
+    // A counter-clockwise 2D triangle faces +axis in 3D.
+    const double axis_sign = plane_[axis_] > 0 ? 1.0 : -1.0;
+    for (std::size_t i = 0; i < cap.triangles.size(); ++i) {
+      const auto& t = cap.triangles[i];
       Triangle tri{vertices[t[0]], vertices[t[1]], vertices[t[2]]};
-      if (flip) std::swap(tri[1], tri[2]);
+      const Vec3 n = normal_ * (axis_sign * cap.counter_clockwise[i]);
       side.triangles.push_back(tri);
       side.materials.push_back(style_.material);
       for (std::uint32_t v : tri) {
@@ -317,7 +326,86 @@ class CapBuilder {
   Vec3 normal_, u_, v_;
   int axis_;
   std::vector<Edge> merges_;
+  std::vector<CapTriangulation::SplitSegment> splits_;
 };
+
+// Splits triangle t of `side` along its edge from corner c to corner c+1 through
+// `inner` (ordered from that edge's start), fanning from the opposite corner.
+void fan_split(WorkMesh& side, std::size_t t, int c, const std::vector<std::uint32_t>& inner,
+               const std::vector<Vec3>& positions, WorkMesh& out) {
+  const Triangle tri = side.triangles[t];
+  const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+  const Vec3 a = positions[tri[c]], b = positions[tri[c1]];
+  const double len2 = dot(b - a, b - a);
+  auto corner = [&](std::uint32_t v, double u, int from, int to) {
+    return std::tuple{v, u, from, to};
+  };
+  std::vector<std::tuple<std::uint32_t, double, int, int>> chain{corner(tri[c], 0, c, c)};
+  for (std::uint32_t v : inner) {
+    double u = len2 > 0 ? std::clamp(dot(positions[v] - a, b - a) / len2, 0.0, 1.0) : 0.5;
+    chain.push_back(corner(v, u, c, c1));
+  }
+  chain.push_back(corner(tri[c1], 0, c1, c1));
+  for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+    out.triangles.push_back({std::get<0>(chain[k]), std::get<0>(chain[k + 1]), tri[c2]});
+    out.materials.push_back(side.materials[t]);
+    for (const auto& [v, u, from, to] : {chain[k], chain[k + 1], corner(tri[c2], 0, c2, c2)}) {
+      if (side.has_normals) {
+        const Vec3* n = &side.corner_normals[3 * t];
+        out.corner_normals.push_back(from == to ? n[from] : normalized(lerp(n[from], n[to], u)));
+      }
+      if (side.has_uvs) {
+        const Vec2* uv = &side.corner_uvs[3 * t];
+        out.corner_uvs.push_back(from == to ? uv[from] : lerp(uv[from], uv[to], u));
+      }
+    }
+  }
+}
+
+// Where the cap passes through more points along a loop segment than the surface
+// edge beside it has, the surface triangle is split there too, so no T-junction
+// opens a seam. Only self-intersecting inputs (crossing loops) and points exactly on
+// a segment need this.
+void apply_splits(const std::vector<CapTriangulation::SplitSegment>& splits, const std::vector<Vec3>& positions,
+                  WorkMesh& side) {
+  if (splits.empty()) return;
+  std::vector<std::pair<Edge, std::size_t>> lookup;
+  for (std::size_t i = 0; i < splits.size(); ++i)
+    lookup.push_back({{std::min(splits[i].from, splits[i].to), std::max(splits[i].from, splits[i].to)}, i});
+  std::sort(lookup.begin(), lookup.end());
+  auto find = [&](std::uint32_t u, std::uint32_t v) -> const CapTriangulation::SplitSegment* {
+    Edge key{std::min(u, v), std::max(u, v)};
+    auto it = std::lower_bound(lookup.begin(), lookup.end(), std::pair{key, std::size_t{0}});
+    return it != lookup.end() && it->first == key ? &splits[it->second] : nullptr;
+  };
+  // A triangle with two split edges is split once per pass.
+  for (int pass = 0; pass < 3; ++pass) {
+    WorkMesh out;
+    out.has_normals = side.has_normals;
+    out.has_uvs = side.has_uvs;
+    bool changed = false;
+    for (std::size_t t = 0; t < side.triangles.size(); ++t) {
+      const Triangle& tri = side.triangles[t];
+      int c = 0;
+      const CapTriangulation::SplitSegment* split = nullptr;
+      for (; c < 3 && !split; ++c) split = find(tri[c], tri[(c + 1) % 3]);
+      if (!split) {
+        copy_triangle(side, t, out);
+        continue;
+      }
+      --c;
+      std::vector<std::uint32_t> inner = split->inner;
+      if (split->from != tri[c]) std::reverse(inner.begin(), inner.end());
+      fan_split(side, t, c, inner, positions, out);
+      changed = true;
+    }
+    side.triangles = std::move(out.triangles);
+    side.materials = std::move(out.materials);
+    side.corner_normals = std::move(out.corner_normals);
+    side.corner_uvs = std::move(out.corner_uvs);
+    if (!changed) break;
+  }
+}
 
 // Renames merged vertices and drops the triangles that collapse: the tiny edges
 // between merged points disappear as in an edge collapse.
@@ -395,9 +483,11 @@ CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t p
     cap.has_normals = result.positive.has_normals;
     cap.has_uvs = result.positive.has_uvs;
     CapBuilder builder(plane, plane_id, style, splitter);
-    builder.add_cap(pos_loops, -1.0, cap, result.cap_defects);
-    apply_merges(builder.merges(), result.positive);
-    apply_merges(builder.merges(), result.negative);
+    builder.add_cap(pos_loops, cap, result.cap_defects);
+    for (WorkMesh* side : {&result.positive, &result.negative}) {
+      apply_merges(builder.merges(), *side);
+      apply_splits(builder.splits(), splitter.positions(), *side);
+    }
     for (std::size_t t = 0; t < cap.triangles.size(); ++t) copy_triangle(cap, t, result.positive);
     for (std::size_t t = 0; t < cap.triangles.size(); ++t) {
       Triangle tri = cap.triangles[t];
@@ -409,12 +499,12 @@ CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t p
       }
     }
   } else {
-    CapBuilder positive_caps(plane, plane_id, style, splitter);
-    positive_caps.add_cap(pos_loops, -1.0, result.positive, result.cap_defects);
-    apply_merges(positive_caps.merges(), result.positive);
-    CapBuilder negative_caps(plane, plane_id, style, splitter);
-    negative_caps.add_cap(neg_loops, +1.0, result.negative, result.cap_defects);
-    apply_merges(negative_caps.merges(), result.negative);
+    for (auto [loops, side] : {std::pair{&pos_loops, &result.positive}, std::pair{&neg_loops, &result.negative}}) {
+      CapBuilder builder(plane, plane_id, style, splitter);
+      builder.add_cap(*loops, *side, result.cap_defects);
+      apply_merges(builder.merges(), *side);
+      apply_splits(builder.splits(), splitter.positions(), *side);
+    }
   }
   result.positive.positions = splitter.positions();
   result.positive.on_planes = splitter.on_planes();

@@ -24,6 +24,28 @@ def torus(nu=512, nv=256):
     return trimesh.Trimesh(vertices, faces, process=False)
 
 
+def load_tristrip_ply(path):
+    """trimesh reads a PLY whose faces are `element tristrips` as a point cloud; unroll it."""
+    with open(path, "rb") as f:
+        header = []
+        while not header or header[-1] != "end_header":
+            header.append(f.readline().decode("ascii").strip())
+        vertex_count = next(int(h.split()[2]) for h in header if h.startswith("element vertex"))
+        vertices = np.frombuffer(f.read(12 * vertex_count), dtype="<f4").reshape(-1, 3).astype(np.float64)
+        f.read(4)  # the one strip list's length
+        strip = np.frombuffer(f.read(), dtype="<i4")
+    faces = []
+    start = 0
+    for end in list(np.flatnonzero(strip == -1)) + [len(strip)]:
+        s = strip[start:end]
+        for k in range(len(s) - 2):
+            tri = (s[k], s[k + 1], s[k + 2]) if k % 2 == 0 else (s[k + 1], s[k], s[k + 2])
+            if len(set(tri)) == 3:
+                faces.append(tri)
+        start = end + 1
+    return trimesh.Trimesh(vertices, np.array(faces), process=False)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("mesh", nargs="?")
@@ -31,7 +53,12 @@ def main():
     ap.add_argument("--runs", type=int, default=7)
     args = ap.parse_args()
     a, b, c, d = (float(x) for x in args.plane.split(","))
-    mesh = trimesh.load(args.mesh, force="mesh") if args.mesh else torus()
+    if not args.mesh:
+        mesh = torus()
+    elif b"tristrips" in open(args.mesh, "rb").read(400):
+        mesh = load_tristrip_ply(args.mesh)
+    else:
+        mesh = trimesh.load(args.mesh, force="mesh")
     normal = np.array([a, b, c])
     # A point on the plane a.x + b.y + c.z + d = 0.
     origin = -d * normal / normal.dot(normal)

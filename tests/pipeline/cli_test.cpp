@@ -118,6 +118,8 @@ struct BadInput {
   std::string message;            // the whole stderr line, with {IN} replaced
 };
 
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
 class FractureCliErrors : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(FractureCliErrors, OneLineExitCodeTwoNoOutput) {

@@ -2,6 +2,9 @@
 // Every reader returns one world-space Model (node transforms applied) in double
 // precision, triangulated, with at least one material. Errors are one line that
 // names the file: "FILE: what is wrong".
+// UVs follow glTF's convention (v down, origin at the image's top left): glTF UVs are
+// kept as they are, OBJ / PLY / OFF / Draco UVs (v up) become (u, 1 - v).
+// Positions are kept as given: nothing is welded, dropped or checked for NaN here.
 #pragma once
 
 #include <cstdint>

@@ -1,0 +1,84 @@
+#include "gltf_transform.h"
+
+namespace shardkit::io::detail {
+
+Mat4 mul(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (int col = 0; col < 4; ++col) {
+    for (int row = 0; row < 4; ++row) {
+      double sum = 0;
+      for (int k = 0; k < 4; ++k) sum += a[k * 4 + row] * b[col * 4 + k];
+      r[col * 4 + row] = sum;
+    }
+  }
+  return r;
+}
+
+Vec3 transform_point(const Mat4& m, Vec3 p) {
+  return {m[0] * p.x + m[4] * p.y + m[8] * p.z + m[12],
+          m[1] * p.x + m[5] * p.y + m[9] * p.z + m[13],
+          m[2] * p.x + m[6] * p.y + m[10] * p.z + m[14]};
+}
+
+// a(row, col) of the upper 3x3.
+static double at(const Mat4& m, int row, int col) { return m[col * 4 + row]; }
+
+double det3(const Mat4& m) {
+  return at(m, 0, 0) * (at(m, 1, 1) * at(m, 2, 2) - at(m, 1, 2) * at(m, 2, 1)) -
+         at(m, 0, 1) * (at(m, 1, 0) * at(m, 2, 2) - at(m, 1, 2) * at(m, 2, 0)) +
+         at(m, 0, 2) * (at(m, 1, 0) * at(m, 2, 1) - at(m, 1, 1) * at(m, 2, 0));
+}
+
+NormalMatrix::NormalMatrix(const Mat4& m) {
+  // The cofactor matrix is det * inverse-transpose; multiplying by det's sign keeps
+  // the direction of inverse-transpose, and renormalising removes |det|.
+  double sign = det3(m) < 0 ? -1.0 : 1.0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      double cof = at(m, i1, j1) * at(m, i2, j2) - at(m, i1, j2) * at(m, i2, j1);
+      c[i * 3 + j] = sign * cof;
+    }
+  }
+}
+
+Vec3 NormalMatrix::apply(Vec3 n) const {
+  return {c[0] * n.x + c[1] * n.y + c[2] * n.z, c[3] * n.x + c[4] * n.y + c[5] * n.z,
+          c[6] * n.x + c[7] * n.y + c[8] * n.z};
+}
+
+Mat4 trs_matrix(Vec3 t, std::array<double, 4> q, Vec3 s) {
+  double x = q[0], y = q[1], z = q[2], w = q[3];
+  // Rotation matrix columns of the unit quaternion, each scaled by s.
+  Mat4 m{};
+  m[0] = (1 - 2 * (y * y + z * z)) * s.x;
+  m[1] = (2 * (x * y + z * w)) * s.x;
+  m[2] = (2 * (x * z - y * w)) * s.x;
+  m[4] = (2 * (x * y - z * w)) * s.y;
+  m[5] = (1 - 2 * (x * x + z * z)) * s.y;
+  m[6] = (2 * (y * z + x * w)) * s.y;
+  m[8] = (2 * (x * z + y * w)) * s.z;
+  m[9] = (2 * (y * z - x * w)) * s.z;
+  m[10] = (1 - 2 * (x * x + y * y)) * s.z;
+  m[12] = t.x;
+  m[13] = t.y;
+  m[14] = t.z;
+  m[15] = 1;
+  return m;
+}
+
+Mat4 local_matrix(const std::vector<double>& matrix, const std::vector<double>& t,
+                  const std::vector<double>& r, const std::vector<double>& s) {
+  if (matrix.size() == 16) {
+    Mat4 m;
+    for (int i = 0; i < 16; ++i) m[i] = matrix[i];
+    return m;
+  }
+  Vec3 tv = t.size() == 3 ? Vec3{t[0], t[1], t[2]} : Vec3{};
+  std::array<double, 4> q = r.size() == 4 ? std::array<double, 4>{r[0], r[1], r[2], r[3]}
+                                          : std::array<double, 4>{0, 0, 0, 1};
+  Vec3 sv = s.size() == 3 ? Vec3{s[0], s[1], s[2]} : Vec3{1, 1, 1};
+  return trs_matrix(tv, q, sv);
+}
+
+}  // namespace shardkit::io::detail

@@ -1,0 +1,30 @@
+// Column-major 4x4 affine transforms as glTF nodes use them.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "shardkit/vec.h"
+
+namespace shardkit::io::detail {
+
+Mat4 mul(const Mat4& a, const Mat4& b);
+Vec3 transform_point(const Mat4& m, Vec3 p);
+double det3(const Mat4& m);  // of the upper-left 3x3: negative for a mirroring transform
+
+// Transforms normals by the inverse transpose of m's 3x3 part; the result still has
+// to be renormalised. Built from cofactors, so a singular m gives zero, not NaN.
+struct NormalMatrix {
+  explicit NormalMatrix(const Mat4& m);
+  Vec3 apply(Vec3 n) const;
+  std::array<double, 9> c;  // row-major
+};
+
+// translation * rotation (unit quaternion x, y, z, w) * scale.
+Mat4 trs_matrix(Vec3 t, std::array<double, 4> q, Vec3 s);
+
+// A node's local matrix from `matrix` (16 numbers) or its T, R, S vectors.
+Mat4 local_matrix(const std::vector<double>& matrix, const std::vector<double>& t,
+                  const std::vector<double>& r, const std::vector<double>& s);
+
+}  // namespace shardkit::io::detail

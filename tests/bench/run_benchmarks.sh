@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# `make bench`: our figures and the peers' on the same machine, same meshes.
+# trimesh runs in a private virtual environment (build/bench-venv) made on first use.
+set -euo pipefail
+build="${1:-build}"
+here="$(cd "$(dirname "$0")" && pwd)"
+bench="$build/tests/fracture_bench"
+venv="$build/bench-venv"
+shared="$here/../../../shared/data/meshes"
+
+if [ ! -x "$venv/bin/python" ]; then
+  python3 -m venv "$venv" && "$venv/bin/pip" install -q trimesh numpy shapely mapbox_earcut manifold3d networkx scipy
+fi
+
+echo "== one plane through a 262,144-triangle torus, both halves capped"
+"$bench" --runs 9
+"$venv/bin/python" "$here/trimesh_slice.py" --runs 9
+
+if [ -f "$shared/common3d/igea.ply" ]; then
+  # igea stores triangle strips; trimesh_slice.py unrolls them itself.
+  echo "== one plane through igea (268,686 triangles, closed)"
+  "$bench" "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --runs 9
+  "$venv/bin/python" "$here/trimesh_slice.py" "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --runs 9
+fi
+if [ -f "$shared/libigl/armadillo.obj" ]; then
+  echo "== one plane through the armadillo (86,482 triangles, closed)"
+  "$bench" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 9
+  "$venv/bin/python" "$here/trimesh_slice.py" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 9
+fi
