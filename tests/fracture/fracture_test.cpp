@@ -284,6 +284,39 @@ TEST(PlaneFracture, InterpolatesSurfaceAttributesAlongCutEdges) {
     }
 }
 
+// A prism over a self-crossing quadrilateral: a closed, consistently oriented
+// surface that intersects itself, so its cross-section loop crosses itself.
+Mesh bowtie_prism() {
+  Mesh m;
+  const Vec2 q[4] = {{0, 0}, {3, 1}, {3, 0}, {0, 2}};
+  for (double z : {0.0, 1.0})
+    for (const Vec2& p : q) m.positions.push_back({p.x, p.y, z});
+  m.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}};  // bottom and top fans
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    std::uint32_t j = (i + 1) % 4;
+    m.triangles.push_back({i, j, j + 4});
+    m.triangles.push_back({i, j + 4, i + 4});
+  }
+  m.triangle_material.assign(m.triangles.size(), 0);
+  return m;
+}
+
+TEST(PlaneFracture, SelfIntersectingSolidStaysClosedAndConservesVolume) {
+  Mesh prism = bowtie_prism();
+  ASSERT_TRUE(IsClosedOriented(prism));
+  FractureOutput out = cut(prism, {{0, 0, 1, -0.5}});
+  ASSERT_EQ(out.scene.parts.size(), 2u);
+  for (const Part& p : out.scene.parts) {
+    EXPECT_TRUE(IsClosedOriented(p.mesh)) << p.name;
+    EXPECT_TRUE(p.closed);
+  }
+  EXPECT_LE(out.volume_error, 1e-12);
+  EXPECT_NEAR(out.scene.parts[0].volume, out.input.volume / 2, 1e-15);
+  // The crossing at (2, 2/3) was added to the cap and to the walls beside it.
+  ASSERT_FALSE(out.warnings.empty());
+  EXPECT_NE(out.warnings.back().find("cut loops cross"), std::string::npos);
+}
+
 TEST(PlaneFracture, SeparateInputSolidsAreSeparateParts) {
   Mesh two = merged(cube_mesh({0, 0, 0}, {1, 1, 1}), cube_mesh({2, 0, 0}, {3, 1, 1}));
   EXPECT_EQ(cut(two, {}).scene.parts.size(), 2u);
