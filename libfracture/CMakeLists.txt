@@ -10,6 +10,7 @@ add_library(shardkit_fracture STATIC
   src/weld.cpp
   src/work_mesh.cpp
   src/normals.cpp
+  src/cap_attributes.cpp
   src/fracture.cpp)
 target_include_directories(shardkit_fracture PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_fracture PUBLIC shardkit_model PRIVATE CGAL::CGAL)

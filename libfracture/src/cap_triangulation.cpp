@@ -116,10 +116,7 @@ CapTriangulation triangulate_cap(const std::vector<Vec2>& points,
     int w = f->info().winding;
     std::array<std::uint32_t, 3> t{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
     if (w < 0) std::swap(t[1], t[2]);
-    for (int copy = 0; copy < std::abs(w); ++copy) {
-      out.triangles.push_back(t);
-      out.counter_clockwise.push_back(w > 0 ? 1 : -1);
-    }
+    for (int copy = 0; copy < std::abs(w); ++copy) out.triangles.push_back(t);
   }
   return out;
 }

@@ -21,7 +21,6 @@ struct CapTriangulation {
   // Index triples into the input points, then into extra_points (index
   // points.size() + i). Each contains the loop segments in their given direction.
   std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::vector<std::int8_t> counter_clockwise;  // per triangle: +1 CCW in 2D, -1 CW
   // Points CGAL added where two segments crossed (self-intersecting inputs only).
   std::vector<Vec2> extra_points;
   // Distinct input points that fell on the same 2D point (a cut a hair from a vertex

@@ -15,12 +15,15 @@ struct Shell {
   int owner = -1;  // for a void: the index of the enclosing solid shell
 };
 
-std::vector<Shell> find_shells(const WorkMesh& mesh, const Topology& topo) {
+// Volumes are needed to tell voids and inside-out shells; a lone shell that may not
+// be flipped needs none.
+std::vector<Shell> find_shells(const WorkMesh& mesh, const Topology& topo, bool need_volumes) {
   std::vector<Shell> shells(topo.count);
   for (std::uint32_t f = 0; f < topo.labels.size(); ++f) shells[topo.labels[f]].faces.push_back(f);
   for (std::uint32_t i = 0; i < topo.count; ++i) {
     Shell& s = shells[i];
     s.closed = topo.component_edges[i].closed();
+    if (!need_volumes) continue;
     Vec3 origin = mesh.positions[mesh.triangles[s.faces[0]][0]];
     s.volume = signed_volume(mesh.positions, mesh.triangles, s.faces, origin);
   }
@@ -78,7 +81,7 @@ Solids split_into_solids(WorkMesh mesh, bool flip_inside_out) {
   Solids out;
   Topology topo = analyze_topology(mesh.triangles, mesh.positions.size());
   out.edges = topo.total;
-  std::vector<Shell> shells = find_shells(mesh, topo);
+  std::vector<Shell> shells = find_shells(mesh, topo, topo.count > 1 || flip_inside_out);
   const bool closed = topo.total.closed();
   if (closed) {
     assign_voids(mesh, shells);

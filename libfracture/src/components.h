@@ -13,7 +13,7 @@ struct Solids {
   std::vector<WorkMesh> meshes;  // each compacted, with `closed` set
   EdgeCounts edges;              // of the whole input mesh
   std::size_t flipped = 0;       // inside-out shells turned outward
-  double volume = 0;             // signed sum over the shells (after flipping)
+  double volume = 0;             // signed sum over the shells (after flipping); 0 for one shell unless flipping
 };
 
 // When the mesh is closed, signed volumes and containment mean something: voids

@@ -5,14 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <future>
 #include <limits>
 
 #include "components.h"
 #include "exact_predicates.h"
 #include "mass_properties.h"
 #include "mesh_topology.h"
-#include "normals.h"
+#include "parallel.h"
+#include "cap_attributes.h"
 #include "plane_cut.h"
 #include "weld.h"
 
@@ -107,12 +107,24 @@ std::vector<std::uint32_t> canonical_plane_ids(const std::vector<Plane>& planes)
   return ids;
 }
 
-std::size_t count_cap_groups(const WorkMesh& m, std::uint32_t cap_material) {
+// Edge-connected groups of cap triangles, counted per plane: the two caps of a corner
+// piece meet along an edge but are two caps. Then every cap gets the one interior
+// material.
+std::size_t count_caps_and_unify(WorkMesh& m, std::uint32_t cap_base) {
   std::vector<std::uint32_t> caps, labels;
   for (std::uint32_t f = 0; f < m.triangles.size(); ++f)
-    if (m.materials[f] == cap_material) caps.push_back(f);
-  if (caps.empty()) return 0;
-  return label_components(m.triangles, caps, m.positions.size(), labels);
+    if (m.materials[f] >= cap_base) caps.push_back(f);
+  std::stable_sort(caps.begin(), caps.end(), [&](std::uint32_t a, std::uint32_t b) { return m.materials[a] < m.materials[b]; });
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < caps.size();) {
+    std::size_t j = i;
+    while (j < caps.size() && m.materials[caps[j]] == m.materials[caps[i]]) ++j;
+    std::vector<std::uint32_t> same_plane(caps.begin() + i, caps.begin() + j);
+    count += label_components(m.triangles, same_plane, m.positions.size(), labels);
+    i = j;
+  }
+  for (std::uint32_t f : caps) m.materials[f] = cap_base;
+  return count;
 }
 
 Part make_part(WorkMesh&& m, const FractureSettings& settings, std::uint32_t cap_material) {
@@ -141,7 +153,7 @@ Part make_part(WorkMesh&& m, const FractureSettings& settings, std::uint32_t cap
     const Plane& p = settings.planes[i];
     part.planes.push_back({p.a, p.b, p.c, p.d});
   }
-  part.cap_count = static_cast<int>(count_cap_groups(m, cap_material));
+  part.cap_count = static_cast<int>(count_caps_and_unify(m, cap_material));
   part.mesh.positions.reserve(m.positions.size());
   for (const Vec3& p : m.positions) part.mesh.positions.push_back(p - part.centre_of_mass);
   part.mesh.triangles = std::move(m.triangles);
@@ -172,11 +184,11 @@ void order_parts(std::vector<Part>& parts) {
 // thread. Results land in fixed slots: the output does not depend on the timing.
 std::pair<Solids, Solids> split_sides(CutResult&& cut, unsigned threads) {
   constexpr std::size_t kWorthAThread = 20000;  // triangles
-  if (threads == 1 || cut.positive.triangles.size() + cut.negative.triangles.size() < kWorthAThread)
-    return {split_into_solids(std::move(cut.positive)), split_into_solids(std::move(cut.negative))};
-  auto positive = std::async(std::launch::async, [&] { return split_into_solids(std::move(cut.positive)); });
-  Solids negative = split_into_solids(std::move(cut.negative));
-  return {positive.get(), std::move(negative)};
+  const bool small = cut.positive.triangles.size() + cut.negative.triangles.size() < kWorthAThread;
+  Solids sides[2];
+  WorkMesh* meshes[2] = {&cut.positive, &cut.negative};
+  for_each_index(2, small ? 1 : threads, [&](std::size_t i) { sides[i] = split_into_solids(std::move(*meshes[i])); });
+  return {std::move(sides[0]), std::move(sides[1])};
 }
 
 double surface_area(const WorkMesh& mesh) {
@@ -208,16 +220,6 @@ void describe_input(const Model& model, const WeldStats& weld, const Solids& sol
                            " non-manifold edges): it is cut as a surface and capped only where cut loops close");
 }
 
-// Surfaces without normals get generated ones, and without UVs get (0, 0), so the
-// caps' flat normals and planar UVs have attributes to sit beside.
-void complete_attributes(WorkMesh& mesh) {
-  if (!mesh.has_normals) generate_corner_normals(mesh);
-  if (!mesh.has_uvs) {
-    mesh.corner_uvs.assign(3 * mesh.triangles.size(), Vec2{});
-    mesh.has_uvs = true;
-  }
-}
-
 PartsScene make_scene(const Model& model, const FractureSettings& settings, std::uint32_t cap_material) {
   PartsScene scene;
   scene.root_name = model.name;
@@ -245,12 +247,9 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
   Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true); });
   describe_input(model, weld, input, out);
   std::vector<WorkMesh> parts = std::move(input.meshes);
-  timer.time("prepare", [&] {
-    for (WorkMesh& part : parts) complete_attributes(part);
-  });
 
+  // Cap triangles of plane i carry material cap_material + i until the parts are final.
   const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
-  const CapStyle style{cap_material, settings.cap_uv_scale};
   const std::vector<std::uint32_t> plane_ids = canonical_plane_ids(settings.planes);
   for (std::uint32_t i = 0; i < settings.planes.size(); ++i) {
     std::vector<WorkMesh> next;
@@ -258,7 +257,7 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
       WorkMesh& part = parts[k];
       // Progress in planes, interpolated over this plane's parts.
       if (settings.on_progress) settings.on_progress(i * parts.size() + k, settings.planes.size() * parts.size());
-      CutResult cut = cut_by_plane(part, settings.planes[i], plane_ids[i], i, style);
+      CutResult cut = cut_by_plane(part, settings.planes[i], plane_ids[i], i, CapStyle{cap_material + i});
       timer.add("cut", cut.cut_ms);
       timer.add("cap", cut.cap_ms);
       out.open_cut_chains += cut.open_chains;
@@ -282,8 +281,16 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
                            " cut chains end on an open boundary of the mesh and were left uncapped");
 
   out.scene = make_scene(model, settings, cap_material);
+  timer.time("attributes", [&] {
+    for_each_index(parts.size(), settings.threads, [&](std::size_t i) {
+      complete_attributes(parts[i], cap_material, settings.planes, settings.cap_uv_scale);
+    });
+  });
   timer.time("mass", [&] {
-    for (WorkMesh& m : parts) out.scene.parts.push_back(make_part(std::move(m), settings, cap_material));
+    out.scene.parts.resize(parts.size());
+    for_each_index(parts.size(), settings.threads, [&](std::size_t i) {
+      out.scene.parts[i] = make_part(std::move(parts[i]), settings, cap_material);
+    });
     order_parts(out.scene.parts);
   });
   std::size_t inverted = 0;

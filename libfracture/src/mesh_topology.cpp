@@ -136,6 +136,10 @@ Topology analyze_topology(const std::vector<Triangle>& triangles, std::size_t ve
   for_each_edge(b, [&](auto first, auto last) {
     bool opposite = last - first == 2 && first[0].forward != first[1].forward;
     count_edge(topo.total, last - first, opposite);
+    if (last - first <= 2 && topo.labels[first->face] == topo.labels[(last - 1)->face]) {
+      count_edge(topo.component_edges[topo.labels[first->face]], last - first, opposite);  // the usual edge
+      return;
+    }
     // Each component judges the edge by its own half-edges: two solids that touch
     // along an edge are each closed once extracted.
     uses.clear();

@@ -6,8 +6,10 @@
 
 namespace shardkit::fracture::detail {
 
-// Area-weighted vertex normals; a corner whose face normal is more than
-// crease_degrees away from its vertex normal takes the face normal instead.
-void generate_corner_normals(WorkMesh& mesh, double crease_degrees = 45.0);
+// Area-weighted vertex normals over the triangles with material < first_cap_material
+// (caps are flat and must not bend the surface's normals); a corner whose face normal
+// is more than crease_degrees from its vertex normal takes the face normal. Cap
+// corners are left for the caller.
+void generate_corner_normals(WorkMesh& mesh, std::uint32_t first_cap_material, double crease_degrees = 45.0);
 
 }  // namespace shardkit::fracture::detail

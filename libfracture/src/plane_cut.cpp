@@ -233,18 +233,9 @@ class CapBuilder {
  public:
   CapBuilder(const Plane& plane, std::uint32_t plane_id, const CapStyle& style, Splitter& splitter)
       : plane_(plane), plane_id_(plane_id), style_(style), splitter_(splitter) {
-    Vec3 n{plane.a, plane.b, plane.c};
-    normal_ = normalized(n);
     axis_ = 0;
     for (int k = 1; k < 3; ++k)
-      if (std::fabs(n[k]) > std::fabs(n[axis_])) axis_ = k;
-    int ref = 0;
-    for (int k = 1; k < 3; ++k)
-      if (std::fabs(normal_[k]) < std::fabs(normal_[ref])) ref = k;
-    Vec3 e{};
-    e[ref] = 1;
-    u_ = normalized(cross(normal_, e));
-    v_ = cross(normal_, u_);
+      if (std::fabs(plane_[k]) > std::fabs(plane_[axis_])) axis_ = k;
   }
 
   // Pairs (vertex, the vertex it must become) for points the triangulation merged.
@@ -278,18 +269,13 @@ class CapBuilder {
       for (std::uint32_t& v : split.inner) v = vertices[v];
       splits_.push_back(std::move(split));
     }
-    // A counter-clockwise 2D triangle faces +axis in 3D.
-    const double axis_sign = plane_[axis_] > 0 ? 1.0 : -1.0;
-    for (std::size_t i = 0; i < cap.triangles.size(); ++i) {
-      const auto& t = cap.triangles[i];
-      Triangle tri{vertices[t[0]], vertices[t[1]], vertices[t[2]]};
-      const Vec3 n = normal_ * (axis_sign * cap.counter_clockwise[i]);
-      side.triangles.push_back(tri);
+    // Cap normals and UVs are filled in once the parts are final (cap_attributes.h);
+    // here they only hold the place.
+    for (const auto& t : cap.triangles) {
+      side.triangles.push_back({vertices[t[0]], vertices[t[1]], vertices[t[2]]});
       side.materials.push_back(style_.material);
-      for (std::uint32_t v : tri) {
-        if (side.has_normals) side.corner_normals.push_back(n);
-        if (side.has_uvs) side.corner_uvs.push_back(planar_uv(splitter_.positions()[v]));
-      }
+      if (side.has_normals) side.corner_normals.insert(side.corner_normals.end(), 3, Vec3{});
+      if (side.has_uvs) side.corner_uvs.insert(side.corner_uvs.end(), 3, Vec2{});
     }
   }
 
@@ -315,15 +301,10 @@ class CapBuilder {
     return static_cast<std::uint32_t>(splitter_.positions().size() - 1);
   }
 
-  // World-scale planar UVs: the same world point gets the same UV on both caps, so
-  // an interior texture continues across the crack.
-  Vec2 planar_uv(const Vec3& p) const { return {dot(p, u_) * style_.uv_scale, dot(p, v_) * style_.uv_scale}; }
-
   PlaneCoefficients plane_;
   std::uint32_t plane_id_;
   CapStyle style_;
   Splitter& splitter_;
-  Vec3 normal_, u_, v_;
   int axis_;
   std::vector<Edge> merges_;
   std::vector<CapTriangulation::SplitSegment> splits_;
@@ -493,10 +474,8 @@ CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t p
       Triangle tri = cap.triangles[t];
       result.negative.triangles.push_back({tri[0], tri[2], tri[1]});
       result.negative.materials.push_back(style.material);
-      for (int c : {0, 2, 1}) {
-        if (cap.has_normals) result.negative.corner_normals.push_back(-cap.corner_normals[3 * t + c]);
-        if (cap.has_uvs) result.negative.corner_uvs.push_back(cap.corner_uvs[3 * t + c]);
-      }
+      if (cap.has_normals) result.negative.corner_normals.insert(result.negative.corner_normals.end(), 3, Vec3{});
+      if (cap.has_uvs) result.negative.corner_uvs.insert(result.negative.corner_uvs.end(), 3, Vec2{});
     }
   } else {
     for (auto [loops, side] : {std::pair{&pos_loops, &result.positive}, std::pair{&neg_loops, &result.negative}}) {

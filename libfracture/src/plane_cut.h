@@ -12,8 +12,7 @@
 namespace shardkit::fracture::detail {
 
 struct CapStyle {
-  std::uint32_t material = 0;  // material index of cap triangles
-  double uv_scale = 1.0;       // UV units per world unit
+  std::uint32_t material = 0;  // material index of this plane's cap triangles
 };
 
 struct CutResult {

@@ -369,6 +369,27 @@ TEST(PlaneFracture, Determinism) {
   }
 }
 
+TEST(PlaneFracture, SameBitsForOneAndTwoThreads) {
+  // Large enough that both sides of a cut are split on their own threads.
+  Mesh sphere = uv_sphere_mesh({0.1, 0.2, 0.3}, 1.0, 120, 160);
+  std::vector<Plane> planes{{1, 2, 3, -0.4}, {-3, 1, 0.5, 0.2}, {0, 1, 0, 0.1}};
+  FractureSettings one, two;
+  one.threads = 1;
+  two.threads = 2;
+  FractureOutput a = cut(sphere, planes, one), b = cut(sphere, planes, two);
+  ASSERT_GT(sphere.triangles.size(), 20000u);
+  ASSERT_EQ(a.scene.parts.size(), b.scene.parts.size());
+  for (std::size_t i = 0; i < a.scene.parts.size(); ++i) {
+    const Part &p = a.scene.parts[i], &q = b.scene.parts[i];
+    EXPECT_EQ(p.centre_of_mass, q.centre_of_mass);
+    EXPECT_EQ(p.mesh.positions, q.mesh.positions);
+    EXPECT_EQ(p.mesh.triangles, q.mesh.triangles);
+    EXPECT_EQ(p.mesh.corner_normals, q.mesh.corner_normals);
+    EXPECT_EQ(p.mesh.corner_uvs, q.mesh.corner_uvs);
+    EXPECT_EQ(p.inertia, q.inertia);
+  }
+}
+
 TEST(PlaneFractureErrors, RejectsBadInput) {
   auto error_of = [](Model model, std::vector<Plane> planes) {
     FractureSettings s;
