@@ -241,7 +241,7 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
   PhaseTimer timer(out.timings_ms);
 
   WeldStats weld;
-  WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld); });
+  WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld, settings.threads); });
   if (mesh.triangles.empty()) return input_error("the mesh has no faces left after dropping degenerate triangles");
   out.input.area = surface_area(mesh);
   Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true); });

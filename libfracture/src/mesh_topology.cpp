@@ -25,14 +25,19 @@ EdgeBuckets bucket_edges(const std::vector<Triangle>& triangles, const std::vect
   auto tri = [&](std::size_t i) -> const Triangle& { return triangles[faces ? (*faces)[i] : i]; };
   EdgeBuckets b;
   b.start.assign(vertex_count + 1, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) ++b.start[std::min(tri(i)[c], tri(i)[(c + 1) % 3]) + 1];
+  for (std::size_t i = 0; i < n; ++i) {
+    const Triangle& t = tri(i);
+    ++b.start[std::min(t[0], t[1]) + 1];
+    ++b.start[std::min(t[1], t[2]) + 1];
+    ++b.start[std::min(t[2], t[0]) + 1];
+  }
   std::partial_sum(b.start.begin(), b.start.end(), b.start.begin());
   b.edges.resize(3 * n);
   std::vector<std::uint32_t> fill(b.start.begin(), b.start.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
+    const Triangle& t = tri(i);
     for (int c = 0; c < 3; ++c) {
-      std::uint32_t u = tri(i)[c], v = tri(i)[(c + 1) % 3];
+      std::uint32_t u = t[c], v = t[c == 2 ? 0 : c + 1];
       std::uint32_t lo = std::min(u, v), hi = std::max(u, v);
       b.edges[fill[lo]++] = {hi, static_cast<std::uint32_t>(i), u == lo};
     }
@@ -40,14 +45,26 @@ EdgeBuckets bucket_edges(const std::vector<Triangle>& triangles, const std::vect
   return b;
 }
 
-// Sorts each bucket so half-edges with the same endpoints are adjacent.
+// Sorts each bucket so half-edges with the same endpoints are adjacent. Buckets hold
+// a handful of edges, where an insertion sort beats std::sort's set-up; fans with
+// many spokes fall back to std::sort.
 void sort_buckets(EdgeBuckets& b) {
+  auto less = [](const HalfEdge& x, const HalfEdge& y) {
+    return x.other != y.other ? x.other < y.other : x.face < y.face;
+  };
+  HalfEdge* e = b.edges.data();
   for (std::size_t v = 0; v + 1 < b.start.size(); ++v) {
-    auto first = b.edges.begin() + b.start[v], last = b.edges.begin() + b.start[v + 1];
-    if (last - first < 2) continue;
-    std::sort(first, last, [](const HalfEdge& x, const HalfEdge& y) {
-      return x.other != y.other ? x.other < y.other : x.face < y.face;
-    });
+    const std::uint32_t first = b.start[v], last = b.start[v + 1];
+    if (last - first > 16) {
+      std::sort(e + first, e + last, less);
+      continue;
+    }
+    for (std::uint32_t i = first + 1; i < last; ++i) {
+      HalfEdge x = e[i];
+      std::uint32_t j = i;
+      for (; j > first && less(x, e[j - 1]); --j) e[j] = e[j - 1];
+      e[j] = x;
+    }
   }
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "parallel.h"
+
 namespace shardkit::fracture::detail {
 namespace {
 
@@ -15,19 +17,26 @@ struct Keyed {
 
 // For each input vertex, the lowest index of a vertex at the same position. Working
 // in input indices keeps the later passes in the input's (cache-friendly) order.
-std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions) {
+std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions, unsigned threads) {
   std::vector<Keyed> keyed(positions.size());
   for (std::uint32_t i = 0; i < positions.size(); ++i) {
     const Vec3& p = positions[i];
     keyed[i] = {canonical_zero(p.x), canonical_zero(p.y), canonical_zero(p.z), i};
   }
-  // The index breaks ties, so the order is total and the first of a run is its lowest.
-  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+  // The index breaks ties, so the order is total (the result cannot depend on how
+  // the sort is split) and the first of a run is its lowest.
+  auto less = [](const Keyed& a, const Keyed& b) {
     if (a.x != b.x) return a.x < b.x;
     if (a.y != b.y) return a.y < b.y;
     if (a.z != b.z) return a.z < b.z;
     return a.index < b.index;
+  };
+  const auto middle = keyed.begin() + keyed.size() / 2;
+  for_each_index(2, keyed.size() < 50000 ? 1 : threads, [&](std::size_t half) {
+    if (half == 0) std::sort(keyed.begin(), middle, less);
+    else std::sort(middle, keyed.end(), less);
   });
+  std::inplace_merge(keyed.begin(), middle, keyed.end(), less);
   std::vector<std::uint32_t> rep(positions.size());
   std::uint32_t current = 0;
   for (std::size_t i = 0; i < keyed.size(); ++i) {
@@ -42,8 +51,8 @@ Vec3 canonical(const Vec3& p) { return {canonical_zero(p.x), canonical_zero(p.y)
 
 }  // namespace
 
-WorkMesh weld_exact(const Mesh& mesh, WeldStats& stats) {
-  const std::vector<std::uint32_t> rep = representatives(mesh.positions);
+WorkMesh weld_exact(const Mesh& mesh, WeldStats& stats, unsigned threads) {
+  const std::vector<std::uint32_t> rep = representatives(mesh.positions, threads);
   WorkMesh out;
   out.has_normals = mesh.has_normals();
   out.has_uvs = mesh.has_uvs();

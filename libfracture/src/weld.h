@@ -14,6 +14,7 @@ struct WeldStats {
   std::size_t degenerate_triangles = 0;
 };
 
-WorkMesh weld_exact(const Mesh& mesh, WeldStats& stats);
+// threads: as FractureSettings::threads; the result is the same for any value.
+WorkMesh weld_exact(const Mesh& mesh, WeldStats& stats, unsigned threads = 1);
 
 }  // namespace shardkit::fracture::detail

@@ -8,8 +8,8 @@ bench="$build/tests/fracture_bench"
 venv="$build/bench-venv"
 shared="$here/../../../shared/data/meshes"
 
-if [ ! -x "$venv/bin/python" ]; then
-  python3 -m venv "$venv" && "$venv/bin/pip" install -q trimesh numpy shapely mapbox_earcut manifold3d networkx scipy
+if [ ! -f "$venv/.installed" ]; then
+  python3 -m venv "$venv" && "$venv/bin/pip" install -q -r "$here/requirements.txt" && touch "$venv/.installed"
 fi
 
 echo "== one plane through a 262,144-triangle torus, both halves capped"
