@@ -116,7 +116,6 @@ std::uint32_t label(const std::vector<Triangle>& triangles, const std::vector<st
 }
 
 void count_edge(EdgeCounts& counts, std::ptrdiff_t uses, bool opposite) {
-  ++counts.edges;
   if (uses == 1) ++counts.boundary;
   else if (uses > 2 || !opposite) ++counts.non_manifold;
 }
@@ -138,8 +137,16 @@ Topology analyze_topology(const std::vector<Triangle>& triangles, std::size_t ve
   EdgeBuckets b = bucket_edges(triangles, nullptr, vertex_count);
   sort_buckets(b);
   UnionFind sets(triangles.size());
+  // One pass: manifold edges join their two triangles; the rest (boundary and
+  // non-manifold edges, rare) are kept to be judged once components are known.
+  std::vector<std::pair<std::size_t, std::size_t>> irregular;  // [first, last) into b.edges
   for_each_edge(b, [&](auto first, auto last) {
-    if (last - first == 2 && first[0].forward != first[1].forward) sets.unite(first[0].face, first[1].face);
+    if (last - first == 2 && first[0].forward != first[1].forward) {
+      sets.unite(first[0].face, first[1].face);
+      return;
+    }
+    count_edge(topo.total, last - first, false);
+    irregular.push_back({static_cast<std::size_t>(first - b.edges.begin()), static_cast<std::size_t>(last - b.edges.begin())});
   });
   topo.labels.assign(triangles.size(), 0);
   std::vector<std::uint32_t> root_label(triangles.size(), 0xffffffffu);
@@ -149,27 +156,21 @@ Topology analyze_topology(const std::vector<Triangle>& triangles, std::size_t ve
     topo.labels[i] = root_label[r];
   }
   topo.component_edges.assign(topo.count, EdgeCounts{});
-  std::vector<std::pair<std::uint32_t, bool>> uses;  // (component, forward) of one edge's half-edges
-  for_each_edge(b, [&](auto first, auto last) {
-    bool opposite = last - first == 2 && first[0].forward != first[1].forward;
-    count_edge(topo.total, last - first, opposite);
-    if (last - first <= 2 && topo.labels[first->face] == topo.labels[(last - 1)->face]) {
-      count_edge(topo.component_edges[topo.labels[first->face]], last - first, opposite);  // the usual edge
-      return;
-    }
-    // Each component judges the edge by its own half-edges: two solids that touch
-    // along an edge are each closed once extracted.
+  // Each component judges an edge by its own half-edges: two solids that touch along
+  // an edge are each closed once extracted.
+  std::vector<std::pair<std::uint32_t, bool>> uses;  // (component, forward)
+  for (auto [first, last] : irregular) {
     uses.clear();
-    for (auto e = first; e != last; ++e) uses.push_back({topo.labels[e->face], e->forward});
+    for (std::size_t e = first; e < last; ++e) uses.push_back({topo.labels[b.edges[e].face], b.edges[e].forward});
     std::sort(uses.begin(), uses.end());
     for (std::size_t i = 0; i < uses.size();) {
       std::size_t j = i;
       while (j < uses.size() && uses[j].first == uses[i].first) ++j;
-      bool own_opposite = j - i == 2 && uses[i].second != uses[i + 1].second;
-      count_edge(topo.component_edges[uses[i].first], static_cast<std::ptrdiff_t>(j - i), own_opposite);
+      bool opposite = j - i == 2 && uses[i].second != uses[i + 1].second;
+      count_edge(topo.component_edges[uses[i].first], static_cast<std::ptrdiff_t>(j - i), opposite);
       i = j;
     }
-  });
+  }
   return topo;
 }
 

@@ -10,7 +10,6 @@
 namespace shardkit::fracture::detail {
 
 struct EdgeCounts {
-  std::size_t edges = 0;
   std::size_t boundary = 0;      // used by exactly one triangle
   std::size_t non_manifold = 0;  // used by more than two, or by two in the same direction
   bool closed() const { return boundary == 0 && non_manifold == 0; }

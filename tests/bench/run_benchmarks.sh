@@ -13,17 +13,17 @@ if [ ! -f "$venv/.installed" ]; then
 fi
 
 echo "== one plane through a 262,144-triangle torus, both halves capped"
-"$bench" --runs 9
-"$venv/bin/python" "$here/trimesh_slice.py" --runs 9
+"$bench" --runs 15
+"$venv/bin/python" "$here/trimesh_slice.py" --runs 15
 
 if [ -f "$shared/common3d/igea.ply" ]; then
   # igea stores triangle strips; trimesh_slice.py unrolls them itself.
   echo "== one plane through igea (268,686 triangles, closed)"
-  "$bench" "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --runs 9
-  "$venv/bin/python" "$here/trimesh_slice.py" "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --runs 9
+  "$bench" "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --runs 15
+  "$venv/bin/python" "$here/trimesh_slice.py" "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --runs 15
 fi
 if [ -f "$shared/libigl/armadillo.obj" ]; then
   echo "== one plane through the armadillo (86,482 triangles, closed)"
-  "$bench" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 9
-  "$venv/bin/python" "$here/trimesh_slice.py" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 9
+  "$bench" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 15
+  "$venv/bin/python" "$here/trimesh_slice.py" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 15
 fi
