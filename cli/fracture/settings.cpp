@@ -1,5 +1,6 @@
 #include "settings.h"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -49,6 +50,36 @@ Result<double> parse_positive(const std::string& text, const std::string& what) 
   Result<double> v = parse_number(text, what);
   if (v && !(*v > 0)) return input_error(what + ": must be greater than 0, got " + text);
   return v;
+}
+
+Result<std::array<double, 3>> parse_colour(const std::string& text, const std::string& what) {
+  Result<std::vector<double>> c = parse_list(text, 3, what);
+  if (!c) return c.error();
+  for (double x : *c)
+    if (x < 0 || x > 1) return input_error(what + ": components must be in 0..1, got " + text);
+  return std::array<double, 3>{(*c)[0], (*c)[1], (*c)[2]};
+}
+
+Result<std::string> parse_name(const std::string& text, const std::string& what) {
+  if (text.empty()) return input_error(what + ": the name is empty");
+  return text;
+}
+
+template <class T>
+Result<T> parse_unsigned(const std::string& text, const std::string& what) {
+  T value{};
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) return input_error(what + ": '" + text + "' is not a non-negative integer");
+  return value;
+}
+
+// Moves a parsed value into its setting, or passes the parse error on.
+template <class T>
+Status store(Result<T> parsed, T& target) {
+  if (!parsed) return parsed.error();
+  target = std::move(*parsed);
+  return {};
 }
 
 bool is_gltf_output(const std::string& path) {
@@ -136,65 +167,30 @@ Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& a
       }
       status = apply(*v);
     };
+    auto text = [](std::string& target) {
+      return [&target](const std::string& v) { return store(Result<std::string>(v), target); };
+    };
     if (arg == "-h" || arg == "--help") cmd.show_help = true;
     else if (arg == "--version") cmd.show_version = true;
     else if (arg == "-q" || arg == "--quiet") cmd.verbosity = Verbosity::Quiet;
     else if (arg == "-v" || arg == "--verbose") cmd.verbosity = Verbosity::Verbose;
-    else if (arg == "-o" || arg == "--output") take([&](const std::string& v) { cmd.output = v; return Status{}; });
-    else if (arg == "--report") take([&](const std::string& v) { cmd.report = v; return Status{}; });
-    else if (arg == "--format") take([&](const std::string& v) { cmd.input_format = v; return Status{}; });
+    else if (arg == "-o" || arg == "--output") take(text(cmd.output));
+    else if (arg == "--report") take(text(cmd.report));
+    else if (arg == "--format") take(text(cmd.input_format));
     else if (arg == "--interior-material")
-      take([&](const std::string& v) {
-        if (v.empty()) return Status(input_error("--interior-material: the name is empty"));
-        cmd.fracture.interior_material_name = v;
-        return Status{};
-      });
+      take([&](const std::string& v) { return store(parse_name(v, arg), cmd.fracture.interior_material_name); });
     else if (arg == "--plane")
-      take([&](const std::string& v) {
-        Result<fracture::Plane> p = parse_plane(v);
-        if (!p) return Status(p.error());
-        cmd.fracture.planes.push_back(*p);
-        return Status{};
-      });
+      take([&](const std::string& v) { return store(parse_plane(v), cmd.fracture.planes.emplace_back()); });
     else if (arg == "--density")
-      take([&](const std::string& v) {
-        Result<double> d = parse_positive(v, "--density");
-        if (!d) return Status(d.error());
-        cmd.fracture.density = *d;
-        return Status{};
-      });
+      take([&](const std::string& v) { return store(parse_positive(v, arg), cmd.fracture.density); });
     else if (arg == "--cap-uv-scale")
-      take([&](const std::string& v) {
-        Result<double> d = parse_positive(v, "--cap-uv-scale");
-        if (!d) return Status(d.error());
-        cmd.fracture.cap_uv_scale = *d;
-        return Status{};
-      });
+      take([&](const std::string& v) { return store(parse_positive(v, arg), cmd.fracture.cap_uv_scale); });
     else if (arg == "--interior-color")
-      take([&](const std::string& v) {
-        Result<std::vector<double>> c = parse_list(v, 3, "--interior-color");
-        if (!c) return Status(c.error());
-        for (double x : *c)
-          if (x < 0 || x > 1) return Status(input_error("--interior-color: components must be in 0..1, got " + v));
-        cmd.fracture.interior_color = {(*c)[0], (*c)[1], (*c)[2]};
-        return Status{};
-      });
+      take([&](const std::string& v) { return store(parse_colour(v, arg), cmd.fracture.interior_color); });
     else if (arg == "--threads")
-      take([&](const std::string& v) {
-        const char* end = v.data() + v.size();
-        auto [ptr, ec] = std::from_chars(v.data(), end, cmd.fracture.threads);
-        if (ec != std::errc() || ptr != end)
-          return Status(input_error("--threads: '" + v + "' is not a non-negative integer"));
-        return Status{};
-      });
+      take([&](const std::string& v) { return store(parse_unsigned<unsigned>(v, arg), cmd.fracture.threads); });
     else if (arg == "--seed")
-      take([&](const std::string& v) {
-        const char* end = v.data() + v.size();
-        auto [ptr, ec] = std::from_chars(v.data(), end, cmd.seed);
-        if (ec != std::errc() || ptr != end)
-          return Status(input_error("--seed: '" + v + "' is not a non-negative integer"));
-        return Status{};
-      });
+      take([&](const std::string& v) { return store(parse_unsigned<std::uint64_t>(v, arg), cmd.seed); });
     else if (arg.size() > 1 && arg[0] == '-')
       return input_error("unknown option " + arg + " (see fracture --help)");
     else positional.push_back(arg);
