@@ -11,6 +11,7 @@ add_library(shardkit_fracture STATIC
   src/work_mesh.cpp
   src/normals.cpp
   src/cap_attributes.cpp
+  src/cap_simplify.cpp
   src/fracture.cpp)
 target_include_directories(shardkit_fracture PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_fracture PUBLIC shardkit_model PRIVATE CGAL::CGAL)

@@ -13,6 +13,7 @@
 #include "mesh_topology.h"
 #include "parallel.h"
 #include "cap_attributes.h"
+#include "cap_simplify.h"
 #include "plane_cut.h"
 #include "weld.h"
 
@@ -268,11 +269,17 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
         next.push_back(std::move(part));
         continue;
       }
+      std::vector<WorkMesh> solids;
       timer.time("components", [&] {
         auto [positive, negative] = split_sides(std::move(cut), settings.threads);
-        for (auto* solids : {&positive, &negative})
-          for (WorkMesh& solid : solids->meshes) next.push_back(std::move(solid));
+        for (auto* side : {&positive, &negative})
+          for (WorkMesh& solid : side->meshes) solids.push_back(std::move(solid));
       });
+      timer.time("cap", [&] {
+        for_each_index(solids.size(), settings.threads,
+                       [&](std::size_t s) { simplify_caps(solids[s], cap_material, settings.planes); });
+      });
+      for (WorkMesh& solid : solids) next.push_back(std::move(solid));
     }
     parts = std::move(next);
   }

@@ -317,6 +317,35 @@ TEST(PlaneFracture, SelfIntersectingSolidStaysClosedAndConservesVolume) {
   EXPECT_NE(out.warnings.back().find("cut loops cross"), std::string::npos);
 }
 
+// Later planes crossing earlier caps leave seam points used only by two caps; they
+// are taken out again, so no part keeps a vertex that only two caps share.
+TEST(PlaneFracture, CapsDoNotKeepSeamOnlyVertices) {
+  Mesh sphere = uv_sphere_mesh({}, 1.0, 24, 32);
+  std::vector<Plane> planes;
+  for (int i = 0; i < 12; ++i)
+    planes.push_back({std::cos(0.7 * i), std::sin(1.3 * i), std::cos(2.1 * i), 0.2 * std::sin(3.7 * i)});
+  FractureOutput out = cut(sphere, planes);
+  ASSERT_GT(out.scene.parts.size(), 30u);
+  expect_valid_parts(out);
+  const std::uint32_t interior = static_cast<std::uint32_t>(out.scene.interior_material);
+  std::size_t seam_only = 0, triangles = 0;
+  for (const Part& p : out.scene.parts) {
+    triangles += p.mesh.triangles.size();
+    std::vector<std::vector<Vec3>> cap_normals(p.mesh.positions.size());
+    std::vector<bool> on_surface(p.mesh.positions.size(), false);
+    for (std::size_t t = 0; t < p.mesh.triangles.size(); ++t)
+      for (int c = 0; c < 3; ++c) {
+        std::uint32_t v = p.mesh.triangles[t][c];
+        if (p.mesh.triangle_material[t] != interior) on_surface[v] = true;
+        else if (std::find(cap_normals[v].begin(), cap_normals[v].end(), p.mesh.corner_normals[3 * t + c]) == cap_normals[v].end())
+          cap_normals[v].push_back(p.mesh.corner_normals[3 * t + c]);
+      }
+    for (std::size_t v = 0; v < p.mesh.positions.size(); ++v) seam_only += !on_surface[v] && cap_normals[v].size() == 2;
+  }
+  EXPECT_EQ(seam_only, 0u);      // 21,006 without the clean-up
+  EXPECT_LT(triangles, 15000u);  // 10,360 with it, 52,508 without
+}
+
 TEST(PlaneFracture, SeparateInputSolidsAreSeparateParts) {
   Mesh two = merged(cube_mesh({0, 0, 0}, {1, 1, 1}), cube_mesh({2, 0, 0}, {3, 1, 1}));
   EXPECT_EQ(cut(two, {}).scene.parts.size(), 2u);
