@@ -15,7 +15,8 @@ mkdir -p "$out"
 
 node -e '
 const r = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
-console.log(`fracture: ${r.input}: ${r.mesh.triangles} triangles -> ${r.part_count} closed parts`);
+const closed = r.parts.filter((p) => p.closed).length;
+console.log(`fracture: ${r.input}: ${r.mesh.triangles} triangles -> ${r.part_count} parts, ${closed} of them closed`);
 console.log(`  output: ${process.argv[2]} (one node per part, caps in material "interior")`);
 console.log(`  report: ${process.argv[1]}`);
 console.log(`  volume: input ${r.input_volume.toFixed(6)}, parts ${r.part_volume_sum.toFixed(6)}, relative error ${r.volume_error.toExponential(2)}`);
