@@ -32,21 +32,22 @@ class Splitter {
     classify_points(plane, mesh.positions, sign_);
     for (std::size_t v = 0; v < mesh.positions.size(); ++v)
       if (mesh.on_planes[v].has(plane_id)) sign_[v] = 0;
-    positions_ = mesh.positions;
-    on_planes_ = mesh.on_planes;
   }
 
+  // Every vertex of a part is used by its triangles, so the signs alone tell.
   bool crosses() const {
     bool pos = false, neg = false;
-    for (const Triangle& t : mesh_.triangles)
-      for (std::uint32_t v : t) {
-        pos |= sign_[v] > 0;
-        neg |= sign_[v] < 0;
-      }
+    for (std::int8_t s : sign_) {
+      pos |= s > 0;
+      neg |= s < 0;
+    }
     return pos && neg;
   }
 
   void split_all(WorkMesh& positive, WorkMesh& negative) {
+    // Copied only now: most parts a plane meets are not crossed by it.
+    positions_ = mesh_.positions;
+    on_planes_ = mesh_.on_planes;
     for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) split(t, positive, negative);
   }
 
