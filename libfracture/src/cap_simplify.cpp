@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cap_loops.h"
 #include "cap_triangulation.h"
 
 namespace shardkit::fracture::detail {
@@ -83,22 +84,9 @@ std::vector<Edge> shortened_boundary(const WorkMesh& mesh, const std::vector<std
 // change) when the new triangulation would need points the mesh does not have.
 bool retriangulate(const WorkMesh& mesh, const std::vector<Edge>& boundary,
                    const Plane& plane, std::vector<Triangle>& out) {
-  int axis = 0;
-  const double n[3] = {plane.a, plane.b, plane.c};
-  for (int k = 1; k < 3; ++k)
-    if (std::fabs(n[k]) > std::fabs(n[axis])) axis = k;
-  std::vector<std::uint32_t> vertices;
-  for (const Edge& e : boundary) vertices.insert(vertices.end(), e.begin(), e.end());
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  auto local = [&](std::uint32_t v) {
-    return static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
-  };
-  std::vector<Vec2> points;
-  for (std::uint32_t v : vertices) points.push_back({mesh.positions[v][(axis + 1) % 3], mesh.positions[v][(axis + 2) % 3]});
-  std::vector<std::array<std::uint32_t, 2>> segments;
-  for (const Edge& e : boundary) segments.push_back({local(e[0]), local(e[1])});
-  CapTriangulation cap = triangulate_cap(points, segments);
+  ProjectedLoops loops = project_loops(mesh.positions, boundary, dominant_axis(plane), /*reverse=*/false);
+  const std::vector<std::uint32_t>& vertices = loops.vertices;
+  CapTriangulation cap = triangulate_cap(loops.points, loops.segments);
   if (!cap.extra_points.empty() || !cap.merged.empty() || !cap.split_segments.empty() || cap.triangles.empty())
     return false;
   out.clear();

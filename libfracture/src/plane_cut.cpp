@@ -6,6 +6,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "cap_loops.h"
 #include "cap_triangulation.h"
 #include "exact_predicates.h"
 
@@ -234,9 +235,7 @@ class CapBuilder {
  public:
   CapBuilder(const Plane& plane, std::uint32_t plane_id, const CapStyle& style, Splitter& splitter)
       : plane_(plane), plane_id_(plane_id), style_(style), splitter_(splitter) {
-    axis_ = 0;
-    for (int k = 1; k < 3; ++k)
-      if (std::fabs(plane_[k]) > std::fabs(plane_[axis_])) axis_ = k;
+    axis_ = dominant_axis(plane);
   }
 
   // Pairs (vertex, the vertex it must become) for points the triangulation merged.
@@ -247,20 +246,9 @@ class CapBuilder {
   // loop_edges: the side's open half-edges in the plane; the cap runs each backwards.
   void add_cap(const std::vector<Edge>& loop_edges, WorkMesh& side, std::size_t& defects) {
     if (loop_edges.empty()) return;
-    std::vector<std::uint32_t> vertices;
-    for (const Edge& e : loop_edges) vertices.insert(vertices.end(), e.begin(), e.end());
-    std::sort(vertices.begin(), vertices.end());
-    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    auto local = [&](std::uint32_t v) {
-      return static_cast<std::uint32_t>(std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin());
-    };
-    std::vector<Vec2> points;
-    points.reserve(vertices.size());
-    for (std::uint32_t v : vertices) points.push_back(project(splitter_.positions()[v]));
-    std::vector<std::array<std::uint32_t, 2>> segments;
-    for (const Edge& e : loop_edges) segments.push_back({local(e[1]), local(e[0])});
-
-    CapTriangulation cap = triangulate_cap(points, segments);
+    ProjectedLoops loops = project_loops(splitter_.positions(), loop_edges, axis_, /*reverse=*/true);
+    std::vector<std::uint32_t>& vertices = loops.vertices;
+    CapTriangulation cap = triangulate_cap(loops.points, loops.segments);
     defects += cap.extra_points.size();
     for (const Vec2& q : cap.extra_points) vertices.push_back(lift(q));
     for (const auto& [from, to] : cap.merged) merges_.push_back({vertices[from], vertices[to]});
@@ -285,8 +273,6 @@ class CapBuilder {
     const Plane& p;
     double operator[](int k) const { return k == 0 ? p.a : (k == 1 ? p.b : p.c); }
   };
-
-  Vec2 project(const Vec3& p) const { return {p[(axis_ + 1) % 3], p[(axis_ + 2) % 3]}; }
 
   // A point CGAL added in 2D, put back on the plane.
   std::uint32_t lift(const Vec2& q) {
