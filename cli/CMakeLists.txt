@@ -1,6 +1,7 @@
-# What every tool shares: the progress bar.
-add_library(shardkit_cli_common STATIC common/progress_bar.cpp)
+# What every tool shares: the progress bar, argument parsing.
+add_library(shardkit_cli_common STATIC common/progress_bar.cpp common/arguments.cpp)
 target_include_directories(shardkit_cli_common PUBLIC common)
+target_link_libraries(shardkit_cli_common PUBLIC shardkit_model)
 
 add_executable(fracture fracture/main.cpp fracture/settings.cpp fracture/report.cpp)
 target_include_directories(fracture PRIVATE fracture)

@@ -1,41 +1,10 @@
 #include "settings.h"
 
-#include <array>
-#include <charconv>
-#include <cmath>
-#include <functional>
-#include <map>
-
+#include "arguments.h"
 #include "shardkit/build_info.h"
 
 namespace shardkit::cli {
 namespace {
-
-Result<double> parse_number(const std::string& text, const std::string& what) {
-  double value = 0;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value))
-    return input_error(what + ": '" + text + "' is not a finite number");
-  return value;
-}
-
-Result<std::vector<double>> parse_list(const std::string& text, std::size_t count, const std::string& what) {
-  std::vector<double> values;
-  std::size_t start = 0;
-  while (true) {
-    std::size_t comma = text.find(',', start);
-    std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    Result<double> v = parse_number(item, what);
-    if (!v) return v.error();
-    values.push_back(*v);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (values.size() != count)
-    return input_error(what + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
-  return values;
-}
 
 Result<fracture::Plane> parse_plane(const std::string& text) {
   Result<std::vector<double>> v = parse_list(text, 4, "--plane");
@@ -44,65 +13,6 @@ Result<fracture::Plane> parse_plane(const std::string& text) {
   if (p.a == 0 && p.b == 0 && p.c == 0)
     return input_error("--plane " + text + ": A, B and C are all zero, so it is not a plane");
   return p;
-}
-
-Result<double> parse_positive(const std::string& text, const std::string& what) {
-  Result<double> v = parse_number(text, what);
-  if (v && !(*v > 0)) return input_error(what + ": must be greater than 0, got " + text);
-  return v;
-}
-
-Result<std::array<double, 3>> parse_colour(const std::string& text, const std::string& what) {
-  Result<std::vector<double>> c = parse_list(text, 3, what);
-  if (!c) return c.error();
-  for (double x : *c)
-    if (x < 0 || x > 1) return input_error(what + ": components must be in 0..1, got " + text);
-  return std::array<double, 3>{(*c)[0], (*c)[1], (*c)[2]};
-}
-
-Result<std::string> parse_name(const std::string& text, const std::string& what) {
-  if (text.empty()) return input_error(what + ": the name is empty");
-  return text;
-}
-
-template <class T>
-Result<T> parse_unsigned(const std::string& text, const std::string& what) {
-  T value{};
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end) return input_error(what + ": '" + text + "' is not a non-negative integer");
-  return value;
-}
-
-// Moves a parsed value into its setting, or passes the parse error on.
-template <class T>
-Status store(Result<T> parsed, T& target) {
-  if (!parsed) return parsed.error();
-  target = std::move(*parsed);
-  return {};
-}
-
-bool is_gltf_output(const std::string& path) {
-  auto ends_with = [&](const std::string& suffix) {
-    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  return path == "-" || ends_with(".glb") || ends_with(".gltf") || ends_with(".GLB") || ends_with(".GLTF");
-}
-
-// The arguments written into the output: those that shape it. Verbosity and the
-// thread count do not, and leaving them out keeps the bytes identical across them.
-std::vector<std::string> recorded_arguments(const std::vector<std::string>& args) {
-  std::vector<std::string> kept{"fracture"};
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-q" || a == "--quiet" || a == "-v" || a == "--verbose" || a.rfind("--threads=", 0) == 0) continue;
-    if (a == "--threads") {
-      ++i;
-      continue;
-    }
-    kept.push_back(a);
-  }
-  return kept;
 }
 
 }  // namespace
@@ -145,27 +55,13 @@ std::string fracture_version() {
 Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& args) {
   FractureCommand cmd;
   std::vector<std::string> positional;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string arg = args[i], inline_value;
-    bool has_inline = false;
-    if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
-      inline_value = arg.substr(arg.find('=') + 1);
-      arg = arg.substr(0, arg.find('='));
-      has_inline = true;
-    }
-    auto value = [&]() -> Result<std::string> {
-      if (has_inline) return inline_value;
-      if (i + 1 >= args.size()) return input_error(arg + " needs a value (see fracture --help)");
-      return args[++i];
-    };
+  ArgumentCursor cursor(args, "fracture");
+  while (cursor.next()) {
+    const std::string& arg = cursor.option();
     Status status;
     auto take = [&](auto&& apply) {
-      Result<std::string> v = value();
-      if (!v) {
-        status = v.error();
-        return;
-      }
-      status = apply(*v);
+      Result<std::string> v = cursor.value();
+      status = v ? apply(*v) : Status(v.error());
     };
     auto text = [](std::string& target) {
       return [&target](const std::string& v) { return store(Result<std::string>(v), target); };
@@ -197,12 +93,12 @@ Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& a
     if (!status) return status.error();
   }
   if (cmd.show_help || cmd.show_version) return cmd;
-  cmd.arguments = recorded_arguments(args);
+  cmd.arguments = recorded_arguments("fracture", args);
   if (positional.empty()) return input_error("no input file given (see fracture --help)");
   if (positional.size() > 1) return input_error("more than one input file given: " + positional[1]);
   cmd.input = positional[0];
   if (cmd.output.empty()) return input_error("no output given: use -o OUTPUT.glb");
-  if (!is_gltf_output(cmd.output))
+  if (!is_gltf_path(cmd.output))
     return input_error("-o " + cmd.output + ": the output must end in .glb or .gltf (or be '-')");
   if (cmd.output == "-" && cmd.report == "-")
     return input_error("--report - and -o - would both write to standard output");
