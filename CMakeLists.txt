@@ -30,6 +30,7 @@ configure_file(formats/include/shardkit/build_info.h.in
 
 add_subdirectory(formats)
 add_subdirectory(libfracture)
+add_subdirectory(libsim)
 add_subdirectory(cli)
 
 if(SHARDKIT_BUILD_TESTS)

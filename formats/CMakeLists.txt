@@ -25,6 +25,10 @@ add_library(shardkit_formats STATIC
   src/gltf_draco_json.cpp
   src/draco_decode.cpp
   src/write_gltf.cpp
+  src/read_parts.cpp
+  src/write_animation.cpp
+  src/write_track.cpp
+  src/track_check.cpp
   src/tinygltf_impl.cpp)
 target_include_directories(shardkit_formats PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_formats

@@ -25,6 +25,11 @@ endfunction()
 
 shardkit_test_binary(formats_tests formats shardkit_formats)
 shardkit_test_binary(fracture_tests fracture shardkit_fracture)
+shardkit_test_binary(sim_tests sim shardkit_sim)
+if(TARGET sim_tests)
+  # The engine's tests reach its private headers (particles.h, simulation.h, ...).
+  target_include_directories(sim_tests PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
+endif()
 shardkit_test_binary(pipeline_tests pipeline shardkit_fracture shardkit_formats nlohmann_json::nlohmann_json)
 if(TARGET pipeline_tests)
   # Pipeline tests run the real command line.
@@ -37,3 +42,6 @@ endif()
 # Benchmarks: built by `make bench`, never timed in tests.
 add_executable(fracture_bench EXCLUDE_FROM_ALL bench/fracture_bench.cpp)
 target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_formats)
+add_executable(particles_bench EXCLUDE_FROM_ALL bench/particles_bench.cpp)
+target_include_directories(particles_bench PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
+target_link_libraries(particles_bench PRIVATE shardkit_sim)

@@ -1,5 +1,5 @@
 // Writes a PartsScene as glTF 2.0: GLB, or .gltf with the buffer embedded as a data URI.
-// The layout is the output contract (docs/fracture-output-contract.md).
+// The layout is the output contract (docs/fracture.md, "Output contract").
 //
 // The JSON is built with nlohmann::ordered_json instead of tinygltf's writer, so this file
 // alone fixes the key order, which defaults are written and how numbers are printed.
@@ -14,29 +14,23 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <new>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "gltf_writer_core.h"
 #include "shardkit/io/atomic_file.h"
 
 namespace shardkit::io {
+namespace detail {
 namespace {
 
 static_assert(std::endian::native == std::endian::little,
               "the binary chunk is written by copying host floats and integers");
 
-using Json = nlohmann::ordered_json;
-
-constexpr int kArrayBuffer = 34962;
-constexpr int kElementArrayBuffer = 34963;
-constexpr int kFloat = 5126;
-constexpr int kUnsignedShort = 5123;
-constexpr int kUnsignedInt = 5125;
 constexpr int kTriangles = 4;
 constexpr int kLinear = 9729;
 constexpr int kLinearMipmapLinear = 9987;
@@ -140,41 +134,6 @@ Status check_scene(const PartsScene& scene) {
   }
   return {};
 }
-
-// ---------------------------------------------------------------------------------------
-// The binary buffer: one bufferView per accessor or image, each starting 4-aligned.
-// One view per accessor because views shared by vertex attributes would need byteStride.
-
-struct BinaryBuffer {
-  std::vector<std::uint8_t> bytes;
-  Json views = Json::array();
-
-  int add_view(const void* data, std::size_t size, int target) {
-    bytes.resize((bytes.size() + 3) & ~std::size_t{3}, 0);
-    Json view{{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
-    if (target != 0) view["target"] = target;
-    const auto* p = static_cast<const std::uint8_t*>(data);
-    bytes.insert(bytes.end(), p, p + size);
-    views.push_back(std::move(view));
-    return static_cast<int>(views.size()) - 1;
-  }
-
-  template <class T>
-  int add_view(const std::vector<T>& values, int target) {
-    return add_view(values.data(), values.size() * sizeof(T), target);
-  }
-};
-
-struct Accessors {
-  Json list = Json::array();
-
-  int add(int view, int component_type, std::size_t count, const char* type) {
-    list.push_back(
-        Json{{"bufferView", view}, {"componentType", component_type}, {"count", count},
-             {"type", type}});
-    return static_cast<int>(list.size()) - 1;
-  }
-};
 
 // ---------------------------------------------------------------------------------------
 // Per-corner normals, made unit length in float: the validator rejects non-unit normals.
@@ -463,12 +422,14 @@ void add_images(const PartsScene& scene, BinaryBuffer& buffer, Json& gltf) {
   gltf["images"] = std::move(images);
 }
 
-Json asset_json(const PartsScene& scene) {
-  return Json{{"generator", "shardkit fracture " + scene.tool_version},
+// interior_material is written so a reader need not guess which material caps use.
+Json asset_json(const PartsScene& scene, const std::string& tool) {
+  return Json{{"generator", "shardkit " + tool + " " + scene.tool_version},
               {"version", "2.0"},
               {"extras", Json{{"tool_version", scene.tool_version},
                               {"arguments", scene.arguments},
-                              {"input_hash", scene.input_hash}}}};
+                              {"input_hash", scene.input_hash},
+                              {"interior_material", scene.interior_material}}}};
 }
 
 // Node 0 is the root; node 1 + i is part i. A part without triangles gets no mesh
@@ -546,9 +507,10 @@ Result<std::vector<std::uint8_t>> glb(const std::string& json,
   return out;
 }
 
-Json build_document(const PartsScene& scene, BinaryBuffer& buffer) {
+Result<Json> build_document(const PartsScene& scene, const std::string& tool,
+                            const DocumentExtension& extend, BinaryBuffer& buffer) {
   Json gltf = Json::object();
-  gltf["asset"] = asset_json(scene);
+  gltf["asset"] = asset_json(scene, tool);
   gltf["scene"] = 0;
   gltf["scenes"] = Json::array({Json{{"nodes", Json::array({0})}}});
   Accessors accessors;
@@ -559,6 +521,9 @@ Json build_document(const PartsScene& scene, BinaryBuffer& buffer) {
     gltf["materials"] = std::move(materials);
   }
   add_images(scene, buffer, gltf);
+  if (extend) {
+    if (Status s = extend(gltf, buffer, accessors); !s) return s.error();
+  }
   // The buffer's length is a multiple of 4, so the GLB chunk carries no extra padding.
   buffer.bytes.resize((buffer.bytes.size() + 3) & ~std::size_t{3}, 0);
   if (!accessors.list.empty()) gltf["accessors"] = std::move(accessors.list);
@@ -571,10 +536,27 @@ std::string dump(const Json& json, int indent) {
   return json.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
-Result<std::vector<std::uint8_t>> encode(const PartsScene& scene, GltfContainer container) {
+bool ends_with_gltf(const std::string& path) {
+  constexpr std::string_view kExt = ".gltf";
+  if (path.size() < kExt.size()) return false;
+  for (std::size_t i = 0; i < kExt.size(); ++i) {
+    const char c = path[path.size() - kExt.size() + i];
+    if (std::tolower(static_cast<unsigned char>(c)) != kExt[i]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<std::vector<std::uint8_t>> encode_document(const PartsScene& scene,
+                                                  GltfContainer container,
+                                                  const std::string& tool,
+                                                  const DocumentExtension& extend) {
   if (Status s = check_scene(scene); !s) return s.error();
   BinaryBuffer buffer;
-  Json gltf = build_document(scene, buffer);
+  Result<Json> built = build_document(scene, tool, extend, buffer);
+  if (!built) return built.error();
+  Json& gltf = *built;
   if (container == GltfContainer::Glb) {
     if (!buffer.bytes.empty()) {
       gltf["buffers"] = Json::array({Json{{"byteLength", buffer.bytes.size()}}});
@@ -590,22 +572,10 @@ Result<std::vector<std::uint8_t>> encode(const PartsScene& scene, GltfContainer 
   return std::vector<std::uint8_t>(text.begin(), text.end());
 }
 
-bool ends_with_gltf(const std::string& path) {
-  constexpr std::string_view kExt = ".gltf";
-  if (path.size() < kExt.size()) return false;
-  for (std::size_t i = 0; i < kExt.size(); ++i) {
-    const char c = path[path.size() - kExt.size() + i];
-    if (std::tolower(static_cast<unsigned char>(c)) != kExt[i]) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
-Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene,
-                                                     GltfContainer container) {
+Result<std::vector<std::uint8_t>> guard_encode(
+    const std::function<Result<std::vector<std::uint8_t>>()>& encode) {
   try {
-    return encode(scene, container);
+    return encode();
   } catch (const std::bad_alloc&) {
     return internal_error("out of memory while encoding glTF");
   } catch (const std::exception& e) {
@@ -615,16 +585,30 @@ Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene,
   }
 }
 
+GltfContainer container_for_path(const std::string& path) {
+  return path != "-" && ends_with_gltf(path) ? GltfContainer::Gltf : GltfContainer::Glb;
+}
+
+Status write_encoded(const std::string& path, const Result<std::vector<std::uint8_t>>& bytes) {
+  if (!bytes) {
+    const std::string name = path == "-" ? "<stdout>" : path;
+    return Error{bytes.error().kind, name + ": " + bytes.error().message};
+  }
+  return write_file_atomically(path, bytes.value());
+}
+
+}  // namespace detail
+
+Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene,
+                                                     GltfContainer container) {
+  return detail::guard_encode(
+      [&] { return detail::encode_document(scene, container, "fracture", nullptr); });
+}
+
 Status write_parts_scene(const PartsScene& scene, const std::string& path) {
   try {
-    const GltfContainer container =
-        path != "-" && ends_with_gltf(path) ? GltfContainer::Gltf : GltfContainer::Glb;
-    auto bytes = encode_parts_scene(scene, container);
-    if (!bytes) {
-      const std::string name = path == "-" ? "<stdout>" : path;
-      return Error{bytes.error().kind, name + ": " + bytes.error().message};
-    }
-    return write_file_atomically(path, *bytes);
+    return detail::write_encoded(
+        path, encode_parts_scene(scene, detail::container_for_path(path)));
   } catch (const std::exception& e) {
     return internal_error(path + ": cannot write: " + e.what());
   } catch (...) {

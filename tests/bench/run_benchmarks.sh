@@ -27,3 +27,13 @@ if [ -f "$shared/libigl/armadillo.obj" ]; then
   "$bench" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 15
   "$venv/bin/python" "$here/trimesh_slice.py" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 15
 fi
+
+# simulate's particle engine against numpy (same steps, float32 arrays).
+particles="$build/tests/particles_bench"
+if [ -x "$particles" ]; then
+  echo "== simulate: 1,000,000 particles, Gravity + Damping + Bounce(Plane y=0) + Move, dt = 1/60"
+  "$particles" --steps 200
+  "$venv/bin/python" "$here/numpy_particles.py" --steps 200
+else
+  echo "== simulate: skipped, $particles is not built (cmake --build $build --target particles_bench)"
+fi

@@ -1,0 +1,84 @@
+// The pieces of the glTF writer that the parts writer (write_gltf.cpp) and the
+// animation writer (write_animation.cpp) share: the JSON type, the binary buffer and
+// accessor lists, and one encode path that both containers (GLB, .gltf) go through.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "shardkit/io/write_gltf.h"
+#include "shardkit/model.h"
+#include "shardkit/result.h"
+
+namespace shardkit::io::detail {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kArrayBuffer = 34962;
+constexpr int kElementArrayBuffer = 34963;
+constexpr int kFloat = 5126;
+constexpr int kUnsignedShort = 5123;
+constexpr int kUnsignedInt = 5125;
+
+// The binary buffer: one bufferView per accessor or image, each starting 4-aligned.
+// One view per accessor because views shared by vertex attributes would need byteStride.
+struct BinaryBuffer {
+  std::vector<std::uint8_t> bytes;
+  Json views = Json::array();
+
+  // target 0 writes no "target" (images, animation and extension data).
+  int add_view(const void* data, std::size_t size, int target) {
+    bytes.resize((bytes.size() + 3) & ~std::size_t{3}, 0);
+    Json view{{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
+    if (target != 0) view["target"] = target;
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    bytes.insert(bytes.end(), p, p + size);
+    views.push_back(std::move(view));
+    return static_cast<int>(views.size()) - 1;
+  }
+
+  template <class T>
+  int add_view(const std::vector<T>& values, int target) {
+    return add_view(values.data(), values.size() * sizeof(T), target);
+  }
+};
+
+struct Accessors {
+  Json list = Json::array();
+
+  int add(int view, int component_type, std::size_t count, const char* type) {
+    list.push_back(
+        Json{{"bufferView", view}, {"componentType", component_type}, {"count", count},
+             {"type", type}});
+    return static_cast<int>(list.size()) - 1;
+  }
+};
+
+// Adds what goes beyond the parts scene (animations, extensions) to the document. It
+// runs after nodes, materials and images, before accessors and bufferViews are placed.
+using DocumentExtension = std::function<Status(Json& gltf, BinaryBuffer&, Accessors&)>;
+
+// Checks the scene, builds the document (generator "shardkit TOOL VERSION"), lets
+// `extend` add to it (may be empty) and serialises it. Throws only what the JSON
+// library or the allocator throws; callers wrap it with guard_encode.
+Result<std::vector<std::uint8_t>> encode_document(const PartsScene& scene,
+                                                  GltfContainer container,
+                                                  const std::string& tool,
+                                                  const DocumentExtension& extend);
+
+// Runs an encoder, turning any exception into an internal error.
+Result<std::vector<std::uint8_t>> guard_encode(
+    const std::function<Result<std::vector<std::uint8_t>>()>& encode);
+
+// .gltf (any case) gives the text container; anything else, and "-", GLB.
+GltfContainer container_for_path(const std::string& path);
+
+// Writes encoded bytes atomically; an encoding error is prefixed with the path.
+Status write_encoded(const std::string& path, const Result<std::vector<std::uint8_t>>& bytes);
+
+}  // namespace shardkit::io::detail

@@ -1,0 +1,37 @@
+# The simulator: the action-list script and the particle system that runs it.
+add_library(shardkit_sim STATIC
+  src/catalogue.cpp
+  src/parse_script.cpp
+  src/script_error.cpp
+  src/script_lexer.cpp
+  src/script_args.cpp
+  src/bind_args.cpp
+  src/check_ranges.cpp
+  src/script_parser.cpp
+  src/script_settings.cpp
+  src/suggest.cpp
+  # the particle engine
+  src/particles.cpp
+  src/domains.cpp
+  src/actions.cpp
+  src/actions_particle.cpp
+  src/actions_group.cpp
+  src/worker_pool.cpp
+  src/simulation.cpp)
+target_include_directories(shardkit_sim PUBLIC include PRIVATE src)
+target_link_libraries(shardkit_sim PUBLIC shardkit_model)
+find_package(Threads REQUIRED)
+target_link_libraries(shardkit_sim PRIVATE Threads::Threads)  # the engine's worker pool
+# The fused particle loops select between computed values; GCC if-converts (and so
+# vectorises) them only when it may assume floating-point traps are off. Values are
+# unchanged: every operation still rounds as IEEE says (only exception flags could differ).
+set_source_files_properties(src/actions_particle.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+
+# Rigid pieces (the lead's part). The convex hull is libsim's only CGAL code; it is an
+# object library of its own so CGAL's -frounding-math stays off the particle loops.
+add_library(shardkit_sim_hull OBJECT src/convex_hull.cpp)
+target_include_directories(shardkit_sim_hull PRIVATE src)
+target_link_libraries(shardkit_sim_hull PRIVATE shardkit_model CGAL::CGAL)
+target_sources(shardkit_sim PRIVATE src/rigid_body.cpp src/pieces.cpp src/parts_backend.cpp src/simulate.cpp
+  $<TARGET_OBJECTS:shardkit_sim_hull>)
+target_link_libraries(shardkit_sim PRIVATE gmp mpfr)  # CGAL's exact fallback

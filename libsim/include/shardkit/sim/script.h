@@ -1,0 +1,102 @@
+// The action-list script as data: what parse_script() builds and the simulator runs.
+// Names, parameters and their order follow D. McAllister's Particle System API;
+// docs/script.md is the user's reference and ../shared/notes/particle-api.md the
+// semantics.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "shardkit/result.h"
+#include "shardkit/vec.h"
+
+namespace shardkit::sim {
+
+struct SourceLocation {
+  int line = 0, column = 0;  // 1-based; 0 = not from a script
+};
+
+enum class DomainKind {
+  Point, Line, Triangle, Rectangle, Disc, Plane, Box, Cylinder, Cone, Sphere, Blob, Union,
+  Pieces,  // ours: the surfaces of pieces moving faster than min_speed (for smoke)
+};
+
+enum class ActionKind {
+  Gravity, Damping, RotDamping, Move, Bounce, Avoid, Explosion, OrbitPoint, OrbitLine, Vortex, Jet,
+  RandomAccel, RandomDisplace, RandomVelocity, RandomRotVelocity, SpeedClamp, TargetColor, TargetSize,
+  TargetVelocity, TargetRotVelocity, Gravitate, MatchVelocity, MatchRotVelocity, Follow, KillOld, Sink,
+  SinkVelocity, Source, Vertex, CopyVertexB, Restore, Sort,
+};
+
+struct DomainSpec;
+
+// A parameter value. Numbers, vectors and flags as written; domains nested.
+using Value = std::variant<double, Vec3, bool, std::vector<DomainSpec>>;  // a domain is a 1-element vector
+
+struct DomainSpec {
+  DomainKind kind = DomainKind::Point;
+  std::vector<Value> args;          // in the catalogue's order, defaults filled in
+  std::vector<DomainSpec> members;  // Union only
+  SourceLocation at;
+};
+
+struct ActionCall {
+  ActionKind kind = ActionKind::Move;
+  std::vector<Value> args;  // in the catalogue's order (libsim/src/catalogue.h), defaults filled in
+  SourceLocation at;
+
+  double number(std::size_t i) const { return std::get<double>(args[i]); }
+  Vec3 vector(std::size_t i) const { return std::get<Vec3>(args[i]); }
+  bool flag(std::size_t i) const { return std::get<bool>(args[i]); }
+  const DomainSpec& domain(std::size_t i) const { return std::get<std::vector<DomainSpec>>(args[i]).front(); }
+};
+
+// Actions that run only at a moment or during an interval of simulated time.
+// `at T`: once, on the first step whose start time is >= T. `during T0 T1`: on every
+// step whose start time t has T0 <= t < T1. `start` is where a growing blast front
+// (Explosion velocity=) starts from.
+struct TimedBlock {
+  double start = 0, end = 0;
+  bool once = false;
+  std::vector<ActionCall> actions;
+  SourceLocation at;
+};
+
+using Step = std::variant<ActionCall, TimedBlock>;
+
+// What Source and Vertex give a new particle (the API's source state).
+struct SourceState {
+  DomainSpec velocity;          // default Point(0,0,0)
+  DomainSpec rot_velocity;      // default Point(0,0,0)
+  DomainSpec up;                // default Point(0,1,0)
+  Vec3 color{1, 1, 1};
+  double alpha = 1, size = 1, age = 0, mass = 1;
+};
+
+struct GroupSpec {
+  std::string name;            // "pieces" is the parts of PARTS.glb
+  bool pieces = false;
+  std::size_t capacity = 0;    // live particles at most (pieces: the part count)
+  SourceState source;
+  std::vector<Step> steps;     // in script order
+  SourceLocation at;
+};
+
+struct Script {
+  double fps = 30;              // output frames per second
+  int frames = 0;               // frames to write (frame 0 is the initial state); from `frames` or `duration`
+  int substeps = 1;             // simulation steps per frame: dt = 1 / (fps * substeps)
+  std::uint64_t seed = 0;       // the command line's --seed overrides it when given
+  std::vector<GroupSpec> groups;
+
+  double time_step() const { return 1.0 / (fps * substeps); }
+};
+
+// Parses a whole script. file_name is only used in messages, which are
+// "FILE:LINE:COL: message" followed by the line and a caret under the column.
+Result<Script> parse_script(std::string_view text, const std::string& file_name);
+
+}  // namespace shardkit::sim

@@ -1,0 +1,28 @@
+// Runs a script: particle groups and, when parts are given, the `pieces` group's rigid
+// bodies, sampled at every output frame.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shardkit/model.h"
+#include "shardkit/result.h"
+#include "shardkit/sim/script.h"
+#include "shardkit/track.h"
+
+namespace shardkit::sim {
+
+struct SimulateSettings {
+  std::optional<std::uint64_t> seed;  // overrides the script's `seed`
+  unsigned threads = 0;               // 0: up to two; the result is the same for any value
+  std::function<void(int, int)> on_progress;  // (frames done, frames), for a progress bar
+};
+
+// parts may be null (particles only); a script with a `pieces` group then fails.
+// Frame 0 is the initial state; frame i is after i * substeps steps.
+Result<Track> simulate(const Script& script, const PartsScene* parts, const SimulateSettings& settings);
+
+}  // namespace shardkit::sim

@@ -1,0 +1,176 @@
+#include "parts_backend.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "domains.h"
+#include "particles.h"
+
+namespace shardkit::sim::detail {
+namespace {
+
+constexpr std::size_t kExtraArrays = 7;  // position (double) x y z, orientation x y z w
+
+const DomainSpec& domain_arg(const ActionCall& call) {
+  for (const Value& v : call.args)
+    if (auto d = std::get_if<std::vector<DomainSpec>>(&v)) return d->front();
+  static const DomainSpec none;
+  return none;
+}
+
+}  // namespace
+
+PartsBackend::PartsBackend(const PartsScene& scene) {
+  for (const Part& p : scene.parts) {
+    Body b;
+    b.shape = rigid_shape(p);
+    b.state.position = p.centre_of_mass;
+    bodies_.push_back(std::move(b));
+    names_.push_back(p.name);
+  }
+}
+
+Status PartsBackend::init_group(ParticleGroup& g) {
+  extra_base_ = g.extra.size();
+  g.extra.resize(extra_base_ + kExtraArrays);
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    ParticleInit init;
+    init.position = bodies_[i].state.position;
+    init.mass = bodies_[i].shape.mass;
+    init.size = 2 * bodies_[i].shape.radius;
+    g.append(init);
+    write(g, g.size() - 1, bodies_[i].state);
+  }
+  return {};
+}
+
+Status PartsBackend::validate(const ActionCall& call) const {
+  if (call.kind == ActionKind::Bounce && domain_arg(call).kind != DomainKind::Plane)
+    return input_error("pieces bounce off Plane domains only (their convex hulls against the plane)");
+  return {};
+}
+
+RigidState PartsBackend::read(const ParticleGroup& g, std::size_t i) const {
+  const auto& e = g.extra;
+  const std::size_t b = extra_base_;
+  RigidState s;
+  s.position = {e[b][i], e[b + 1][i], e[b + 2][i]};
+  // Another action (RandomDisplace, Restore) may have moved the float position.
+  const Vec3 stored = g.pos.get(i);
+  if (static_cast<float>(s.position.x) != static_cast<float>(stored.x) ||
+      static_cast<float>(s.position.y) != static_cast<float>(stored.y) ||
+      static_cast<float>(s.position.z) != static_cast<float>(stored.z))
+    s.position = stored;
+  s.orientation = {e[b + 3][i], e[b + 4][i], e[b + 5][i], e[b + 6][i]};
+  s.velocity = g.vel.get(i);
+  s.angular_velocity = g.rvel.get(i);
+  return s;
+}
+
+void PartsBackend::write(ParticleGroup& g, std::size_t i, const RigidState& s) {
+  auto& e = g.extra;
+  const std::size_t b = extra_base_;
+  e[b][i] = s.position.x, e[b + 1][i] = s.position.y, e[b + 2][i] = s.position.z;
+  e[b + 3][i] = s.orientation.x, e[b + 4][i] = s.orientation.y, e[b + 5][i] = s.orientation.z;
+  e[b + 6][i] = s.orientation.w;
+  g.pos.set(i, s.position);
+  g.vel.set(i, s.velocity);
+  g.rvel.set(i, s.angular_velocity);
+  bodies_[g.id[i]].state = s;  // what surface_*() and snapshots read
+}
+
+void PartsBackend::bounce(ParticleGroup& g, const ActionCall& call, const StepContext& ctx) {
+  const double friction = call.number(0), resilience = call.number(1), fric_min_vel = call.number(2);
+  const DomainSpec& plane = call.domain(3);
+  const Vec3 point = std::get<Vec3>(plane.args[0]);
+  const Vec3 normal = shardkit::normalized(std::get<Vec3>(plane.args[1]));
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    Body& body = bodies_[g.id[i]];
+    RigidState s = read(g, i);
+    // Approaches slower than about what this step's accelerations added are resting
+    // contact, not impacts.
+    const double resting = 2 * length(s.velocity - body.last_velocity) + 1e-9;
+    if (bounce_on_plane(body.shape, s, point, normal, friction, resilience, fric_min_vel, resting, ctx.dt))
+      write(g, i, s);
+  }
+}
+
+void PartsBackend::sink(ParticleGroup& g, const ActionCall& call, const StepContext& ctx,
+                        std::vector<std::uint8_t>& dead) {
+  const bool kill_inside = call.flag(0);
+  Result<Domain> domain = Domain::compile(call.domain(1), this);
+  if (!domain) return;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const Body& body = bodies_[g.id[i]];
+    const RigidState s = read(g, i);
+    // A piece sinks when its whole hull is on the sinking side, so it never
+    // disappears while still visibly outside.
+    bool all = !body.shape.hull.empty();
+    Draws draws(ctx.key(), g.id[i]);
+    for (const Vec3& h : body.shape.hull) {
+      const Vec3 p = s.position + rotate(s.orientation, h);
+      if (domain->contains(p, draws) != kill_inside) {
+        all = false;
+        break;
+      }
+    }
+    if (all) {
+      dead[i] = 1;
+      bodies_[g.id[i]].state = s;
+      bodies_[g.id[i]].alive = false;
+    }
+  }
+}
+
+void PartsBackend::move(ParticleGroup& g, const ActionCall& call, const StepContext& ctx) {
+  const bool move_velocity = call.flag(0), move_rotation = call.flag(1);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    RigidState s = read(g, i);
+    if (move_velocity) s.position = s.position + s.velocity * ctx.dt;
+    if (move_rotation) s.orientation = integrate(s.orientation, s.angular_velocity, ctx.dt);
+    write(g, i, s);
+    bodies_[g.id[i]].last_velocity = s.velocity;
+  }
+}
+
+void PartsBackend::sync_from(const ParticleGroup& g) {
+  for (std::size_t i = 0; i < g.size(); ++i) bodies_[g.id[i]].state = read(g, i);
+}
+
+double PartsBackend::surface_size(double min_speed) const {
+  double area = 0;
+  for (const Body& b : bodies_)
+    if (b.alive && length(b.state.velocity) > min_speed && !b.shape.cumulative_area.empty())
+      area += b.shape.cumulative_area.back();
+  return area;
+}
+
+bool PartsBackend::surface_generate(double min_speed, Draws& draws, Vec3& out) const {
+  const double total = surface_size(min_speed);
+  if (total <= 0) return false;
+  double target = draws.uniform() * total;
+  const Body* chosen = nullptr;
+  for (const Body& b : bodies_) {
+    if (!b.alive || !(length(b.state.velocity) > min_speed) || b.shape.cumulative_area.empty()) continue;
+    chosen = &b;  // the last qualifying one takes what rounding leaves over
+    const double area = b.shape.cumulative_area.back();
+    if (target < area) break;
+    target -= area;
+  }
+  const Vec3 local = surface_point(chosen->shape, draws.uniform(), draws.uniform(), draws.uniform());
+  out = chosen->state.position + rotate(chosen->state.orientation, local);
+  return true;
+}
+
+bool PartsBackend::surface_contains(double, Vec3) const { return false; }
+
+void PartsBackend::snapshot_into(Track& track) const {
+  if (track.pieces.empty())
+    for (const std::string& n : names_) track.pieces.push_back({n, {}, {}});
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    track.pieces[i].translation.push_back(bodies_[i].state.position);
+    track.pieces[i].rotation.push_back(bodies_[i].state.orientation);
+  }
+}
+
+}  // namespace shardkit::sim::detail

@@ -1,0 +1,52 @@
+// The `pieces` group's rigid bodies: the parts of a PartsScene riding particles.
+// Position (centre of mass) and orientation are kept in double beside the group's
+// float arrays; Bounce and Sink use each part's convex hull; Move integrates the
+// rotation with the angular velocity in rvel (radians per second, world frame).
+#pragma once
+
+#include <vector>
+
+#include "pieces.h"
+#include "pieces_hook.h"
+#include "shardkit/model.h"
+#include "shardkit/track.h"
+
+namespace shardkit::sim::detail {
+
+class PartsBackend final : public PiecesBackend {
+ public:
+  explicit PartsBackend(const PartsScene& scene);
+
+  Status init_group(ParticleGroup& pieces) override;
+  Status validate(const ActionCall& call) const override;
+  void bounce(ParticleGroup& pieces, const ActionCall& call, const StepContext& ctx) override;
+  void sink(ParticleGroup& pieces, const ActionCall& call, const StepContext& ctx,
+            std::vector<std::uint8_t>& dead) override;
+  void move(ParticleGroup& pieces, const ActionCall& call, const StepContext& ctx) override;
+  double surface_size(double min_speed) const override;
+  bool surface_generate(double min_speed, Draws& draws, Vec3& out) const override;
+  bool surface_contains(double min_speed, Vec3 p) const override;
+
+  // Every part's current transform appended as one frame (parts that were sunk stay
+  // where they went).
+  void snapshot_into(Track& track) const;
+  // Called after each step (or before a snapshot) so surface_*() and snapshots read
+  // the group's current state.
+  void sync_from(const ParticleGroup& pieces);
+
+ private:
+  struct Body {
+    RigidShape shape;
+    RigidState state;
+    Vec3 last_velocity;  // after the last Move: what the step's actions have added since
+    bool alive = true;
+  };
+  RigidState read(const ParticleGroup& g, std::size_t i) const;
+  void write(ParticleGroup& g, std::size_t i, const RigidState& s);
+
+  std::vector<std::string> names_;
+  std::vector<Body> bodies_;  // by part index = particle id
+  std::size_t extra_base_ = 0;  // first of the 7 extra arrays: px py pz qx qy qz qw
+};
+
+}  // namespace shardkit::sim::detail

@@ -1,0 +1,194 @@
+// The settings statements: the globals, the `group` line and `source`.
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "check_ranges.h"
+#include "script_parser.h"
+#include "suggest.h"
+
+namespace shardkit::sim::detail {
+namespace {
+
+// The `source` keys, in SourceState's order.
+const std::vector<ParamSpec>& source_params() {
+  static const std::vector<ParamSpec> params = {
+      {"velocity", ParamType::Domain}, {"rot_velocity", ParamType::Domain}, {"up", ParamType::Domain},
+      {"color", ParamType::Vector},    {"alpha", ParamType::Number},        {"size", ParamType::Number},
+      {"age", ParamType::Number},      {"mass", ParamType::Number},
+  };
+  return params;
+}
+
+void set_source(SourceState& state, std::size_t key, const Value& value) {
+  auto domain = [&] { return std::get<std::vector<DomainSpec>>(value).front(); };
+  auto number = [&] { return std::get<double>(value); };
+  switch (key) {
+    case 0: state.velocity = domain(); break;
+    case 1: state.rot_velocity = domain(); break;
+    case 2: state.up = domain(); break;
+    case 3: state.color = std::get<Vec3>(value); break;
+    case 4: state.alpha = number(); break;
+    case 5: state.size = number(); break;
+    case 6: state.age = number(); break;
+    default: state.mass = number(); break;
+  }
+}
+
+SourceState default_source() {
+  SourceState s;
+  s.velocity = DomainSpec{DomainKind::Point, {Vec3{0, 0, 0}}, {}, {}};
+  s.rot_velocity = DomainSpec{DomainKind::Point, {Vec3{0, 0, 0}}, {}, {}};
+  s.up = DomainSpec{DomainKind::Point, {Vec3{0, 1, 0}}, {}, {}};
+  return s;
+}
+
+bool all_digits(std::string_view text) {
+  if (text.empty()) return false;
+  for (char c : text)
+    if (c < '0' || c > '9') return false;
+  return true;
+}
+
+}  // namespace
+
+ScriptParser::Number ScriptParser::single_number(std::string_view keyword, const Token& key,
+                                                 const std::vector<Arg>& args, std::size_t count, std::size_t index) {
+  std::string what = std::string(keyword) + (count == 1 ? " takes one number" : " takes two numbers");
+  if (args.size() <= index) fail_at(key.offset, what);
+  const Arg& arg = args[index];
+  if (arg.named()) fail_at(arg.name_offset, what + ", written without a name");
+  bool infinite = arg.value.kind == ItemKind::Word && (arg.value.word == "inf" || arg.value.word == "infinity");
+  if (arg.value.kind != ItemKind::Number && !infinite)
+    fail_at(arg.value.begin, std::string(keyword) + " expects a number, got " + binder().describe(arg.value));
+  if (args.size() > count) {
+    const Arg& extra = args[count];
+    fail_at(extra.named() ? extra.name_offset : extra.value.begin, what);
+  }
+  return {infinite ? HUGE_VAL : arg.value.number, &arg.value};
+}
+
+std::uint64_t ScriptParser::whole_number(std::string_view what, const Item& item, std::uint64_t low,
+                                         std::uint64_t high) {
+  std::string_view text = lines_[line_].substr(item.begin, item.end - item.begin);
+  std::uint64_t value = 0;
+  bool ok = item.kind == ItemKind::Number && all_digits(text);
+  if (ok) {
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    ok = ec == std::errc() && end == text.data() + text.size() && value >= low && value <= high;
+  }
+  if (!ok)
+    fail_at(item.begin, std::string(what) + " must be a whole number from " + std::to_string(low) + " to " +
+                            std::to_string(high) + ", got " + shortened(text));
+  return value;
+}
+
+void ScriptParser::global(Global which, const std::vector<Token>& tokens) {
+  const Token& key = tokens[0];
+  std::string name(key.text);
+  if (open_group_) fail_at(key.offset, "'" + name + "' is a script setting; put it outside groups");
+  if (globals_[which])
+    fail_at(key.offset, name + " is already set on line " + std::to_string(globals_[which]->line + 1));
+  Global other = which == kFrames ? kDuration : kFrames;
+  if ((which == kFrames || which == kDuration) && globals_[other])
+    fail_at(key.offset, "frames and duration are both set (the other on line " +
+                            std::to_string(globals_[other]->line + 1) + "); keep one");
+  std::vector<Arg> args = parse_arguments(tokens, 1);
+  Number number = single_number(name, key, args, 1, 0);
+  const Item& item = *number.item;
+  globals_[which] = Place{line_, item.begin};
+  double x = number.value;
+  switch (which) {
+    case kFps:
+    case kDuration:
+      if (!(x > 0) || std::isinf(x)) fail_at(item.begin, name + " must be finite and > 0, got " + number_text(x));
+      (which == kFps ? script_.fps : duration_) = x;
+      break;
+    case kFrames: script_.frames = static_cast<int>(whole_number(name, item, 1, kMaxFrames)); break;
+    case kSubsteps: script_.substeps = static_cast<int>(whole_number(name, item, 1, kMaxSubsteps)); break;
+    default: script_.seed = whole_number(name, item, 0, UINT64_MAX); break;
+  }
+}
+
+void ScriptParser::frames_from_duration() {
+  // Rounded to the nearest frame, halves up, so 3 s at 30 fps is 90 frames however
+  // 3.0 * 30 rounds.
+  double frames = std::floor(duration_ * script_.fps + 0.5);
+  const Place& at = *globals_[kDuration];
+  std::string what = "duration " + number_text(duration_) + " at " + number_text(script_.fps) + " fps gives ";
+  if (frames < 1) throw ScriptError{at.line, at.offset, what + "0 frames; at least 1 is needed"};
+  if (frames > kMaxFrames)
+    throw ScriptError{at.line, at.offset, what + "more than " + std::to_string(kMaxFrames) + " frames"};
+  script_.frames = static_cast<int>(frames);
+}
+
+void ScriptParser::open_group(const std::vector<Token>& tokens) {
+  const Token& key = tokens[0];
+  if (open_group_)
+    fail_at(key.offset, "groups do not nest; close group '" + group().name + "' of line " +
+                            std::to_string(open_group_->line + 1) + " with 'end' first");
+  std::vector<Arg> args = parse_arguments(tokens, 1);
+  if (args.empty() || args[0].named())
+    fail_at(args.empty() ? key.offset : args[0].name_offset, "group needs a name, e.g. 'group smoke capacity=1000'");
+  const Item& name = args[0].value;
+  if (name.kind != ItemKind::Word)
+    fail_at(name.begin, "a group name is a word ([A-Za-z_][A-Za-z0-9_]*), got " + binder().describe(name));
+  auto [seen, fresh] = group_lines_.emplace(std::string(name.word), static_cast<int>(line_ + 1));
+  if (!fresh)
+    fail_at(name.begin, "group '" + seen->first + "' is already defined on line " + std::to_string(seen->second));
+  GroupSpec g;
+  g.name = std::string(name.word);
+  g.pieces = g.name == "pieces";
+  g.capacity = g.pieces ? 0 : kDefaultCapacity;
+  g.source = default_source();
+  g.at = location(key.offset);
+  bool capacity_set = false;
+  for (std::size_t i = 1; i < args.size(); ++i) group_setting(g, args[i], capacity_set);
+  script_.groups.push_back(std::move(g));
+  open_group_ = Place{line_, key.offset};
+  source_lines_.fill(0);
+}
+
+void ScriptParser::group_setting(GroupSpec& g, const Arg& arg, bool& capacity_set) {
+  if (!arg.named())
+    fail_at(arg.value.begin, "group: only capacity=N may follow the name, got " + binder().describe(arg.value));
+  if (arg.name != "capacity")
+    fail_at(arg.name_offset, "group: unknown setting " + quoted(arg.name) + did_you_mean(arg.name, {"capacity"}));
+  if (g.pieces)
+    fail_at(arg.name_offset, "group pieces takes no capacity: it holds one particle per part");
+  if (capacity_set) fail_at(arg.name_offset, "group: capacity is given twice");
+  capacity_set = true;
+  g.capacity = static_cast<std::size_t>(whole_number("capacity", arg.value, 1, kMaxCapacity));
+}
+
+void ScriptParser::source(const std::vector<Token>& tokens) {
+  const Token& key = tokens[0];
+  if (!open_group_) fail_at(key.offset, "'source' goes inside a group");
+  if (open_block_) fail_at(key.offset, "'source' sets the whole group; put it outside the timed block");
+  if (group().pieces)
+    fail_at(key.offset, "source is not allowed in group pieces: pieces start from their parts");
+  std::vector<Arg> args = parse_arguments(tokens, 1);
+  if (args.empty()) fail_at(key.offset, "source needs settings, e.g. 'source velocity=(0, 1, 0) size=0.1'");
+  const std::vector<ParamSpec>& params = source_params();
+  std::vector<std::string_view> names;
+  for (const ParamSpec& p : params) names.push_back(p.name);
+  Binder b = binder();
+  for (const Arg& arg : args) {
+    if (!arg.named())
+      fail_at(arg.value.begin, "source takes name=value settings only (velocity, rot_velocity, up, color, alpha, "
+                               "size, age, mass)");
+    std::size_t k = 0;
+    while (k < params.size() && arg.name != params[k].name) ++k;
+    if (k == params.size())
+      fail_at(arg.name_offset, "source: unknown setting " + quoted(arg.name) + did_you_mean(arg.name, names));
+    if (source_lines_[k])
+      fail_at(arg.name_offset, "source: " + std::string(params[k].name) + " is already set on line " +
+                                   std::to_string(source_lines_[k]));
+    source_lines_[k] = line_ + 1;
+    Value value = b.convert("source", params[k], arg.value, true, false, true);
+    check_source_setting(params[k], value, arg.value.begin);
+    set_source(group().source, k, value);
+  }
+}
+
+}  // namespace shardkit::sim::detail
