@@ -7,3 +7,7 @@ add_executable(fracture fracture/main.cpp fracture/settings.cpp fracture/report.
 target_include_directories(fracture PRIVATE fracture)
 target_link_libraries(fracture PRIVATE shardkit_fracture shardkit_formats shardkit_cli_common
                                        nlohmann_json::nlohmann_json)
+
+add_executable(simulate simulate/main.cpp simulate/settings.cpp)
+target_include_directories(simulate PRIVATE simulate)
+target_link_libraries(simulate PRIVATE shardkit_sim shardkit_formats shardkit_cli_common)

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# The default demo: break the bundled ring with three planes and say what came out.
+# The default demo: break the bundled ring with three planes, throw the parts with a
+# blast that trails smoke, and say what came out.
 # Usage: examples/demo.sh [BUILD_DIR]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-build}"
 fracture="$build/cli/fracture"
+simulate="$build/cli/simulate"
 out="out/demo"
 mkdir -p "$out"
 
@@ -23,3 +25,16 @@ console.log(`  volume: input ${r.input_volume.toFixed(6)}, parts ${r.part_volume
 for (const p of r.parts)
   console.log(`  ${p.name}: volume ${p.volume.toFixed(5)}, mass ${p.mass.toFixed(5)}, ${p.triangles} triangles, ${p.cap_count} caps, closed ${p.closed}`);
 ' "$out/ring_report.json" "$out/ring_parts.glb"
+
+"$simulate" "$out/ring_parts.glb" "$here/scripts/smoke_trails.txt" -o "$out/ring_blast.glb" \
+  --track "$out/ring_blast_track.csv" --particle-track "$out/ring_smoke.csv" --key-tolerance 1e-5
+node -e '
+const fs = require("fs");
+const rows = fs.readFileSync(process.argv[1], "utf8").trim().split("\n").slice(1);
+const frames = new Set(rows.map((r) => r.split(",")[0])).size;
+const smoke = fs.readFileSync(process.argv[2], "utf8").trim().split("\n").length - 1;
+console.log(`simulate: ${process.argv[3]}: ${frames} frames of ${rows.length / frames} parts thrown by a blast, with smoke`);
+console.log(`  baked animation: ${process.argv[4]} (animation "simulate", smoke in the SHARDKIT_particles extension)`);
+console.log(`  part track: ${process.argv[1]}`);
+console.log(`  smoke track: ${process.argv[2]} (${smoke} particle rows)`);
+' "$out/ring_blast_track.csv" "$out/ring_smoke.csv" "$here/scripts/smoke_trails.txt" "$out/ring_blast.glb"

@@ -35,8 +35,10 @@ if(TARGET pipeline_tests)
   # Pipeline tests run the real command line.
   target_compile_definitions(pipeline_tests PRIVATE
     SHARDKIT_FRACTURE_EXE="$<TARGET_FILE:fracture>"
+    SHARDKIT_SIMULATE_EXE="$<TARGET_FILE:simulate>"
+    SHARDKIT_BLENDER_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_check.py"
     SHARDKIT_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
-  add_dependencies(pipeline_tests fracture)
+  add_dependencies(pipeline_tests fracture simulate)
 endif()
 
 # Benchmarks: built by `make bench`, never timed in tests.

@@ -126,9 +126,19 @@ std::vector<std::uint32_t> translation_keys(const std::vector<Vec3>& t, double t
   });
 }
 
+// Componentwise interpolation, then normalised: what players that do not slerp
+// (Blender's importer keys quaternion components as linear F-curves) show.
+Quat nlerp(const Quat& a, Quat b, double s) {
+  if (dot(a, b) < 0) b = scale(b, -1);
+  const Quat r = add(scale(a, 1 - s), scale(b, s));
+  return scale(r, 1 / norm(r));
+}
+
+// A key may go only if both slerp (the glTF rule) and nlerp give it back within the
+// tolerance, so the animation looks the same in every player.
 std::vector<std::uint32_t> rotation_keys(const std::vector<Quat>& q, double tolerance) {
   return reduce_keys(q.size(), tolerance, [&](std::size_t a, std::size_t b, std::size_t i, double s) {
-    return rotation_angle(slerp(q[a], q[b], s), q[i]);
+    return std::max(rotation_angle(slerp(q[a], q[b], s), q[i]), rotation_angle(nlerp(q[a], q[b], s), q[i]));
   });
 }
 

@@ -89,6 +89,39 @@ void apply_impulse(const RigidShape& shape, const Mat3& inv_inertia, RigidState&
   s.angular_velocity = s.angular_velocity + multiply(inv_inertia, cross(r, impulse));
 }
 
+// Is q inside the convex polygon the points span in the plane with this normal?
+// Points are sorted by angle about their mean; q must be left of every edge.
+bool inside_support(std::vector<Vec3> points, Vec3 q, Vec3 normal) {
+  Vec3 mean{};
+  for (const Vec3& p : points) mean = mean + p / static_cast<double>(points.size());
+  Vec3 a = shardkit::normalized(cross(normal, std::fabs(normal.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+  Vec3 b = cross(normal, a);
+  std::sort(points.begin(), points.end(), [&](const Vec3& p, const Vec3& r) {
+    return std::atan2(dot(p - mean, b), dot(p - mean, a)) < std::atan2(dot(r - mean, b), dot(r - mean, a));
+  });
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3& p = points[i];
+    const Vec3& r = points[(i + 1) % points.size()];
+    if (dot(cross(r - p, q - p), normal) < 0) return false;
+  }
+  return true;
+}
+
+// A piece lying on a face (three or more contacts around the point under its centre
+// of mass) whose contact points all move slower than resting_speed is at rest: it
+// stops, rather than creeping on the residue of the contact impulses. One on an edge
+// or a corner, or overhanging its support, keeps moving so it can tip over.
+void settle_if_resting(const RigidShape& shape, RigidState& s, const std::vector<Vec3>& contacts, Vec3 normal,
+                       double resting_speed) {
+  if (contacts.size() < 3) return;
+  for (const Vec3& offset : contacts)
+    if (length(s.velocity + cross(s.angular_velocity, offset)) > resting_speed) return;
+  if (length(s.angular_velocity) * shape.radius > resting_speed) return;
+  if (!inside_support(contacts, {0, 0, 0}, normal)) return;
+  s.velocity = {};
+  s.angular_velocity = {};
+}
+
 }  // namespace
 
 bool bounce_on_plane(const RigidShape& shape, RigidState& s, Vec3 point, Vec3 normal, double friction,
@@ -125,6 +158,7 @@ bool bounce_on_plane(const RigidShape& shape, RigidState& s, Vec3 point, Vec3 no
       apply_impulse(shape, inv_inertia, s, offset, t * -jt);
     }
   }
+  settle_if_resting(shape, s, contacts, normal, resting_speed);
   // No hull vertex may end the step below the plane: predict where Move will put the
   // piece (the same integration it uses) and lift it by what is missing.
   RigidState moved = s;

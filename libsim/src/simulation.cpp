@@ -10,7 +10,7 @@ namespace {
 
 // Particles per fused chunk: the chunk's position and velocity (24 bytes a
 // particle) stay in L1/L2 while every action of the run passes over it.
-constexpr std::size_t kChunk = 1024;
+constexpr std::size_t kChunk = 2048;
 
 struct BlockState {
   double start = 0, end = 0;

@@ -198,10 +198,12 @@ TEST(WriteAnimation, ToleranceDropsKeysThatInterpolationReproduces) {
   EXPECT_EQ(key_times(g, 1, "rotation"), ends);
   EXPECT_EQ(sampler_of(g, 1, "translation")["input"], sampler_of(g, 1, "rotation")["input"]);
   EXPECT_EQ(key_values(g, 1, "rotation"), (std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1}));
-  // Constant velocity and constant spin: LINEAR (slerp for rotation) is exact.
+  // Constant velocity: LINEAR is exact. Constant spin: slerp would be exact too, but
+  // a player that interpolates quaternion components (Blender) is not, so some keys stay.
   EXPECT_EQ(key_times(g, 2, "translation"), ends);
-  EXPECT_EQ(key_times(g, 2, "rotation"), ends);
-  EXPECT_EQ(sampler_of(g, 1, "translation")["input"], sampler_of(g, 2, "rotation")["input"]);
+  EXPECT_GT(key_times(g, 2, "rotation").size(), 2u);
+  EXPECT_LT(key_times(g, 2, "rotation").size(), 11u);
+  EXPECT_EQ(sampler_of(g, 1, "translation")["input"], sampler_of(g, 2, "translation")["input"]);
   // A parabola and an accelerating spin keep every frame at this tolerance.
   EXPECT_EQ(key_times(g, 3, "translation").size(), 11u);
   EXPECT_EQ(key_times(g, 3, "rotation").size(), 11u);

@@ -43,12 +43,12 @@ std::vector<std::string> list_dir(const std::string& dir) {
   return names;
 }
 
-CliRun run_fracture(const std::vector<std::string>& args, const std::string& stdin_file) {
+CliRun run_tool(const std::string& exe, const std::vector<std::string>& args, const std::string& stdin_file) {
   static int counter = 0;
   const std::string dir = std::filesystem::path(SHARDKIT_TEST_OUTPUT_DIR).string();
   std::filesystem::create_directories(dir);
   const std::string base = dir + "/cli_run_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  std::string command = quote(SHARDKIT_FRACTURE_EXE);
+  std::string command = quote(exe);
   for (const std::string& a : args) command += " " + quote(a);
   if (!stdin_file.empty()) command += " < " + quote(stdin_file);
   else command += " < /dev/null";

@@ -1,4 +1,4 @@
-// Runs the real `fracture` executable and captures what a user would see.
+// Runs the real command-line tools and captures what a user would see.
 #pragma once
 
 #include <string>
@@ -14,7 +14,13 @@ struct CliRun {
 
 // Arguments are passed through a shell with single-quote escaping; stdin_file, when
 // given, is redirected to standard input.
-CliRun run_fracture(const std::vector<std::string>& args, const std::string& stdin_file = "");
+CliRun run_tool(const std::string& exe, const std::vector<std::string>& args, const std::string& stdin_file = "");
+inline CliRun run_fracture(const std::vector<std::string>& args, const std::string& stdin_file = "") {
+  return run_tool(SHARDKIT_FRACTURE_EXE, args, stdin_file);
+}
+inline CliRun run_simulate(const std::vector<std::string>& args, const std::string& stdin_file = "") {
+  return run_tool(SHARDKIT_SIMULATE_EXE, args, stdin_file);
+}
 
 std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& text);

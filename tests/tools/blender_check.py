@@ -34,8 +34,8 @@ def main():
     c = mathutils.Matrix(((1, 0, 0, 0), (0, 0, -1, 0), (0, 1, 0, 0), (0, 0, 0, 1)))
     compared = mismatches = 0
     for frame in frames:
-        # The importer starts the animation at Blender frame 1 when frame 0 is at t = 0.
-        bpy.context.scene.frame_set(frame + int(bpy.context.scene.frame_start))
+        # The importer keys time t at Blender frame t * fps (measured: t = 0 is frame 0).
+        bpy.context.scene.frame_set(frame)
         for (f, node), row in sorted(expected.items()):
             if f != frame or node not in bpy.data.objects:
                 continue
