@@ -1,0 +1,96 @@
+// Parts through simulate(): rigid pieces against a floor, as a script runs them.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "rigid_body.h"
+#include "shardkit/sim/simulate.h"
+
+namespace shardkit::sim {
+namespace {
+
+// A box part of half-extents (a, b, c) centred at `at`, mass m, as fracture writes it.
+Part box_part(const std::string& name, Vec3 at, double a, double b, double c, double m) {
+  Part p;
+  p.name = name;
+  p.centre_of_mass = at;
+  p.mass = m;
+  p.volume = 8 * a * b * c;
+  p.inertia = {m * (b * b + c * c) / 3, 0, 0, 0, m * (a * a + c * c) / 3, 0, 0, 0, m * (a * a + b * b) / 3};
+  for (int i = 0; i < 8; ++i) p.mesh.positions.push_back({i & 1 ? a : -a, i & 2 ? b : -b, i & 4 ? c : -c});
+  p.mesh.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                      {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  p.mesh.triangle_material.assign(12, 0);
+  p.closed = true;
+  return p;
+}
+
+Track run(const std::string& text, const PartsScene& parts) {
+  Result<Script> script = parse_script(text, "test.txt");
+  EXPECT_TRUE(script.ok()) << (script.ok() ? "" : script.error().message);
+  Result<Track> track = simulate(*script, &parts, {});
+  EXPECT_TRUE(track.ok()) << (track.ok() ? "" : track.error().message);
+  return track.ok() ? *track : Track{};
+}
+
+// The lowest corner of box piece `i` at frame f, above the plane y = 0.
+double lowest_corner(const Track& t, const Part& part, std::size_t i, int f) {
+  double lowest = 1e9;
+  for (const Vec3& h : part.mesh.positions)
+    lowest = std::min(lowest, (t.pieces[i].translation[f] + detail::rotate(t.pieces[i].rotation[f], h)).y);
+  return lowest;
+}
+
+const char* kFloorScript = R"(fps 30
+duration 4
+substeps 8
+group pieces
+  Gravity (0, -9.81, 0)
+  Bounce friction=0.5 resilience=0.4 fric_min_vel=0.05 domain=Plane((0, 0, 0), (0, 1, 0))
+  Move
+end
+)";
+
+TEST(PiecesSimulate, ADroppedPieceStaysAboveTheFloorAndComesToRest) {
+  PartsScene parts;
+  parts.parts.push_back(box_part("part_000", {0, 1.5, 0}, 0.5, 0.2, 0.4, 3));
+  Track t = run(kFloorScript, parts);
+  ASSERT_EQ(t.frames, 120);
+  ASSERT_EQ(t.pieces.size(), 1u);
+  for (int f = 0; f < t.frames; ++f) EXPECT_GE(lowest_corner(t, parts.parts[0], 0, f), -1e-9) << "frame " << f;
+  // Free fall first: y = 1.5 - g t^2 / 2 until it lands (about 0.5 s).
+  EXPECT_NEAR(t.pieces[0].translation[6].y, 1.5 - 0.5 * 9.81 * 0.2 * 0.2, 5e-3);
+  // At rest on its large face at the end, and no longer moving.
+  EXPECT_NEAR(t.pieces[0].translation[119].y, 0.2, 1e-3);
+  EXPECT_EQ(t.pieces[0].translation[119], t.pieces[0].translation[110]);
+}
+
+TEST(PiecesSimulate, ATiltedPieceTipsOverAndSpins) {
+  PartsScene parts;
+  parts.parts.push_back(box_part("part_000", {0, 1, 0}, 0.1, 0.6, 0.3, 1));  // tall and thin
+  const std::string script = std::string(kFloorScript).replace(std::string(kFloorScript).find("group pieces\n"), 13,
+                                                               "group pieces\n  at 0\n    RandomRotVelocity Point((0, 0, 2))\n  end\n");
+  Track t = run(script, parts);
+  ASSERT_EQ(t.frames, 120);
+  for (int f = 0; f < t.frames; ++f) EXPECT_GE(lowest_corner(t, parts.parts[0], 0, f), -1e-9) << "frame " << f;
+  // It ends lying down: its centre is lower than standing (0.6).
+  EXPECT_LT(t.pieces[0].translation[119].y, 0.35);
+  const Quat q = t.pieces[0].rotation[119];
+  EXPECT_GT(std::abs(2 * std::acos(std::min(1.0, std::abs(q.w)))), 0.5);  // it turned
+}
+
+TEST(PiecesSimulate, SunkPiecesKeepTheirLastTransform) {
+  PartsScene parts;
+  parts.parts.push_back(box_part("part_000", {0, 1, 0}, 0.1, 0.1, 0.1, 1));
+  Track t = run("fps 10\nframes 20\ngroup pieces\n  Gravity (0, -9.81, 0)\n"
+                "  Sink true Plane((0, 0, 0), (0, -1, 0))\n  Move\nend\n",
+                parts);
+  ASSERT_EQ(t.frames, 20);
+  // Falls through y = 0; once wholly below, it stays where it was removed.
+  EXPECT_LT(t.pieces[0].translation[19].y, 0);
+  EXPECT_GT(t.pieces[0].translation[19].y, -0.1 - 0.6);  // within a step (about 0.5) of its top crossing 0
+  EXPECT_EQ(t.pieces[0].translation[19], t.pieces[0].translation[15]);
+}
+
+}  // namespace
+}  // namespace shardkit::sim
