@@ -45,6 +45,15 @@ class ArgumentCursor {
   bool next();                         // false at the end
   const std::string& option() const { return option_; }
   Result<std::string> value();         // the option's value (inline or the next argument)
+  // Reads the value and hands it to parse_and_store (a Status(const std::string&)).
+  template <class F>
+  Status take(F&& parse_and_store) {
+    Result<std::string> v = value();
+    return v ? parse_and_store(*v) : Status(v.error());
+  }
+  Status take_text(std::string& target) {
+    return take([&](const std::string& v) { return store(Result<std::string>(v), target); });
+  }
 
  private:
   const std::vector<std::string>& args_;

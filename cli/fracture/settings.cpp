@@ -59,20 +59,14 @@ Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& a
   while (cursor.next()) {
     const std::string& arg = cursor.option();
     Status status;
-    auto take = [&](auto&& apply) {
-      Result<std::string> v = cursor.value();
-      status = v ? apply(*v) : Status(v.error());
-    };
-    auto text = [](std::string& target) {
-      return [&target](const std::string& v) { return store(Result<std::string>(v), target); };
-    };
+    auto take = [&](auto&& parse_and_store) { status = cursor.take(parse_and_store); };
     if (arg == "-h" || arg == "--help") cmd.show_help = true;
     else if (arg == "--version") cmd.show_version = true;
     else if (arg == "-q" || arg == "--quiet") cmd.verbosity = Verbosity::Quiet;
     else if (arg == "-v" || arg == "--verbose") cmd.verbosity = Verbosity::Verbose;
-    else if (arg == "-o" || arg == "--output") take(text(cmd.output));
-    else if (arg == "--report") take(text(cmd.report));
-    else if (arg == "--format") take(text(cmd.input_format));
+    else if (arg == "-o" || arg == "--output") status = cursor.take_text(cmd.output);
+    else if (arg == "--report") status = cursor.take_text(cmd.report);
+    else if (arg == "--format") status = cursor.take_text(cmd.input_format);
     else if (arg == "--interior-material")
       take([&](const std::string& v) { return store(parse_name(v, arg), cmd.fracture.interior_material_name); });
     else if (arg == "--plane")

@@ -46,20 +46,14 @@ Result<SimulateCommand> parse_simulate_command(const std::vector<std::string>& a
   while (cursor.next()) {
     const std::string& arg = cursor.option();
     Status status;
-    auto take = [&](auto&& apply) {
-      Result<std::string> v = cursor.value();
-      status = v ? apply(*v) : Status(v.error());
-    };
-    auto text = [](std::string& target) {
-      return [&target](const std::string& v) { return store(Result<std::string>(v), target); };
-    };
+    auto take = [&](auto&& parse_and_store) { status = cursor.take(parse_and_store); };
     if (arg == "-h" || arg == "--help") cmd.show_help = true;
     else if (arg == "--version") cmd.show_version = true;
     else if (arg == "-q" || arg == "--quiet") cmd.quiet = true;
     else if (arg == "-v" || arg == "--verbose") cmd.verbose = true;
-    else if (arg == "-o" || arg == "--output") take(text(cmd.output));
-    else if (arg == "--track") take(text(cmd.track));
-    else if (arg == "--particle-track") take(text(cmd.particle_track));
+    else if (arg == "-o" || arg == "--output") status = cursor.take_text(cmd.output);
+    else if (arg == "--track") status = cursor.take_text(cmd.track);
+    else if (arg == "--particle-track") status = cursor.take_text(cmd.particle_track);
     else if (arg == "--key-tolerance")
       take([&](const std::string& v) { return store(parse_non_negative(v, arg), cmd.key_tolerance); });
     else if (arg == "--threads")

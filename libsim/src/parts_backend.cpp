@@ -134,7 +134,12 @@ void PartsBackend::move(ParticleGroup& g, const ActionCall& call, const StepCont
 }
 
 void PartsBackend::sync_from(const ParticleGroup& g) {
-  for (std::size_t i = 0; i < g.size(); ++i) bodies_[g.id[i]].state = read(g, i);
+  // Pieces that any action removed (Sink, KillOld) stop emitting and stay put.
+  for (Body& b : bodies_) b.alive = false;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    bodies_[g.id[i]].state = read(g, i);
+    bodies_[g.id[i]].alive = true;
+  }
 }
 
 double PartsBackend::surface_size(double min_speed) const {

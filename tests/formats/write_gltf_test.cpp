@@ -24,6 +24,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf_validator.h"
+#include "parts_fixture.h"
 #include "shardkit/io/write_gltf.h"
 #include "shardkit/model.h"
 
@@ -33,13 +34,8 @@ namespace {
 using test::PassesGltfValidator;
 using test::test_output_dir;
 
-// A 1x1 RGB PNG (valid CRCs and zlib stream).
-const std::vector<std::uint8_t> kPng1x1 = {
-    0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
-    0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00,
-    0x00, 0x90, 0x77, 0x53, 0xde, 0x00, 0x00, 0x00, 0x0c, 0x49, 0x44, 0x41, 0x54, 0x78,
-    0x9c, 0x63, 0x38, 0xd0, 0xe0, 0x00, 0x00, 0x03, 0x84, 0x01, 0x81, 0x66, 0x5e, 0xe1,
-    0x61, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+using test::parts::kPng1x1;
+using test::parts::make_part;
 
 constexpr std::uint32_t kStone = 0, kPaint = 1, kInterior = 2;
 
@@ -83,23 +79,6 @@ Mesh tetrahedron() {
   }
   m.corner_normals[4] = {0, 0, 0};
   return m;
-}
-
-Part make_part(std::string name, Mesh mesh, Vec3 com) {
-  Part p;
-  p.name = std::move(name);
-  p.centre_of_mass = com;
-  p.mesh = std::move(mesh);
-  p.volume = 1.0 / 3.0;
-  p.area = 6.000000000000001;
-  p.mass = 0.1 + 0.2;
-  p.inertia = {1.0 / 6.0, -0.0, 1e-300, 0, 1.0 / 7.0, 5e-324, 1e300, 2.5, 1.0 / 9.0};
-  p.bbox_min = com - Vec3{0.5, 0.5, 0.5};
-  p.bbox_max = com + Vec3{0.5, 0.5, 0.5};
-  p.planes = {{0, 0, 1, -0.1}, {std::sqrt(0.5), std::sqrt(0.5), 0, 1.0 / 3.0}};
-  p.closed = true;
-  p.cap_count = 1;
-  return p;
 }
 
 PartsScene make_scene() {
