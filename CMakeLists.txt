@@ -23,6 +23,7 @@ find_package(TinyGLTF CONFIG REQUIRED)  # only for its header; we compile our ow
 find_package(draco CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenEXR 3.1 CONFIG REQUIRED)  # render's EXR frames (formats/src/exr.cpp)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 configure_file(formats/include/shardkit/build_info.h.in

@@ -6,7 +6,7 @@ CMAKE_FLAGS ?=
 # The one list of Debian packages the project needs to build, test and run its demo.
 DEBIAN_PACKAGES := build-essential cmake ninja-build pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
-  libdraco-dev libtinyobjloader-dev libgtest-dev libgmock-dev \
+  libdraco-dev libtinyobjloader-dev libopenexr-dev libgtest-dev libgmock-dev \
   blender python3-numpy
 # Node runs the glTF-Validator. Debian's nodejs and npm are installed only when no
 # node/npm is on the PATH (a machine may have its own Node, which Debian's npm would

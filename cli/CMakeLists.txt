@@ -11,3 +11,10 @@ target_link_libraries(fracture PRIVATE shardkit_fracture shardkit_formats shardk
 add_executable(simulate simulate/main.cpp simulate/settings.cpp)
 target_include_directories(simulate PRIVATE simulate)
 target_link_libraries(simulate PRIVATE shardkit_sim shardkit_formats shardkit_cli_common)
+
+# render's command line; one thread per --jobs job.
+find_package(Threads REQUIRED)
+add_executable(render render/main.cpp render/settings.cpp render/frame_pattern.cpp render/render_jobs.cpp
+                      render/compare.cpp)
+target_include_directories(render PRIVATE render)
+target_link_libraries(render PRIVATE shardkit_render_core shardkit_formats shardkit_cli_common Threads::Threads)

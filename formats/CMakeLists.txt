@@ -29,9 +29,15 @@ add_library(shardkit_formats STATIC
   src/write_animation.cpp
   src/write_track.cpp
   src/track_check.cpp
+  src/read_render_input.cpp
+  src/exr.cpp
+  src/image_compare.cpp
+  src/png_preview.cpp
+  src/decode_image.cpp
   src/tinygltf_impl.cpp)
 target_include_directories(shardkit_formats PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_formats
   PUBLIC shardkit_model
   PRIVATE draco::draco PkgConfig::STB nlohmann_json::nlohmann_json
-          tinyobjloader::tinyobjloader_double)
+          tinyobjloader::tinyobjloader_double
+          OpenEXR::OpenEXR)

@@ -36,9 +36,11 @@ if(TARGET pipeline_tests)
   target_compile_definitions(pipeline_tests PRIVATE
     SHARDKIT_FRACTURE_EXE="$<TARGET_FILE:fracture>"
     SHARDKIT_SIMULATE_EXE="$<TARGET_FILE:simulate>"
+    SHARDKIT_RENDER_EXE="$<TARGET_FILE:render>"
+    SHARDKIT_GOLDENS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
     SHARDKIT_BLENDER_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_check.py"
     SHARDKIT_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
-  add_dependencies(pipeline_tests fracture simulate)
+  add_dependencies(pipeline_tests fracture simulate render)
 endif()
 
 # Benchmarks: built by `make bench`, never timed in tests.

@@ -33,6 +33,8 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 
 int run(const cli::FractureCommand& cmd) {
+  for (const std::string* out : {&cmd.output, &cmd.report})
+    if (Status s = io::check_output_path(*out); !s) return fail(s.error());
   auto start = std::chrono::steady_clock::now();
   Result<std::vector<std::uint8_t>> bytes = io::read_file_bytes(cmd.input);
   if (!bytes) return fail(bytes.error());

@@ -7,6 +7,7 @@
 #include "progress_bar.h"
 #include "settings.h"
 #include "shardkit/build_info.h"
+#include "shardkit/io/atomic_file.h"
 #include "shardkit/io/read_model.h"
 #include "shardkit/io/read_parts.h"
 #include "shardkit/io/write_animation.h"
@@ -29,6 +30,8 @@ std::string stem(const std::string& path) {
 }
 
 int run(const cli::SimulateCommand& cmd) {
+  for (const std::string* out : {&cmd.output, &cmd.track, &cmd.particle_track})
+    if (Status s = io::check_output_path(*out); !s) return fail(s.error());
   Result<std::vector<std::uint8_t>> script_bytes = io::read_file_bytes(cmd.script);
   if (!script_bytes) return fail(script_bytes.error());
   const std::string script_name = cmd.script == "-" ? "<stdin>" : cmd.script;

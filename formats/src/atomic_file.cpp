@@ -28,6 +28,18 @@ Status write_all(int fd, const std::uint8_t* data, std::size_t size, const std::
 
 }  // namespace
 
+Status check_output_path(const std::string& path) {
+  if (path.empty() || path == "-") return {};
+  namespace fs = std::filesystem;
+  fs::path target(path);
+  fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return input_error(path + ": cannot write: directory " + dir.string() + " does not exist");
+  if (fs::is_directory(target, ec)) return input_error(path + ": cannot write: it is a directory");
+  return {};
+}
+
 Status write_file_atomically(const std::string& path, std::string_view text) {
   std::vector<std::uint8_t> bytes(text.begin(), text.end());
   return write_file_atomically(path, bytes);

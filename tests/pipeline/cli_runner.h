@@ -21,6 +21,9 @@ inline CliRun run_fracture(const std::vector<std::string>& args, const std::stri
 inline CliRun run_simulate(const std::vector<std::string>& args, const std::string& stdin_file = "") {
   return run_tool(SHARDKIT_SIMULATE_EXE, args, stdin_file);
 }
+inline CliRun run_render(const std::vector<std::string>& args, const std::string& stdin_file = "") {
+  return run_tool(SHARDKIT_RENDER_EXE, args, stdin_file);
+}
 
 std::string read_text(const std::string& path);
 void write_text(const std::string& path, const std::string& text);

@@ -165,6 +165,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "fracture: {IN}: vertex 1 has a non-finite coordinate (NaN or Inf)"},
         BadInput{"MissingDirectory", {"{IN}", "-o", "{IN}.d/sub/out.glb"}, kCubeObj, "",
                  "fracture: {IN}.d/sub/out.glb: cannot write: directory {IN}.d/sub does not exist"},
+        BadInput{"BadReportDirectory", {"{IN}", "-o", "{OUT}", "--report", "{IN}.d/r.json"}, kCubeObj, "",
+                 "fracture: {IN}.d/r.json: cannot write: directory {IN}.d does not exist"},
         BadInput{"NegativeDensity", {"{IN}", "-o", "{OUT}", "--density", "-1"}, kCubeObj, "",
                  "fracture: --density: must be greater than 0, got -1"}),
     [](const auto& info) { return info.param.name; });

@@ -94,6 +94,16 @@ TEST(SimulateCli, ScriptErrorsPointAtTheLineAndLeaveNoOutput) {
   EXPECT_FALSE(file_exists(dir + "/out.glb"));
 }
 
+TEST(SimulateCli, ABadTrackPathLeavesNoGlbBehind) {
+  const std::string dir = test_output_dir("SimulateCli.BadTrack");
+  CliRun run = run_simulate({ring_parts(), kExamples + "/scripts/falling_pile.txt", "-o", dir + "/out.glb", "--track",
+                             dir + "/missing/track.csv"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "simulate: " + dir + "/missing/track.csv: cannot write: directory " + dir +
+                         "/missing does not exist\n");
+  EXPECT_FALSE(file_exists(dir + "/out.glb"));
+}
+
 TEST(SimulateCli, PiecesGroupNeedsParts) {
   const std::string dir = test_output_dir("SimulateCli.NoParts");
   CliRun run = run_simulate({kExamples + "/scripts/falling_pile.txt", "-o", dir + "/out.glb"});

@@ -1,0 +1,47 @@
+// Cameras and the matrices render needs, in double precision: look-at, perspective,
+// and auto-framing of a whole animation (one camera for every frame).
+#pragma once
+
+#include "shardkit/render_input.h"
+#include "shardkit/vec.h"
+
+namespace shardkit::render {
+
+struct Camera {
+  Vec3 eye{0, 0, 5}, target{0, 0, 0}, up{0, 1, 0};
+  double yfov = 0.8;                 // radians, vertical
+  double znear = 0.01, zfar = 1000;  // zfar 0 = infinite
+};
+
+struct Sphere {
+  Vec3 centre;
+  double radius = 0;
+};
+
+// The camera looks from kAutoDirection (normalised) toward the centre.
+inline constexpr Vec3 kAutoDirection{1, 0.8, 1.4};
+
+// Bounds of every part over every frame (the rest pose when the track has no
+// frames); the particles' bounds when there are no parts; a unit sphere for nothing.
+Sphere animation_bounds(const RenderInput& input);
+// Fits animation_bounds in both the vertical (yfov) and horizontal field of view.
+Camera auto_camera(const RenderInput& input, double aspect, double yfov);
+// A glTF camera node: looks down its local -z with local +y up.
+Camera scene_camera(const SceneCamera& camera);
+
+// Column-major (glTF's layout, shardkit::Mat4). The camera looks down -z (OpenGL).
+Mat4 view_matrix(const Camera& camera);
+Mat4 projection_matrix(const Camera& camera, double aspect);
+Mat4 multiply(const Mat4& a, const Mat4& b);
+Mat4 orthographic(double left, double right, double bottom, double top, double znear, double zfar);
+Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up);
+std::array<double, 16> row_major(const Mat4& m);
+
+Vec3 rotate(const Quat& q, Vec3 v);
+// The rigid transform of a part node: translation then rotation about the origin
+// of the part's local frame (its centre of mass).
+Mat4 rigid_transform(Vec3 translation, const Quat& rotation);
+// Any vector not parallel to `forward`, preferring `up`.
+Vec3 safe_up(Vec3 forward, Vec3 up);
+
+}  // namespace shardkit::render

@@ -1,0 +1,155 @@
+// render: a thin front-end. Parse arguments, read the scene, pick the frames and the
+// camera, render on N jobs, write EXR (and PNG) files; or compare two EXRs. Errors
+// map to exit codes (0 ok, 1 internal or beyond tolerance, 2 usage or input).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "camera.h"
+#include "compare.h"
+#include "progress_bar.h"
+#include "render_jobs.h"
+#include "renderer.h"
+#include "settings.h"
+#include "shardkit/build_info.h"
+#include "shardkit/io/decode_image.h"
+#include "shardkit/io/read_render_input.h"
+
+namespace {
+
+using namespace shardkit;
+
+constexpr double kPi = 3.14159265358979323846;
+
+int fail(const Error& e) {
+  std::fprintf(stderr, "render: %s\n", e.message.c_str());
+  return e.kind == ErrorKind::Input ? 2 : 1;
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+Result<render::Camera> named_camera(const RenderInput& input, const std::string& name) {
+  std::string names;
+  for (const SceneCamera& c : input.cameras) {
+    if (c.name == name) return render::scene_camera(c);
+    names += (names.empty() ? "" : ", ") + c.name;
+  }
+  if (names.empty()) return input_error("--camera " + name + ": the scene has no cameras");
+  return input_error("--camera " + name + ": no such camera; the scene has: " + names);
+}
+
+// --eye/--target: near and far planes hug the animation's bounds, so depth
+// precision does not depend on a fixed range.
+render::Camera look_at_camera(const RenderInput& input, const cli::RenderCommand& cmd) {
+  render::Camera camera;
+  camera.eye = *cmd.eye;
+  camera.target = *cmd.target;
+  camera.yfov = cmd.fov_degrees * kPi / 180;
+  render::Sphere bounds = render::animation_bounds(input);
+  const Vec3 d = camera.eye - bounds.centre;
+  const double distance = std::sqrt(dot(d, d));
+  camera.znear = std::max(distance - bounds.radius, bounds.radius * 1e-3) * 0.5;
+  camera.zfar = (distance + bounds.radius) * 2;
+  return camera;
+}
+
+Result<render::Camera> pick_camera(const RenderInput& input, const cli::RenderCommand& cmd) {
+  if (!cmd.camera.empty()) return named_camera(input, cmd.camera);
+  if (cmd.eye) return look_at_camera(input, cmd);
+  return render::auto_camera(input, double(cmd.width) / cmd.height, cmd.fov_degrees * kPi / 180);
+}
+
+Result<std::vector<DecodedImage>> decode_textures(const RenderInput& input) {
+  std::vector<DecodedImage> textures;
+  for (const Image& image : input.scene.images) {
+    Result<DecodedImage> decoded = io::decode_image(image);
+    if (!decoded) return decoded.error();
+    textures.push_back(std::move(*decoded));
+  }
+  return textures;
+}
+
+render::RenderSettings renderer_settings(const cli::RenderCommand& cmd) {
+  render::RenderSettings s;
+  s.width = cmd.width;
+  s.height = cmd.height;
+  s.samples = cmd.samples;
+  s.background = cmd.background;
+  s.device = cmd.gpu ? render::Device::Gpu : render::Device::Software;
+  return s;
+}
+
+// Everything that can be wrong with the request is checked before the first frame
+// is drawn, so a bad request leaves no files at all.
+Result<cli::FrameJobs> plan(const cli::RenderCommand& cmd, const RenderInput& input,
+                            const std::vector<DecodedImage>& textures) {
+  cli::FrameJobs work;
+  Result<std::vector<int>> frames = cli::select_frames(cmd.frames, input.track.frames);
+  if (!frames) return frames.error();
+  Result<cli::FramePattern> pattern = cli::parse_frame_pattern(cmd.output);
+  if (!pattern) return pattern.error();
+  if (!pattern->has_field && frames->size() > 1)
+    return input_error("-o " + cmd.output + ": " + std::to_string(frames->size()) +
+                       " frames but no frame field in the name (add %04d or ####, or pick one frame with --frames)");
+  Result<render::Camera> camera = pick_camera(input, cmd);
+  if (!camera) return camera.error();
+  work.input = &input;
+  work.textures = &textures;
+  work.settings = renderer_settings(cmd);
+  work.camera = *camera;
+  work.frames = std::move(*frames);
+  work.pattern = *pattern;
+  work.aovs = cmd.aovs;
+  work.png = cmd.png;
+  work.jobs = cmd.jobs;
+  work.software = std::string("shardkit render ") + kVersion;
+  return work;
+}
+
+int run(const cli::RenderCommand& cmd) {
+  auto start = std::chrono::steady_clock::now();
+  Result<RenderInput> input = io::read_render_input(cmd.scene);
+  if (!input) return fail(input.error());
+  Result<std::vector<DecodedImage>> textures = decode_textures(*input);
+  if (!textures) return fail({textures.error().kind, cmd.scene + ": " + textures.error().message});
+  Result<cli::FrameJobs> work = plan(cmd, *input, *textures);
+  if (!work) return fail(work.error());
+  const double read_ms = ms_since(start);
+
+  cli::ProgressBar bar("render", !cmd.quiet);
+  const std::size_t total = work->frames.size();
+  work->on_frame = [&](std::size_t done) { bar.update(double(done) / double(total)); };
+  start = std::chrono::steady_clock::now();
+  Result<cli::FrameJobsReport> report = cli::render_frame_jobs(*work);
+  bar.finish();
+  if (!report) return fail(report.error());
+  if (!cmd.quiet)
+    for (const std::string& w : report->warnings) std::fprintf(stderr, "render: warning: %s: %s\n", cmd.scene.c_str(), w.c_str());
+  if (cmd.verbose) {
+    std::fprintf(stderr, "render: %s: %zu frames at %dx%d, %d samples, %u jobs on %s -> %s\n", cmd.scene.c_str(),
+                 total, cmd.width, cmd.height, report->samples, work->jobs, report->renderer.c_str(), cmd.output.c_str());
+    std::fprintf(stderr, "  read %.1f ms, render %.1f ms, write %.1f ms (per-frame sums), wall %.1f ms\n", read_ms,
+                 report->render_ms, report->write_ms, ms_since(start));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    Result<cli::RenderCommand> cmd = cli::parse_render_command({argv + 1, argv + argc});
+    if (!cmd) return fail(cmd.error());
+    if (cmd->show_help) return std::fputs(cli::render_usage().c_str(), stdout), 0;
+    if (cmd->show_version) return std::fputs(cli::render_version().c_str(), stdout), 0;
+    if (cmd->compare) return cli::run_compare(*cmd->compare);
+    return run(*cmd);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render: internal error: %s\n", e.what());
+    return 1;
+  }
+}

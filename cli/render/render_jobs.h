@@ -1,0 +1,50 @@
+// Rendering a list of frames on N jobs in one process: each job is a thread with its
+// own Renderer (and so its own EGL context), and frame k of the list goes to job
+// k % N. Frames share nothing but the read-only scene, so the files do not depend on
+// N, on the order the jobs finish in, or on which other frames the run renders.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "frame_pattern.h"
+#include "renderer.h"
+#include "settings.h"
+#include "shardkit/image.h"
+#include "shardkit/render_input.h"
+#include "shardkit/result.h"
+
+namespace shardkit::cli {
+
+struct FrameJobs {
+  const RenderInput* input = nullptr;
+  const std::vector<DecodedImage>* textures = nullptr;
+  render::RenderSettings settings;
+  render::Camera camera;
+  std::vector<int> frames;
+  FramePattern pattern;
+  AovSelection aovs;
+  bool png = false;
+  unsigned jobs = 1;
+  std::string software;                            // FrameImage::software
+  std::function<void(std::size_t done)> on_frame;  // called under a lock, in any order
+};
+
+struct FrameJobsReport {
+  std::string renderer;   // the GL renderer's description, from the first job
+  int samples = 0;        // the MSAA samples GL gave
+  std::vector<std::string> warnings;  // the first job's, from loading the scene
+  double render_ms = 0;   // summed over frames: draw, resolve, read back
+  double write_ms = 0;    // summed over frames: EXR (and PNG) encode and write
+};
+
+// Stops at the first error; of several jobs' errors the one of the earliest frame
+// is returned, so the message does not depend on timing. Files of frames already
+// written stay (each is whole); nothing is left half-written.
+Result<FrameJobsReport> render_frame_jobs(const FrameJobs& work);
+
+// The PNG preview's name: the EXR's with its extension replaced.
+std::string png_path_for(const std::string& exr_path);
+
+}  // namespace shardkit::cli

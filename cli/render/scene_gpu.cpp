@@ -1,0 +1,212 @@
+#include "scene_gpu.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+#include <unordered_map>
+
+namespace shardkit::render {
+namespace {
+
+struct Vertex {
+  float position[3];
+  float normal[3];
+  float uv[2];
+  std::uint32_t part;
+};
+static_assert(sizeof(Vertex) == 36);
+
+// Corners that agree on position, normal and uv share one vertex: llvmpipe's vertex
+// stage is single threaded, so fewer vertices is what makes big meshes fast.
+struct CornerKey {
+  std::uint32_t position;
+  float normal[3];
+  float uv[2];
+  bool operator==(const CornerKey& o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
+};
+static_assert(sizeof(CornerKey) == 24);
+
+struct CornerHash {
+  std::size_t operator()(const CornerKey& k) const {
+    std::uint32_t words[6];
+    std::memcpy(words, &k, sizeof words);
+    std::size_t h = 1469598103934665603ull;
+    for (std::uint32_t w : words) h = (h ^ w) * 1099511628211ull;
+    return h;
+  }
+};
+
+Vec3 face_normal(const Mesh& mesh, const std::array<std::uint32_t, 3>& t) {
+  const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+  return normalized(cross(b - a, c - a));
+}
+
+struct Geometry {
+  std::vector<Vertex> vertices;
+  std::vector<std::vector<std::uint32_t>> indices_by_material;
+  std::size_t skipped = 0;  // triangles with an index out of range
+};
+
+bool valid_triangle(const Mesh& mesh, const std::array<std::uint32_t, 3>& t) {
+  const std::size_t n = mesh.positions.size();
+  return t[0] < n && t[1] < n && t[2] < n;
+}
+
+void add_part(const Mesh& mesh, std::uint32_t part, Geometry& g) {
+  std::unordered_map<CornerKey, std::uint32_t, CornerHash> seen;
+  seen.reserve(mesh.triangles.size() * 2);
+  const std::size_t materials = g.indices_by_material.size();
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    if (!valid_triangle(mesh, tri)) {
+      ++g.skipped;
+      continue;
+    }
+    std::size_t m = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : 0;
+    if (m >= materials) m = 0;
+    const Vec3 flat = mesh.has_normals() ? Vec3{} : face_normal(mesh, tri);
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t corner = t * 3 + c;
+      const Vec3 p = mesh.positions[tri[c]];
+      const Vec3 n = mesh.has_normals() ? mesh.corner_normals[corner] : flat;
+      const Vec2 uv = mesh.has_uvs() ? mesh.corner_uvs[corner] : Vec2{};
+      CornerKey key{tri[c], {float(n.x), float(n.y), float(n.z)}, {float(uv.x), float(uv.y)}};
+      auto [it, inserted] = seen.try_emplace(key, static_cast<std::uint32_t>(g.vertices.size()));
+      if (inserted)
+        g.vertices.push_back({{float(p.x), float(p.y), float(p.z)}, {key.normal[0], key.normal[1], key.normal[2]},
+                              {key.uv[0], key.uv[1]}, part});
+      g.indices_by_material[m].push_back(it->second);
+    }
+  }
+}
+
+GpuMaterial to_gpu(const Material& m) {
+  GpuMaterial g;
+  for (int i = 0; i < 4; ++i) g.base_color[i] = static_cast<float>(m.base_color[i]);
+  g.metallic = static_cast<float>(m.metallic);
+  g.roughness = static_cast<float>(m.roughness);
+  g.double_sided = m.double_sided;
+  return g;
+}
+
+void set_attribute(GLuint vao, GLuint index, GLint size, std::size_t offset) {
+  glEnableVertexArrayAttrib(vao, index);
+  glVertexArrayAttribFormat(vao, index, size, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
+  glVertexArrayAttribBinding(vao, index, 0);
+}
+
+}  // namespace
+
+SceneGpu::~SceneGpu() { release(); }
+
+void SceneGpu::release() {
+  for (unsigned t : textures_)
+    if (t != 0) glDeleteTextures(1, &t);
+  textures_.clear();
+  const GLuint buffers[] = {vertices_, indices_, models_};
+  glDeleteBuffers(3, buffers);
+  if (vao_ != 0) glDeleteVertexArrays(1, &vao_);
+  vao_ = vertices_ = indices_ = models_ = 0;
+  materials_.clear();
+  warnings_.clear();
+  index_count_ = part_count_ = 0;
+}
+
+unsigned SceneGpu::texture_for(int image, const std::vector<DecodedImage>& textures) {
+  if (image < 0 || static_cast<std::size_t>(image) >= textures_.size()) return 0;
+  if (textures_[image] != 0) return textures_[image];
+  const DecodedImage* img = static_cast<std::size_t>(image) < textures.size() ? &textures[image] : nullptr;
+  const bool usable = img != nullptr && img->width > 0 && img->height > 0 &&
+                      img->rgba.size() == std::size_t(img->width) * std::size_t(img->height) * 4;
+  if (!usable) {
+    warnings_.push_back("image " + std::to_string(image) + " was not decoded: drawn without its texture");
+    return 0;
+  }
+  GLuint tex = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &tex);
+  int levels = 1;
+  for (int s = std::max(img->width, img->height); s > 1; s >>= 1) ++levels;
+  // sRGB storage: the sampler returns linear values, as glTF's base colour needs.
+  glTextureStorage2D(tex, levels, GL_SRGB8_ALPHA8, img->width, img->height);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // Row 0 (the image's top) goes to t = 0, which is glTF's uv v = 0: no flip.
+  glTextureSubImage2D(tex, 0, 0, 0, img->width, img->height, GL_RGBA, GL_UNSIGNED_BYTE, img->rgba.data());
+  glGenerateTextureMipmap(tex);
+  glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  textures_[image] = tex;
+  return tex;
+}
+
+Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>& textures) {
+  release();
+  Geometry g;
+  std::vector<Material> materials = scene.materials;
+  if (materials.empty()) materials.push_back(Material{});
+  g.indices_by_material.resize(materials.size());
+  for (std::size_t p = 0; p < scene.parts.size(); ++p) add_part(scene.parts[p].mesh, std::uint32_t(p), g);
+  if (g.skipped > 0) warnings_.push_back(std::to_string(g.skipped) + " triangles with bad indices skipped");
+  if (g.vertices.size() > 0xffffffffull) return input_error("render: too many vertices for 32-bit indices");
+
+  textures_.assign(scene.images.size(), 0);
+  std::vector<std::uint32_t> all;
+  for (std::size_t m = 0; m < materials.size(); ++m) {
+    GpuMaterial gm = to_gpu(materials[m]);
+    gm.texture = texture_for(materials[m].base_color_image, textures);
+    gm.first_index = all.size();
+    gm.index_count = g.indices_by_material[m].size();
+    all.insert(all.end(), g.indices_by_material[m].begin(), g.indices_by_material[m].end());
+    materials_.push_back(gm);
+  }
+  index_count_ = all.size();
+  part_count_ = scene.parts.size();
+
+  glCreateVertexArrays(1, &vao_);
+  glCreateBuffers(1, &vertices_);
+  glCreateBuffers(1, &indices_);
+  glCreateBuffers(1, &models_);
+  // Empty buffers still need storage so that binding them is valid.
+  glNamedBufferStorage(vertices_, std::max<GLsizeiptr>(GLsizeiptr(g.vertices.size() * sizeof(Vertex)), 64),
+                       g.vertices.empty() ? nullptr : g.vertices.data(), 0);
+  glNamedBufferStorage(indices_, std::max<GLsizeiptr>(GLsizeiptr(all.size() * 4), 64),
+                       all.empty() ? nullptr : all.data(), 0);
+  glNamedBufferStorage(models_, std::max<GLsizeiptr>(GLsizeiptr(part_count_ * 64), 64), nullptr,
+                       GL_DYNAMIC_STORAGE_BIT);
+  glVertexArrayVertexBuffer(vao_, 0, vertices_, 0, sizeof(Vertex));
+  glVertexArrayElementBuffer(vao_, indices_);
+  set_attribute(vao_, 0, 3, offsetof(Vertex, position));
+  set_attribute(vao_, 1, 3, offsetof(Vertex, normal));
+  set_attribute(vao_, 2, 2, offsetof(Vertex, uv));
+  glEnableVertexArrayAttrib(vao_, 3);
+  glVertexArrayAttribIFormat(vao_, 3, 1, GL_UNSIGNED_INT, offsetof(Vertex, part));
+  glVertexArrayAttribBinding(vao_, 3, 0);
+  if (glGetError() != GL_NO_ERROR) return internal_error("OpenGL: uploading the parts failed (out of memory?)");
+  return {};
+}
+
+void SceneGpu::set_models(const std::vector<std::array<float, 16>>& models) {
+  if (models.empty() || models_ == 0) return;
+  glNamedBufferSubData(models_, 0, GLsizeiptr(std::min(models.size(), part_count_) * 64), models.data());
+}
+
+void SceneGpu::bind() const {
+  glBindVertexArray(vao_);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, models_);
+}
+
+void SceneGpu::draw_all() const {
+  if (index_count_ > 0) glDrawElements(GL_TRIANGLES, GLsizei(index_count_), GL_UNSIGNED_INT, nullptr);
+}
+
+void SceneGpu::draw(const GpuMaterial& m) const {
+  if (m.index_count == 0) return;
+  glDrawElements(GL_TRIANGLES, GLsizei(m.index_count), GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(m.first_index * sizeof(std::uint32_t)));
+}
+
+}  // namespace shardkit::render

@@ -1,0 +1,57 @@
+// The parts on the GPU, uploaded once: one vertex buffer and one index buffer for
+// all parts, indices grouped by material so that a frame is one draw per material.
+// Each vertex carries its part index; the parts' model matrices live in a storage
+// buffer (binding 0), the only thing that changes from frame to frame.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shardkit/image.h"
+#include "shardkit/model.h"
+#include "shardkit/result.h"
+
+namespace shardkit::render {
+
+struct GpuMaterial {
+  std::array<float, 4> base_color{1, 1, 1, 1};
+  float metallic = 0, roughness = 1;
+  unsigned texture = 0;  // GL name; 0 = no base colour texture
+  bool double_sided = false;
+  std::size_t first_index = 0, index_count = 0;  // into the index buffer
+};
+
+class SceneGpu {
+ public:
+  SceneGpu() = default;
+  ~SceneGpu();
+  SceneGpu(const SceneGpu&) = delete;
+  SceneGpu& operator=(const SceneGpu&) = delete;
+
+  // textures[i] is scene.images[i] decoded; a missing or empty one leaves its
+  // materials untextured and adds a warning. Needs a current GL context.
+  Status upload(const PartsScene& scene, const std::vector<DecodedImage>& textures);
+  // Column-major float matrices, one per part, in part order.
+  void set_models(const std::vector<std::array<float, 16>>& models);
+  void bind() const;  // the VAO and the model buffer
+  void draw_all() const;
+  void draw(const GpuMaterial& material) const;
+
+  const std::vector<GpuMaterial>& materials() const { return materials_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  std::size_t triangle_count() const { return index_count_ / 3; }
+  std::size_t part_count() const { return part_count_; }
+
+ private:
+  void release();
+  unsigned texture_for(int image, const std::vector<DecodedImage>& textures);
+
+  unsigned vao_ = 0, vertices_ = 0, indices_ = 0, models_ = 0;
+  std::vector<unsigned> textures_;  // by image index, 0 = not uploaded
+  std::vector<GpuMaterial> materials_;
+  std::vector<std::string> warnings_;
+  std::size_t index_count_ = 0, part_count_ = 0;
+};
+
+}  // namespace shardkit::render

@@ -1,0 +1,277 @@
+#include "settings.h"
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+#include "arguments.h"
+#include "shardkit/build_info.h"
+
+namespace shardkit::cli {
+namespace {
+
+// Options that only mean something in one of the two modes.
+const std::set<std::string> kCompareOnly{"--max-rmse", "--max-diff", "--max-pixels", "--diff"};
+const std::set<std::string> kRenderOnly{"-o",    "--output", "--frames", "--size",  "--samples", "--background",
+                                        "--camera", "--eye", "--target", "--fov",   "--aov",     "--png",
+                                        "--jobs",   "--device", "--seed"};
+
+Result<std::array<int, 2>> parse_size(const std::string& text) {
+  auto x = text.find('x');
+  if (x == std::string::npos) return input_error("--size: '" + text + "' is not WxH (e.g. 1280x720)");
+  Result<unsigned> w = parse_unsigned<unsigned>(text.substr(0, x), "--size");
+  Result<unsigned> h = parse_unsigned<unsigned>(text.substr(x + 1), "--size");
+  if (!w || !h) return input_error("--size: '" + text + "' is not WxH (e.g. 1280x720)");
+  // 16384 is the smallest GL_MAX_RENDERBUFFER_SIZE among the drivers render targets.
+  if (*w < 1 || *h < 1 || *w > 16384 || *h > 16384)
+    return input_error("--size: " + text + ": width and height must be 1 to 16384");
+  return std::array<int, 2>{int(*w), int(*h)};
+}
+
+Result<int> parse_samples(const std::string& text) {
+  Result<unsigned> n = parse_unsigned<unsigned>(text, "--samples");
+  if (!n) return n.error();
+  if (*n != 1 && *n != 2 && *n != 4 && *n != 8 && *n != 16)
+    return input_error("--samples: must be 1, 2, 4, 8 or 16, got " + text);
+  return int(*n);
+}
+
+Result<std::array<double, 4>> parse_background(const std::string& text) {
+  std::size_t commas = 0;
+  for (char c : text) commas += c == ',';
+  Result<std::vector<double>> v = parse_list(text, commas == 3 ? 4 : 3, "--background");
+  if (!v) return v.error();
+  for (double x : *v)
+    if (x < 0 || x > 1) return input_error("--background: components must be in 0..1, got " + text);
+  return std::array<double, 4>{(*v)[0], (*v)[1], (*v)[2], v->size() == 4 ? (*v)[3] : 1.0};
+}
+
+Result<Vec3> parse_point(const std::string& text, const std::string& what) {
+  Result<std::vector<double>> v = parse_list(text, 3, what);
+  if (!v) return v.error();
+  return Vec3{(*v)[0], (*v)[1], (*v)[2]};
+}
+
+Result<double> parse_fov(const std::string& text) {
+  Result<double> v = parse_number(text, "--fov");
+  if (v && !(*v > 0 && *v < 180)) return input_error("--fov: must be between 0 and 180 degrees, got " + text);
+  return v;
+}
+
+Result<AovSelection> parse_aovs(const std::string& text) {
+  AovSelection a{false, false, false, false};
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = std::min(text.find(',', start), text.size());
+    std::string item = text.substr(start, comma - start);
+    if (item == "rgba") a.rgba = true;
+    else if (item == "z") a.z = true;
+    else if (item == "n") a.n = true;
+    else if (item == "id") a.id = true;
+    else return input_error("--aov: unknown channel group '" + item + "' (choose from rgba,z,n,id)");
+    start = comma + 1;
+  }
+  return a;
+}
+
+// The channels a --max-* prefix names: an EXR channel or an --aov group.
+Result<std::vector<std::string>> channels_named(const std::string& name, const std::string& what) {
+  if (name.empty()) return std::vector<std::string>{""};
+  if (name == "rgba") return std::vector<std::string>{"R", "G", "B", "A"};
+  if (name == "z") return std::vector<std::string>{"Z"};
+  if (name == "n") return std::vector<std::string>{"N.X", "N.Y", "N.Z"};
+  for (const char* c : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "id"})
+    if (name == c) return std::vector<std::string>{c};
+  return input_error(what + ": unknown channel '" + name + "' (R, G, B, A, Z, N.X, N.Y, N.Z, id, or rgba, z, n)");
+}
+
+// "[CHANNEL=]VALUE" for --max-rmse, --max-diff and --max-pixels. A value for every
+// channel ("" key) is applied first by for_channel, so the order on the line does
+// not matter.
+Status store_tolerance(CompareCommand& cmp, const std::string& option, const std::string& text) {
+  auto eq = text.find('=');
+  std::string name = eq == std::string::npos ? "" : text.substr(0, eq);
+  std::string value = eq == std::string::npos ? text : text.substr(eq + 1);
+  Result<std::vector<std::string>> channels = channels_named(name, option);
+  if (!channels) return channels.error();
+  bool percent = option == "--max-pixels" && !value.empty() && value.back() == '%';
+  if (percent) value.pop_back();
+  Result<double> v = parse_non_negative(value, option);
+  if (!v) return v.error();
+  for (const std::string& c : *channels) {
+    ChannelTolerance& t = cmp.tolerance[c];
+    if (option == "--max-rmse") t.max_rmse = *v;
+    else if (option == "--max-diff") t.max_diff = *v;
+    else t.max_pixels = *v, t.max_pixels_percent = percent;
+  }
+  return {};
+}
+
+struct Parsed {
+  RenderCommand cmd;
+  CompareCommand compare;
+  std::vector<std::string> positional;
+  std::set<std::string> seen;
+  std::string device = "software";
+};
+
+Status parse_option(ArgumentCursor& cursor, Parsed& p) {
+  const std::string& arg = cursor.option();
+  RenderCommand& cmd = p.cmd;
+  auto take = [&](auto&& parse_and_store) { return cursor.take(parse_and_store); };
+  if (arg == "-h" || arg == "--help") cmd.show_help = true;
+  else if (arg == "--version") cmd.show_version = true;
+  else if (arg == "-q" || arg == "--quiet") cmd.quiet = true;
+  else if (arg == "-v" || arg == "--verbose") cmd.verbose = true;
+  else if (arg == "--png") cmd.png = true;
+  else if (arg == "--compare") p.seen.insert(arg);
+  else if (arg == "-o" || arg == "--output") return cursor.take_text(cmd.output);
+  else if (arg == "--camera") return take([&](const std::string& v) { return store(parse_name(v, arg), cmd.camera); });
+  else if (arg == "--device") return cursor.take_text(p.device);
+  else if (arg == "--diff") return cursor.take_text(p.compare.diff);
+  else if (arg == "--frames") return take([&](const std::string& v) { return store(parse_frame_range(v), cmd.frames); });
+  else if (arg == "--samples") return take([&](const std::string& v) { return store(parse_samples(v), cmd.samples); });
+  else if (arg == "--fov") return take([&](const std::string& v) { return store(parse_fov(v), cmd.fov_degrees); });
+  else if (arg == "--aov") return take([&](const std::string& v) { return store(parse_aovs(v), cmd.aovs); });
+  else if (arg == "--background")
+    return take([&](const std::string& v) { return store(parse_background(v), cmd.background); });
+  else if (arg == "--size")
+    return take([&](const std::string& v) {
+      Result<std::array<int, 2>> size = parse_size(v);
+      if (size) cmd.width = (*size)[0], cmd.height = (*size)[1];
+      return size ? Status() : Status(size.error());
+    });
+  else if (arg == "--eye" || arg == "--target")
+    return take([&](const std::string& v) {
+      Result<Vec3> point = parse_point(v, arg);
+      if (point) (arg == "--eye" ? cmd.eye : cmd.target) = *point;
+      return point ? Status() : Status(point.error());
+    });
+  else if (arg == "--jobs")
+    return take([&](const std::string& v) {
+      Status s = store(parse_unsigned<unsigned>(v, arg), cmd.jobs);
+      if (s && (cmd.jobs < 1 || cmd.jobs > 64)) return Status(input_error("--jobs: must be 1 to 64, got " + v));
+      return s;
+    });
+  else if (arg == "--seed")
+    return take([&](const std::string& v) {
+      std::uint64_t seed = 0;
+      Status s = store(parse_unsigned<std::uint64_t>(v, arg), seed);
+      if (s) cmd.seed = seed;
+      return s;
+    });
+  else if (kCompareOnly.count(arg))
+    return take([&](const std::string& v) { return store_tolerance(p.compare, arg, v); });
+  else if (arg.size() > 1 && arg[0] == '-')
+    return input_error("unknown option " + arg + " (see render --help)");
+  else p.positional.push_back(arg);
+  return {};
+}
+
+Status check_compare(Parsed& p) {
+  for (const std::string& o : p.seen)
+    if (kRenderOnly.count(o)) return input_error(o + " is for rendering, not --compare (see render --help)");
+  if (p.positional.size() != 2) return input_error("--compare needs two EXR files: render --compare A.exr B.exr");
+  p.compare.first = p.positional[0];
+  p.compare.second = p.positional[1];
+  p.cmd.compare = p.compare;
+  return {};
+}
+
+bool ends_with_exr(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string tail = path.substr(path.size() - 4);
+  for (char& c : tail) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return tail == ".exr";
+}
+
+Status check_render(Parsed& p) {
+  RenderCommand& cmd = p.cmd;
+  for (const std::string& o : p.seen)
+    if (kCompareOnly.count(o)) return input_error(o + " is for --compare (see render --help)");
+  if (p.positional.empty()) return input_error("no scene given (see render --help)");
+  if (p.positional.size() > 1) return input_error("too many files given: " + p.positional[1] + " (see render --help)");
+  cmd.scene = p.positional[0];
+  if (cmd.output.empty()) return input_error("no output given: use -o 'frames/%04d.exr'");
+  if (!ends_with_exr(cmd.output)) return input_error("-o " + cmd.output + ": the output must end in .exr");
+  if (Result<FramePattern> pattern = parse_frame_pattern(cmd.output); !pattern) return pattern.error();
+  if (p.device != "software" && p.device != "gpu")
+    return input_error("--device: '" + p.device + "' is not software or gpu");
+  cmd.gpu = p.device == "gpu";
+  if (cmd.eye.has_value() != cmd.target.has_value()) return input_error("--eye and --target go together");
+  if (!cmd.camera.empty() && (cmd.eye || p.seen.count("--fov")))
+    return input_error("--camera takes the glTF camera's own position and fov: leave out --eye, --target and --fov");
+  if (cmd.eye && *cmd.eye == *cmd.target) return input_error("--eye and --target are the same point");
+  return {};
+}
+
+}  // namespace
+
+const ChannelTolerance& CompareCommand::for_channel(const std::string& channel) const {
+  static const ChannelTolerance exact;
+  if (auto it = tolerance.find(channel); it != tolerance.end()) return it->second;
+  if (auto it = tolerance.find(""); it != tolerance.end()) return it->second;
+  return exact;
+}
+
+std::string render_usage() {
+  return R"(Usage: render SCENE.glb -o 'frames/%04d.exr' [options]
+       render --compare A.exr B.exr [--max-rmse X] [--max-diff Y] [--max-pixels N] [--diff OUT.exr]
+
+Renders the parts of SCENE.glb (from fracture or simulate) through OpenGL, one EXR
+per frame of its animation: R, G, B, A (half, linear, premultiplied), Z (distance
+from the camera), N.X, N.Y, N.Z (world normals) and id (part node index + 1).
+
+Options:
+  -o, --output PATTERN    EXR file names: %d, %04d or #### is the frame number
+                          (#### = %04d, %% = %); no field only for a single frame
+  --frames A-B[:STEP]     the animation frames to render (default: all; 0 when static)
+  --size WxH              image size (default 1280x720)
+  --samples N             MSAA samples per pixel: 1, 2, 4, 8 or 16 (default 4)
+  --background R,G,B[,A]  linear, 0..1 (default 0,0,0,0)
+  --camera NAME           a camera node of SCENE.glb
+  --eye X,Y,Z --target X,Y,Z
+                          a camera at eye looking at target, +y up
+  --fov DEG               vertical field of view for --eye or the automatic camera (default 45)
+  --aov LIST              channel groups to write: rgba,z,n,id (default all)
+  --png                   also an 8-bit sRGB PNG preview beside each EXR
+  --jobs N                frames rendered in parallel, each job with its own GL context
+                          (default 1); the files are the same for every N
+  --device software|gpu   Mesa llvmpipe (default, deterministic) or a hardware EGL device
+  --seed N                accepted for pipeline uniformity; render uses no randomness
+  -q, --quiet             no warnings on stderr
+  -v, --verbose           the GL renderer, frame count and timings on stderr
+  -h, --help              this text
+  --version               version and the build flags that affect determinism
+
+Without --camera or --eye the camera frames the bounds of the whole animation, so
+every frame, and every chunk of frames rendered separately, uses the same camera.
+
+Compare mode prints one line per channel: channel, rmse, max abs diff, differing
+pixels. --max-rmse, --max-diff and --max-pixels (a count, or N% of the pixels) take
+[CHANNEL=]VALUE, CHANNEL an EXR channel (R, Z, N.X, id, ...) or a group (rgba, z, n);
+the defaults are 0 (exact) and no pixel limit. Exit 1 when a channel is beyond them.
+Exit codes: 0 success, 1 internal error (or images beyond tolerance), 2 usage or input error.
+)";
+}
+
+std::string render_version() {
+  return std::string("render (shardkit) ") + kVersion + "\nbuild: " + kBuildType + ", " + kCompiler + ", " +
+         kDeterminismFlags + ", no randomness; files identical for any --jobs and any chunking of --frames\n";
+}
+
+Result<RenderCommand> parse_render_command(const std::vector<std::string>& args) {
+  Parsed p;
+  ArgumentCursor cursor(args, "render");
+  while (cursor.next()) {
+    if (cursor.option() != "--compare" && cursor.option().rfind("-", 0) == 0 && cursor.option().size() > 1)
+      p.seen.insert(cursor.option());
+    if (Status s = parse_option(cursor, p); !s) return s.error();
+  }
+  if (p.cmd.show_help || p.cmd.show_version) return p.cmd;
+  Status checked = p.seen.count("--compare") ? check_compare(p) : check_render(p);
+  if (!checked) return checked.error();
+  return p.cmd;
+}
+
+}  // namespace shardkit::cli

@@ -1,0 +1,44 @@
+// Render's frames as OpenEXR files (scanline, single part, ZIP compression).
+//
+// Channel layout (only the channels whose FrameImage arrays are non-empty):
+//   R, G, B, A      HALF   linear, premultiplied alpha (rgba)
+//   Z               FLOAT  distance from the camera centre, +inf for background (depth)
+//   N.X, N.Y, N.Z   FLOAT  world-space normals (normal); FLOAT, not HALF, so normals
+//                          used for relighting or comparison keep 24 bits
+//   id              UINT   part node index + 1, 0 for background (id)
+// Header attributes, besides OpenEXR's required ones:
+//   worldToCamera, worldToNDC  m44f  the standard attributes. OpenEXR's Imath uses
+//                                    row vectors (p' = p * M), so the file holds the
+//                                    transpose of FrameImage's column-vector matrix,
+//                                    rounded to float.
+//   frame                      int   FrameImage::frame
+//   software                   string FrameImage::software
+// The same FrameImage always gives the same bytes. Row 0 is the top row (INCREASING_Y,
+// data window origin 0, 0).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shardkit/image.h"
+#include "shardkit/result.h"
+
+namespace shardkit::io {
+
+// Serialises to memory. Internal error when the arrays do not match width * height or
+// no channel is present.
+Result<std::vector<std::uint8_t>> encode_exr(const FrameImage& image);
+
+// Writes whole or not at all (a temporary file renamed over `path`).
+Status write_exr(const FrameImage& image, const std::string& path);
+
+// Reads the channels above back; a channel group missing from the file leaves its
+// array empty (a partial group is filled: R, G, B with 0, A with 1, N.* with 0). A
+// file with a data window not at 0, 0 is read from its window's origin. Matrices come
+// back transposed to FrameImage's convention; missing attributes stay zero / empty.
+// Errors are one line, "PATH: message", ErrorKind::Input.
+Result<FrameImage> read_exr(const std::string& path);
+Result<FrameImage> decode_exr(const std::vector<std::uint8_t>& bytes, const std::string& display_name);
+
+}  // namespace shardkit::io

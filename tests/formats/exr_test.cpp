@@ -1,0 +1,222 @@
+// Tests for the image files render writes and reads: EXR round trips (bit-exact, half
+// rounding for colour), the header attributes, atomic writes, errors; PNG previews
+// (sRGB, straight alpha, determinism) decoded back with stb through decode_image.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Imath/half.h>
+#include <gtest/gtest.h>
+
+#include "gltf_validator.h"
+#include "parts_fixture.h"
+#include "shardkit/io/decode_image.h"
+#include "shardkit/io/exr.h"
+#include "shardkit/io/png_preview.h"
+
+namespace shardkit::io {
+namespace {
+
+using test::test_output_dir;
+namespace fs = std::filesystem;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// 3x2, every channel, values that half cannot hold exactly.
+FrameImage make_frame() {
+  FrameImage im;
+  im.width = 3;
+  im.height = 2;
+  for (int i = 0; i < 6; ++i) {
+    im.rgba.insert(im.rgba.end(), {0.1f * i, 1.0f / 3.0f, 2.5f + i, i % 2 ? 1.0f : 0.0f});
+    im.depth.push_back(i == 5 ? kInf : 1.0f / 7.0f + i);
+    im.normal.insert(im.normal.end(), {0.6f, -0.8f, 1e-8f * i});
+    im.id.push_back(i == 5 ? 0u : 0xFFFFFFF0u + i);
+  }
+  im.world_to_camera = {1, 0, 0, 0.5, 0, 0, -1, 2, 0, 1, 0, -3, 0, 0, 0, 1};
+  im.world_to_ndc = {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, -1.25f, -0.25f, 0, 0, -1, 0};
+  im.frame = 42;
+  im.software = "shardkit render 0.1.0";
+  return im;
+}
+
+float half_of(float v) { return float(Imath::half(v)); }
+
+FrameImage read_back(const std::string& path) {
+  Result<FrameImage> back = read_exr(path);
+  EXPECT_TRUE(back.ok()) << (back.ok() ? "" : back.error().message);
+  return back.ok() ? *back : FrameImage{};
+}
+
+TEST(Exr, RoundTripIsBitExactWithHalfColour) {
+  const std::string path = test_output_dir("exr_round_trip") + "/frame.exr";
+  const FrameImage im = make_frame();
+  ASSERT_TRUE(write_exr(im, path).ok());
+  const FrameImage back = read_back(path);
+  ASSERT_EQ(back.width, 3);
+  ASSERT_EQ(back.height, 2);
+  ASSERT_EQ(back.rgba.size(), im.rgba.size());
+  for (std::size_t i = 0; i < im.rgba.size(); ++i) EXPECT_EQ(back.rgba[i], half_of(im.rgba[i])) << i;
+  EXPECT_NE(back.rgba[1], im.rgba[1]);  // 1/3 is not a half: the rounding is real
+  EXPECT_EQ(back.depth, im.depth);
+  EXPECT_EQ(back.normal, im.normal);
+  EXPECT_EQ(back.id, im.id);
+  EXPECT_EQ(back.world_to_camera, im.world_to_camera);
+  EXPECT_EQ(back.world_to_ndc, im.world_to_ndc);
+  EXPECT_EQ(back.frame, 42);
+  EXPECT_EQ(back.software, "shardkit render 0.1.0");
+}
+
+TEST(Exr, OnlyPresentChannelsAreWritten) {
+  const std::string dir = test_output_dir("exr_channels");
+  FrameImage im = make_frame();
+  im.normal.clear();
+  im.rgba.clear();
+  ASSERT_TRUE(write_exr(im, dir + "/z_id.exr").ok());
+  const FrameImage back = read_back(dir + "/z_id.exr");
+  EXPECT_TRUE(back.rgba.empty());
+  EXPECT_TRUE(back.normal.empty());
+  EXPECT_EQ(back.depth, im.depth);
+  EXPECT_EQ(back.id, im.id);
+}
+
+TEST(Exr, SameFrameGivesSameBytes) {
+  auto a = encode_exr(make_frame()), b = encode_exr(make_frame());
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(*a, *b);
+  FrameImage other = make_frame();
+  other.frame = 43;
+  EXPECT_NE(*encode_exr(other), *a);
+}
+
+// The matrices are stored transposed (Imath's row-vector convention): a translation
+// sits in the last row of the file's matrix, where exrheader shows it.
+TEST(Exr, ExrheaderListsChannelsAndAttributes) {
+  if (std::system("command -v exrheader > /dev/null 2>&1") != 0) GTEST_SKIP() << "no exrheader";
+  const std::string dir = test_output_dir("exr_exrheader");
+  ASSERT_TRUE(write_exr(make_frame(), dir + "/f.exr").ok());
+  const std::string cmd = "exrheader " + dir + "/f.exr > " + dir + "/header.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto bytes = test::parts::read_file(dir + "/header.txt");
+  const std::string text(bytes.begin(), bytes.end());
+  for (const char* s : {"A, 16-bit floating-point", "B, 16-bit floating-point", "N.X, 32-bit floating-point",
+                        "Z, 32-bit floating-point", "id, 32-bit unsigned integer", "zip, multi-scanline",
+                        "frame (type int): 42", "software (type string): \"shardkit render 0.1.0\"",
+                        "worldToCamera (type m44f)", "worldToNDC (type m44f)", "(0.5 2 -3 1)"}) {
+    EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
+  }
+}
+
+TEST(Exr, BadFramesAreInternalErrors) {
+  const std::string dir = test_output_dir("exr_bad_frames");
+  FrameImage im = make_frame();
+  im.depth.pop_back();
+  Status s = write_exr(im, dir + "/bad.exr");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().kind, ErrorKind::Internal);
+  EXPECT_EQ(s.error().message.rfind(dir + "/bad.exr: ", 0), 0u) << s.error().message;
+  FrameImage empty;
+  empty.width = empty.height = 2;
+  EXPECT_FALSE(write_exr(empty, dir + "/empty.exr").ok());
+  EXPECT_FALSE(fs::exists(dir + "/bad.exr"));
+  EXPECT_FALSE(fs::exists(dir + "/empty.exr"));
+}
+
+TEST(Exr, FailedWriteLeavesNoFileAndKeepsTheOldOne) {
+  const std::string dir = test_output_dir("exr_atomic");
+  EXPECT_FALSE(write_exr(make_frame(), dir + "/missing/f.exr").ok());
+  test::parts::write_file(dir + "/f.exr", "old");
+  FrameImage bad = make_frame();
+  bad.id.resize(2);
+  EXPECT_FALSE(write_exr(bad, dir + "/f.exr").ok());
+  EXPECT_EQ(test::parts::read_file(dir + "/f.exr").size(), 3u);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);  // no temporary left behind
+}
+
+TEST(Exr, ReadErrorsAreOneLineInputErrors) {
+  const std::string dir = test_output_dir("exr_read_errors");
+  test::parts::write_file(dir + "/junk.exr", "this is not an EXR file at all");
+  for (const std::string& path : {dir + "/junk.exr", dir + "/absent.exr"}) {
+    Result<FrameImage> r = read_exr(path);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().kind, ErrorKind::Input);
+    EXPECT_EQ(r.error().message.rfind(path + ": ", 0), 0u) << r.error().message;
+    EXPECT_EQ(r.error().message.find('\n'), std::string::npos) << r.error().message;
+  }
+  // A truncated file: OpenEXR throws part-way through.
+  auto bytes = *encode_exr(make_frame());
+  bytes.resize(bytes.size() - 20);
+  Result<FrameImage> cut = decode_exr(bytes, "cut.exr");
+  ASSERT_FALSE(cut.ok());
+  EXPECT_EQ(cut.error().message.rfind("cut.exr: ", 0), 0u);
+}
+
+// ---------------------------------------------------------------------------------------
+// PNG previews and decode_image.
+
+TEST(PngPreview, SrgbTransferFunction) {
+  EXPECT_EQ(linear_to_srgb8(0), 0);
+  EXPECT_EQ(linear_to_srgb8(1), 255);
+  EXPECT_EQ(linear_to_srgb8(2), 255);
+  EXPECT_EQ(linear_to_srgb8(-1), 0);
+  EXPECT_EQ(linear_to_srgb8(std::nan("")), 0);
+  EXPECT_EQ(linear_to_srgb8(0.0031308 / 2), 5);       // linear segment: 12.92 * v * 255 = 5.16
+  EXPECT_EQ(linear_to_srgb8(0.18), 118);              // mid grey: 0.4614 * 255 = 117.66
+  EXPECT_EQ(linear_to_srgb8(0.5), 188);               // 0.7354 * 255 = 187.52
+  EXPECT_EQ(linear_to_srgb8(0.001), 3);               // 12.92e-3 * 255 = 3.29
+}
+
+TEST(PngPreview, StraightAlphaSrgbDecodesBack) {
+  FrameImage im;
+  im.width = 2;
+  im.height = 2;
+  // Premultiplied: (0.09, 0.09, 0.09, 0.5) is 0.18 grey at half coverage.
+  im.rgba = {1, 0, 0, 1, 0.09f, 0.09f, 0.09f, 0.5f, 0.3f, 0.3f, 0.3f, 0, 2, 0.5f, -1, 1};
+  const std::string path = test_output_dir("png_preview") + "/p.png";
+  ASSERT_TRUE(write_png_preview(im, path).ok());
+  Image png{"preview", "image/png", test::parts::read_file(path)};
+  Result<DecodedImage> d = decode_image(png);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  ASSERT_EQ(d->width, 2);
+  ASSERT_EQ(d->height, 2);
+  const std::vector<std::uint8_t> expected = {255, 0, 0, 255, 118, 118, 118, 128,
+                                              0,   0, 0, 0,   255, 188, 0,   255};
+  EXPECT_EQ(d->rgba, expected);
+  EXPECT_EQ(*encode_png_preview(im), png.bytes);  // deterministic
+}
+
+TEST(PngPreview, NeedsColour) {
+  FrameImage im = make_frame();
+  im.rgba.clear();
+  Status s = write_png_preview(im, test_output_dir("png_no_colour") + "/p.png");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("p.png: "), std::string::npos);
+}
+
+TEST(DecodeImage, FixturePng) {
+  Image image{"stone_albedo", "image/png", test::parts::kPng1x1};
+  Result<DecodedImage> d = decode_image(image);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_EQ(d->width, 1);
+  EXPECT_EQ(d->height, 1);
+  ASSERT_EQ(d->rgba.size(), 4u);
+  EXPECT_EQ(d->rgba[3], 255);  // RGB input: opaque
+}
+
+TEST(DecodeImage, GarbageIsAnInputErrorNamingTheImage) {
+  Image image{"broken", "image/png", {1, 2, 3, 4, 5}};
+  Result<DecodedImage> d = decode_image(image);
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.error().kind, ErrorKind::Input);
+  EXPECT_EQ(d.error().message.rfind("image 'broken': cannot decode", 0), 0u) << d.error().message;
+  EXPECT_FALSE(decode_image(Image{"none", "image/png", {}}).ok());
+}
+
+}  // namespace
+}  // namespace shardkit::io
