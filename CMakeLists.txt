@@ -11,8 +11,12 @@ endif()
 
 # Determinism: no fused multiply-add contraction, so the same source gives the same
 # bits on every machine that runs this build. --version prints these flags.
-set(SHARDKIT_DETERMINISM_FLAGS "-ffp-contract=off")
-add_compile_options(-ffp-contract=off -Wall -Wextra)
+set(SHARDKIT_DETERMINISM_FLAGS "-ffp-contract=off -fno-tree-slp-vectorize")
+# -fno-tree-slp-vectorize: GCC 12.2 at -O2 and above drops the float rounding in
+# `Vec3{float(x), float(y), float(z)}` widened back to double for two of the three
+# members when it vectorises the block (tests/formats/toolchain_test.cpp replays it).
+# Loop vectorisation, which the particle loops use, stays on.
+add_compile_options(-ffp-contract=off -fno-tree-slp-vectorize -Wall -Wextra)
 
 option(SHARDKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
 
@@ -25,6 +29,9 @@ find_package(tinyobjloader CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenEXR 3.1 CONFIG REQUIRED)  # render's EXR frames (formats/src/exr.cpp)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# render: libOpenGL + libEGL through glvnd (software Mesa llvmpipe by default).
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 configure_file(formats/include/shardkit/build_info.h.in
                ${CMAKE_BINARY_DIR}/generated/shardkit/build_info.h @ONLY)
