@@ -7,6 +7,7 @@ CMAKE_FLAGS ?=
 DEBIAN_PACKAGES := build-essential cmake ninja-build pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
   libdraco-dev libtinyobjloader-dev libopenexr-dev libgtest-dev libgmock-dev \
+  libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri \
   blender python3-numpy
 # Node runs the glTF-Validator. Debian's nodejs and npm are installed only when no
 # node/npm is on the PATH (a machine may have its own Node, which Debian's npm would
@@ -43,7 +44,7 @@ demo: build
 	examples/demo.sh $(BUILD_DIR)
 
 bench: configure
-	cmake --build $(BUILD_DIR) --target fracture_bench particles_bench
+	cmake --build $(BUILD_DIR) --target fracture_bench particles_bench render_bench
 	tests/bench/run_benchmarks.sh $(BUILD_DIR)
 
 clean:

@@ -18,3 +18,16 @@ add_executable(render render/main.cpp render/settings.cpp render/frame_pattern.c
                       render/compare.cpp)
 target_include_directories(render PRIVATE render)
 target_link_libraries(render PRIVATE shardkit_render_core shardkit_formats shardkit_cli_common Threads::Threads)
+
+# render's GL core: EGL surfaceless context, shaders, GPU scene, particles, camera.
+# The render CLI and render_core_tests link it.
+add_library(shardkit_render_core STATIC
+  render/gl_context.cpp
+  render/shaders.cpp
+  render/scene_gpu.cpp
+  render/camera.cpp
+  render/particles_gpu.cpp
+  render/render_targets.cpp
+  render/renderer.cpp)
+target_include_directories(shardkit_render_core PUBLIC render)
+target_link_libraries(shardkit_render_core PUBLIC shardkit_model PRIVATE OpenGL::OpenGL OpenGL::EGL)

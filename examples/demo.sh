@@ -38,3 +38,15 @@ console.log(`  baked animation: ${process.argv[4]} (animation "simulate", smoke 
 console.log(`  part track: ${process.argv[1]}`);
 console.log(`  smoke track: ${process.argv[2]} (${smoke} particle rows)`);
 ' "$out/ring_blast_track.csv" "$out/ring_smoke.csv" "$here/scripts/smoke_trails.txt" "$out/ring_blast.glb"
+
+# Every 10th frame of the blast as EXR (colour, depth, normals, part ids) with an
+# sRGB PNG preview beside each, small enough to keep `make demo` quick. The camera is
+# fixed, closer than the automatic one, which frames every part over the whole
+# flight, far-flung ones included.
+render="$build/cli/render"
+mkdir -p "$out/frames"
+"$render" "$out/ring_blast.glb" -o "$out/frames/ring_blast_%04d.exr" --frames 0-119:10 --size 640x360 --png --jobs 2 \
+  --eye 10,6,14 --target 0,-1,0 -q
+echo "render: $out/ring_blast.glb: frames 0-110, every 10th, at 640x360, 4x MSAA (software OpenGL)"
+echo "  EXR frames (R,G,B,A, Z, N.X,N.Y,N.Z, id): $out/frames/ring_blast_0000.exr ... ring_blast_0110.exr"
+echo "  PNG previews: $out/frames/ring_blast_0000.png ... ring_blast_0110.png"

@@ -49,3 +49,11 @@ target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_formats)
 add_executable(particles_bench EXCLUDE_FROM_ALL bench/particles_bench.cpp)
 target_include_directories(particles_bench PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
 target_link_libraries(particles_bench PRIVATE shardkit_sim)
+
+# render's GL core, on Mesa's software rasteriser (EGL surfaceless).
+shardkit_test_binary(render_core_tests render shardkit_render_core)
+if(TARGET render_core_tests)
+  target_include_directories(render_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/render)
+endif()
+add_executable(render_bench EXCLUDE_FROM_ALL bench/render_bench.cpp)
+target_link_libraries(render_bench PRIVATE shardkit_render_core shardkit_fracture shardkit_formats)

@@ -31,8 +31,8 @@ ChannelView view(const FrameImage& diff, const std::string& channel) {
   return {nullptr, diff.id.data(), 1, 0};
 }
 
-// The check: at most max-pixels pixels (default none) may differ by more than
-// max-diff, and the rmse of the others must be within max-rmse. Leaving the allowed
+// The check: at most max-pixels pixels may differ by more than max-diff, and the
+// rmse of the others must be within max-rmse. Leaving the allowed
 // outliers out of the rmse is what lets a Z or id edge pixel that flips between a
 // part and the background (an infinite difference) pass when the user allows it.
 // Returns why the channel fails, or "".
@@ -46,7 +46,7 @@ std::string verdict(const FrameImage& diff, const std::string& channel, const Ch
     if (d > t.max_diff) ++outliers;
     else squares += d * d;
   }
-  const double allowed = !t.max_pixels ? 0 : t.max_pixels_percent ? *t.max_pixels * double(pixels) / 100 : *t.max_pixels;
+  const double allowed = t.max_pixels_percent ? t.max_pixels * double(pixels) / 100 : t.max_pixels;
   const double rmse = pixels ? std::sqrt(squares / double(pixels)) : 0;
   char why[160] = "";
   if (double(outliers) > allowed)

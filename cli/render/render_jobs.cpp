@@ -1,6 +1,7 @@
 #include "render_jobs.h"
 
 #include <chrono>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -34,45 +35,69 @@ struct Shared {
   }
 };
 
+// `-o frames/%04d.exr` is the usual request, so the folders are made as needed.
+Status make_parent(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (parent.empty()) return {};
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (ec) return input_error(parent.string() + ": cannot create the folder: " + ec.message());
+  return {};
+}
+
 // The AOVs the user left out are dropped before writing, so the EXR lacks them.
-void keep_selected(FrameImage& image, const AovSelection& aovs) {
-  if (!aovs.rgba) image.rgba.clear();
-  if (!aovs.z) image.depth.clear();
-  if (!aovs.n) image.normal.clear();
-  if (!aovs.id) image.id.clear();
-}
-
+// The EXR goes first: a failure then never leaves a preview without its frame. The
+// colour is only set aside, since the preview needs it even when the EXR does not.
 Status write_frame(const FrameJobs& work, FrameImage& image, const std::string& path) {
-  if (work.png && !image.rgba.empty())
-    if (Status s = io::write_png_preview(image, png_path_for(path)); !s) return s;
-  keep_selected(image, work.aovs);
-  return io::write_exr(image, path);
+  std::vector<float> colour;
+  if (!work.aovs.rgba) colour.swap(image.rgba);
+  if (!work.aovs.z) image.depth.clear();
+  if (!work.aovs.n) image.normal.clear();
+  if (!work.aovs.id) image.id.clear();
+  if (Status s = make_parent(path); !s) return s;
+  if (Status s = io::write_exr(image, path); !s) return s;
+  if (!work.png) return {};
+  if (!work.aovs.rgba) image.rgba.swap(colour);
+  return io::write_png_preview(image, png_path_for(path));
 }
 
-// One job: its own renderer, then frames job, job + N, job + 2N, ...
-void run_job(const FrameJobs& work, unsigned job, Shared& shared) {
+// A job's renderer with the scene loaded; the first job also reports on it.
+Result<std::unique_ptr<render::Renderer>> start_renderer(const FrameJobs& work, unsigned job, Shared& shared) {
   Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(work.settings);
-  if (!renderer) return shared.fail(job, renderer.error());
-  if (Status s = (*renderer)->load(*work.input, *work.textures); !s) return shared.fail(job, s.error());
+  if (!renderer) return renderer;
+  if (Status s = (*renderer)->load(*work.input, *work.textures); !s) return s.error();
   if (job == 0) {
     std::lock_guard lock(shared.mutex);
     shared.report.renderer = (*renderer)->device_description();
     shared.report.samples = (*renderer)->samples();
     shared.report.warnings = (*renderer)->warnings();
   }
+  return renderer;
+}
+
+// Frame k of the list: drawn, read back, written.
+Status render_one(const FrameJobs& work, render::Renderer& renderer, std::size_t k, Shared& shared) {
+  auto start = std::chrono::steady_clock::now();
+  Result<FrameImage> image = renderer.render(work.frames[k], work.camera);
+  if (!image) return image.error();
+  const double render_ms = ms_since(start);
+  image->software = work.software;
+  start = std::chrono::steady_clock::now();
+  if (Status s = write_frame(work, *image, work.pattern.format(work.frames[k])); !s) return s;
+  std::lock_guard lock(shared.mutex);
+  shared.report.render_ms += render_ms;
+  shared.report.write_ms += ms_since(start);
+  if (work.on_frame) work.on_frame(++shared.done);
+  return {};
+}
+
+// One job: its own renderer, then frames job, job + N, job + 2N, ...
+void run_job(const FrameJobs& work, unsigned job, Shared& shared) {
+  Result<std::unique_ptr<render::Renderer>> renderer = start_renderer(work, job, shared);
+  if (!renderer) return shared.fail(job, renderer.error());
   for (std::size_t k = job; k < work.frames.size(); k += work.jobs) {
     if (shared.stopped_before(k)) return;
-    auto start = std::chrono::steady_clock::now();
-    Result<FrameImage> image = (*renderer)->render(work.frames[k], work.camera);
-    if (!image) return shared.fail(k, image.error());
-    double render_ms = ms_since(start);
-    image->software = work.software;
-    start = std::chrono::steady_clock::now();
-    if (Status s = write_frame(work, *image, work.pattern.format(work.frames[k])); !s) return shared.fail(k, s.error());
-    std::lock_guard lock(shared.mutex);
-    shared.report.render_ms += render_ms;
-    shared.report.write_ms += ms_since(start);
-    if (work.on_frame) work.on_frame(++shared.done);
+    if (Status s = render_one(work, **renderer, k, shared); !s) return shared.fail(k, s.error());
   }
 }
 
@@ -96,7 +121,15 @@ Result<FrameJobsReport> render_frame_jobs(const FrameJobs& work) {
     run_job(plan, 0, shared);  // no thread: the GL context stays on the main thread
   } else {
     std::vector<std::thread> threads;
-    for (unsigned j = 0; j < jobs; ++j) threads.emplace_back([&, j] { run_job(plan, j, shared); });
+    // An exception must not leave a thread (that would end the process unreported).
+    auto guarded = [&](unsigned j) {
+      try {
+        run_job(plan, j, shared);
+      } catch (const std::exception& e) {
+        shared.fail(j, internal_error(std::string("internal error: ") + e.what()));
+      }
+    };
+    for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(guarded, j);
     for (std::thread& t : threads) t.join();
   }
   if (shared.first_error) return shared.first_error->second;

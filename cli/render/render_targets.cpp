@@ -3,6 +3,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,23 +19,22 @@ Status check_complete(GLuint fbo, const char* what) {
                         std::to_string(status) + ")");
 }
 
-// The sample nearest the pixel centre, the first one on ties (4x patterns are
-// symmetric, so llvmpipe's 4x gives sample 0).
-int centre_sample(GLuint fbo, int samples) {
+// Sample indices by distance from the pixel centre, index order on ties (4x
+// patterns are symmetric, so llvmpipe's 4x keeps 0, 1, 2, 3).
+std::vector<int> centre_first(GLuint fbo, int samples) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  int best = 0;
-  double best_d = 1e9;
+  // Distances rounded so that symmetric positions tie exactly.
+  std::vector<std::pair<long, int>> by_distance;
   for (int i = 0; i < samples; ++i) {
     GLfloat pos[2] = {0.5f, 0.5f};
     glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(i), pos);
-    const double d = std::hypot(pos[0] - 0.5, pos[1] - 0.5);
-    if (d < best_d - 1e-6) {
-      best_d = d;
-      best = i;
-    }
+    by_distance.push_back({std::lround(std::hypot(pos[0] - 0.5, pos[1] - 0.5) * 1e4), i});
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  return best;
+  std::sort(by_distance.begin(), by_distance.end());
+  std::vector<int> order;
+  for (const auto& entry : by_distance) order.push_back(entry.second);
+  return order;
 }
 
 }  // namespace
@@ -82,7 +82,8 @@ Status RenderTargets::create_msaa(int samples) {
   GLint used = samples;
   glGetTextureLevelParameteriv(msaa_color, 0, GL_TEXTURE_SAMPLES, &used);
   samples_used = used;
-  pick_sample = centre_sample(draw_fbo, used);
+  if (used > kMaxResolveSamples) return input_error("at most 32 samples");
+  sample_order = centre_first(draw_fbo, used);
   return {};
 }
 

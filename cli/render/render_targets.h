@@ -8,11 +8,14 @@
 // Plus the key light's shadow map (DEPTH_COMPONENT32F, compare mode for PCF).
 #pragma once
 
+#include <vector>
+
 #include "shardkit/result.h"
 
 namespace shardkit::render {
 
 inline constexpr int kShadowMapSize = 2048;
+inline constexpr int kMaxResolveSamples = 32;  // the resolve shader's array size
 
 struct RenderTargets {
   RenderTargets() = default;
@@ -24,7 +27,7 @@ struct RenderTargets {
   Status create(int width, int height, int samples);
 
   int width = 0, height = 0, samples_used = 1;
-  int pick_sample = 0;            // the sample nearest the pixel centre (id, normal, Z)
+  std::vector<int> sample_order;  // sample indices, nearest the pixel centre first (resolve ties)
   unsigned draw_fbo = 0;          // where the parts are drawn (the MSAA one or `resolved_fbo`)
   unsigned resolved_fbo = 0;      // single sample, read back
   unsigned shadow_fbo = 0, shadow_map = 0;

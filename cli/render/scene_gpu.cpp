@@ -116,7 +116,11 @@ void SceneGpu::release() {
 }
 
 unsigned SceneGpu::texture_for(int image, const std::vector<DecodedImage>& textures) {
-  if (image < 0 || static_cast<std::size_t>(image) >= textures_.size()) return 0;
+  if (image < 0) return 0;
+  if (static_cast<std::size_t>(image) >= textures_.size()) {
+    warnings_.push_back("a material names image " + std::to_string(image) + ", which the scene lacks: drawn untextured");
+    return 0;
+  }
   if (textures_[image] != 0) return textures_[image];
   const DecodedImage* img = static_cast<std::size_t>(image) < textures.size() ? &textures[image] : nullptr;
   const bool usable = img != nullptr && img->width > 0 && img->height > 0 &&

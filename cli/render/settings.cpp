@@ -85,9 +85,7 @@ Result<std::vector<std::string>> channels_named(const std::string& name, const s
   return input_error(what + ": unknown channel '" + name + "' (R, G, B, A, Z, N.X, N.Y, N.Z, id, or rgba, z, n)");
 }
 
-// "[CHANNEL=]VALUE" for --max-rmse, --max-diff and --max-pixels. A value for every
-// channel ("" key) is applied first by for_channel, so the order on the line does
-// not matter.
+// "[CHANNEL=]VALUE" for --max-rmse, --max-diff and --max-pixels.
 Status store_tolerance(CompareCommand& cmp, const std::string& option, const std::string& text) {
   auto eq = text.find('=');
   std::string name = eq == std::string::npos ? "" : text.substr(0, eq);
@@ -99,7 +97,7 @@ Status store_tolerance(CompareCommand& cmp, const std::string& option, const std
   Result<double> v = parse_non_negative(value, option);
   if (!v) return v.error();
   for (const std::string& c : *channels) {
-    ChannelTolerance& t = cmp.tolerance[c];
+    ToleranceGiven& t = cmp.given[c];
     if (option == "--max-rmse") t.max_rmse = *v;
     else if (option == "--max-diff") t.max_diff = *v;
     else t.max_pixels = *v, t.max_pixels_percent = percent;
@@ -207,11 +205,17 @@ Status check_render(Parsed& p) {
 
 }  // namespace
 
-const ChannelTolerance& CompareCommand::for_channel(const std::string& channel) const {
-  static const ChannelTolerance exact;
-  if (auto it = tolerance.find(channel); it != tolerance.end()) return it->second;
-  if (auto it = tolerance.find(""); it != tolerance.end()) return it->second;
-  return exact;
+ChannelTolerance CompareCommand::for_channel(const std::string& channel) const {
+  ChannelTolerance t;
+  for (const std::string& key : {std::string(), channel}) {
+    auto it = given.find(key);
+    if (it == given.end()) continue;
+    const ToleranceGiven& g = it->second;
+    if (g.max_rmse) t.max_rmse = *g.max_rmse;
+    if (g.max_diff) t.max_diff = *g.max_diff;
+    if (g.max_pixels) t.max_pixels = *g.max_pixels, t.max_pixels_percent = g.max_pixels_percent;
+  }
+  return t;
 }
 
 std::string render_usage() {
@@ -248,9 +252,11 @@ Without --camera or --eye the camera frames the bounds of the whole animation, s
 every frame, and every chunk of frames rendered separately, uses the same camera.
 
 Compare mode prints one line per channel: channel, rmse, max abs diff, differing
-pixels. --max-rmse, --max-diff and --max-pixels (a count, or N% of the pixels) take
-[CHANNEL=]VALUE, CHANNEL an EXR channel (R, Z, N.X, id, ...) or a group (rgba, z, n);
-the defaults are 0 (exact) and no pixel limit. Exit 1 when a channel is beyond them.
+pixels. A channel is within tolerance when at most --max-pixels pixels (a count, or
+N%) differ by more than --max-diff, and the rmse of the others is at most --max-rmse.
+Each takes [CHANNEL=]VALUE, CHANNEL an EXR channel (R, Z, N.X, id, ...) or a group
+(rgba, z, n); every default is 0, an exact match. --diff OUT.exr writes |A - B|.
+Exit 1 when a channel is beyond its tolerance.
 Exit codes: 0 success, 1 internal error (or images beyond tolerance), 2 usage or input error.
 )";
 }

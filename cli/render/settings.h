@@ -20,18 +20,27 @@ struct AovSelection {
   bool rgba = true, z = true, n = true, id = true;
 };
 
-// How far apart two images may be, per EXR channel (R, G, B, A, Z, N.X, N.Y, N.Z, id).
+// How far apart two images may be in one EXR channel (R, G, B, A, Z, N.X, N.Y, N.Z,
+// id): at most max_pixels pixels differ by more than max_diff, and the rmse of the
+// others is at most max_rmse. Every default is 0: an exact match.
 struct ChannelTolerance {
-  double max_rmse = 0, max_diff = 0;
-  std::optional<double> max_pixels;  // differing pixels allowed; none = not checked
-  bool max_pixels_percent = false;    // max_pixels is a percentage of the image's pixels
+  double max_rmse = 0, max_diff = 0, max_pixels = 0;
+  bool max_pixels_percent = false;  // max_pixels is a percentage of the image's pixels
+};
+
+// The values given on the command line for one channel (or, under "", for all).
+struct ToleranceGiven {
+  std::optional<double> max_rmse, max_diff, max_pixels;
+  bool max_pixels_percent = false;
 };
 
 struct CompareCommand {
   std::string first, second;  // A.exr B.exr
   std::string diff;           // --diff OUT.exr
-  std::map<std::string, ChannelTolerance> tolerance;  // by channel; "" = every other channel
-  const ChannelTolerance& for_channel(const std::string& channel) const;
+  std::map<std::string, ToleranceGiven> given;  // by channel; "" = every channel
+  // A channel's own values over the ones for every channel, over the defaults, so
+  // the order of the options on the line does not matter.
+  ChannelTolerance for_channel(const std::string& channel) const;
 };
 
 struct RenderCommand {

@@ -71,11 +71,15 @@ float shadow_factor(vec3 world, vec3 n, vec3 l) {
   float slope = 1.0 - clamp(dot(n, l), 0.0, 1.0);
   vec4 s = u_shadow_matrix * vec4(world + n * (u_shadow_bias * (0.5 + 2.0 * slope)), 1.0);
   if (s.z >= 1.0) return 1.0;
-  float lit = 0.0;
-  for (int y = -1; y <= 1; ++y)
-    for (int x = -1; x <= 1; ++x)
-      lit += texture(u_shadow_map, vec3(s.xy + vec2(x, y) * u_shadow_texel, s.z));
-  return lit / 9.0;
+  // 3x3-texel PCF as four bilinear compare taps at half-texel offsets (the map
+  // filters linearly): tent weights over the same footprint as nine point taps,
+  // at less than half the sampling cost on llvmpipe.
+  float h = 0.5 * u_shadow_texel;
+  float lit = texture(u_shadow_map, vec3(s.xy + vec2(-h, -h), s.z)) +
+              texture(u_shadow_map, vec3(s.xy + vec2(h, -h), s.z)) +
+              texture(u_shadow_map, vec3(s.xy + vec2(-h, h), s.z)) +
+              texture(u_shadow_map, vec3(s.xy + vec2(h, h), s.z));
+  return lit * 0.25;
 }
 
 vec3 brdf(vec3 n, vec3 v, vec3 l, vec3 diffuse, vec3 f0, float alpha) {
@@ -196,25 +200,43 @@ void main() {
 }
 )";
 
-// Colour: the mean of the samples (a box filter, like glBlitFramebuffer). Normal,
-// Z and id: all three from one sample, u_pick (the one nearest the pixel centre),
-// so they describe the same surface and never blend foreground with background.
-const char* const kResolveFragment = R"(#version 450 core
+// Colour: the mean of the samples (a box filter, like glBlitFramebuffer). Id: the
+// one that covers the most samples of the pixel (background counts as id 0), ties
+// going to the earlier sample in u_order (nearest the pixel centre first). Normal
+// and Z: from the first such sample, so all three describe the same surface and
+// foreground is never averaged with background.
+// SAMPLES is #defined in front of this source (see build_resolve_program) so that
+// the loops unroll and the votes stay in registers.
+const char* const kResolveFragment = R"(
 layout(binding = 0) uniform sampler2DMS u_color;
 layout(binding = 1) uniform sampler2DMS u_normal_z;
 layout(binding = 2) uniform usampler2DMS u_id;
-uniform int u_samples;
-uniform int u_pick;
+uniform int u_order[SAMPLES];
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal_z;
 layout(location = 2) out uint o_id;
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 sum = vec4(0.0);
-  for (int i = 0; i < u_samples; ++i) sum += texelFetch(u_color, p, i);
-  o_color = sum / float(u_samples);
-  o_normal_z = texelFetch(u_normal_z, p, u_pick);
-  o_id = texelFetch(u_id, p, u_pick).r;
+  uint ids[SAMPLES];
+  for (int i = 0; i < SAMPLES; ++i) {
+    sum += texelFetch(u_color, p, i);
+    ids[i] = texelFetch(u_id, p, u_order[i]).r;
+  }
+  o_color = sum * (1.0 / float(SAMPLES));
+  int best = 0, best_votes = 0;
+  for (int i = 0; i < SAMPLES; ++i) {
+    int votes = 0;
+    for (int j = 0; j < SAMPLES; ++j) votes += ids[j] == ids[i] ? 1 : 0;
+    if (votes > best_votes) { best = i; best_votes = votes; }
+  }
+  uint id = ids[0];
+  int pick = u_order[0];
+  for (int i = 1; i < SAMPLES; ++i)
+    if (i == best) { id = ids[i]; pick = u_order[i]; }
+  o_id = id;
+  // Background (id 0) has no normal or Z: its sample is never read (nor cleared).
+  o_normal_z = id != 0u ? texelFetch(u_normal_z, p, pick) : vec4(0.0);
 }
 )";
 
@@ -259,6 +281,11 @@ Result<unsigned> build_program(const char* vertex, const char* fragment, const s
   glDeleteProgram(program);
   std::string text(log.data());
   return internal_error("OpenGL: program " + name + " does not link: " + text.substr(0, text.find('\n')));
+}
+
+Result<unsigned> build_resolve_program(int samples) {
+  const std::string source = "#version 450 core\n#define SAMPLES " + std::to_string(samples) + "\n" + kResolveFragment;
+  return build_program(kResolveVertex, source.c_str(), "resolve");
 }
 
 }  // namespace shardkit::render

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <Imath/half.h>
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -104,12 +105,12 @@ Imf::Header make_header(const FrameImage& im) {
   return header;
 }
 
-// One slice per channel of an interleaved float array: `components` floats a pixel.
-void add_float_slices(Imf::Header* header, Imf::FrameBuffer& fb, const char* const* names,
-                      int components, Imf::PixelType file_type, float* data, int width) {
+// One FLOAT channel and slice per component of an interleaved float array.
+void add_float_slices(Imf::Header& header, Imf::FrameBuffer& fb, const char* const* names,
+                      int components, float* data, int width) {
   const std::size_t xs = sizeof(float) * components;
   for (int c = 0; c < components; ++c) {
-    if (header) header->channels().insert(names[c], Imf::Channel(file_type));
+    header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
     fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(data + c), xs, xs * width));
   }
 }
@@ -124,12 +125,21 @@ std::vector<std::uint8_t> encode_unchecked(const FrameImage& im) {
   Imf::Header header = make_header(im);
   Imf::FrameBuffer fb;
   const int w = im.width;
-  if (!im.rgba.empty()) add_float_slices(&header, fb, kRgba, 4, Imf::HALF, mutable_data(im.rgba), w);
+  // OpenEXR converts pixel types when reading only: colour is rounded to half here
+  // (Imath's round-to-nearest-even) and written from a half buffer.
+  std::vector<Imath::half> rgba(im.rgba.begin(), im.rgba.end());
+  if (!rgba.empty()) {
+    const std::size_t xs = sizeof(Imath::half) * 4;
+    for (int c = 0; c < 4; ++c) {
+      header.channels().insert(kRgba[c], Imf::Channel(Imf::HALF));
+      fb.insert(kRgba[c], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(rgba.data() + c), xs, xs * w));
+    }
+  }
   if (!im.depth.empty()) {
     const char* z[1] = {"Z"};
-    add_float_slices(&header, fb, z, 1, Imf::FLOAT, mutable_data(im.depth), w);
+    add_float_slices(header, fb, z, 1, mutable_data(im.depth), w);
   }
-  if (!im.normal.empty()) add_float_slices(&header, fb, kNormal, 3, Imf::FLOAT, mutable_data(im.normal), w);
+  if (!im.normal.empty()) add_float_slices(header, fb, kNormal, 3, mutable_data(im.normal), w);
   if (!im.id.empty()) {
     header.channels().insert("id", Imf::Channel(Imf::UINT));
     fb.insert("id", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(mutable_data(im.id)),

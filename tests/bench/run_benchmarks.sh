@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `make bench`: our figures and the peers' on the same machine, same meshes.
-# trimesh runs in a private virtual environment (build/bench-venv) made on first use.
+# trimesh, numpy and pyrender run in a private virtual environment (build/bench-venv)
+# made on first use.
 set -euo pipefail
 build="${1:-build}"
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -8,8 +9,10 @@ bench="$build/tests/fracture_bench"
 venv="$build/bench-venv"
 shared="$here/../../../shared/data/meshes"
 
-if [ ! -f "$venv/.installed" ]; then
-  python3 -m venv "$venv" && "$venv/bin/pip" install -q -r "$here/requirements.txt" && touch "$venv/.installed"
+# .installed keeps the requirements it was made from, so a changed list reinstalls.
+if ! cmp -s "$here/requirements.txt" "$venv/.installed"; then
+  python3 -m venv "$venv" && "$venv/bin/pip" install -q -r "$here/requirements.txt" &&
+    cp "$here/requirements.txt" "$venv/.installed"
 fi
 
 echo "== one plane through a 262,144-triangle torus, both halves capped"
@@ -36,4 +39,21 @@ if [ -x "$particles" ]; then
   "$venv/bin/python" "$here/numpy_particles.py" --steps 200
 else
   echo "== simulate: skipped, $particles is not built (cmake --build $build --target particles_bench)"
+fi
+
+# render: one 1920x1080 frame at 4x MSAA, ours and pyrender's on the same scenes and
+# cameras (render_bench writes them for the peer). pyrender runs headless on EGL.
+render_bench="$build/tests/render_bench"
+if [ -x "$render_bench" ]; then
+  scenes="$build/render-bench-scenes"
+  mkdir -p "$scenes"
+  echo "== render: 1920x1080, 4x MSAA, software OpenGL (llvmpipe)"
+  "$render_bench" --runs 15 --write "$scenes"
+  "$render_bench" --runs 15 --aov rgba,z
+  for scene in torus shards; do
+    PYOPENGL_PLATFORM="${PYOPENGL_PLATFORM:-egl}" "$venv/bin/python" "$here/pyrender_frame.py" "$scenes/$scene.glb" --runs 15 ||
+      echo "== pyrender could not run on $scene (see the error above)"
+  done
+else
+  echo "== render: skipped, $render_bench is not built (cmake --build $build --target render_bench)"
 fi

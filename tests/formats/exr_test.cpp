@@ -106,7 +106,7 @@ TEST(Exr, ExrheaderListsChannelsAndAttributes) {
   for (const char* s : {"A, 16-bit floating-point", "B, 16-bit floating-point", "N.X, 32-bit floating-point",
                         "Z, 32-bit floating-point", "id, 32-bit unsigned integer", "zip, multi-scanline",
                         "frame (type int): 42", "software (type string): \"shardkit render 0.1.0\"",
-                        "worldToCamera (type m44f)", "worldToNDC (type m44f)", "(0.5 2 -3 1)"}) {
+                        "worldToCamera (type m44f)", "worldToNDC (type m44f)", "    0.5 2 -3 1)"}) {
     EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
   }
 }
@@ -205,8 +205,8 @@ TEST(DecodeImage, FixturePng) {
   ASSERT_TRUE(d.ok()) << d.error().message;
   EXPECT_EQ(d->width, 1);
   EXPECT_EQ(d->height, 1);
-  ASSERT_EQ(d->rgba.size(), 4u);
-  EXPECT_EQ(d->rgba[3], 255);  // RGB input: opaque
+  // The PNG's one scanline is filter 0, then R, G, B = 192, 128, 64; no alpha: opaque.
+  EXPECT_EQ(d->rgba, (std::vector<std::uint8_t>{192, 128, 64, 255}));
 }
 
 TEST(DecodeImage, GarbageIsAnInputErrorNamingTheImage) {

@@ -1,0 +1,180 @@
+// Benchmark: one frame of render's GL renderer at 1920x1080, 4x MSAA, on two scenes:
+//   torus    a 228,480-triangle torus cut by one plane: two closed halves, 236,288
+//            triangles with the caps;
+//   shards   a sphere cut by 15 planes into 201 parts (18,780 triangles).
+// Usage: render_bench [--runs N] [--size WxH] [--samples N] [--device software|gpu]
+//                     [--aov rgba,z] [--write DIR]
+// Prints, per scene, the median of N frames of Renderer::render (draw, MSAA resolve,
+// read back of every AOV, or of colour and depth only with --aov rgba,z, as pyrender
+// reads), and of render + EXR encode and atomic write. --write DIR
+// also writes each scene as DIR/NAME.glb and its camera as DIR/NAME.camera (eye,
+// target, up, yfov, znear, zfar, one line) for the pyrender peer (pyrender_frame.py).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "camera.h"
+#include "renderer.h"
+#include "shardkit/fracture/fracture.h"
+#include "shardkit/io/exr.h"
+#include "shardkit/io/write_gltf.h"
+
+namespace {
+
+using namespace shardkit;
+
+Model torus(int nu, int nv) {
+  Model m;
+  m.name = "torus";
+  m.materials.push_back(Material{.name = "surface", .base_color = {0.8, 0.7, 0.5, 1}});
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      double u = 2 * std::numbers::pi * i / nu, v = 2 * std::numbers::pi * j / nv;
+      double r = 1.0 + 0.35 * std::cos(v);
+      m.mesh.positions.push_back({r * std::cos(u), r * std::sin(u), 0.35 * std::sin(v)});
+    }
+  auto at = [&](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + (j % nv)); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.mesh.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.mesh.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  m.mesh.triangle_material.assign(m.mesh.triangles.size(), 0);
+  return m;
+}
+
+Model sphere(int stacks, int slices) {
+  Model m;
+  m.name = "sphere";
+  m.materials.push_back(Material{.name = "surface", .base_color = {0.6, 0.65, 0.7, 1}});
+  m.mesh.positions.push_back({0, 0, 1});
+  for (int i = 1; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      double t = std::numbers::pi * i / stacks, p = 2 * std::numbers::pi * j / slices;
+      m.mesh.positions.push_back({std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)});
+    }
+  m.mesh.positions.push_back({0, 0, -1});
+  const auto ring = [&](int i, int j) { return std::uint32_t(1 + (i - 1) * slices + (j % slices)); };
+  const std::uint32_t bottom = std::uint32_t(m.mesh.positions.size() - 1);
+  for (int j = 0; j < slices; ++j) {
+    m.mesh.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+    for (int i = 1; i + 1 < stacks; ++i) {
+      m.mesh.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
+      m.mesh.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+    }
+    m.mesh.triangles.push_back({ring(stacks - 1, j), bottom, ring(stacks - 1, j + 1)});
+  }
+  m.mesh.triangle_material.assign(m.mesh.triangles.size(), 0);
+  return m;
+}
+
+// Five slightly tilted planes per axis: a 6 x 6 x 6 lattice of cells, of which the
+// ones inside the unit sphere become parts.
+std::vector<fracture::Plane> lattice_planes() {
+  std::vector<fracture::Plane> planes;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = -2; k <= 2; ++k) {
+      double n[3] = {0.03 * (axis + 1), 0.02 * (k + 3), 0.025};
+      n[axis] = 1;
+      planes.push_back({n[0], n[1], n[2], -0.32 * k - 0.01 * axis});
+    }
+  return planes;
+}
+
+Result<PartsScene> fractured(const Model& model, std::vector<fracture::Plane> planes) {
+  fracture::FractureSettings settings;
+  settings.planes = std::move(planes);
+  Result<fracture::FractureOutput> out = fracture::fracture_model(model, settings);
+  if (!out) return out.error();
+  return std::move(out->scene);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+struct Options {
+  int runs = 15, width = 1920, height = 1080, samples = 4;
+  render::Device device = render::Device::Software;
+  std::string write_dir;
+  bool only_rgba_z = false;  // --aov rgba,z: what pyrender reads back (colour and depth)
+};
+
+Status write_scene(const PartsScene& scene, const render::Camera& c, const std::string& dir, const std::string& name) {
+  if (Status s = io::write_parts_scene(scene, dir + "/" + name + ".glb"); !s) return s;
+  FILE* f = std::fopen((dir + "/" + name + ".camera").c_str(), "w");
+  if (!f) return internal_error(dir + "/" + name + ".camera: cannot write");
+  std::fprintf(f, "%.17g %.17g %.17g  %.17g %.17g %.17g  %.17g %.17g %.17g  %.17g %.17g %.17g\n", c.eye.x, c.eye.y,
+               c.eye.z, c.target.x, c.target.y, c.target.z, c.up.x, c.up.y, c.up.z, c.yfov, c.znear, c.zfar);
+  std::fclose(f);
+  return {};
+}
+
+// Times one scene: the renderer is made and loaded once, as render does per job.
+Status bench(const std::string& name, PartsScene scene, const Options& o) {
+  RenderInput input;
+  input.scene = std::move(scene);
+  std::size_t triangles = 0;
+  for (const Part& p : input.scene.parts) triangles += p.mesh.triangles.size();
+  const render::Camera camera = render::auto_camera(input, double(o.width) / o.height, 45 * std::numbers::pi / 180);
+  if (!o.write_dir.empty())
+    if (Status s = write_scene(input.scene, camera, o.write_dir, name); !s) return s;
+  render::RenderSettings settings;
+  settings.width = o.width, settings.height = o.height, settings.samples = o.samples, settings.device = o.device;
+  settings.normal = settings.id = !o.only_rgba_z;
+  Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(settings);
+  if (!renderer) return renderer.error();
+  if (Status s = (*renderer)->load(input, {}); !s) return s;
+  std::vector<double> frame_ms, with_exr_ms;
+  const std::string exr = (o.write_dir.empty() ? std::string("/tmp") : o.write_dir) + "/render_bench_" + name + ".exr";
+  for (int r = 0; r < o.runs + 1; ++r) {  // the first frame warms caches and shader variants up
+    auto start = std::chrono::steady_clock::now();
+    Result<FrameImage> image = (*renderer)->render(0, camera);
+    if (!image) return image.error();
+    const double frame = ms_since(start);
+    if (Status s = io::write_exr(*image, exr); !s) return s;
+    if (r == 0) continue;
+    frame_ms.push_back(frame);
+    with_exr_ms.push_back(ms_since(start));
+  }
+  std::printf("%s: %zu parts, %zu triangles, %dx%d, %d samples (%s)\n", name.c_str(), input.scene.parts.size(),
+              triangles, o.width, o.height, (*renderer)->samples(), (*renderer)->device_description().c_str());
+  std::printf("  render frame (draw, resolve, read back %s) median of %d: %.1f ms\n",
+              o.only_rgba_z ? "R,G,B,A,Z" : "R,G,B,A,Z,N,id", o.runs, median(frame_ms));
+  std::printf("  render frame + EXR written                           median of %d: %.1f ms\n", o.runs,
+              median(with_exr_ms));
+  return {};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--runs" && i + 1 < argc) o.runs = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--size" && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &o.width, &o.height);
+    else if (a == "--samples" && i + 1 < argc) o.samples = std::atoi(argv[++i]);
+    else if (a == "--device" && i + 1 < argc) o.device = std::string(argv[++i]) == "gpu" ? render::Device::Gpu : render::Device::Software;
+    else if (a == "--write" && i + 1 < argc) o.write_dir = argv[++i];
+    else if (a == "--aov" && i + 1 < argc) o.only_rgba_z = std::string(argv[++i]) == "rgba,z";
+    else return std::fprintf(stderr, "render_bench: unknown argument %s\n", a.c_str()), 2;
+  }
+  Result<PartsScene> torus_parts = fractured(torus(476, 240), {{0.05, 0.02, 1, -0.013}});
+  Result<PartsScene> shards = fractured(sphere(37, 74), lattice_planes());
+  for (Result<PartsScene>* s : {&torus_parts, &shards})
+    if (!*s) return std::fprintf(stderr, "render_bench: %s\n", s->error().message.c_str()), 1;
+  for (auto& [name, scene] : {std::pair{"torus", &torus_parts}, std::pair{"shards", &shards}})
+    if (Status s = bench(name, std::move(**scene), o); !s)
+      return std::fprintf(stderr, "render_bench: %s\n", s.error().message.c_str()), 1;
+  return 0;
+}

@@ -1,0 +1,343 @@
+// render end to end: fracture and simulate outputs in, EXR frames out; the frame
+// selection and file names, byte-identical output across --jobs and chunked runs,
+// previews, every error message, compare mode, and the committed golden images.
+#include <algorithm>
+#include <cstring>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.h"
+#include "gltf_validator.h"
+#include "shardkit/io/exr.h"
+
+namespace shardkit::test {
+namespace {
+
+using json = nlohmann::json;
+
+const std::string kExamples = SHARDKIT_EXAMPLES_DIR;
+const std::string kGoldens = SHARDKIT_GOLDENS_DIR;
+
+// The demo ring cut into eight arcs (the demo's planes), made once per test run.
+const std::string& ring_parts() {
+  static const std::string path = [] {
+    const std::string glb = test_output_dir("RenderCli.Parts") + "/ring_parts.glb";
+    CliRun run = run_fracture({kExamples + "/data/ring.obj", "-o", glb, "--plane", "0,0,1,-0.1", "--plane",
+                               "1,0,0,-0.3", "--plane", "0,1,0,0.2", "-q"});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return glb;
+  }();
+  return path;
+}
+
+// Those parts thrown by the smoke-trails blast: 120 frames with parts and smoke.
+const std::string& ring_blast() {
+  static const std::string path = [] {
+    const std::string glb = test_output_dir("RenderCli.Blast") + "/ring_blast.glb";
+    CliRun run = run_simulate({ring_parts(), kExamples + "/scripts/smoke_trails.txt", "-o", glb, "-q"});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return glb;
+  }();
+  return path;
+}
+
+// A copy of a GLB with a perspective camera node added as a second root, as a
+// camera rig added by hand would be. The node sits at `z` on the axis and looks
+// down -z at the ring.
+void add_camera(const std::string& in, const std::string& out, const std::string& name, double z) {
+  std::string glb = read_text(in);
+  std::uint32_t json_length = 0;
+  std::memcpy(&json_length, glb.data() + 12, 4);
+  json doc = json::parse(glb.substr(20, json_length));
+  doc["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.1}, {"zfar", 100}}}}});
+  doc["nodes"].push_back({{"name", name}, {"camera", 0}, {"translation", {0, 0, z}}});
+  doc["scenes"][0]["nodes"].push_back(doc["nodes"].size() - 1);
+  std::string text = doc.dump();
+  text.resize((text.size() + 3) / 4 * 4, ' ');
+  const std::string bin = glb.substr(20 + json_length);
+  const std::uint32_t length = std::uint32_t(20 + text.size() + bin.size()), text_length = std::uint32_t(text.size());
+  std::string result = glb.substr(0, 8) + std::string(reinterpret_cast<const char*>(&length), 4) +
+                       std::string(reinterpret_cast<const char*>(&text_length), 4) + glb.substr(16, 4) + text + bin;
+  write_text(out, result);
+}
+
+// Small, fast frames for the tests that look at files, not pixels.
+std::vector<std::string> tiny(std::vector<std::string> args) {
+  args.insert(args.end(), {"--size", "32x18", "--samples", "1", "-q"});
+  return args;
+}
+
+TEST(RenderCli, HelpAndVersion) {
+  CliRun help = run_render({"--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("Usage: render SCENE.glb -o 'frames/%04d.exr' [options]"), std::string::npos);
+  EXPECT_NE(help.out.find("render --compare A.exr B.exr"), std::string::npos);
+  EXPECT_NE(help.out.find("Exit codes: 0 success"), std::string::npos);
+  CliRun version = run_render({"--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("render (shardkit) ", 0), 0u);
+  EXPECT_NE(version.out.find("-ffp-contract=off"), std::string::npos);
+}
+
+TEST(RenderCli, FrameRangeNamesFilesByAnimationFrame) {
+  const std::string dir = test_output_dir("RenderCli.FrameNames");
+  CliRun run = run_render(tiny({ring_blast(), "-o", dir + "/f_%04d.exr", "--frames", "3-9:3", "--seed", "7"}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"f_0003.exr", "f_0006.exr", "f_0009.exr"}));
+  Result<FrameImage> image = io::read_exr(dir + "/f_0006.exr");
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  EXPECT_EQ(image->frame, 6);
+  EXPECT_EQ(image->width, 32);
+  EXPECT_EQ(image->height, 18);
+}
+
+TEST(RenderCli, HashesAndPlainFieldsAreFramePatterns) {
+  const std::string dir = test_output_dir("RenderCli.Patterns");
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", dir + "/h.####.exr", "--frames", "10-11"})).exit_code, 0);
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", dir + "/d%d.exr", "--frames", "9-10"})).exit_code, 0);
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", dir + "/p%%%02d.exr", "--frames", "4"})).exit_code, 0);
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"d10.exr", "d9.exr", "h.0010.exr", "h.0011.exr", "p%04.exr"}));
+}
+
+TEST(RenderCli, StaticFileIsFrameZeroAndNeedsNoFrameField) {
+  const std::string dir = test_output_dir("RenderCli.Static");
+  CliRun run = run_render(tiny({ring_parts(), "-o", dir + "/still.exr"}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(list_dir(dir), std::vector<std::string>{"still.exr"});
+  Result<FrameImage> image = io::read_exr(dir + "/still.exr");
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  EXPECT_EQ(image->frame, 0);
+  // Every AOV by default, and the parts are in view.
+  EXPECT_EQ(image->rgba.size(), 32u * 18u * 4u);
+  EXPECT_EQ(image->depth.size(), 32u * 18u);
+  EXPECT_EQ(image->normal.size(), 32u * 18u * 3u);
+  EXPECT_EQ(image->id.size(), 32u * 18u);
+  EXPECT_GT(std::count_if(image->id.begin(), image->id.end(), [](std::uint32_t id) { return id != 0; }), 20);
+}
+
+TEST(RenderCli, JobsGiveByteIdenticalFiles) {
+  const std::string one = test_output_dir("RenderCli.Jobs1"), two = test_output_dir("RenderCli.Jobs2");
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", one + "/%04d.exr", "--frames", "20-26", "--jobs", "1"})).exit_code, 0);
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", two + "/%04d.exr", "--frames", "20-26", "--jobs", "2"})).exit_code, 0);
+  ASSERT_EQ(list_dir(one).size(), 7u);
+  ASSERT_EQ(list_dir(one), list_dir(two));
+  for (const std::string& name : list_dir(one)) EXPECT_EQ(read_text(one + "/" + name), read_text(two + "/" + name)) << name;
+}
+
+TEST(RenderCli, ChunkedRunsGiveByteIdenticalFiles) {
+  const std::string whole = test_output_dir("RenderCli.Whole"), chunks = test_output_dir("RenderCli.Chunks");
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", whole + "/%04d.exr", "--frames", "30-35"})).exit_code, 0);
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", chunks + "/%04d.exr", "--frames", "33-35"})).exit_code, 0);
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", chunks + "/%04d.exr", "--frames", "30-32"})).exit_code, 0);
+  ASSERT_EQ(list_dir(whole).size(), 6u);
+  ASSERT_EQ(list_dir(whole), list_dir(chunks));
+  for (const std::string& name : list_dir(whole))
+    EXPECT_EQ(read_text(whole + "/" + name), read_text(chunks + "/" + name)) << name;
+}
+
+TEST(RenderCli, PngPreviewBesideEachFrame) {
+  const std::string dir = test_output_dir("RenderCli.Png");
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", dir + "/%04d.exr", "--frames", "1-2", "--png"})).exit_code, 0);
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"0001.exr", "0001.png", "0002.exr", "0002.png"}));
+  EXPECT_EQ(read_text(dir + "/0002.png").substr(0, 8), "\x89PNG\r\n\x1a\n");
+}
+
+TEST(RenderCli, AovChoosesTheChannels) {
+  const std::string dir = test_output_dir("RenderCli.Aov");
+  ASSERT_EQ(run_render(tiny({ring_parts(), "-o", dir + "/a.exr", "--aov", "rgba,id"})).exit_code, 0);
+  // A preview is still possible when the EXR has no colour.
+  ASSERT_EQ(run_render(tiny({ring_parts(), "-o", dir + "/b.exr", "--aov", "z", "--png"})).exit_code, 0);
+  Result<FrameImage> a = io::read_exr(dir + "/a.exr"), b = io::read_exr(dir + "/b.exr");
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_FALSE(a->rgba.empty());
+  EXPECT_TRUE(a->depth.empty());
+  EXPECT_TRUE(a->normal.empty());
+  EXPECT_FALSE(a->id.empty());
+  EXPECT_TRUE(b->rgba.empty());
+  EXPECT_FALSE(b->depth.empty());
+  EXPECT_TRUE(file_exists(dir + "/b.png"));
+}
+
+TEST(RenderCli, SceneCameraByName) {
+  const std::string dir = test_output_dir("RenderCli.Camera");
+  add_camera(ring_parts(), dir + "/with_camera.glb", "front", 6);
+  CliRun run = run_render(tiny({dir + "/with_camera.glb", "-o", dir + "/front.exr", "--camera", "front"}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  Result<FrameImage> image = io::read_exr(dir + "/front.exr");
+  ASSERT_TRUE(image.ok());
+  // Face on from z = 6: the ring's hole is at the centre, its tube left of it.
+  EXPECT_EQ(image->id[9 * 32 + 16], 0u);
+  EXPECT_NE(image->id[9 * 32 + 12], 0u);
+  EXPECT_GT(image->depth[9 * 32 + 12], 5.0);
+  EXPECT_LT(image->depth[9 * 32 + 12], 6.0);
+
+  CliRun unknown = run_render(tiny({dir + "/with_camera.glb", "-o", dir + "/x.exr", "--camera", "side"}));
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err, "render: --camera side: no such camera; the scene has: front\n");
+  CliRun none = run_render(tiny({ring_parts(), "-o", dir + "/x.exr", "--camera", "front"}));
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_EQ(none.err, "render: --camera front: the scene has no cameras\n");
+}
+
+TEST(RenderCli, EyeAndTarget) {
+  const std::string dir = test_output_dir("RenderCli.Eye");
+  CliRun run = run_render(tiny({ring_parts(), "-o", dir + "/e.exr", "--eye", "0,0,6", "--target", "0,0,0", "--fov",
+                                "40", "--background", "0.2,0.3,0.4"}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  Result<FrameImage> image = io::read_exr(dir + "/e.exr");
+  ASSERT_TRUE(image.ok());
+  // The centre is background: opaque --background (A = 1 when left out), at half precision.
+  const float* centre = &image->rgba[(9 * 32 + 16) * 4];
+  EXPECT_NEAR(centre[0], 0.2, 1e-3);
+  EXPECT_NEAR(centre[2], 0.4, 1e-3);
+  EXPECT_EQ(centre[3], 1.0f);
+  EXPECT_NE(image->id[9 * 32 + 12], 0u);
+}
+
+// Every request error: one line, exit 2, and no file at all.
+struct BadRequest {
+  std::vector<std::string> args;  // after the scene; -o goes to the test's folder
+  std::string message;            // stderr after "render: "
+};
+
+TEST(RenderCli, BadRequestsAreOneLineExitTwoAndWriteNothing) {
+  const std::string dir = test_output_dir("RenderCli.Errors");
+  const std::string out = dir + "/%04d.exr";
+  const std::vector<BadRequest> cases = {
+      {{"--frames", "100-130"}, "--frames 100-130: frame 130 is outside the animation (the animation has frames 0-119)\n"},
+      {{"--frames", "9-3"}, "--frames: '9-3' is not A-B or A-B:STEP (whole frame numbers, A <= B, STEP >= 1)\n"},
+      {{"--frames", "1-3:0"}, "--frames: '1-3:0' is not A-B or A-B:STEP (whole frame numbers, A <= B, STEP >= 1)\n"},
+      {{"--size", "0x90"}, "--size: 0x90: width and height must be 1 to 16384\n"},
+      {{"--size", "160"}, "--size: '160' is not WxH (e.g. 1280x720)\n"},
+      {{"--samples", "3"}, "--samples: must be 1, 2, 4, 8 or 16, got 3\n"},
+      {{"--aov", "rgba,alpha"}, "--aov: unknown channel group 'alpha' (choose from rgba,z,n,id)\n"},
+      {{"--eye", "0,0,6"}, "--eye and --target go together\n"},
+      {{"--device", "tpu"}, "--device: 'tpu' is not software or gpu\n"},
+      {{"--max-rmse", "1"}, "--max-rmse is for --compare (see render --help)\n"},
+  };
+  for (const BadRequest& c : cases) {
+    std::vector<std::string> args{ring_blast(), "-o", out};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    CliRun run = run_render(args);
+    EXPECT_EQ(run.exit_code, 2) << c.message;
+    EXPECT_EQ(run.err, "render: " + c.message);
+  }
+  CliRun no_field = run_render({ring_blast(), "-o", dir + "/one.exr", "--frames", "0-1"});
+  EXPECT_EQ(no_field.exit_code, 2);
+  EXPECT_EQ(no_field.err, "render: -o " + dir +
+                              "/one.exr: 2 frames but no frame field in the name (add %04d or ####, or pick one "
+                              "frame with --frames)\n");
+  CliRun static_range = run_render({ring_parts(), "-o", out, "--frames", "0-1"});
+  EXPECT_EQ(static_range.exit_code, 2);
+  EXPECT_EQ(static_range.err, "render: --frames 0-1: frame 1 is outside the animation (a static scene has frame 0 only)\n");
+  CliRun bad_pattern = run_render({ring_blast(), "-o", dir + "/%4d.exr"});
+  EXPECT_EQ(bad_pattern.exit_code, 2);
+  EXPECT_EQ(bad_pattern.err, "render: -o " + dir + "/%4d.exr: the frame field must be %d, %0Nd (N 1-9) or ####\n");
+  CliRun not_exr = run_render({ring_blast(), "-o", dir + "/%04d.png"});
+  EXPECT_EQ(not_exr.exit_code, 2);
+  EXPECT_EQ(not_exr.err, "render: -o " + dir + "/%04d.png: the output must end in .exr\n");
+  CliRun missing = run_render({dir + "/missing.glb", "-o", out});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err.rfind("render: " + dir + "/missing.glb: ", 0), 0u) << missing.err;
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1);
+  write_text(dir + "/garbage.glb", "not a glb");
+  CliRun garbage = run_render({dir + "/garbage.glb", "-o", out});
+  EXPECT_EQ(garbage.exit_code, 2);
+  EXPECT_EQ(garbage.err.rfind("render: " + dir + "/garbage.glb: ", 0), 0u) << garbage.err;
+  EXPECT_EQ(list_dir(dir), std::vector<std::string>{"garbage.glb"});
+}
+
+// No EGL vendor library: glvnd finds no driver, as on a machine without Mesa's EGL.
+TEST(RenderCli, EglStartFailureIsExitOneAndSaysWhatToInstall) {
+  const std::string dir = test_output_dir("RenderCli.NoEgl");
+  CliRun run = run_tool("/usr/bin/env", {"__EGL_VENDOR_LIBRARY_FILENAMES=" + dir + "/none.json", SHARDKIT_RENDER_EXE,
+                                         ring_parts(), "-o", dir + "/x.exr"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err.rfind("render: OpenGL: ", 0), 0u) << run.err;
+  EXPECT_NE(run.err.find("install libegl-mesa0 libgl1-mesa-dri"), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
+  EXPECT_TRUE(list_dir(dir).empty());
+}
+
+TEST(RenderCli, CompareExitCodes) {
+  const std::string dir = test_output_dir("RenderCli.Compare");
+  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", dir + "/%04d.exr", "--frames", "40-41"})).exit_code, 0);
+  ASSERT_EQ(run_render({ring_blast(), "-o", dir + "/big.exr", "--frames", "40", "--size", "33x18", "-q"}).exit_code, 0);
+
+  CliRun same = run_render({"--compare", dir + "/0040.exr", dir + "/0040.exr"});
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_EQ(same.out.rfind("channel ", 0), 0u);
+  EXPECT_NE(same.out.find("\nR "), std::string::npos);
+  EXPECT_NE(same.out.find("\nid "), std::string::npos);
+  EXPECT_EQ(same.err, "");
+
+  // Consecutive frames of a blast differ: beyond the default (exact) tolerance.
+  CliRun differ = run_render({"--compare", dir + "/0040.exr", dir + "/0041.exr", "--diff", dir + "/diff.exr"});
+  EXPECT_EQ(differ.exit_code, 1);
+  EXPECT_NE(differ.out.find("beyond: "), std::string::npos);
+  EXPECT_EQ(differ.err.rfind("render: " + dir + "/0040.exr vs " + dir + "/0041.exr: beyond tolerance in R", 0), 0u)
+      << differ.err;
+  Result<FrameImage> diff = io::read_exr(dir + "/diff.exr");
+  ASSERT_TRUE(diff.ok());
+  EXPECT_EQ(diff->width, 32);
+  // Anything goes with a wide enough tolerance.
+  CliRun loose = run_render({"--compare", dir + "/0040.exr", dir + "/0041.exr", "--max-diff", "1e30", "--max-pixels",
+                             "100%", "--max-rmse", "1e30"});
+  EXPECT_EQ(loose.exit_code, 0) << loose.out;
+  // A channel's own value wins over the one for every channel, wherever it stands.
+  CliRun one_strict = run_render({"--compare", dir + "/0040.exr", dir + "/0041.exr", "--max-rmse", "R=0", "--max-diff",
+                                  "1e30", "--max-pixels", "100%", "--max-rmse", "1e30"});
+  EXPECT_EQ(one_strict.exit_code, 1);
+  EXPECT_EQ(one_strict.err, "render: " + dir + "/0040.exr vs " + dir + "/0041.exr: beyond tolerance in R\n");
+
+  CliRun sizes = run_render({"--compare", dir + "/0040.exr", dir + "/big.exr"});
+  EXPECT_EQ(sizes.exit_code, 2);
+  EXPECT_NE(sizes.err.find("image sizes differ"), std::string::npos) << sizes.err;
+  CliRun missing = run_render({"--compare", dir + "/0040.exr", dir + "/nope.exr"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err.rfind("render: " + dir + "/nope.exr: ", 0), 0u) << missing.err;
+  CliRun one = run_render({"--compare", dir + "/0040.exr"});
+  EXPECT_EQ(one.exit_code, 2);
+  EXPECT_EQ(one.err, "render: --compare needs two EXR files: render --compare A.exr B.exr\n");
+  CliRun bad_channel = run_render({"--compare", dir + "/0040.exr", dir + "/0041.exr", "--max-rmse", "Q=1"});
+  EXPECT_EQ(bad_channel.exit_code, 2);
+  EXPECT_EQ(bad_channel.err,
+            "render: --max-rmse: unknown channel 'Q' (R, G, B, A, Z, N.X, N.Y, N.Z, id, or rgba, z, n)\n");
+}
+
+// The goldens (tests/goldens/README.md): the same llvmpipe build renders them
+// exactly; the tolerance covers other Mesa versions. Colour may drift a little
+// everywhere; Z and N must match except where an edge pixel picks another surface
+// (at most 1% of the pixels), and so must id.
+const std::vector<std::string> kGoldenTolerance = {
+    "--max-rmse", "rgba=2e-3", "--max-diff", "rgba=0.05", "--max-pixels", "rgba=0.5%",
+    "--max-rmse", "z=1e-3",    "--max-diff", "z=1e-3",    "--max-pixels", "z=1%",
+    "--max-rmse", "n=1e-3",    "--max-diff", "n=1e-3",    "--max-pixels", "n=1%",
+    "--max-diff", "id=0",      "--max-pixels", "id=1%"};
+
+void expect_matches_golden(const std::string& fresh, const std::string& golden) {
+  std::vector<std::string> args{"--compare", golden, fresh};
+  args.insert(args.end(), kGoldenTolerance.begin(), kGoldenTolerance.end());
+  CliRun run = run_render(args);
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+}
+
+TEST(RenderCli, RingPartsMatchTheGolden) {
+  const std::string dir = test_output_dir("RenderCli.GoldenParts");
+  CliRun run = run_render({ring_parts(), "-o", dir + "/ring_parts.exr", "--size", "160x90", "--samples", "4", "-q"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  expect_matches_golden(dir + "/ring_parts.exr", kGoldens + "/ring_parts_160x90.exr");
+}
+
+TEST(RenderCli, RingBlastFrameMatchesTheGolden) {
+  const std::string dir = test_output_dir("RenderCli.GoldenBlast");
+  CliRun run = run_render({ring_blast(), "-o", dir + "/ring_blast_%04d.exr", "--frames", "20", "--size", "160x90",
+                           "--samples", "4", "--eye", "3,2.5,5", "--target", "0,0,0", "--fov", "40", "-q"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  expect_matches_golden(dir + "/ring_blast_0020.exr", kGoldens + "/ring_blast_0020_160x90.exr");
+}
+
+}  // namespace
+}  // namespace shardkit::test

@@ -1,0 +1,351 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+#include <thread>
+
+#include "render_test_util.h"
+
+namespace shardkit::render::test {
+namespace {
+
+using shardkit::test::cube_mesh;
+
+// The projected disc of a unit sphere seen from `d` with vertical fov `fov` in an
+// image `h` pixels high: angular radius asin(1/d).
+double disc_area_px(double d, double fov, int h) {
+  const double r = std::tan(std::asin(1 / d)) / std::tan(fov / 2) * h / 2;
+  return std::numbers::pi * r * r;
+}
+
+TEST(Renderer, SphereSilhouetteDepthAndNormal) {
+  auto renderer = make_renderer(square(256, 1));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(unit_sphere_scene(), {}).ok());
+  const double d = 4, fov = 0.8;
+  Result<FrameImage> image = renderer->render(0, camera_on_z(d, fov));
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  ASSERT_EQ(image->id.size(), 256u * 256u);
+  const double expected = disc_area_px(d, fov, 256);
+  EXPECT_NEAR(double(count_ids(*image, 1)), expected, expected * 0.01);
+  const std::size_t c = pixel(*image, 128, 128);
+  EXPECT_EQ(image->id[c], 1u);
+  EXPECT_NEAR(image->depth[c], d - 1, 1e-3);
+  EXPECT_NEAR(image->normal[c * 3 + 0], 0, 0.01);
+  EXPECT_NEAR(image->normal[c * 3 + 1], 0, 0.01);
+  EXPECT_NEAR(image->normal[c * 3 + 2], 1, 1e-3);
+  EXPECT_GT(image->rgba[c * 4 + 0], 0.05f);  // lit
+  EXPECT_EQ(image->rgba[c * 4 + 3], 1.0f);
+  // The corner is background: nothing drawn.
+  EXPECT_EQ(image->id[0], 0u);
+  EXPECT_TRUE(std::isinf(image->depth[0]));
+  EXPECT_EQ(image->normal[0], 0.0f);
+  EXPECT_EQ(image->rgba[3], 0.0f);
+}
+
+TEST(Renderer, SilhouetteMatchesUnderMsaaAndIdAgreesWithDepth) {
+  auto renderer = make_renderer(square(256, 4));
+  ASSERT_TRUE(renderer);
+  EXPECT_GE(renderer->samples(), 4);
+  ASSERT_TRUE(renderer->load(unit_sphere_scene(), {}).ok());
+  Result<FrameImage> image = renderer->render(0, camera_on_z(4, 0.8));
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  const double expected = disc_area_px(4, 0.8, 256);
+  EXPECT_NEAR(double(count_ids(*image, 1)), expected, expected * 0.01);
+  double coverage = 0;
+  int partial = 0;
+  for (std::size_t i = 0; i < image->id.size(); ++i) {
+    const float a = image->rgba[i * 4 + 3];
+    coverage += a;
+    partial += a > 0 && a < 1;
+    // id, Z and normal come from one sample: background exactly where id is 0.
+    EXPECT_EQ(image->id[i] == 0, std::isinf(image->depth[i])) << i;
+    if (image->id[i] != 0) {
+      const float* n = &image->normal[i * 3];
+      EXPECT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0, 1e-3);
+    }
+  }
+  EXPECT_GT(partial, 100);  // anti-aliased edge
+  EXPECT_NEAR(coverage, expected, expected * 0.01);
+}
+
+// A plane facing the camera: Z is the distance along each pixel's ray, normal +z.
+TEST(Renderer, PlaneFacingTheCamera) {
+  const int size = 128;
+  auto renderer = make_renderer(square(size, 1));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(scene_of({make_part(cube_mesh({-10, -10, -1}, {10, 10, 0}), {0, 0, -0.5}, "part_000")}),
+                             {}).ok());
+  const double d = 3, fov = 0.9;
+  Result<FrameImage> image = renderer->render(0, camera_on_z(d, fov));
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  EXPECT_EQ(count_ids(*image, 1), std::size_t(size * size));
+  const double t = std::tan(fov / 2);
+  for (int y = 0; y < size; y += 7)
+    for (int x = 0; x < size; x += 5) {
+      const std::size_t i = pixel(*image, x, y);
+      const double px = ((x + 0.5) / size * 2 - 1) * t * d, py = (1 - (y + 0.5) / size * 2) * t * d;
+      EXPECT_NEAR(image->depth[i], std::sqrt(d * d + px * px + py * py), 2e-4 * d);
+      EXPECT_NEAR(image->normal[i * 3 + 2], 1.0, 1e-5);
+    }
+  EXPECT_NEAR(image->depth[pixel(*image, size / 2, size / 2)], d, 1e-3);
+}
+
+RenderInput two_cubes() {
+  return scene_of({make_part(cube_mesh({-1.5, -0.5, -0.5}, {-0.5, 0.5, 0.5}), {-1, 0, 0}, "part_000"),
+                   make_part(cube_mesh({0.5, -0.5, -0.5}, {1.5, 0.5, 0.5}), {1, 0, 0}, "part_001")});
+}
+
+TEST(Renderer, IdMaskOfTwoPartsSideBySide) {
+  for (int samples : {1, 4}) {
+    auto renderer = make_renderer(square(200, samples));
+    ASSERT_TRUE(renderer);
+    ASSERT_TRUE(renderer->load(two_cubes(), {}).ok());
+    Result<FrameImage> image = renderer->render(0, camera_on_z(6, 0.8));
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    const std::size_t left = count_ids(*image, 1), right = count_ids(*image, 2);
+    EXPECT_GT(left, 1000u);
+    // Mirror images, up to the rasteriser's top-left rule on edges through pixel
+    // centres; with MSAA a 2-2 split of a pixel's samples goes to the first sample,
+    // which can move an edge by one column.
+    EXPECT_NEAR(double(left), double(right), double(left) * (samples == 1 ? 0.01 : 0.05)) << samples;
+    EXPECT_EQ(count_ids(*image, 3), 0u);
+    for (int y = 0; y < 200; ++y)
+      for (int x = 0; x < 200; ++x) {
+        const std::uint32_t id = image->id[pixel(*image, x, y)];
+        if (id != 0) {
+          EXPECT_EQ(id, x < 100 ? 1u : 2u) << x << "," << y;  // left of the image is part 0
+        }
+      }
+  }
+}
+
+TEST(Renderer, TrackMovesPartsPerFrame) {
+  RenderInput input = two_cubes();
+  input.track.frames = 2;
+  input.track.pieces.push_back({"part_000", {{-1, 0, 0}, {-1, 2, 0}}, {Quat{}, Quat{}}});
+  auto renderer = make_renderer(square(200, 1));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(input, {}).ok());
+  Result<FrameImage> f0 = renderer->render(0, camera_on_z(8, 0.8));
+  Result<FrameImage> f1 = renderer->render(1, camera_on_z(8, 0.8));
+  ASSERT_TRUE(f0.ok() && f1.ok());
+  auto mean_row = [](const FrameImage& im, std::uint32_t id) {
+    double sum = 0, n = 0;
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x)
+        if (im.id[pixel(im, x, y)] == id) sum += y, n += 1;
+    return n > 0 ? sum / n : -1;
+  };
+  EXPECT_LT(mean_row(*f1, 1), mean_row(*f0, 1) - 20);  // moved up: smaller rows
+  EXPECT_NEAR(mean_row(*f1, 2), mean_row(*f0, 2), 1e-9);  // no track: rest pose
+  EXPECT_EQ(renderer->render(2, camera_on_z(8, 0.8)).error().kind, ErrorKind::Input);
+  EXPECT_EQ(renderer->render(-1, camera_on_z(8, 0.8)).error().kind, ErrorKind::Input);
+}
+
+RenderInput one_particle(Vec3 at, double size, Vec3 color) {
+  RenderInput input;
+  input.track.frames = 1;
+  ParticleSnapshot s;
+  s.id = {1};
+  s.position = {at};
+  s.velocity = {{}};
+  s.color = {color};
+  s.age = {0};
+  s.size = {size};
+  s.alpha = {1};
+  input.track.groups.push_back({"dust", {s}});
+  return input;
+}
+
+TEST(Renderer, ParticleBillboardBlendsOverTheBackground) {
+  RenderSettings settings = square(200, 1);
+  settings.background = {0, 0, 1, 1};
+  auto renderer = make_renderer(settings);
+  ASSERT_TRUE(renderer);
+  const double size = 1, d = 5, fov = 0.8;
+  ASSERT_TRUE(renderer->load(one_particle({0, 0, 0}, size, {1, 1, 1}), {}).ok());
+  Result<FrameImage> image = renderer->render(0, camera_on_z(d, fov));
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  // The billboard's disc: radius size / 2 at distance d.
+  const double r = size / 2 / d / std::tan(fov / 2) * 100;
+  std::size_t touched = 0;
+  for (std::size_t i = 0; i < image->id.size(); ++i) {
+    touched += image->rgba[i * 4] > 1e-4f;
+    EXPECT_EQ(image->id[i], 0u);  // particles have no id or Z
+    EXPECT_TRUE(std::isinf(image->depth[i]));
+  }
+  const double disc = std::numbers::pi * r * r;
+  EXPECT_NEAR(double(touched), disc, disc * 0.1);
+  const std::size_t c = pixel(*image, 100, 100);
+  EXPECT_NEAR(image->rgba[c * 4 + 0], 1.0, 0.01);  // white in the middle
+  EXPECT_NEAR(image->rgba[c * 4 + 2], 1.0, 0.01);
+  EXPECT_EQ(image->rgba[c * 4 + 3], 1.0f);
+  const std::size_t corner = 0;  // untouched background stays blue
+  EXPECT_EQ(image->rgba[corner * 4 + 0], 0.0f);
+  EXPECT_EQ(image->rgba[corner * 4 + 2], 1.0f);
+}
+
+TEST(Renderer, ParticleBehindAnOpaquePartIsHidden) {
+  RenderInput with = one_particle({0, 0, -1}, 1, {1, 0, 0});
+  RenderInput wall = scene_of({make_part(cube_mesh({-2, -2, -0.2}, {2, 2, 0}), {0, 0, -0.1}, "part_000")});
+  with.scene = wall.scene;
+  RenderInput in_front = with;
+  in_front.track.groups[0].frames[0].position[0] = {0, 0, 1};
+  auto renderer = make_renderer(square(100, 4));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(wall, {}).ok());
+  Result<FrameImage> plain = renderer->render(0, camera_on_z(5, 0.8));
+  ASSERT_TRUE(renderer->load(with, {}).ok());
+  Result<FrameImage> hidden = renderer->render(0, camera_on_z(5, 0.8));
+  ASSERT_TRUE(renderer->load(in_front, {}).ok());
+  Result<FrameImage> shown = renderer->render(0, camera_on_z(5, 0.8));
+  ASSERT_TRUE(plain.ok() && hidden.ok() && shown.ok());
+  EXPECT_EQ(plain->rgba, hidden->rgba);
+  EXPECT_NE(plain->rgba, shown->rgba);
+  EXPECT_EQ(plain->id, shown->id);  // particles never write id
+}
+
+TEST(Renderer, SameInputsGiveTheSameBits) {
+  RenderInput input = two_cubes();
+  RenderInput particles = one_particle({0, 0, 1}, 0.5, {1, 0.5, 0.2});
+  input.track = particles.track;
+  auto renderer = make_renderer(square(160, 4));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(input, {}).ok());
+  const Camera camera = auto_camera(input, 1, 0.8);
+  Result<FrameImage> a = renderer->render(0, camera);
+  Result<FrameImage> b = renderer->render(0, camera);
+  ASSERT_TRUE(a.ok() && b.ok());
+  auto second = make_renderer(square(160, 4));
+  ASSERT_TRUE(second);
+  ASSERT_TRUE(second->load(input, {}).ok());
+  Result<FrameImage> c = second->render(0, camera);
+  ASSERT_TRUE(c.ok());
+  for (const FrameImage* other : {&*b, &*c}) {
+    ASSERT_EQ(a->rgba.size(), other->rgba.size());
+    EXPECT_EQ(std::memcmp(a->rgba.data(), other->rgba.data(), a->rgba.size() * 4), 0);
+    EXPECT_EQ(std::memcmp(a->depth.data(), other->depth.data(), a->depth.size() * 4), 0);
+    EXPECT_EQ(std::memcmp(a->normal.data(), other->normal.data(), a->normal.size() * 4), 0);
+    EXPECT_EQ(a->id, other->id);
+  }
+}
+
+// An sRGB texel of 128 must shade like the linear base colour it encodes.
+TEST(Renderer, BaseColourTextureIsDecodedFromSrgb) {
+  RenderInput flat = scene_of({make_part(cube_mesh({-10, -10, -1}, {10, 10, 0}), {0, 0, -0.5}, "part_000")});
+  const double linear = std::pow((128 / 255.0 + 0.055) / 1.055, 2.4);
+  flat.scene.materials[0].base_color = {linear, linear, linear, 1};
+  RenderInput textured = flat;
+  textured.scene.materials[0].base_color = {1, 1, 1, 1};
+  textured.scene.materials[0].base_color_image = 0;
+  textured.scene.images.push_back(Image{"grey", "image/png", {}});
+  DecodedImage grey{2, 2, std::vector<std::uint8_t>(16, 128)};
+  auto renderer = make_renderer(square(64, 1));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(flat, {}).ok());
+  Result<FrameImage> a = renderer->render(0, camera_on_z(3, 0.8));
+  ASSERT_TRUE(renderer->load(textured, {grey}).ok());
+  EXPECT_TRUE(renderer->warnings().empty());
+  Result<FrameImage> b = renderer->render(0, camera_on_z(3, 0.8));
+  ASSERT_TRUE(a.ok() && b.ok());
+  const std::size_t c = pixel(*a, 32, 32) * 4;
+  EXPECT_GT(a->rgba[c], 0.02f);
+  EXPECT_NEAR(b->rgba[c], a->rgba[c], a->rgba[c] * 0.01);
+  // A missing texture draws untextured and says so.
+  ASSERT_TRUE(renderer->load(textured, {}).ok());
+  EXPECT_EQ(renderer->warnings().size(), 1u);
+}
+
+// The default key light casts a shadow: a cube floating over a floor darkens
+// part of the floor that it does not cover.
+TEST(Renderer, DefaultKeyLightCastsAShadow) {
+  Part floor = make_part(cube_mesh({-3, -1.1, -3}, {3, -1, 3}), {0, -1.05, 0}, "part_000");
+  RenderInput bare = scene_of({floor});
+  RenderInput with_cube = scene_of({floor, make_part(cube_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}), {}, "part_001")});
+  Camera camera;
+  camera.eye = {0, 3, 6};
+  camera.target = {0, -1, 0};
+  auto renderer = make_renderer(square(128, 1));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(with_cube, {}).ok());  // the shadow map is fitted to these bounds
+  Result<FrameImage> shadowed = renderer->render(0, camera);
+  // The same floor with the cube far away (still inside the bounds) casts nothing nearby.
+  with_cube.scene.parts[1].centre_of_mass = {0, -30, 0};
+  ASSERT_TRUE(renderer->load(with_cube, {}).ok());
+  Result<FrameImage> lit = renderer->render(0, camera);
+  ASSERT_TRUE(shadowed.ok() && lit.ok());
+  int darker = 0;
+  for (std::size_t i = 0; i < shadowed->id.size(); ++i)
+    if (shadowed->id[i] == 1 && lit->id[i] == 1 && shadowed->rgba[i * 4] < lit->rgba[i * 4] * 0.7f) ++darker;
+  EXPECT_GT(darker, 200);
+}
+
+TEST(Renderer, ErrorsAreResults) {
+  RenderSettings bad = square(0, 1);
+  EXPECT_EQ(Renderer::create(bad).error().kind, ErrorKind::Input);
+  auto renderer = make_renderer(square(16, 1));
+  ASSERT_TRUE(renderer);
+  EXPECT_FALSE(renderer->render(0, camera_on_z(3, 0.8)).ok());  // before load
+  ASSERT_TRUE(renderer->load(unit_sphere_scene(), {}).ok());
+  Camera degenerate = camera_on_z(3, 0.8);
+  degenerate.target = degenerate.eye;
+  EXPECT_EQ(renderer->render(0, degenerate).error().kind, ErrorKind::Input);
+  EXPECT_FALSE(renderer->device_description().empty());
+  // --device gpu: works where a hardware EGL device exists, else an Internal error.
+  RenderSettings gpu = square(16, 1);
+  gpu.device = Device::Gpu;
+  Result<std::unique_ptr<Renderer>> on_gpu = Renderer::create(gpu);
+  if (!on_gpu) {
+    EXPECT_EQ(on_gpu.error().kind, ErrorKind::Internal) << on_gpu.error().message;
+  }
+}
+
+TEST(Renderer, AovsThatAreOffStayEmpty) {
+  RenderSettings s = square(32, 1);
+  s.depth = s.normal = s.id = false;
+  auto renderer = make_renderer(s);
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(unit_sphere_scene(), {}).ok());
+  Result<FrameImage> image = renderer->render(0, camera_on_z(4, 0.8));
+  ASSERT_TRUE(image.ok());
+  EXPECT_EQ(image->rgba.size(), 32u * 32u * 4u);
+  EXPECT_TRUE(image->depth.empty() && image->normal.empty() && image->id.empty());
+}
+
+}  // namespace
+}  // namespace shardkit::render::test
+
+namespace shardkit::render::test {
+namespace {
+
+// --jobs runs one Renderer per thread: contexts must not disturb each other.
+TEST(Renderer, RenderersOnTwoThreadsAgree) {
+  const RenderInput input = two_cubes();
+  const Camera camera = auto_camera(input, 1, 0.8);
+  Result<FrameImage> results[2] = {internal_error("not run"), internal_error("not run")};
+  auto job = [&](int k) {
+    Result<std::unique_ptr<Renderer>> r = Renderer::create(square(96, 4));
+    if (!r) {
+      results[k] = r.error();
+      return;
+    }
+    if (Status s = (*r)->load(input, {}); !s) {
+      results[k] = s.error();
+      return;
+    }
+    for (int i = 0; i < 3; ++i) results[k] = (*r)->render(0, camera);
+  };
+  std::thread a(job, 0), b(job, 1);
+  a.join();
+  b.join();
+  ASSERT_TRUE(results[0].ok()) << results[0].error().message;
+  ASSERT_TRUE(results[1].ok()) << results[1].error().message;
+  EXPECT_EQ(results[0]->rgba, results[1]->rgba);
+  EXPECT_EQ(results[0]->id, results[1]->id);
+}
+
+}  // namespace
+}  // namespace shardkit::render::test
