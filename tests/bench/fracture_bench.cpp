@@ -11,32 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "bench_shapes.h"
 #include "shardkit/fracture/fracture.h"
 #include "shardkit/io/read_model.h"
 
 namespace {
 
 using namespace shardkit;
-
-Model torus(int nu, int nv) {
-  Model m;
-  m.name = "torus";
-  m.materials.push_back(Material{.name = "surface"});
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      double u = 2 * std::numbers::pi * i / nu, v = 2 * std::numbers::pi * j / nv;
-      double r = 1.0 + 0.35 * std::cos(v);
-      m.mesh.positions.push_back({r * std::cos(u), r * std::sin(u), 0.35 * std::sin(v)});
-    }
-  auto at = [&](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + (j % nv)); };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      m.mesh.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-      m.mesh.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-    }
-  m.mesh.triangle_material.assign(m.mesh.triangles.size(), 0);
-  return m;
-}
 
 }  // namespace
 
@@ -53,7 +34,7 @@ int main(int argc, char** argv) {
   }
   Model model;
   if (path.empty()) {
-    model = torus(512, 256);
+    model = bench::torus(512, 256);
   } else {
     Result<Model> read = io::read_model(path);
     if (!read) {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_shapes.h"
 #include "camera.h"
 #include "renderer.h"
 #include "shardkit/fracture/fracture.h"
@@ -26,26 +27,6 @@
 namespace {
 
 using namespace shardkit;
-
-Model torus(int nu, int nv) {
-  Model m;
-  m.name = "torus";
-  m.materials.push_back(Material{.name = "surface", .base_color = {0.8, 0.7, 0.5, 1}});
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      double u = 2 * std::numbers::pi * i / nu, v = 2 * std::numbers::pi * j / nv;
-      double r = 1.0 + 0.35 * std::cos(v);
-      m.mesh.positions.push_back({r * std::cos(u), r * std::sin(u), 0.35 * std::sin(v)});
-    }
-  auto at = [&](int i, int j) { return static_cast<std::uint32_t>((i % nu) * nv + (j % nv)); };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      m.mesh.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-      m.mesh.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-    }
-  m.mesh.triangle_material.assign(m.mesh.triangles.size(), 0);
-  return m;
-}
 
 Model sphere(int stacks, int slices) {
   Model m;
@@ -169,7 +150,8 @@ int main(int argc, char** argv) {
     else if (a == "--aov" && i + 1 < argc) o.only_rgba_z = std::string(argv[++i]) == "rgba,z";
     else return std::fprintf(stderr, "render_bench: unknown argument %s\n", a.c_str()), 2;
   }
-  Result<PartsScene> torus_parts = fractured(torus(476, 240), {{0.05, 0.02, 1, -0.013}});
+  const Material clay{.name = "surface", .base_color = {0.8, 0.7, 0.5, 1}};
+  Result<PartsScene> torus_parts = fractured(shardkit::bench::torus(476, 240, clay), {{0.05, 0.02, 1, -0.013}});
   Result<PartsScene> shards = fractured(sphere(37, 74), lattice_planes());
   for (Result<PartsScene>* s : {&torus_parts, &shards})
     if (!*s) return std::fprintf(stderr, "render_bench: %s\n", s->error().message.c_str()), 1;
