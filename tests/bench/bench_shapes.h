@@ -6,7 +6,7 @@
 
 #include "shardkit/model.h"
 
-namespace shardkit::bench {
+namespace shardkit::bench_shapes {
 
 // A torus of major radius 1 and minor radius 0.35 in the xy plane, nu x nv quads
 // split into 2 * nu * nv triangles, with one material.
@@ -30,4 +30,4 @@ inline Model torus(int nu, int nv, Material material = Material{.name = "surface
   return m;
 }
 
-}  // namespace shardkit::bench
+}  // namespace shardkit::bench_shapes

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   }
   Model model;
   if (path.empty()) {
-    model = bench::torus(512, 256);
+    model = bench_shapes::torus(512, 256);
   } else {
     Result<Model> read = io::read_model(path);
     if (!read) {

@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
     else return std::fprintf(stderr, "render_bench: unknown argument %s\n", a.c_str()), 2;
   }
   const Material clay{.name = "surface", .base_color = {0.8, 0.7, 0.5, 1}};
-  Result<PartsScene> torus_parts = fractured(shardkit::bench::torus(476, 240, clay), {{0.05, 0.02, 1, -0.013}});
+  Result<PartsScene> torus_parts = fractured(shardkit::bench_shapes::torus(476, 240, clay), {{0.05, 0.02, 1, -0.013}});
   Result<PartsScene> shards = fractured(sphere(37, 74), lattice_planes());
   for (Result<PartsScene>* s : {&torus_parts, &shards})
     if (!*s) return std::fprintf(stderr, "render_bench: %s\n", s->error().message.c_str()), 1;
