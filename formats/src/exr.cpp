@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <mutex>
 #include <new>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@
 #include <ImfStandardAttributes.h>
 #include <ImfStdIO.h>
 #include <ImfStringAttribute.h>
+#include <ImfThreading.h>
 
 #include "image_bytes.h"
 #include "shardkit/io/atomic_file.h"
@@ -147,7 +149,11 @@ std::vector<std::uint8_t> encode_unchecked(const FrameImage& im) {
   }
   Imf::StdOSStream out;
   {
-    Imf::OutputFile file(out, header);
+    // ZIP compresses each 16-line block on its own, so two threads write the same
+    // bytes as one; they halve the EXR's share of a frame.
+    static std::once_flag pool;
+    std::call_once(pool, [] { Imf::setGlobalThreadCount(2); });
+    Imf::OutputFile file(out, header, 2);
     file.setFrameBuffer(fb);
     file.writePixels(im.height);
   }  // the destructor finishes the file (line offset table)
