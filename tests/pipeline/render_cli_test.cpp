@@ -22,7 +22,7 @@ const std::string kGoldens = SHARDKIT_GOLDENS_DIR;
 // The demo ring cut into eight arcs (the demo's planes), made once per test run.
 const std::string& ring_parts() {
   static const std::string path = [] {
-    const std::string glb = test_output_dir("RenderCli.Parts") + "/ring_parts.glb";
+    const std::string glb = process_output_dir("RenderCli.Parts") + "/ring_parts.glb";
     CliRun run = run_fracture({kExamples + "/data/ring.obj", "-o", glb, "--plane", "0,0,1,-0.1", "--plane",
                                "1,0,0,-0.3", "--plane", "0,1,0,0.2", "-q"});
     EXPECT_EQ(run.exit_code, 0) << run.err;
@@ -34,7 +34,7 @@ const std::string& ring_parts() {
 // Those parts thrown by the smoke-trails blast: 120 frames with parts and smoke.
 const std::string& ring_blast() {
   static const std::string path = [] {
-    const std::string glb = test_output_dir("RenderCli.Blast") + "/ring_blast.glb";
+    const std::string glb = process_output_dir("RenderCli.Blast") + "/ring_blast.glb";
     CliRun run = run_simulate({ring_parts(), kExamples + "/scripts/smoke_trails.txt", "-o", glb, "-q"});
     EXPECT_EQ(run.exit_code, 0) << run.err;
     return glb;

@@ -15,7 +15,7 @@ const std::string kExamples = SHARDKIT_EXAMPLES_DIR;
 // The demo ring cut into eight arcs, made once per test run.
 const std::string& ring_parts() {
   static const std::string path = [] {
-    const std::string dir = test_output_dir("SimulateCli.Parts");
+    const std::string dir = process_output_dir("SimulateCli.Parts");
     const std::string glb = dir + "/ring_parts.glb";
     CliRun run = run_fracture({kExamples + "/data/ring.obj", "-o", glb, "--plane", "0,0,1,-0.1", "--plane",
                                "1,0,0,-0.3", "--plane", "0,1,0,0.2", "-q"});

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <unistd.h>
+
 namespace shardkit::test {
 
 ::testing::AssertionResult PassesGltfValidator(const std::string& path) {
@@ -34,6 +36,10 @@ std::string test_output_dir(const std::string& test_name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
+}
+
+std::string process_output_dir(const std::string& name) {
+  return test_output_dir(name + "." + std::to_string(::getpid()));
 }
 
 std::string shared_meshes_dir() {
