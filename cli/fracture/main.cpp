@@ -38,12 +38,11 @@ int run(const cli::FractureCommand& cmd) {
   auto start = std::chrono::steady_clock::now();
   Result<std::vector<std::uint8_t>> bytes = io::read_file_bytes(cmd.input);
   if (!bytes) return fail(bytes.error());
-  std::string base_dir = ".";
-  if (auto slash = cmd.input.find_last_of('/'); slash != std::string::npos) base_dir = cmd.input.substr(0, slash);
+  const io::InputLocation where = io::input_location(cmd.input);
   std::string format = cmd.input_format;
   if (format.empty() && cmd.input != "-") format = io::format_from_extension(cmd.input);
   if (format.empty()) format = io::sniff_format(*bytes);
-  Result<Model> model = io::read_model_bytes(*bytes, display_name(cmd.input), base_dir, format);
+  Result<Model> model = io::read_model_bytes(*bytes, display_name(cmd.input), where.base_dir, format);
   if (!model) return fail(model.error());
   if (cmd.input == "-") model->name = "stdin";
   double read_ms = ms_since(start);

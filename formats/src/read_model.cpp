@@ -10,6 +10,7 @@
 #include <memory>
 #include <new>
 
+#include "read_guard.h"
 #include "readers.h"
 #include "sniff.h"
 
@@ -90,36 +91,27 @@ Result<std::vector<std::uint8_t>> read_file_bytes(const std::string& path) {
   }
 }
 
+InputLocation input_location(const std::string& path) {
+  if (path == "-") return {"stdin", "."};
+  std::string base_dir = std::filesystem::path(path).parent_path().string();
+  return {path, base_dir.empty() ? "." : base_dir};
+}
+
 Result<Model> read_model_bytes(const std::vector<std::uint8_t>& bytes,
                                const std::string& display_name, const std::string& base_dir,
                                const std::string& format) {
-  try {
-    return read_checked(bytes, display_name, base_dir, format);
-  } catch (const std::bad_alloc&) {
-    return internal_error(display_name + ": out of memory while reading the mesh");
-  } catch (const std::exception& e) {
-    return internal_error(display_name + ": internal error while reading: " + e.what());
-  } catch (...) {
-    return internal_error(display_name + ": internal error while reading");
-  }
+  return detail::guarded_read<Model>(display_name, "mesh",
+                                     [&] { return read_checked(bytes, display_name, base_dir, format); });
 }
 
 Result<Model> read_model(const std::string& path, const ReadOptions& options) {
-  try {
-    if (!options.format.empty() && !is_format(options.format)) {
-      return input_error(path + ": unknown mesh format '" + options.format + "' " + kExpected);
-    }
-    Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
-    if (!bytes) return bytes.error();
-    bool from_stdin = path == "-";
-    std::string name = from_stdin ? "stdin" : path;
-    std::string base_dir =
-        from_stdin ? "." : std::filesystem::path(path).parent_path().string();
-    if (base_dir.empty()) base_dir = ".";
-    return read_model_bytes(*bytes, name, base_dir, options.format);
-  } catch (const std::exception& e) {
-    return internal_error(path + ": internal error while reading: " + e.what());
+  if (!options.format.empty() && !is_format(options.format)) {
+    return input_error(path + ": unknown mesh format '" + options.format + "' " + kExpected);
   }
+  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
+  if (!bytes) return bytes.error();
+  const InputLocation where = input_location(path);
+  return read_model_bytes(*bytes, where.name, where.base_dir, options.format);
 }
 
 }  // namespace shardkit::io

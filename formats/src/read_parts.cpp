@@ -21,6 +21,7 @@
 #include "gltf_accessor.h"
 #include "gltf_load.h"
 #include "image_bytes.h"
+#include "read_guard.h"
 #include "shardkit/io/read_model.h"
 
 namespace shardkit::io {
@@ -479,31 +480,17 @@ Result<PartsScene> read_checked(const std::vector<std::uint8_t>& bytes, const st
 
 }  // namespace
 
-Result<PartsScene> read_parts_scene_bytes(const std::vector<std::uint8_t>& bytes,
-                                          const std::string& display_name,
-                                          const std::string& base_dir) {
-  try {
-    return read_checked(bytes, display_name, base_dir);
-  } catch (const std::bad_alloc&) {
-    return internal_error(display_name + ": out of memory while reading the parts");
-  } catch (const std::exception& e) {
-    return internal_error(display_name + ": internal error while reading: " + e.what());
-  } catch (...) {
-    return internal_error(display_name + ": internal error while reading");
-  }
+Result<PartsScene> read_parts_scene_bytes(const std::vector<std::uint8_t>& bytes, const std::string& display_name,
+                                         const std::string& base_dir) {
+  return detail::guarded_read<PartsScene>(display_name, "parts",
+                                     [&] { return read_checked(bytes, display_name, base_dir); });
 }
 
 Result<PartsScene> read_parts_scene(const std::string& path) {
-  try {
-    Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
-    if (!bytes) return bytes.error();
-    const bool from_stdin = path == "-";
-    std::string base_dir = from_stdin ? "." : std::filesystem::path(path).parent_path().string();
-    if (base_dir.empty()) base_dir = ".";
-    return read_parts_scene_bytes(*bytes, from_stdin ? "stdin" : path, base_dir);
-  } catch (const std::exception& e) {
-    return internal_error(path + ": internal error while reading: " + e.what());
-  }
+  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
+  if (!bytes) return bytes.error();
+  const InputLocation where = input_location(path);
+  return read_parts_scene_bytes(*bytes, where.name, where.base_dir);
 }
 
 }  // namespace shardkit::io

@@ -3,6 +3,7 @@
 // "simulate" animation, SHARDKIT_particles, cameras and lights. tinygltf parses the
 // file once more for accessors and nodes; extensions are read from the JSON text with
 // nlohmann, like read_parts.cpp reads extras.
+#include "read_guard.h"
 #include "shardkit/io/read_render_input.h"
 
 #include <algorithm>
@@ -637,31 +638,17 @@ Result<RenderInput> read_checked(const std::vector<std::uint8_t>& bytes, const s
 
 }  // namespace
 
-Result<RenderInput> read_render_input_bytes(const std::vector<std::uint8_t>& bytes,
-                                            const std::string& display_name,
-                                            const std::string& base_dir) {
-  try {
-    return read_checked(bytes, display_name, base_dir);
-  } catch (const std::bad_alloc&) {
-    return internal_error(display_name + ": out of memory while reading the render input");
-  } catch (const std::exception& e) {
-    return internal_error(display_name + ": internal error while reading: " + e.what());
-  } catch (...) {
-    return internal_error(display_name + ": internal error while reading");
-  }
+Result<RenderInput> read_render_input_bytes(const std::vector<std::uint8_t>& bytes, const std::string& display_name,
+                                           const std::string& base_dir) {
+  return detail::guarded_read<RenderInput>(display_name, "render input",
+                                     [&] { return read_checked(bytes, display_name, base_dir); });
 }
 
 Result<RenderInput> read_render_input(const std::string& path) {
-  try {
-    Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
-    if (!bytes) return bytes.error();
-    const bool from_stdin = path == "-";
-    std::string base_dir = from_stdin ? "." : std::filesystem::path(path).parent_path().string();
-    if (base_dir.empty()) base_dir = ".";
-    return read_render_input_bytes(*bytes, from_stdin ? "stdin" : path, base_dir);
-  } catch (const std::exception& e) {
-    return internal_error(path + ": internal error while reading: " + e.what());
-  }
+  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
+  if (!bytes) return bytes.error();
+  const InputLocation where = input_location(path);
+  return read_render_input_bytes(*bytes, where.name, where.base_dir);
 }
 
 }  // namespace shardkit::io

@@ -33,6 +33,14 @@ Result<Model> read_model_bytes(const std::vector<std::uint8_t>& bytes, const std
 std::string format_from_extension(const std::string& path);
 std::string sniff_format(const std::vector<std::uint8_t>& bytes);
 
+// How an input path appears in messages ("stdin" for "-") and the folder its side
+// files (MTL, textures, .bin buffers) are found in.
+struct InputLocation {
+  std::string name;
+  std::string base_dir;
+};
+InputLocation input_location(const std::string& path);
+
 // Reads a whole file (or standard input for "-").
 Result<std::vector<std::uint8_t>> read_file_bytes(const std::string& path);
 
