@@ -31,6 +31,7 @@ add_library(shardkit_formats STATIC
   src/track_check.cpp
   src/read_render_input.cpp
   src/exr.cpp
+  src/half_floats.cpp
   src/image_compare.cpp
   src/png_preview.cpp
   src/decode_image.cpp

@@ -24,6 +24,9 @@ function(shardkit_test_binary name dir)
 endfunction()
 
 shardkit_test_binary(formats_tests formats shardkit_formats)
+if(TARGET formats_tests)
+  target_include_directories(formats_tests PRIVATE ${CMAKE_SOURCE_DIR}/formats/src)  # half_floats.h
+endif()
 shardkit_test_binary(fracture_tests fracture shardkit_fracture)
 shardkit_test_binary(sim_tests sim shardkit_sim)
 if(TARGET sim_tests)

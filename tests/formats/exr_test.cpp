@@ -52,7 +52,7 @@ FrameImage read_back(const std::string& path) {
   return back.ok() ? *back : FrameImage{};
 }
 
-TEST(Exr, RoundTripIsBitExactWithHalfColour) {
+TEST(Exr, RoundTripIsBitExactWithHalfColourAndNormals) {
   const std::string path = test_output_dir("exr_round_trip") + "/frame.exr";
   const FrameImage im = make_frame();
   ASSERT_TRUE(write_exr(im, path).ok());
@@ -63,7 +63,11 @@ TEST(Exr, RoundTripIsBitExactWithHalfColour) {
   for (std::size_t i = 0; i < im.rgba.size(); ++i) EXPECT_EQ(back.rgba[i], half_of(im.rgba[i])) << i;
   EXPECT_NE(back.rgba[1], im.rgba[1]);  // 1/3 is not a half: the rounding is real
   EXPECT_EQ(back.depth, im.depth);
-  EXPECT_EQ(back.normal, im.normal);
+  ASSERT_EQ(back.normal.size(), im.normal.size());
+  for (std::size_t i = 0; i < im.normal.size(); ++i) {
+    EXPECT_EQ(back.normal[i], half_of(im.normal[i])) << i;
+    EXPECT_NEAR(back.normal[i], im.normal[i], 2.5e-4) << i;  // what exr.h promises
+  }
   EXPECT_EQ(back.id, im.id);
   EXPECT_EQ(back.world_to_camera, im.world_to_camera);
   EXPECT_EQ(back.world_to_ndc, im.world_to_ndc);
@@ -103,7 +107,7 @@ TEST(Exr, ExrheaderListsChannelsAndAttributes) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const auto bytes = test::parts::read_file(dir + "/header.txt");
   const std::string text(bytes.begin(), bytes.end());
-  for (const char* s : {"A, 16-bit floating-point", "B, 16-bit floating-point", "N.X, 32-bit floating-point",
+  for (const char* s : {"A, 16-bit floating-point", "B, 16-bit floating-point", "N.X, 16-bit floating-point",
                         "Z, 32-bit floating-point", "id, 32-bit unsigned integer", "zip, multi-scanline",
                         "frame (type int): 42", "software (type string): \"shardkit render 0.1.0\"",
                         "worldToCamera (type m44f)", "worldToNDC (type m44f)", "    0.5 2 -3 1)"}) {

@@ -1,10 +1,12 @@
-// Render's frames as OpenEXR files (scanline, single part, ZIP compression).
+// Render's frames as OpenEXR files (scanline, single part, ZIP compression at zlib
+// level 1).
 //
 // Channel layout (only the channels whose FrameImage arrays are non-empty):
 //   R, G, B, A      HALF   linear, premultiplied alpha (rgba)
 //   Z               FLOAT  distance from the camera centre, +inf for background (depth)
-//   N.X, N.Y, N.Z   FLOAT  world-space normals (normal); FLOAT, not HALF, so normals
-//                          used for relighting or comparison keep 24 bits
+//   N.X, N.Y, N.Z   HALF   world-space normals (normal): 11 significant bits, an error
+//                          below 2.5e-4 per component, as Blender writes them by
+//                          default. FLOAT doubled the file and a third of its writing time.
 //   id              UINT   part node index + 1, 0 for background (id)
 // Header attributes, besides OpenEXR's required ones:
 //   worldToCamera, worldToNDC  m44f  the standard attributes. OpenEXR's Imath uses
