@@ -28,6 +28,7 @@ add_library(shardkit_render_core STATIC
   render/camera.cpp
   render/particles_gpu.cpp
   render/render_targets.cpp
+  render/screen_tiles.cpp
   render/renderer.cpp)
 target_include_directories(shardkit_render_core PUBLIC render)
 target_link_libraries(shardkit_render_core PUBLIC shardkit_model PRIVATE OpenGL::OpenGL OpenGL::EGL)

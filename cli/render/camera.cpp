@@ -150,6 +150,22 @@ Mat4 projection_matrix(const Camera& camera, double aspect) {
   return m;
 }
 
+std::array<double, 2> depth_to_view(const Camera& camera) {
+  const double n = camera.znear;
+  if (camera.zfar <= 0 || !std::isfinite(camera.zfar)) return {0, n};
+  const double f = camera.zfar;
+  return {-n / (f - n), n * f / (f - n)};
+}
+
+Mat4 reversed_depth_projection(const Camera& camera, double aspect) {
+  Mat4 m = projection_matrix(camera, aspect);
+  const std::array<double, 2> d = depth_to_view(camera);
+  // clip z = -x * z_eye + y, clip w = -z_eye: z / w = x + y / view_depth.
+  m[10] = -d[0];
+  m[14] = d[1];
+  return m;
+}
+
 Mat4 orthographic(double l, double r, double b, double t, double n, double f) {
   Mat4 m{};
   m[0] = 2 / (r - l);

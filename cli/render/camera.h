@@ -32,6 +32,11 @@ Camera scene_camera(const SceneCamera& camera);
 // Column-major (glTF's layout, shardkit::Mat4). The camera looks down -z (OpenGL).
 Mat4 view_matrix(const Camera& camera);
 Mat4 projection_matrix(const Camera& camera, double aspect);
+// The same frustum with depth reversed for glClipControl(GL_LOWER_LEFT,
+// GL_ZERO_TO_ONE): depth d = x + y / view_depth, 1 at znear and 0 at zfar (or at
+// infinity). depth_to_view gives {x, y}, so that view_depth = y / (d - x).
+Mat4 reversed_depth_projection(const Camera& camera, double aspect);
+std::array<double, 2> depth_to_view(const Camera& camera);
 Mat4 multiply(const Mat4& a, const Mat4& b);
 Mat4 orthographic(double left, double right, double bottom, double top, double znear, double zfar);
 Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up);

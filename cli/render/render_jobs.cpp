@@ -76,14 +76,15 @@ Result<std::unique_ptr<render::Renderer>> start_renderer(const FrameJobs& work, 
 }
 
 // Frame k of the list: drawn, read back, written.
-Status render_one(const FrameJobs& work, render::Renderer& renderer, std::size_t k, Shared& shared) {
+// `image` is the job's, reused from frame to frame.
+Status render_one(const FrameJobs& work, render::Renderer& renderer, std::size_t k, Shared& shared,
+                  FrameImage& image) {
   auto start = std::chrono::steady_clock::now();
-  Result<FrameImage> image = renderer.render(work.frames[k], work.camera);
-  if (!image) return image.error();
+  if (Status s = renderer.render_into(work.frames[k], work.camera, image); !s) return s;
   const double render_ms = ms_since(start);
-  image->software = work.software;
+  image.software = work.software;
   start = std::chrono::steady_clock::now();
-  if (Status s = write_frame(work, *image, work.pattern.format(work.frames[k])); !s) return s;
+  if (Status s = write_frame(work, image, work.pattern.format(work.frames[k])); !s) return s;
   std::lock_guard lock(shared.mutex);
   shared.report.render_ms += render_ms;
   shared.report.write_ms += ms_since(start);
@@ -95,9 +96,10 @@ Status render_one(const FrameJobs& work, render::Renderer& renderer, std::size_t
 void run_job(const FrameJobs& work, unsigned job, Shared& shared) {
   Result<std::unique_ptr<render::Renderer>> renderer = start_renderer(work, job, shared);
   if (!renderer) return shared.fail(job, renderer.error());
+  FrameImage image;
   for (std::size_t k = job; k < work.frames.size(); k += work.jobs) {
     if (shared.stopped_before(k)) return;
-    if (Status s = render_one(work, **renderer, k, shared); !s) return shared.fail(k, s.error());
+    if (Status s = render_one(work, **renderer, k, shared, image); !s) return shared.fail(k, s.error());
   }
 }
 

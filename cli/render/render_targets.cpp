@@ -19,29 +19,34 @@ Status check_complete(GLuint fbo, const char* what) {
                         std::to_string(status) + ")");
 }
 
-// Sample indices by distance from the pixel centre, index order on ties (4x
-// patterns are symmetric, so llvmpipe's 4x keeps 0, 1, 2, 3).
-std::vector<int> centre_first(GLuint fbo, int samples) {
+struct SamplePattern {
+  std::vector<int> order;         // nearest the pixel centre first, index order on ties
+  std::vector<float> positions;   // x, y per sample index
+};
+
+// llvmpipe's 4x pattern is symmetric, so its order stays 0, 1, 2, 3.
+SamplePattern sample_pattern(GLuint fbo, int samples) {
+  SamplePattern pattern;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   // Distances rounded so that symmetric positions tie exactly.
   std::vector<std::pair<long, int>> by_distance;
   for (int i = 0; i < samples; ++i) {
     GLfloat pos[2] = {0.5f, 0.5f};
-    glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(i), pos);
+    if (samples > 1) glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(i), pos);
+    pattern.positions.insert(pattern.positions.end(), {pos[0], pos[1]});
     by_distance.push_back({std::lround(std::hypot(pos[0] - 0.5, pos[1] - 0.5) * 1e4), i});
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   std::sort(by_distance.begin(), by_distance.end());
-  std::vector<int> order;
-  for (const auto& entry : by_distance) order.push_back(entry.second);
-  return order;
+  for (const auto& entry : by_distance) pattern.order.push_back(entry.second);
+  return pattern;
 }
 
 }  // namespace
 
 RenderTargets::~RenderTargets() {
   glDeleteTextures(texture_count_, textures_);
-  const GLuint fbos[] = {resolved_fbo, shadow_fbo, draw_fbo != resolved_fbo ? draw_fbo : 0u};
+  const GLuint fbos[] = {frame_fbo, shadow_fbo, gbuffer_fbo};
   glDeleteFramebuffers(3, fbos);
 }
 
@@ -52,38 +57,43 @@ unsigned RenderTargets::new_texture(unsigned target) {
   return t;
 }
 
-Status RenderTargets::create_resolved() {
-  glCreateFramebuffers(1, &resolved_fbo);
-  const GLenum formats[] = {GL_RGBA16F, GL_RGBA32F, GL_R32UI};
-  for (int i = 0; i < 3; ++i) {
+Status RenderTargets::create_frame() {
+  glCreateFramebuffers(1, &frame_fbo);
+  const GLenum formats[] = {GL_RGBA32F, GL_RGBA32F, GL_R32UI, GL_DEPTH32F_STENCIL8};
+  for (int i = 0; i < 4; ++i) {
     GLuint t = new_texture(GL_TEXTURE_2D);
     glTextureStorage2D(t, 1, formats[i], width, height);
-    glNamedFramebufferTexture(resolved_fbo, GL_COLOR_ATTACHMENT0 + i, t, 0);
+    glNamedFramebufferTexture(frame_fbo, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_STENCIL_ATTACHMENT, t, 0);
   }
-  GLuint depth = new_texture(GL_TEXTURE_2D);
-  glTextureStorage2D(depth, 1, GL_DEPTH_COMPONENT32F, width, height);
-  glNamedFramebufferTexture(resolved_fbo, GL_DEPTH_ATTACHMENT, depth, 0);
-  glNamedFramebufferDrawBuffers(resolved_fbo, 3, kDrawBuffers);
-  return check_complete(resolved_fbo, "resolved");
+  glNamedFramebufferDrawBuffers(frame_fbo, 3, kDrawBuffers);
+  return check_complete(frame_fbo, "frame");
 }
 
-Status RenderTargets::create_msaa(int samples) {
-  glCreateFramebuffers(1, &draw_fbo);
-  const GLenum formats[] = {GL_RGBA16F, GL_RGBA32F, GL_R32UI, GL_DEPTH_COMPONENT32F};
-  unsigned* names[] = {&msaa_color, &msaa_normal_z, &msaa_id, nullptr};
+Status RenderTargets::create_gbuffer(int samples) {
+  glCreateFramebuffers(1, &gbuffer_fbo);
+  const GLenum formats[] = {GL_RGBA8, GL_RGBA16, GL_R32UI, GL_DEPTH_COMPONENT32F};
   for (int i = 0; i < 4; ++i) {
-    GLuint t = new_texture(GL_TEXTURE_2D_MULTISAMPLE);
-    glTextureStorage2DMultisample(t, samples, formats[i], width, height, GL_TRUE);
-    if (names[i] != nullptr) *names[i] = t;
-    glNamedFramebufferTexture(draw_fbo, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_ATTACHMENT, t, 0);
+    GLuint t = new_texture(samples > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D);
+    if (samples > 1) glTextureStorage2DMultisample(t, samples, formats[i], width, height, GL_TRUE);
+    else glTextureStorage2D(t, 1, formats[i], width, height);
+    if (samples <= 1) {
+      // An integer texture with the default LINEAR filter is incomplete, and
+      // texelFetch then reads 0.
+      glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    gbuffer[i] = t;
+    glNamedFramebufferTexture(gbuffer_fbo, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_ATTACHMENT, t, 0);
   }
-  glNamedFramebufferDrawBuffers(draw_fbo, 3, kDrawBuffers);
-  if (Status s = check_complete(draw_fbo, "multisampled"); !s) return s;
-  GLint used = samples;
-  glGetTextureLevelParameteriv(msaa_color, 0, GL_TEXTURE_SAMPLES, &used);
-  samples_used = used;
-  if (used > kMaxResolveSamples) return input_error("at most 32 samples");
-  sample_order = centre_first(draw_fbo, used);
+  glNamedFramebufferDrawBuffers(gbuffer_fbo, 3, kDrawBuffers);
+  if (Status s = check_complete(gbuffer_fbo, samples > 1 ? "multisampled G-buffer" : "G-buffer"); !s) return s;
+  GLint used = 1;
+  if (samples > 1) glGetTextureLevelParameteriv(gbuffer[0], 0, GL_TEXTURE_SAMPLES, &used);
+  samples_used = std::max(used, 1);
+  if (samples_used > kMaxSamples) return input_error("at most 32 samples");
+  SamplePattern pattern = sample_pattern(gbuffer_fbo, samples_used);
+  sample_order = std::move(pattern.order);
+  sample_positions = std::move(pattern.positions);
   return {};
 }
 
@@ -109,14 +119,9 @@ Status RenderTargets::create_shadow() {
 Status RenderTargets::create(int w, int h, int samples) {
   width = w;
   height = h;
-  if (Status s = create_resolved(); !s) return s;
+  if (Status s = create_frame(); !s) return s;
   if (Status s = create_shadow(); !s) return s;
-  if (samples <= 1) {
-    draw_fbo = resolved_fbo;
-    samples_used = 1;
-    return {};
-  }
-  return create_msaa(samples);
+  return create_gbuffer(samples);
 }
 
 }  // namespace shardkit::render

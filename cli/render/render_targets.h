@@ -1,10 +1,21 @@
-// The framebuffers of one Renderer. With samples > 1 the parts are drawn into a
-// multisampled framebuffer and resolved by a shader pass into the single-sample
-// one; with samples = 1 they are drawn into the single-sample one directly.
-//   attachment 0: colour, RGBA16F, linear premultiplied
-//   attachment 1: normal + Z, RGBA32F (xyz world normal, w distance to the eye)
+// The framebuffers of one Renderer.
+//
+// The parts are drawn into the G-buffer (multisampled when samples > 1), with no
+// lighting, 16 bytes a sample (what the geometry pass costs grows with them):
+//   attachment 0: sqrt(base colour), RGBA8
+//   attachment 1: octahedral normal (xy, in [0,1]), roughness, metallic, RGBA16
 //   attachment 2: id, R32UI (part index + 1)
-//   depth: DEPTH_COMPONENT32F
+//   depth: DEPTH_COMPONENT32F, reversed (1 at the near plane, 0 at the far one), which
+//          gives float depth a relative precision of 1e-7 at every distance: the
+//          shading passes compute Z and world positions from it.
+// The shading passes light and resolve it into the single-sample frame,
+// where the particles are then blended and from which the AOVs are read back:
+//   attachment 0: colour, RGBA32F, linear premultiplied (float: read back as it is)
+//   attachment 1: normal + Z, RGBA32F (0 and +inf for background)
+//   attachment 2: id, R32UI (part index + 1, 0 for background)
+//   depth + stencil: DEPTH32F_STENCIL8, the reversed depth of the sample that gave id
+//          (particles test it) and stencil 1 where some sample shows a part (lighting
+//          tests it)
 // Plus the key light's shadow map (DEPTH_COMPONENT32F, compare mode for PCF).
 #pragma once
 
@@ -14,8 +25,8 @@
 
 namespace shardkit::render {
 
-inline constexpr int kShadowMapSize = 2048;
-inline constexpr int kMaxResolveSamples = 32;  // the resolve shader's array size
+inline constexpr int kShadowMapSize = 1024;
+inline constexpr int kMaxSamples = 32;  // the shading shader's array sizes
 
 struct RenderTargets {
   RenderTargets() = default;
@@ -27,17 +38,17 @@ struct RenderTargets {
   Status create(int width, int height, int samples);
 
   int width = 0, height = 0, samples_used = 1;
-  std::vector<int> sample_order;  // sample indices, nearest the pixel centre first (resolve ties)
-  unsigned draw_fbo = 0;          // where the parts are drawn (the MSAA one or `resolved_fbo`)
-  unsigned resolved_fbo = 0;      // single sample, read back
+  std::vector<int> sample_order;          // sample indices, nearest the pixel centre first (vote ties)
+  std::vector<float> sample_positions;    // x, y in the pixel per sample index
+  unsigned gbuffer_fbo = 0, frame_fbo = 0;
+  unsigned gbuffer[4] = {};               // base, normal + material, id, depth
   unsigned shadow_fbo = 0, shadow_map = 0;
-  unsigned msaa_color = 0, msaa_normal_z = 0, msaa_id = 0;  // textures, 0 without MSAA
 
  private:
-  Status create_resolved();
-  Status create_msaa(int samples);
+  Status create_frame();
+  Status create_gbuffer(int samples);
   Status create_shadow();
-  unsigned textures_[10] = {};
+  unsigned textures_[12] = {};
   int texture_count_ = 0;
   unsigned new_texture(unsigned target);
 };

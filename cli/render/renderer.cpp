@@ -18,12 +18,14 @@ namespace shardkit::render {
 namespace {
 
 struct Programs {
-  GLuint surface = 0, shadow = 0, particles = 0, resolve = 0;
-  GLuint empty_vao = 0;  // core profile draws need a VAO even with no attributes
+  GLuint geometry = 0, geometry_textured = 0, shadow = 0, particles = 0, resolve = 0, lighting = 0;
+  GLuint tile_vao = 0, tile_buffer = 0;  // the shading pass's screen tiles
+  std::size_t tile_capacity = 0;          // floats the buffer holds
   ~Programs() {
-    for (GLuint p : {surface, shadow, particles, resolve})
+    for (GLuint p : {geometry, geometry_textured, shadow, particles, resolve, lighting})
       if (p != 0) glDeleteProgram(p);
-    if (empty_vao != 0) glDeleteVertexArrays(1, &empty_vao);
+    if (tile_vao != 0) glDeleteVertexArrays(1, &tile_vao);
+    if (tile_buffer != 0) glDeleteBuffers(1, &tile_buffer);
   }
 };
 
@@ -115,10 +117,13 @@ Status validate_camera(const Camera& c) {
   return input_error("bad camera (needs eye != target, 0 < yfov < pi, 0 < znear < zfar)");
 }
 
-void flip_rows(std::vector<float>& data, int width, int height, int channels) {
-  const std::size_t row = std::size_t(width) * channels;
-  for (int y = 0; y < height / 2; ++y)
-    std::swap_ranges(data.begin() + y * row, data.begin() + (y + 1) * row, data.begin() + (height - 1 - y) * row);
+// Clip y negated: the first framebuffer row is then the top of the picture, the
+// row order of FrameImage, so nothing is flipped after reading back. It mirrors
+// the winding too, which is why the passes that cull set glFrontFace(GL_CW).
+Mat4 top_row_first(const Mat4& view_projection) {
+  Mat4 m = view_projection;
+  for (int column = 0; column < 4; ++column) m[column * 4 + 1] = -m[column * 4 + 1];
+  return m;
 }
 
 }  // namespace
@@ -139,6 +144,7 @@ struct Renderer::State {
   std::vector<SceneLight> lights;
   Sphere bounds;
   bool loaded = false;
+  std::vector<float> normal_z;  // read-back scratch, kept so that its pages stay mapped
 
   ~State() {
     if (context && !context->make_current()) return;  // leak rather than touch another context
@@ -150,13 +156,17 @@ struct Renderer::State {
   Status init();
   std::vector<std::array<float, 16>> models(int frame) const;
   void shadow_pass(const LightSet& lights, Mat4& shadow_matrix);
-  void surface_pass(const Camera& camera, const Mat4& view_projection, const LightSet& lights,
-                    const Mat4& shadow_matrix);
+  void geometry_pass(const Mat4& view_projection);
+  void shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
+                    const std::vector<float>& tiles);
+  void clear_frame();
+  void set_view_uniforms(const Camera& camera);
+  void set_lighting_uniforms(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix);
+  void draw_tiles(const std::vector<float>& tiles);
   void particle_pass(int frame, const Camera& camera, const Mat4& view_projection);
-  void clear_targets();
-  void resolve_pass();
-  FrameImage read_back() const;
-  Result<FrameImage> render(int frame, const Camera& camera);
+  void clear_gbuffer();
+  void read_back(FrameImage& image);
+  Status render(int frame, const Camera& camera, FrameImage& image);
 };
 
 namespace {
@@ -190,22 +200,28 @@ Status Renderer::State::init() {
                        std::to_string(max_samples()) + ")");
   programs = std::make_unique<Programs>();
   struct Spec { GLuint* out; const char* vs; const char* fs; const char* name; };
-  const Spec specs[] = {{&programs->surface, kSurfaceVertex, kSurfaceFragment, "surface"},
-                        {&programs->shadow, kShadowVertex, kShadowFragment, "shadow"},
+  for (bool textured : {false, true}) {
+    Result<GLuint> p = build_geometry_program(textured);
+    if (!p) return p.error();
+    (textured ? programs->geometry_textured : programs->geometry) = *p;
+  }
+  const Spec specs[] = {{&programs->shadow, kShadowVertex, kShadowFragment, "shadow"},
                         {&programs->particles, kParticleVertex, kParticleFragment, "particles"}};
   for (const Spec& s : specs) {
     Result<GLuint> p = program(s.vs, s.fs, s.name);
     if (!p) return p.error();
     *s.out = *p;
   }
-  glCreateVertexArrays(1, &programs->empty_vao);
+  glCreateVertexArrays(1, &programs->tile_vao);
+  glEnableVertexArrayAttrib(programs->tile_vao, 0);
+  glVertexArrayAttribFormat(programs->tile_vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(programs->tile_vao, 0, 0);
   targets = std::make_unique<RenderTargets>();
   if (Status s = targets->create(settings.width, settings.height, settings.samples); !s) return s;
-  if (targets->samples_used > 1) {
-    Result<GLuint> resolve = build_resolve_program(targets->samples_used);
-    if (!resolve) return resolve.error();
-    programs->resolve = *resolve;
-  }
+  Result<ShadingPrograms> shading = build_shading_programs(targets->samples_used);
+  if (!shading) return shading.error();
+  programs->resolve = shading->resolve;
+  programs->lighting = shading->lighting;
   particles = std::make_unique<ParticlesGpu>();
   particles->create();
   scene = std::make_unique<SceneGpu>();
@@ -245,20 +261,98 @@ void Renderer::State::shadow_pass(const LightSet& lights, Mat4& shadow_matrix) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
-  glDisable(GL_CULL_FACE);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.5f, 2.0f);
   glUseProgram(programs->shadow);
   set_matrix(programs->shadow, "u_view_projection", view_projection);
-  scene->draw_all();
+  // Faces turned away from the light are hidden behind the ones turned to it on a
+  // closed part, and llvmpipe's cost here is per triangle: cull them, as the camera
+  // pass does. Double-sided materials cast from both sides.
+  for (const GpuMaterial& m : scene->materials()) {
+    if (m.double_sided) glDisable(GL_CULL_FACE); else glEnable(GL_CULL_FACE);
+    scene->draw(m);
+  }
+  glDisable(GL_CULL_FACE);
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
-void Renderer::State::surface_pass(const Camera& camera, const Mat4& view_projection, const LightSet& lights,
-                                   const Mat4& shadow_matrix) {
-  const GLuint p = programs->surface;
-  glUseProgram(p);
-  set_matrix(p, "u_view_projection", view_projection);
+void Renderer::State::geometry_pass(const Mat4& view_projection) {
+  for (GLuint p : {programs->geometry, programs->geometry_textured}) set_matrix(p, "u_view_projection", view_projection);
+  glFrontFace(GL_CW);  // see top_row_first
+  for (std::size_t i = 0; i < scene->materials().size(); ++i) {
+    const GpuMaterial& m = scene->materials()[i];
+    if (m.index_count == 0) continue;
+    const GLuint p = m.texture != 0 ? programs->geometry_textured : programs->geometry;
+    glUseProgram(p);
+    if (m.double_sided) glDisable(GL_CULL_FACE); else glEnable(GL_CULL_FACE);
+    glProgramUniform4fv(p, loc(p, "u_base_color"), 1, m.base_color.data());
+    glProgramUniform1f(p, loc(p, "u_metallic"), m.metallic);
+    glProgramUniform1f(p, loc(p, "u_roughness"), m.roughness);
+    glBindTextureUnit(0, m.texture);
+    scene->draw(m);
+  }
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+}
+
+// The G-buffer into the frame targets: ids, normal + Z, depth and stencil, then
+// the lit colour where the stencil says a part is (see shaders.cpp).
+void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
+                                   const std::vector<float>& tiles) {
+  clear_frame();
+  if (tiles.empty()) return;
+  set_view_uniforms(camera);
+  for (int i = 0; i < 4; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);  // the resolve writes the depth particles are tested against
+  glDepthMask(GL_TRUE);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 1, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glUseProgram(programs->resolve);
+  draw_tiles(tiles);
+  glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+  glDisable(GL_DEPTH_TEST);
+  glStencilFunc(GL_EQUAL, 1, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  set_lighting_uniforms(camera, lights, shadow_matrix);
+  glBindTextureUnit(1, targets->shadow_map);
+  glUseProgram(programs->lighting);
+  draw_tiles(tiles);
+  glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDisable(GL_STENCIL_TEST);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);  // for the particles: reversed depth
+}
+
+// What both shading passes need to turn a sample's depth into a world position.
+void Renderer::State::set_view_uniforms(const Camera& camera) {
+  const CameraBasis b = basis(camera);
+  const double tan_half = std::tan(camera.yfov * 0.5);
+  const double aspect = double(settings.width) / settings.height;
+  const std::array<double, 2> depth = depth_to_view(camera);
+  for (GLuint p : {programs->resolve, programs->lighting}) {
+    const std::vector<int>& order = targets->sample_order;
+    glProgramUniform1iv(p, loc(p, "u_order"), GLsizei(order.size()), order.data());
+    glProgramUniform2fv(p, loc(p, "u_sample_position"), GLsizei(order.size()), targets->sample_positions.data());
+    glProgramUniform2f(p, loc(p, "u_viewport"), float(settings.width), float(settings.height));
+    set_vec3(p, "u_forward", b.forward);
+    set_vec3(p, "u_ray_x", b.right * (tan_half * aspect));
+    set_vec3(p, "u_ray_y", b.up * -tan_half);  // framebuffer y runs down the picture
+    glProgramUniform2f(p, loc(p, "u_depth_to_view"), float(depth[0]), float(depth[1]));
+  }
+}
+
+void Renderer::State::set_lighting_uniforms(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix) {
+  const GLuint p = programs->lighting;
+  const auto& bg = settings.background;
+  glProgramUniform4f(p, loc(p, "u_background"), float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]),
+                     float(bg[3]));
   set_vec3(p, "u_eye", camera.eye);
   set_vec3(p, "u_ambient", lights.ambient);
   glProgramUniform1i(p, loc(p, "u_light_count"), lights.count);
@@ -273,18 +367,38 @@ void Renderer::State::surface_pass(const Camera& camera, const Mat4& view_projec
   glProgramUniform1f(p, loc(p, "u_shadow_texel"), 1.0f / kShadowMapSize);
   // About two shadow texels in world units: enough against acne at 2048^2.
   glProgramUniform1f(p, loc(p, "u_shadow_bias"), float(4.0 * bounds.radius / kShadowMapSize));
-  glBindTextureUnit(1, targets->shadow_map);
-  for (const GpuMaterial& m : scene->materials()) {
-    if (m.index_count == 0) continue;
-    if (m.double_sided) glDisable(GL_CULL_FACE); else glEnable(GL_CULL_FACE);
-    glProgramUniform4fv(p, loc(p, "u_base_color"), 1, m.base_color.data());
-    glProgramUniform1f(p, loc(p, "u_metallic"), m.metallic);
-    glProgramUniform1f(p, loc(p, "u_roughness"), m.roughness);
-    glProgramUniform1i(p, loc(p, "u_has_texture"), m.texture != 0);
-    glBindTextureUnit(0, m.texture);
-    scene->draw(m);
+}
+
+// Background colour, normal 0 and Z +inf, id 0, depth 0 (far): what the shading pass
+// leaves where it draws nothing.
+void Renderer::State::clear_frame() {
+  glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo);
+  glViewport(0, 0, settings.width, settings.height);
+  const auto& bg = settings.background;
+  const GLfloat color[] = {GLfloat(bg[0] * bg[3]), GLfloat(bg[1] * bg[3]), GLfloat(bg[2] * bg[3]), GLfloat(bg[3])};
+  const GLfloat normal_z[] = {0, 0, 0, std::numeric_limits<GLfloat>::infinity()};
+  const GLuint zero_id[] = {0, 0, 0, 0};
+  const GLfloat far_depth = 0.0f;  // reversed depth
+  glDepthMask(GL_TRUE);
+  glStencilMask(0xff);
+  glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 0, color);
+  glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 1, normal_z);
+  glClearNamedFramebufferuiv(targets->frame_fbo, GL_COLOR, 2, zero_id);
+  glClearNamedFramebufferfi(targets->frame_fbo, GL_DEPTH_STENCIL, 0, far_depth, 0);
+}
+
+void Renderer::State::draw_tiles(const std::vector<float>& tiles) {
+  Programs& p = *programs;
+  if (tiles.size() > p.tile_capacity) {
+    if (p.tile_buffer != 0) glDeleteBuffers(1, &p.tile_buffer);
+    p.tile_capacity = std::max<std::size_t>(tiles.size(), 4096);
+    glCreateBuffers(1, &p.tile_buffer);
+    glNamedBufferStorage(p.tile_buffer, GLsizeiptr(p.tile_capacity * sizeof(float)), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    glVertexArrayVertexBuffer(p.tile_vao, 0, p.tile_buffer, 0, 2 * sizeof(float));
   }
-  glDisable(GL_CULL_FACE);
+  glNamedBufferSubData(p.tile_buffer, 0, GLsizeiptr(tiles.size() * sizeof(float)), tiles.data());
+  glBindVertexArray(p.tile_vao);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(tiles.size() / 2));
 }
 
 void Renderer::State::particle_pass(int frame, const Camera& camera, const Mat4& view_projection) {
@@ -309,103 +423,94 @@ void Renderer::State::particle_pass(int frame, const Camera& camera, const Mat4&
   glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-void Renderer::State::resolve_pass() {
-  if (targets->samples_used <= 1) return;
-  const GLuint p = programs->resolve;
-  glBindFramebuffer(GL_FRAMEBUFFER, targets->resolved_fbo);
-  glDisable(GL_DEPTH_TEST);
-  glUseProgram(p);
-  const std::vector<int>& order = targets->sample_order;
-  glProgramUniform1iv(p, loc(p, "u_order"), GLsizei(order.size()), order.data());
-  glBindTextureUnit(0, targets->msaa_color);
-  glBindTextureUnit(1, targets->msaa_normal_z);
-  glBindTextureUnit(2, targets->msaa_id);
-  glBindVertexArray(programs->empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-}
-
-FrameImage Renderer::State::read_back() const {
-  FrameImage image;
+// Into `image`'s own vectors: resizing them to the size they had keeps their
+// memory, and a 1080p frame that allocated anew would spend tens of milliseconds
+// on page faults alone.
+void Renderer::State::read_back(FrameImage& image) {
   const int w = targets->width, h = targets->height;
   const std::size_t n = std::size_t(w) * std::size_t(h);
   image.width = w;
   image.height = h;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets->resolved_fbo);
+  // Every target has the format it is read in, so these are plain copies.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets->frame_fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  image.rgba.resize(settings.color ? n * 4 : 0);
   if (settings.color) {
-    image.rgba.resize(n * 4);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, image.rgba.data());
-    flip_rows(image.rgba, w, h, 4);
   }
-  // id is always read: it marks the background for Z.
-  std::vector<std::uint32_t> id(n);
-  glReadBuffer(GL_COLOR_ATTACHMENT2);
-  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, id.data());
-  for (int y = 0; y < h / 2; ++y)
-    std::swap_ranges(id.begin() + std::size_t(y) * w, id.begin() + std::size_t(y + 1) * w,
-                     id.begin() + std::size_t(h - 1 - y) * w);
+  image.depth.resize(settings.depth ? n : 0);
+  image.normal.resize(settings.normal ? n * 3 : 0);
   if (settings.depth || settings.normal) {
-    std::vector<float> nz(n * 4);
+    normal_z.resize(n * 4);
     glReadBuffer(GL_COLOR_ATTACHMENT1);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, nz.data());
-    flip_rows(nz, w, h, 4);
-    if (settings.depth) image.depth.resize(n);
-    if (settings.normal) image.normal.resize(n * 3);
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool hit = id[i] != 0;
-      if (settings.depth) image.depth[i] = hit ? nz[i * 4 + 3] : std::numeric_limits<float>::infinity();
-      if (settings.normal)
-        for (int c = 0; c < 3; ++c) image.normal[i * 3 + c] = hit ? nz[i * 4 + c] : 0.0f;
-    }
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, normal_z.data());
+    if (settings.depth)
+      for (std::size_t i = 0; i < n; ++i) image.depth[i] = normal_z[i * 4 + 3];
+    if (settings.normal)
+      for (std::size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) image.normal[i * 3 + c] = normal_z[i * 4 + c];
   }
-  if (settings.id) image.id = std::move(id);
-  return image;
+  image.id.resize(settings.id ? n : 0);
+  if (settings.id) {
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, image.id.data());
+  }
 }
 
-// Background colour premultiplied, id 0, depth 1.
-void Renderer::State::clear_targets() {
-  glBindFramebuffer(GL_FRAMEBUFFER, targets->draw_fbo);
+// id 0 and depth 0 (far, reversed). Base colour and normal + material are read
+// only where a part was drawn (id != 0), so they are not cleared.
+void Renderer::State::clear_gbuffer() {
+  glBindFramebuffer(GL_FRAMEBUFFER, targets->gbuffer_fbo);
   glViewport(0, 0, settings.width, settings.height);
-  const auto& bg = settings.background;
-  const GLfloat clear_color[] = {GLfloat(bg[0] * bg[3]), GLfloat(bg[1] * bg[3]), GLfloat(bg[2] * bg[3]), GLfloat(bg[3])};
   const GLuint zero_id[] = {0, 0, 0, 0};
-  const GLfloat far_depth = 1.0f;
-  glClearNamedFramebufferfv(targets->draw_fbo, GL_COLOR, 0, clear_color);
-  // Normal + Z is not cleared: it is read only where a part was drawn (id != 0).
-  glClearNamedFramebufferuiv(targets->draw_fbo, GL_COLOR, 2, zero_id);
-  glClearNamedFramebufferfv(targets->draw_fbo, GL_DEPTH, 0, &far_depth);
+  const GLfloat far_depth = 0.0f;  // reversed depth
+  glClearNamedFramebufferuiv(targets->gbuffer_fbo, GL_COLOR, 2, zero_id);
+  glClearNamedFramebufferfv(targets->gbuffer_fbo, GL_DEPTH, 0, &far_depth);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(GL_GREATER);
+  glDepthMask(GL_TRUE);
 }
 
-Result<FrameImage> Renderer::State::render(int frame, const Camera& camera) {
+Status Renderer::State::render(int frame, const Camera& camera, FrameImage& image) {
   if (!loaded) return internal_error("render() called before load()");
   const int frames = std::max(track.frames, 1);
   if (frame < 0 || frame >= frames)
     return input_error("frame " + std::to_string(frame) + " is outside 0.." + std::to_string(frames - 1));
-  if (Status s = validate_camera(camera); !s) return s.error();
-  if (Status s = context->make_current(); !s) return s.error();
+  if (Status s = validate_camera(camera); !s) return s;
+  if (Status s = context->make_current(); !s) return s;
   const double aspect = double(settings.width) / settings.height;
   const Mat4 view = view_matrix(camera);
   const Mat4 view_projection = multiply(projection_matrix(camera, aspect), view);
-  scene->set_models(models(frame));
+  // Drawn with reversed depth and the top row first; the EXR's worldToNDC is
+  // OpenGL's usual projection.
+  const Mat4 draw_view_projection = top_row_first(multiply(reversed_depth_projection(camera, aspect), view));
+  const std::vector<std::array<float, 16>> part_models = models(frame);
+  scene->set_models(part_models);
   scene->bind();
   const LightSet lights = this->lights.empty() ? default_lights(camera) : scene_lights(this->lights);
   Mat4 shadow_matrix = identity_mat4();
+  glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the shadow map's depth is not reversed
   if (lights.shadow >= 0 && scene->triangle_count() > 0) shadow_pass(lights, shadow_matrix);
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // reversed depth from here on
 
-  clear_targets();
+  clear_gbuffer();
   scene->bind();
-  surface_pass(camera, view_projection, lights, shadow_matrix);
-  particle_pass(frame, camera, view_projection);
-  resolve_pass();
-  FrameImage image = read_back();
+  geometry_pass(draw_view_projection);
+  // llvmpipe rasterises what was drawn once it is flushed, on its own threads, while
+  // this one works out the tiles to shade.
+  glFlush();
+  const std::vector<float> tiles =
+      covered_tiles(scene->screen_geometry(), part_models, draw_view_projection, settings.width, settings.height);
+  shading_pass(camera, lights, shadow_matrix, tiles);
+  particle_pass(frame, camera, draw_view_projection);
+  glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+  read_back(image);
   if (glGetError() != GL_NO_ERROR) return internal_error("OpenGL: drawing frame " + std::to_string(frame) + " failed");
   image.frame = frame;
   image.world_to_camera = row_major(view);
   image.world_to_ndc = row_major(view_projection);
-  return image;
+  return {};
 }
 
 Renderer::Renderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -453,8 +558,14 @@ Status Renderer::load(const RenderInput& input, const std::vector<DecodedImage>&
 }
 
 Result<FrameImage> Renderer::render(int frame, const Camera& camera) {
+  FrameImage image;
+  if (Status s = render_into(frame, camera, image); !s) return s.error();
+  return image;
+}
+
+Status Renderer::render_into(int frame, const Camera& camera, FrameImage& image) {
   try {
-    return state_->render(frame, camera);
+    return state_->render(frame, camera, image);
   } catch (const std::exception& e) {
     return internal_error(std::string("internal error: ") + e.what());
   }

@@ -49,6 +49,9 @@ class Renderer {
   Status load(const RenderInput& input, const std::vector<DecodedImage>& textures);
   // frame: 0 .. track.frames - 1, or 0 for a static file; anything else is an Input error.
   Result<FrameImage> render(int frame, const Camera& camera);
+  // The same into `image`, reusing its vectors' memory: what a loop over frames
+  // should call. On an error `image` is left unspecified.
+  Status render_into(int frame, const Camera& camera, FrameImage& image);
 
   const std::vector<std::string>& warnings() const;   // from load
   const std::string& device_description() const;      // GL_RENDERER, GL_VERSION

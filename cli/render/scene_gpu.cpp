@@ -83,6 +83,18 @@ void add_part(const Mesh& mesh, std::uint32_t part, Geometry& g) {
   }
 }
 
+ScreenGeometry cpu_copy(const std::vector<Vertex>& vertices, std::vector<std::uint32_t> indices) {
+  ScreenGeometry g;
+  g.positions.reserve(vertices.size());
+  g.vertex_part.reserve(vertices.size());
+  for (const Vertex& v : vertices) {
+    g.positions.push_back({v.position[0], v.position[1], v.position[2]});
+    g.vertex_part.push_back(v.part);
+  }
+  g.indices = std::move(indices);
+  return g;
+}
+
 GpuMaterial to_gpu(const Material& m) {
   GpuMaterial g;
   for (int i = 0; i < 4; ++i) g.base_color[i] = static_cast<float>(m.base_color[i]);
@@ -111,6 +123,7 @@ void SceneGpu::release() {
   if (vao_ != 0) glDeleteVertexArrays(1, &vao_);
   vao_ = vertices_ = indices_ = models_ = 0;
   materials_.clear();
+  screen_geometry_ = {};
   warnings_.clear();
   index_count_ = part_count_ = 0;
 }
@@ -169,6 +182,7 @@ Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>
   }
   index_count_ = all.size();
   part_count_ = scene.parts.size();
+  screen_geometry_ = cpu_copy(g.vertices, all);
 
   glCreateVertexArrays(1, &vao_);
   glCreateBuffers(1, &vertices_);
@@ -201,10 +215,6 @@ void SceneGpu::set_models(const std::vector<std::array<float, 16>>& models) {
 void SceneGpu::bind() const {
   glBindVertexArray(vao_);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, models_);
-}
-
-void SceneGpu::draw_all() const {
-  if (index_count_ > 0) glDrawElements(GL_TRIANGLES, GLsizei(index_count_), GL_UNSIGNED_INT, nullptr);
 }
 
 void SceneGpu::draw(const GpuMaterial& m) const {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "screen_tiles.h"
 #include "shardkit/image.h"
 #include "shardkit/model.h"
 #include "shardkit/result.h"
@@ -35,11 +36,11 @@ class SceneGpu {
   // Column-major float matrices, one per part, in part order.
   void set_models(const std::vector<std::array<float, 16>>& models);
   void bind() const;  // the VAO and the model buffer
-  void draw_all() const;
   void draw(const GpuMaterial& material) const;
 
   const std::vector<GpuMaterial>& materials() const { return materials_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  const ScreenGeometry& screen_geometry() const { return screen_geometry_; }  // a CPU copy
   std::size_t triangle_count() const { return index_count_ / 3; }
   std::size_t part_count() const { return part_count_; }
 
@@ -50,6 +51,7 @@ class SceneGpu {
   unsigned vao_ = 0, vertices_ = 0, indices_ = 0, models_ = 0;
   std::vector<unsigned> textures_;  // by image index, 0 = not uploaded
   std::vector<GpuMaterial> materials_;
+  ScreenGeometry screen_geometry_;
   std::vector<std::string> warnings_;
   std::size_t index_count_ = 0, part_count_ = 0;
 };

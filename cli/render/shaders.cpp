@@ -17,14 +17,12 @@ layout(location = 2) in vec2 a_uv;
 layout(location = 3) in uint a_part;
 layout(std430, binding = 0) readonly buffer Models { mat4 u_models[]; };
 uniform mat4 u_view_projection;
-out vec3 v_world;
 out vec3 v_normal;
 out vec2 v_uv;
 flat out uint v_id;
 void main() {
   mat4 model = u_models[a_part];
   vec4 world = model * vec4(a_position, 1.0);
-  v_world = world.xyz;
   v_normal = mat3(model) * a_normal;  // rigid transforms: no inverse transpose needed
   v_uv = a_uv;
   v_id = a_part + 1u;
@@ -32,24 +30,168 @@ void main() {
 }
 )";
 
-// Cook-Torrance (GGX distribution, height-correlated Smith visibility, Schlick
-// Fresnel) plus Lambert, as glTF's metallic-roughness appendix describes it.
-// Light kinds: 0 directional, 1 point, 2 spot; u_light_radiance = colour * intensity.
-const char* const kSurfaceFragment = R"(#version 450 core
-#define MAX_LIGHTS 16
-in vec3 v_world;
+// The geometry pass: what shading needs, per sample, into the G-buffer. It does no
+// lighting because llvmpipe's multisampled fragment path makes every shader
+// instruction several times dearer than its single-sampled one (measured: a GGX
+// evaluation costs 14x more at 4x MSAA). Lighting runs afterwards, once per pixel,
+// in the shading passes. TEXTURED is #defined (or not) in front of it: an
+// untextured material must not pay for a texture lookup it would skip, since
+// llvmpipe executes both sides of a branch.
+const char* const kGeometryFragment = R"(
 in vec3 v_normal;
 in vec2 v_uv;
 flat in uint v_id;
-layout(location = 0) out vec4 o_color;
-layout(location = 1) out vec4 o_normal_z;
-layout(location = 2) out uint o_id;
+layout(location = 0) out vec4 o_base;              // sqrt(base colour)
+layout(location = 1) out vec4 o_normal_material;   // octahedral normal in [0,1]^2, roughness, metallic
+layout(location = 2) out uint o_id;                // part index + 1
 layout(binding = 0) uniform sampler2D u_base_texture;
-layout(binding = 1) uniform sampler2DShadow u_shadow_map;
 uniform vec4 u_base_color;
 uniform float u_metallic;
 uniform float u_roughness;
-uniform bool u_has_texture;
+
+// Octahedral unit-vector encoding (Cigolle et al., "A Survey of Efficient
+// Representations for Independent Unit Vectors", JCGT 2014).
+vec2 octahedral(vec3 n) {
+  n /= abs(n.x) + abs(n.y) + abs(n.z);
+  vec2 folded = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+  return (n.z >= 0.0 ? n.xy : folded) * 0.5 + 0.5;
+}
+
+void main() {
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;  // only double-sided materials reach here back facing
+  vec4 base = u_base_color;
+#ifdef TEXTURED
+  base *= texture(u_base_texture, v_uv);
+#endif
+  // 8 bits of sqrt(colour) keep dark colours about as well as sRGB's 8 bits do
+  // (steps of 1.7% at 0.2), at a fraction of what GL's sRGB encoding costs per
+  // sample, and RGB10_A2's packing costs 15% more than RGBA8's here.
+  o_base = vec4(sqrt(max(base.rgb, 0.0)), 1.0);
+  o_normal_material = vec4(octahedral(n), clamp(u_roughness, 0.0, 1.0), clamp(u_metallic, 0.0, 1.0));
+  o_id = v_id;
+}
+)";
+
+// Screen tiles for the shading pass, in clip coordinates (see screen_tiles.h).
+const char* const kTileVertex = R"(#version 450 core
+layout(location = 0) in vec2 a_position;
+void main() { gl_Position = vec4(a_position, 0.0, 1.0); }
+)";
+
+// After the geometry pass, two passes over the screen tiles that parts may cover
+// turn the G-buffer into the single-sample frame (the rest of it keeps the
+// background it was cleared to).
+//
+// 1. kResolveFragment, per pixel: id is the one that covers the most samples
+//    (background counts as id 0), ties going to the earlier sample in u_order
+//    (nearest the pixel centre first); normal, Z and depth come from the first such
+//    sample, so they all describe the same surface and foreground is never averaged
+//    with background. Pixels where no sample shows a part are discarded; the rest
+//    get stencil 1.
+// 2. kLightingFragment lights the stencilled pixels only. llvmpipe runs 8 pixels at a
+//    time and executes both sides of every branch under a mask, so an `if` skips
+//    nothing; its early stencil test does skip groups of 8 that are all background.
+//    Surface a is the picked sample's (when it shows a part): the samples of the same
+//    part with (nearly) the same normal. Surface b is the first other
+//    sample that shows a part. Each is shaded once and weighted by the samples it
+//    covers, background samples by the background colour: a box filter, like
+//    glBlitFramebuffer's resolve. A pixel inside one surface is shaded once, as MSAA
+//    does; a third surface in one pixel (where three meet) is counted to b.
+// SAMPLES is #defined in front of these sources (see build_shading_programs) so that
+// the sample loops unroll and the votes stay in registers.
+const char* const kShadingCommon = R"(
+#if SAMPLES > 1
+#define GBUFFER sampler2DMS
+#define UGBUFFER usampler2DMS
+#define FETCH(t, s) texelFetch(t, g_pixel, s)
+#else
+#define GBUFFER sampler2D
+#define UGBUFFER usampler2D
+#define FETCH(t, s) texelFetch(t, g_pixel, 0)
+#endif
+layout(binding = 2) uniform GBUFFER g_base;
+layout(binding = 3) uniform GBUFFER g_normal_material;
+layout(binding = 4) uniform UGBUFFER g_id;
+layout(binding = 5) uniform GBUFFER g_depth;
+uniform int u_order[SAMPLES];
+uniform vec2 u_sample_position[SAMPLES];  // in the pixel, window coordinates
+uniform vec2 u_viewport;
+// World-space view ray through framebuffer point q: u_forward + ndc.x * u_ray_x +
+// ndc.y * u_ray_y, one unit long along the view direction.
+uniform vec3 u_forward;
+uniform vec3 u_ray_x;
+uniform vec3 u_ray_y;
+uniform vec2 u_depth_to_view;  // reversed depth d -> view depth: y / (d - x)
+ivec2 g_pixel;
+uint g_ids[SAMPLES];  // in u_order
+bool g_any_part;
+
+void fetch_ids() {
+  g_pixel = ivec2(gl_FragCoord.xy);
+  g_any_part = false;
+  for (int k = 0; k < SAMPLES; ++k) {
+    g_ids[k] = FETCH(g_id, u_order[k]).x;
+    g_any_part = g_any_part || g_ids[k] != 0u;
+  }
+}
+
+// The sample index that gives the pixel its id, and that id.
+int picked_sample(out uint picked) {
+  int best = 0, best_votes = 0;
+  for (int k = 0; k < SAMPLES; ++k) {
+    int votes = 0;
+    for (int j = 0; j < SAMPLES; ++j) votes += g_ids[j] == g_ids[k] ? 1 : 0;
+    if (votes > best_votes) { best = k; best_votes = votes; }
+  }
+  picked = g_ids[0];
+  int pick = u_order[0];
+  for (int k = 1; k < SAMPLES; ++k)
+    if (k == best) { picked = g_ids[k]; pick = u_order[k]; }
+  return pick;
+}
+
+// The view ray through sample s, with a view-direction component of 1.
+vec3 view_ray(int s) {
+  vec2 ndc = (vec2(g_pixel) + u_sample_position[s]) / u_viewport * 2.0 - 1.0;
+  return u_forward + ndc.x * u_ray_x + ndc.y * u_ray_y;
+}
+
+// Sample s's view depth, from its reversed depth (see reversed_depth_projection).
+float view_depth(int s) { return u_depth_to_view.y / (FETCH(g_depth, s).r - u_depth_to_view.x); }
+
+// The inverse of the geometry pass's octahedral().
+vec3 normal_of(int s) {
+  vec2 e = FETCH(g_normal_material, s).xy * 2.0 - 1.0;
+  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  float fold = max(-n.z, 0.0);
+  n.xy += vec2(n.x >= 0.0 ? -fold : fold, n.y >= 0.0 ? -fold : fold);
+  return normalize(n);
+}
+)";
+
+const char* const kResolveFragment = R"(
+layout(location = 1) out vec4 o_normal_z;
+layout(location = 2) out uint o_id;
+void main() {
+  fetch_ids();
+  if (!g_any_part) discard;
+  uint picked;
+  int pick = picked_sample(picked);
+  const float infinity = uintBitsToFloat(0x7f800000u);
+  bool part = picked != 0u;
+  o_id = picked;
+  o_normal_z = part ? vec4(normal_of(pick), length(view_ray(pick)) * view_depth(pick))
+                    : vec4(0.0, 0.0, 0.0, infinity);
+  gl_FragDepth = part ? FETCH(g_depth, pick).r : 0.0;  // reversed: 0 is far
+}
+)";
+
+const char* const kLightingFragment = R"(
+#define MAX_LIGHTS 16
+layout(binding = 1) uniform sampler2DShadow u_shadow_map;
+layout(location = 0) out vec4 o_color;
+uniform vec4 u_background;  // premultiplied
 uniform vec3 u_eye;
 uniform vec3 u_ambient;
 uniform int u_light_count;
@@ -119,29 +261,62 @@ vec3 light_radiance(int i, vec3 world, out vec3 l) {
   return u_light_radiance[i] * falloff;
 }
 
-void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;  // only double-sided materials reach here back facing
-  vec4 base = u_base_color;
-  if (u_has_texture) base *= texture(u_base_texture, v_uv);
-  float metallic = clamp(u_metallic, 0.0, 1.0);
-  float roughness = clamp(u_roughness, 0.03, 1.0);
-  vec3 diffuse = base.rgb * (1.0 - metallic);
-  vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
-  vec3 to_eye = u_eye - v_world;
-  float distance = length(to_eye);
-  vec3 v = to_eye / max(distance, 1e-20);
+// Cook-Torrance (GGX distribution, height-correlated Smith visibility, Schlick
+// Fresnel) plus Lambert, as glTF's metallic-roughness appendix gives it. Light
+// kinds: 0 directional, 1 point, 2 spot; u_light_radiance = colour * intensity.
+vec3 shade(int s) {
+  vec3 base = FETCH(g_base, s).rgb;
+  base *= base;
+  vec4 normal_material = FETCH(g_normal_material, s);
+  float roughness = max(normal_material.z, 0.03);
+  float metallic = normal_material.w;
+  vec3 ray = view_ray(s);
+  vec3 world = u_eye + ray * view_depth(s);
+  vec3 n = normal_of(s);
+  vec3 v = -normalize(ray);
+  vec3 diffuse = base * (1.0 - metallic);
+  vec3 f0 = mix(vec3(0.04), base, metallic);
   vec3 color = u_ambient * (diffuse + f0);
+  // Looked up outside the loop: inside `if (i == u_shadow_light)` it would be paid
+  // for every light.
+  float shadow = 1.0;
+  if (u_shadow_light >= 0) shadow = shadow_factor(world, n, -u_light_direction[u_shadow_light]);
   for (int i = 0; i < u_light_count; ++i) {
     vec3 l;
-    vec3 radiance = light_radiance(i, v_world, l);
-    if (dot(n, l) <= 0.0) continue;
-    if (i == u_shadow_light) radiance *= shadow_factor(v_world, n, l);
-    color += brdf(n, v, l, diffuse, f0, roughness * roughness) * radiance;
+    vec3 radiance = light_radiance(i, world, l) * (i == u_shadow_light ? shadow : 1.0);
+    color += brdf(n, v, l, diffuse, f0, roughness * roughness) * radiance;  // 0 where n.l <= 0
   }
-  o_color = vec4(color, 1.0);  // opaque: premultiplied is the same
-  o_normal_z = vec4(n, distance);
-  o_id = v_id;
+  return color;
+}
+
+void main() {
+  fetch_ids();
+  uint picked;
+  int pick = picked_sample(picked);
+  vec2 normal = FETCH(g_normal_material, pick).xy;
+  int count_a = 0, count_background = 0, b = pick;
+  bool found_b = false;
+  for (int k = 0; k < SAMPLES; ++k) {
+    int s = u_order[k];
+    bool background = g_ids[k] == 0u;
+    // Encoded normals within 0.01 of each other: two degrees apart at most. A
+    // smooth surface's triangles meet at smaller angles than that at 1080p.
+    vec2 d = abs(FETCH(g_normal_material, s).xy - normal);
+    bool same = !background && picked != 0u && g_ids[k] == picked && max(d.x, d.y) < 0.01;
+    count_background += background ? 1 : 0;
+    count_a += same ? 1 : 0;
+    if (!background && !same && !found_b) { b = s; found_b = true; }
+  }
+  int count_b = SAMPLES - count_a - count_background;
+  // The first shading is a's, or b's where a is the background. Loops do branch:
+  // the second turn runs only where some pixel of the 8 has two surfaces.
+  vec4 color = float(count_background) * u_background;
+  int surfaces = (count_a > 0 && count_b > 0) ? 2 : 1;
+  for (int k = 0; k < surfaces; ++k) {
+    bool second = k == 1 || count_a == 0;
+    color += float(second ? count_b : count_a) * vec4(shade(second ? b : pick), 1.0);  // opaque
+  }
+  o_color = color * (1.0 / float(SAMPLES));
 }
 )";
 
@@ -193,53 +368,6 @@ void main() {
 }
 )";
 
-const char* const kResolveVertex = R"(#version 450 core
-void main() {
-  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
-// Colour: the mean of the samples (a box filter, like glBlitFramebuffer). Id: the
-// one that covers the most samples of the pixel (background counts as id 0), ties
-// going to the earlier sample in u_order (nearest the pixel centre first). Normal
-// and Z: from the first such sample, so all three describe the same surface and
-// foreground is never averaged with background.
-// SAMPLES is #defined in front of this source (see build_resolve_program) so that
-// the loops unroll and the votes stay in registers.
-const char* const kResolveFragment = R"(
-layout(binding = 0) uniform sampler2DMS u_color;
-layout(binding = 1) uniform sampler2DMS u_normal_z;
-layout(binding = 2) uniform usampler2DMS u_id;
-uniform int u_order[SAMPLES];
-layout(location = 0) out vec4 o_color;
-layout(location = 1) out vec4 o_normal_z;
-layout(location = 2) out uint o_id;
-void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  vec4 sum = vec4(0.0);
-  uint ids[SAMPLES];
-  for (int i = 0; i < SAMPLES; ++i) {
-    sum += texelFetch(u_color, p, i);
-    ids[i] = texelFetch(u_id, p, u_order[i]).r;
-  }
-  o_color = sum * (1.0 / float(SAMPLES));
-  int best = 0, best_votes = 0;
-  for (int i = 0; i < SAMPLES; ++i) {
-    int votes = 0;
-    for (int j = 0; j < SAMPLES; ++j) votes += ids[j] == ids[i] ? 1 : 0;
-    if (votes > best_votes) { best = i; best_votes = votes; }
-  }
-  uint id = ids[0];
-  int pick = u_order[0];
-  for (int i = 1; i < SAMPLES; ++i)
-    if (i == best) { id = ids[i]; pick = u_order[i]; }
-  o_id = id;
-  // Background (id 0) has no normal or Z: its sample is never read (nor cleared).
-  o_normal_z = id != 0u ? texelFetch(u_normal_z, p, pick) : vec4(0.0);
-}
-)";
-
 namespace {
 
 Result<GLuint> compile(GLenum kind, const char* source, const std::string& name) {
@@ -283,9 +411,25 @@ Result<unsigned> build_program(const char* vertex, const char* fragment, const s
   return internal_error("OpenGL: program " + name + " does not link: " + text.substr(0, text.find('\n')));
 }
 
-Result<unsigned> build_resolve_program(int samples) {
-  const std::string source = "#version 450 core\n#define SAMPLES " + std::to_string(samples) + "\n" + kResolveFragment;
-  return build_program(kResolveVertex, source.c_str(), "resolve");
+Result<unsigned> build_geometry_program(bool textured) {
+  const std::string source = std::string("#version 450 core\n") + (textured ? "#define TEXTURED 1\n" : "") +
+                             kGeometryFragment;
+  return build_program(kSurfaceVertex, source.c_str(), textured ? "geometry (textured)" : "geometry");
+}
+
+Result<ShadingPrograms> build_shading_programs(int samples) {
+  const std::string head = "#version 450 core\n#define SAMPLES " + std::to_string(samples) + "\n" + kShadingCommon;
+  ShadingPrograms programs;
+  Result<GLuint> resolve = build_program(kTileVertex, (head + kResolveFragment).c_str(), "resolve");
+  if (!resolve) return resolve.error();
+  programs.resolve = *resolve;
+  Result<GLuint> lighting = build_program(kTileVertex, (head + kLightingFragment).c_str(), "lighting");
+  if (!lighting) {
+    glDeleteProgram(programs.resolve);
+    return lighting.error();
+  }
+  programs.lighting = *lighting;
+  return programs;
 }
 
 }  // namespace shardkit::render

@@ -9,18 +9,26 @@ namespace shardkit::render {
 
 inline constexpr int kMaxLights = 16;  // lights beyond this are ignored
 
-extern const char* const kSurfaceVertex;    // parts: world position, normal, uv, id
-extern const char* const kSurfaceFragment;  // metallic-roughness shading + AOVs
+extern const char* const kSurfaceVertex;     // parts: world position, normal, uv, id
+extern const char* const kGeometryFragment;  // parts into the G-buffer (no lighting, no #version)
 extern const char* const kShadowVertex;     // parts into the key light's depth map
 extern const char* const kShadowFragment;
 extern const char* const kParticleVertex;   // camera-facing billboards, one instance each
 extern const char* const kParticleFragment;
-extern const char* const kResolveVertex;    // full-screen triangle
-extern const char* const kResolveFragment;  // MSAA resolve of colour, normal+Z and id (no #version)
+extern const char* const kTileVertex;        // screen tiles in clip coordinates
+extern const char* const kShadingCommon;     // G-buffer access and the id vote (no #version)
+extern const char* const kResolveFragment;   // G-buffer -> id, normal + Z, depth, stencil
+extern const char* const kLightingFragment;  // G-buffer -> lit, resolved colour
 
 // A linked program's GL name, or an Internal error with the first line of the log.
 Result<unsigned> build_program(const char* vertex, const char* fragment, const std::string& name);
-// The resolve program for `samples` samples per pixel.
-Result<unsigned> build_resolve_program(int samples);
+// The geometry pass's program, with or without the base colour texture.
+Result<unsigned> build_geometry_program(bool textured);
+
+struct ShadingPrograms {
+  unsigned resolve = 0, lighting = 0;
+};
+// The two shading passes' programs for a G-buffer of `samples` samples per pixel.
+Result<ShadingPrograms> build_shading_programs(int samples);
 
 }  // namespace shardkit::render

@@ -117,12 +117,12 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
   if (Status s = (*renderer)->load(input, {}); !s) return s;
   std::vector<double> frame_ms, with_exr_ms;
   const std::string exr = (o.write_dir.empty() ? std::string("/tmp") : o.write_dir) + "/render_bench_" + name + ".exr";
+  FrameImage image;  // reused, as render's jobs do
   for (int r = 0; r < o.runs + 1; ++r) {  // the first frame warms caches and shader variants up
     auto start = std::chrono::steady_clock::now();
-    Result<FrameImage> image = (*renderer)->render(0, camera);
-    if (!image) return image.error();
+    if (Status s = (*renderer)->render_into(0, camera, image); !s) return s;
     const double frame = ms_since(start);
-    if (Status s = io::write_exr(*image, exr); !s) return s;
+    if (Status s = io::write_exr(image, exr); !s) return s;
     if (r == 0) continue;
     frame_ms.push_back(frame);
     with_exr_ms.push_back(ms_since(start));

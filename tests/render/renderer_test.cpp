@@ -122,6 +122,45 @@ TEST(Renderer, IdMaskOfTwoPartsSideBySide) {
   }
 }
 
+// Where two parts of different colours meet, MSAA pixels mix both: the shading pass
+// lights the second surface of a pixel too, not just the picked one.
+TEST(Renderer, EdgeBetweenTwoColouredPartsIsAntialiased) {
+  RenderInput input = scene_of({make_part(cube_mesh({-1, -1, -0.5}, {0, 1, 0.5}), {-0.5, 0, 0}, "part_000"),
+                                make_part(cube_mesh({0, -1, -0.5}, {1, 1, 0.5}), {0.5, 0, 0}, "part_001")});
+  input.scene.materials[0].base_color = {1, 0, 0, 1};
+  input.scene.materials.push_back(Material{.name = "blue", .base_color = {0, 0, 1, 1}});
+  Mesh& right = input.scene.parts[1].mesh;
+  right.triangle_material.assign(right.triangles.size(), 1);
+  for (int samples : {1, 4}) {
+    auto renderer = make_renderer(square(101, samples));  // odd: the seam runs through column 50
+    ASSERT_TRUE(renderer);
+    ASSERT_TRUE(renderer->load(input, {}).ok());
+    Result<FrameImage> image = renderer->render(0, camera_on_z(5, 0.6));
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    int mixed = 0;
+    for (int y = 30; y < 70; ++y) {
+      const float* c = &image->rgba[pixel(*image, 50, y) * 4];
+      mixed += c[0] > 0.02f && c[2] > 0.02f;
+    }
+    EXPECT_EQ(mixed, samples == 1 ? 0 : 40) << samples;
+  }
+}
+
+// Reversed float depth: Z stays accurate far from a near plane 10,000 times nearer.
+TEST(Renderer, DepthIsAccurateFarBeyondTheNearPlane) {
+  auto renderer = make_renderer(square(64, 4));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(scene_of({make_part(cube_mesh({-50, -50, -1}, {50, 50, 0}), {0, 0, -0.5}, "part_000")}),
+                             {}).ok());
+  Camera camera = camera_on_z(100, 0.5);
+  camera.znear = 0.01;
+  camera.zfar = 0;  // infinite
+  Result<FrameImage> image = renderer->render(0, camera);
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  EXPECT_NEAR(image->depth[pixel(*image, 32, 32)], 100.0, 100.0 * 1e-5);
+  EXPECT_NEAR(image->depth[pixel(*image, 3, 40)] / 100.0, 1.0, 0.05);
+}
+
 TEST(Renderer, TrackMovesPartsPerFrame) {
   RenderInput input = two_cubes();
   input.track.frames = 2;
@@ -253,7 +292,9 @@ TEST(Renderer, BaseColourTextureIsDecodedFromSrgb) {
   ASSERT_TRUE(a.ok() && b.ok());
   const std::size_t c = pixel(*a, 32, 32) * 4;
   EXPECT_GT(a->rgba[c], 0.02f);
-  EXPECT_NEAR(b->rgba[c], a->rgba[c], a->rgba[c] * 0.01);
+  // The G-buffer keeps sqrt(base colour) in 8 bits: one step is 1.7% at this grey.
+  // Without the sRGB decode the texture would come out 2.3 times brighter.
+  EXPECT_NEAR(b->rgba[c], a->rgba[c], a->rgba[c] * 0.02);
   // A missing texture draws untextured and says so.
   ASSERT_TRUE(renderer->load(textured, {}).ok());
   EXPECT_EQ(renderer->warnings().size(), 1u);

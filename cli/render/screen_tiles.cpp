@@ -1,0 +1,101 @@
+#include "screen_tiles.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shardkit::render {
+namespace {
+
+// A vertex in framebuffer pixels, or behind: too near the eye to project.
+struct Projected {
+  float x = 0, y = 0;
+  bool behind = false;
+};
+
+// Part p's model-view-projection, column-major, in float (what the GPU uses).
+std::vector<std::array<float, 16>> part_transforms(const std::vector<std::array<float, 16>>& models,
+                                                   const Mat4& view_projection) {
+  std::vector<std::array<float, 16>> out(models.size());
+  for (std::size_t p = 0; p < models.size(); ++p)
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) {
+        double sum = 0;
+        for (int k = 0; k < 4; ++k) sum += view_projection[k * 4 + r] * models[p][c * 4 + k];
+        out[p][c * 4 + r] = float(sum);
+      }
+  return out;
+}
+
+std::vector<Projected> project(const ScreenGeometry& g, const std::vector<std::array<float, 16>>& mvp, int width,
+                               int height) {
+  std::vector<Projected> out(g.positions.size());
+  for (std::size_t v = 0; v < g.positions.size(); ++v) {
+    const std::uint32_t part = g.vertex_part[v];
+    if (part >= mvp.size()) {
+      out[v].behind = true;
+      continue;
+    }
+    const std::array<float, 16>& m = mvp[part];
+    const auto& p = g.positions[v];
+    float clip[4];
+    for (int r = 0; r < 4; ++r) clip[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
+    // Points this near the eye plane project far off screen or flip: treat the
+    // triangle as covering everything.
+    if (!(clip[3] > 1e-6f * (std::abs(clip[0]) + std::abs(clip[1]) + 1e-30f))) {
+      out[v].behind = true;
+      continue;
+    }
+    out[v].x = (clip[0] / clip[3] + 1) * 0.5f * float(width);
+    out[v].y = (clip[1] / clip[3] + 1) * 0.5f * float(height);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<float> covered_tiles(const ScreenGeometry& geometry, const std::vector<std::array<float, 16>>& models,
+                                 const Mat4& view_projection, int width, int height) {
+  const int tiles_x = (width + kTileSize - 1) / kTileSize, tiles_y = (height + kTileSize - 1) / kTileSize;
+  std::vector<std::uint8_t> marked(std::size_t(tiles_x) * tiles_y, 0);
+  const std::vector<Projected> v = project(geometry, part_transforms(models, view_projection), width, height);
+  bool everything = false;
+  for (std::size_t i = 0; i + 2 < geometry.indices.size() && !everything; i += 3) {
+    const Projected& a = v[geometry.indices[i]];
+    const Projected& b = v[geometry.indices[i + 1]];
+    const Projected& c = v[geometry.indices[i + 2]];
+    if (a.behind || b.behind || c.behind) {
+      everything = true;  // clipping would tell more; this is rare and still correct
+      break;
+    }
+    // A pixel of margin: samples sit inside the pixel, and the float maths here and
+    // on the GPU round differently.
+    const float x0 = std::min({a.x, b.x, c.x}) - 1, x1 = std::max({a.x, b.x, c.x}) + 1;
+    const float y0 = std::min({a.y, b.y, c.y}) - 1, y1 = std::max({a.y, b.y, c.y}) + 1;
+    if (x1 < 0 || y1 < 0 || x0 >= float(width) || y0 >= float(height)) continue;
+    const int tx0 = std::max(0, int(x0) / kTileSize), tx1 = std::min(tiles_x - 1, int(x1) / kTileSize);
+    const int ty0 = std::max(0, int(y0) / kTileSize), ty1 = std::min(tiles_y - 1, int(y1) / kTileSize);
+    for (int y = ty0; y <= ty1; ++y)
+      std::fill(marked.begin() + std::size_t(y) * tiles_x + tx0, marked.begin() + std::size_t(y) * tiles_x + tx1 + 1,
+                std::uint8_t(1));
+  }
+  if (everything) std::fill(marked.begin(), marked.end(), std::uint8_t(1));
+  std::vector<float> triangles;
+  const auto clip_x = [&](int px) { return float(std::min(px, width)) / float(width) * 2.0f - 1.0f; };
+  const auto clip_y = [&](int py) { return float(std::min(py, height)) / float(height) * 2.0f - 1.0f; };
+  for (int y = 0; y < tiles_y; ++y)
+    for (int x = 0; x < tiles_x;) {
+      if (!marked[std::size_t(y) * tiles_x + x]) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      while (end < tiles_x && marked[std::size_t(y) * tiles_x + end]) ++end;
+      const float x0 = clip_x(x * kTileSize), x1 = clip_x(end * kTileSize);
+      const float y0 = clip_y(y * kTileSize), y1 = clip_y((y + 1) * kTileSize);
+      triangles.insert(triangles.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+      x = end;
+    }
+  return triangles;
+}
+
+}  // namespace shardkit::render

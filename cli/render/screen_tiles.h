@@ -1,0 +1,34 @@
+// Which screen tiles the parts may cover in one frame, worked out on the CPU from
+// the projected triangles' bounding boxes, so that the shading passes run on those
+// tiles only. llvmpipe runs every instruction of a fragment shader for every pixel
+// it rasterises (both sides of each branch), so pixels known to be background must
+// not be rasterised at all.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "shardkit/vec.h"
+
+namespace shardkit::render {
+
+inline constexpr int kTileSize = 16;  // pixels a side
+
+// The triangles as the GPU draws them, kept on the CPU: part-local positions and
+// the part of each vertex, three indices a triangle.
+struct ScreenGeometry {
+  std::vector<std::array<float, 3>> positions;
+  std::vector<std::uint32_t> vertex_part;
+  std::vector<std::uint32_t> indices;
+};
+
+// The tiles to shade, as triangles in clip coordinates (x, y pairs) of the
+// framebuffer: the tiles of each tile row that some triangle's projected bounding
+// box touches, runs of them merged into one rectangle. `view_projection` is the one
+// the geometry pass draws with, models[p] part p's column-major model matrix.
+// Conservative: a triangle that crosses the near plane marks the whole screen.
+std::vector<float> covered_tiles(const ScreenGeometry& geometry, const std::vector<std::array<float, 16>>& models,
+                                 const Mat4& view_projection, int width, int height);
+
+}  // namespace shardkit::render

@@ -1,0 +1,70 @@
+#include "screen_tiles.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace shardkit::render {
+namespace {
+
+constexpr std::array<float, 16> kIdentity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+const Mat4 kClipIsPosition{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+ScreenGeometry one_triangle(std::array<float, 3> a, std::array<float, 3> b, std::array<float, 3> c) {
+  return ScreenGeometry{{a, b, c}, {0, 0, 0}, {0, 1, 2}};
+}
+
+// Marks, per pixel, whether some rectangle of `tiles` (clip-space x, y pairs, two
+// triangles each) covers its centre.
+std::vector<bool> pixels_of(const std::vector<float>& tiles, int w, int h) {
+  std::vector<bool> inside(std::size_t(w) * h, false);
+  for (std::size_t r = 0; r + 12 <= tiles.size(); r += 12) {
+    const float x0 = tiles[r], y0 = tiles[r + 1], x1 = tiles[r + 2], y1 = tiles[r + 5];
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const float cx = (x + 0.5f) / w * 2 - 1, cy = (y + 0.5f) / h * 2 - 1;
+        if (cx > x0 && cx < x1 && cy > y0 && cy < y1) inside[std::size_t(y) * w + x] = true;
+      }
+  }
+  return inside;
+}
+
+TEST(ScreenTiles, CoverTheTriangleAndLittleElse) {
+  const int w = 160, h = 160;
+  // Clip = position: the triangle spans pixels 40..80 on both axes.
+  const auto tiles = covered_tiles(one_triangle({-0.5f, -0.5f, 0}, {0, -0.5f, 0}, {-0.5f, 0, 0}), {kIdentity},
+                                   kClipIsPosition, w, h);
+  const std::vector<bool> inside = pixels_of(tiles, w, h);
+  for (int y = 40; y < 80; ++y)
+    for (int x = 40; x < 80 - (y - 40); ++x) EXPECT_TRUE(inside[std::size_t(y) * w + x]) << x << "," << y;
+  std::size_t count = 0;
+  for (bool b : inside) count += b;
+  // The bounding box (40 px square) rounded out to 16-pixel tiles, with a pixel of
+  // margin: 4 x 4 tiles at most, of 100.
+  EXPECT_LE(count, 64u * 16u);
+  EXPECT_FALSE(inside[std::size_t(150) * w + 150]);
+}
+
+TEST(ScreenTiles, MovedByThePartsModelMatrix) {
+  std::array<float, 16> shifted = kIdentity;
+  shifted[12] = 1.0f;  // +1 in clip x: off the right edge
+  const auto tiles = covered_tiles(one_triangle({0.2f, 0, 0}, {0.5f, 0, 0}, {0.2f, 0.3f, 0}), {shifted},
+                                   kClipIsPosition, 64, 64);
+  EXPECT_TRUE(tiles.empty());
+}
+
+TEST(ScreenTiles, ATriangleThroughTheEyePlaneMarksEverything) {
+  // The third corner has w = 0 under this projection (clip w = 1 + z).
+  Mat4 vp = kClipIsPosition;
+  vp[11] = 1;
+  const auto tiles = covered_tiles(one_triangle({0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, -1}), {kIdentity}, vp, 64, 48);
+  const std::vector<bool> inside = pixels_of(tiles, 64, 48);
+  for (bool b : inside) ASSERT_TRUE(b);
+}
+
+TEST(ScreenTiles, NothingToShadeWithoutTriangles) {
+  EXPECT_TRUE(covered_tiles(ScreenGeometry{}, {}, kClipIsPosition, 64, 64).empty());
+}
+
+}  // namespace
+}  // namespace shardkit::render
