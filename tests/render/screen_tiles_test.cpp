@@ -39,9 +39,9 @@ TEST(ScreenTiles, CoverTheTriangleAndLittleElse) {
     for (int x = 40; x < 80 - (y - 40); ++x) EXPECT_TRUE(inside[std::size_t(y) * w + x]) << x << "," << y;
   std::size_t count = 0;
   for (bool b : inside) count += b;
-  // The bounding box (40 px square) rounded out to 16-pixel tiles, with a pixel of
-  // margin: 4 x 4 tiles at most, of 100.
-  EXPECT_LE(count, 64u * 16u);
+  // The bounding box, pixels 39..81 with its pixel of margin, rounded out to
+  // 16-pixel tiles: tiles 2..5 on both axes, 16 of the 100.
+  EXPECT_EQ(count, 16u * kTileSize * kTileSize);
   EXPECT_FALSE(inside[std::size_t(150) * w + 150]);
 }
 
