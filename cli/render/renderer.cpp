@@ -158,14 +158,14 @@ struct Renderer::State {
   void shadow_pass(const LightSet& lights, Mat4& shadow_matrix);
   void geometry_pass(const Mat4& view_projection);
   void shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
-                    const std::vector<float>& tiles);
-  void clear_frame();
+                    const TileCover& cover, const PixelRect& drawn);
+  void clear_frame(const PixelRect& drawn);
   void set_view_uniforms(const Camera& camera);
   void set_lighting_uniforms(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix);
   void draw_tiles(const std::vector<float>& tiles);
-  void particle_pass(int frame, const Camera& camera, const Mat4& view_projection);
+  void particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera, const Mat4& view_projection);
   void clear_gbuffer();
-  void read_back(FrameImage& image);
+  void read_back(FrameImage& image, const PixelRect& drawn);
   Status render(int frame, const Camera& camera, FrameImage& image);
 };
 
@@ -298,8 +298,9 @@ void Renderer::State::geometry_pass(const Mat4& view_projection) {
 // The G-buffer into the frame targets: ids, normal + Z, depth and stencil, then
 // the lit colour where the stencil says a part is (see shaders.cpp).
 void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
-                                   const std::vector<float>& tiles) {
-  clear_frame();
+                                   const TileCover& cover, const PixelRect& drawn) {
+  clear_frame(drawn);
+  const std::vector<float>& tiles = cover.triangles;
   if (tiles.empty()) return;
   set_view_uniforms(camera);
   for (int i = 0; i < 4; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
@@ -370,8 +371,9 @@ void Renderer::State::set_lighting_uniforms(const Camera& camera, const LightSet
 }
 
 // Background colour, normal 0 and Z +inf, id 0, depth 0 (far): what the shading pass
-// leaves where it draws nothing.
-void Renderer::State::clear_frame() {
+// leaves where it draws nothing. Only inside `drawn`: read_back fills the rest.
+void Renderer::State::clear_frame(const PixelRect& drawn) {
+  if (drawn.empty()) return;
   glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo);
   glViewport(0, 0, settings.width, settings.height);
   const auto& bg = settings.background;
@@ -381,10 +383,13 @@ void Renderer::State::clear_frame() {
   const GLfloat far_depth = 0.0f;  // reversed depth
   glDepthMask(GL_TRUE);
   glStencilMask(0xff);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(drawn.x0, drawn.y0, drawn.x1 - drawn.x0, drawn.y1 - drawn.y0);
   glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 0, color);
   glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 1, normal_z);
   glClearNamedFramebufferuiv(targets->frame_fbo, GL_COLOR, 2, zero_id);
   glClearNamedFramebufferfi(targets->frame_fbo, GL_DEPTH_STENCIL, 0, far_depth, 0);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::State::draw_tiles(const std::vector<float>& tiles) {
@@ -401,10 +406,10 @@ void Renderer::State::draw_tiles(const std::vector<float>& tiles) {
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(tiles.size() / 2));
 }
 
-void Renderer::State::particle_pass(int frame, const Camera& camera, const Mat4& view_projection) {
-  const CameraBasis b = basis(camera);
-  const std::vector<ParticleInstance> sorted = sorted_particles(track, frame, camera.eye, b.forward);
+void Renderer::State::particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera,
+                                    const Mat4& view_projection) {
   if (sorted.empty()) return;
+  const CameraBasis b = basis(camera);
   const GLuint p = programs->particles;
   glUseProgram(p);
   set_matrix(p, "u_view_projection", view_projection);
@@ -423,38 +428,77 @@ void Renderer::State::particle_pass(int frame, const Camera& camera, const Mat4&
   glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
+namespace {
+
+// Calls fill(begin, end) for the runs of pixel indices outside `r` in a w x h image.
+template <class Fill>
+void for_each_outside(const PixelRect& r, int w, int h, Fill fill) {
+  const std::size_t width = std::size_t(w);
+  if (r.empty()) return fill(std::size_t(0), width * std::size_t(h));
+  fill(std::size_t(0), std::size_t(r.y0) * width);
+  for (int y = r.y0; y < r.y1; ++y) {
+    fill(std::size_t(y) * width, std::size_t(y) * width + std::size_t(r.x0));
+    fill(std::size_t(y) * width + std::size_t(r.x1), std::size_t(y + 1) * width);
+  }
+  fill(std::size_t(r.y1) * width, std::size_t(h) * width);
+}
+
+// glReadPixels of rectangle r into an image-sized array of w-pixel rows.
+template <class T>
+void read_rect(const PixelRect& r, int w, GLenum format, GLenum type, int channels, T* image) {
+  glPixelStorei(GL_PACK_ROW_LENGTH, w);
+  glReadPixels(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, format, type,
+               image + (std::size_t(r.y0) * std::size_t(w) + std::size_t(r.x0)) * std::size_t(channels));
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+}
+
+}  // namespace
+
 // Into `image`'s own vectors: resizing them to the size they had keeps their
 // memory, and a 1080p frame that allocated anew would spend tens of milliseconds
-// on page faults alone.
-void Renderer::State::read_back(FrameImage& image) {
+// on page faults alone. Only `drawn` is read back (every target has the format it
+// is read in, so that is a plain copy); the rest is background, filled here.
+void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn) {
   const int w = targets->width, h = targets->height;
   const std::size_t n = std::size_t(w) * std::size_t(h);
   image.width = w;
   image.height = h;
-  // Every target has the format it is read in, so these are plain copies.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets->frame_fbo);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
   image.rgba.resize(settings.color ? n * 4 : 0);
-  if (settings.color) {
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, image.rgba.data());
-  }
   image.depth.resize(settings.depth ? n : 0);
   image.normal.resize(settings.normal ? n * 3 : 0);
+  image.id.resize(settings.id ? n : 0);
+  const auto& bg = settings.background;
+  const float background[4] = {float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3])};
+  for_each_outside(drawn, w, h, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end && settings.color; ++i) std::copy(background, background + 4, &image.rgba[i * 4]);
+    if (settings.depth)
+      std::fill(image.depth.begin() + begin, image.depth.begin() + end, std::numeric_limits<float>::infinity());
+    if (settings.normal) std::fill(image.normal.begin() + begin * 3, image.normal.begin() + end * 3, 0.0f);
+    if (settings.id) std::fill(image.id.begin() + begin, image.id.begin() + end, 0u);
+  });
+  if (drawn.empty()) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets->frame_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  if (settings.color) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    read_rect(drawn, w, GL_RGBA, GL_FLOAT, 4, image.rgba.data());
+  }
   if (settings.depth || settings.normal) {
     normal_z.resize(n * 4);
     glReadBuffer(GL_COLOR_ATTACHMENT1);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, normal_z.data());
-    if (settings.depth)
-      for (std::size_t i = 0; i < n; ++i) image.depth[i] = normal_z[i * 4 + 3];
-    if (settings.normal)
-      for (std::size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c) image.normal[i * 3 + c] = normal_z[i * 4 + c];
+    read_rect(drawn, w, GL_RGBA, GL_FLOAT, 4, normal_z.data());
+    for (int y = drawn.y0; y < drawn.y1; ++y) {
+      const std::size_t row = std::size_t(y) * std::size_t(w);
+      if (settings.depth)
+        for (std::size_t i = row + drawn.x0; i < row + drawn.x1; ++i) image.depth[i] = normal_z[i * 4 + 3];
+      if (settings.normal)
+        for (std::size_t i = row + drawn.x0; i < row + drawn.x1; ++i)
+          for (int c = 0; c < 3; ++c) image.normal[i * 3 + c] = normal_z[i * 4 + c];
+    }
   }
-  image.id.resize(settings.id ? n : 0);
   if (settings.id) {
     glReadBuffer(GL_COLOR_ATTACHMENT2);
-    glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, image.id.data());
+    read_rect(drawn, w, GL_RED_INTEGER, GL_UNSIGNED_INT, 1, image.id.data());
   }
 }
 
@@ -500,12 +544,15 @@ Status Renderer::State::render(int frame, const Camera& camera, FrameImage& imag
   // llvmpipe rasterises what was drawn once it is flushed, on its own threads, while
   // this one works out the tiles to shade.
   glFlush();
-  const std::vector<float> tiles =
+  const TileCover cover =
       covered_tiles(scene->screen_geometry(), part_models, draw_view_projection, settings.width, settings.height);
-  shading_pass(camera, lights, shadow_matrix, tiles);
-  particle_pass(frame, camera, draw_view_projection);
+  const std::vector<ParticleInstance> sorted = sorted_particles(track, frame, camera.eye, basis(camera).forward);
+  // Where anything is drawn: particles can be anywhere.
+  const PixelRect drawn = sorted.empty() ? cover.bounds : PixelRect{0, 0, settings.width, settings.height};
+  shading_pass(camera, lights, shadow_matrix, cover, drawn);
+  particle_pass(sorted, camera, draw_view_projection);
   glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
-  read_back(image);
+  read_back(image, drawn);
   if (glGetError() != GL_NO_ERROR) return internal_error("OpenGL: drawing frame " + std::to_string(frame) + " failed");
   image.frame = frame;
   image.world_to_camera = row_major(view);

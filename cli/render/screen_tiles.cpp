@@ -53,8 +53,8 @@ std::vector<Projected> project(const ScreenGeometry& g, const std::vector<std::a
 
 }  // namespace
 
-std::vector<float> covered_tiles(const ScreenGeometry& geometry, const std::vector<std::array<float, 16>>& models,
-                                 const Mat4& view_projection, int width, int height) {
+TileCover covered_tiles(const ScreenGeometry& geometry, const std::vector<std::array<float, 16>>& models,
+                        const Mat4& view_projection, int width, int height) {
   const int tiles_x = (width + kTileSize - 1) / kTileSize, tiles_y = (height + kTileSize - 1) / kTileSize;
   std::vector<std::uint8_t> marked(std::size_t(tiles_x) * tiles_y, 0);
   const std::vector<Projected> v = project(geometry, part_transforms(models, view_projection), width, height);
@@ -79,7 +79,9 @@ std::vector<float> covered_tiles(const ScreenGeometry& geometry, const std::vect
                 std::uint8_t(1));
   }
   if (everything) std::fill(marked.begin(), marked.end(), std::uint8_t(1));
-  std::vector<float> triangles;
+  TileCover cover;
+  PixelRect& b = cover.bounds;
+  b = {width, height, 0, 0};
   const auto clip_x = [&](int px) { return float(std::min(px, width)) / float(width) * 2.0f - 1.0f; };
   const auto clip_y = [&](int py) { return float(std::min(py, height)) / float(height) * 2.0f - 1.0f; };
   for (int y = 0; y < tiles_y; ++y)
@@ -92,10 +94,13 @@ std::vector<float> covered_tiles(const ScreenGeometry& geometry, const std::vect
       while (end < tiles_x && marked[std::size_t(y) * tiles_x + end]) ++end;
       const float x0 = clip_x(x * kTileSize), x1 = clip_x(end * kTileSize);
       const float y0 = clip_y(y * kTileSize), y1 = clip_y((y + 1) * kTileSize);
-      triangles.insert(triangles.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+      cover.triangles.insert(cover.triangles.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+      b = {std::min(b.x0, x * kTileSize), std::min(b.y0, y * kTileSize), std::max(b.x1, std::min(end * kTileSize, width)),
+           std::max(b.y1, std::min((y + 1) * kTileSize, height))};
       x = end;
     }
-  return triangles;
+  if (cover.triangles.empty()) b = {};
+  return cover;
 }
 
 }  // namespace shardkit::render

@@ -23,12 +23,24 @@ struct ScreenGeometry {
   std::vector<std::uint32_t> indices;
 };
 
-// The tiles to shade, as triangles in clip coordinates (x, y pairs) of the
-// framebuffer: the tiles of each tile row that some triangle's projected bounding
-// box touches, runs of them merged into one rectangle. `view_projection` is the one
-// the geometry pass draws with, models[p] part p's column-major model matrix.
-// Conservative: a triangle that crosses the near plane marks the whole screen.
-std::vector<float> covered_tiles(const ScreenGeometry& geometry, const std::vector<std::array<float, 16>>& models,
-                                 const Mat4& view_projection, int width, int height);
+// A rectangle of framebuffer pixels, [x0, x1) x [y0, y1); empty when x0 >= x1.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+struct TileCover {
+  // The tiles to shade, as triangles in clip coordinates (x, y pairs) of the
+  // framebuffer: the tiles of each tile row that some triangle's projected bounding
+  // box touches, runs of them merged into one rectangle.
+  std::vector<float> triangles;
+  PixelRect bounds;  // of those tiles, clamped to the framebuffer
+};
+
+// `view_projection` is the one the geometry pass draws with, models[p] part p's
+// column-major model matrix. Conservative: a triangle that crosses the near plane
+// marks the whole screen.
+TileCover covered_tiles(const ScreenGeometry& geometry, const std::vector<std::array<float, 16>>& models,
+                        const Mat4& view_projection, int width, int height);
 
 }  // namespace shardkit::render

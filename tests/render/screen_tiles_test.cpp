@@ -32,9 +32,9 @@ std::vector<bool> pixels_of(const std::vector<float>& tiles, int w, int h) {
 TEST(ScreenTiles, CoverTheTriangleAndLittleElse) {
   const int w = 160, h = 160;
   // Clip = position: the triangle spans pixels 40..80 on both axes.
-  const auto tiles = covered_tiles(one_triangle({-0.5f, -0.5f, 0}, {0, -0.5f, 0}, {-0.5f, 0, 0}), {kIdentity},
-                                   kClipIsPosition, w, h);
-  const std::vector<bool> inside = pixels_of(tiles, w, h);
+  const TileCover cover = covered_tiles(one_triangle({-0.5f, -0.5f, 0}, {0, -0.5f, 0}, {-0.5f, 0, 0}), {kIdentity},
+                                        kClipIsPosition, w, h);
+  const std::vector<bool> inside = pixels_of(cover.triangles, w, h);
   for (int y = 40; y < 80; ++y)
     for (int x = 40; x < 80 - (y - 40); ++x) EXPECT_TRUE(inside[std::size_t(y) * w + x]) << x << "," << y;
   std::size_t count = 0;
@@ -43,27 +43,34 @@ TEST(ScreenTiles, CoverTheTriangleAndLittleElse) {
   // 16-pixel tiles: tiles 2..5 on both axes, 16 of the 100.
   EXPECT_EQ(count, 16u * kTileSize * kTileSize);
   EXPECT_FALSE(inside[std::size_t(150) * w + 150]);
+  EXPECT_EQ(cover.bounds.x0, 32);
+  EXPECT_EQ(cover.bounds.y0, 32);
+  EXPECT_EQ(cover.bounds.x1, 96);
+  EXPECT_EQ(cover.bounds.y1, 96);
 }
 
 TEST(ScreenTiles, MovedByThePartsModelMatrix) {
   std::array<float, 16> shifted = kIdentity;
   shifted[12] = 1.0f;  // +1 in clip x: off the right edge
-  const auto tiles = covered_tiles(one_triangle({0.2f, 0, 0}, {0.5f, 0, 0}, {0.2f, 0.3f, 0}), {shifted},
-                                   kClipIsPosition, 64, 64);
-  EXPECT_TRUE(tiles.empty());
+  const TileCover cover = covered_tiles(one_triangle({0.2f, 0, 0}, {0.5f, 0, 0}, {0.2f, 0.3f, 0}), {shifted},
+                                        kClipIsPosition, 64, 64);
+  EXPECT_TRUE(cover.triangles.empty());
+  EXPECT_TRUE(cover.bounds.empty());
 }
 
 TEST(ScreenTiles, ATriangleThroughTheEyePlaneMarksEverything) {
   // The third corner has w = 0 under this projection (clip w = 1 + z).
   Mat4 vp = kClipIsPosition;
   vp[11] = 1;
-  const auto tiles = covered_tiles(one_triangle({0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, -1}), {kIdentity}, vp, 64, 48);
-  const std::vector<bool> inside = pixels_of(tiles, 64, 48);
+  const TileCover cover = covered_tiles(one_triangle({0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, -1}), {kIdentity}, vp, 64, 48);
+  const std::vector<bool> inside = pixels_of(cover.triangles, 64, 48);
   for (bool b : inside) ASSERT_TRUE(b);
+  EXPECT_EQ(cover.bounds.x1, 64);
+  EXPECT_EQ(cover.bounds.y1, 48);
 }
 
 TEST(ScreenTiles, NothingToShadeWithoutTriangles) {
-  EXPECT_TRUE(covered_tiles(ScreenGeometry{}, {}, kClipIsPosition, 64, 64).empty());
+  EXPECT_TRUE(covered_tiles(ScreenGeometry{}, {}, kClipIsPosition, 64, 64).triangles.empty());
 }
 
 }  // namespace
