@@ -224,7 +224,7 @@ std::string render_usage() {
 
 Renders the parts of SCENE.glb (from fracture or simulate) through OpenGL, one EXR
 per frame of its animation: R, G, B, A (half, linear, premultiplied), Z (distance
-from the camera), N.X, N.Y, N.Z (world normals) and id (part node index + 1).
+from the camera), N.X, N.Y, N.Z (world normals, half) and id (part node index + 1).
 
 Options:
   -o, --output PATTERN    EXR file names: %d, %04d or #### is the frame number
