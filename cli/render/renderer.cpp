@@ -266,13 +266,12 @@ void Renderer::State::shadow_pass(const LightSet& lights, Mat4& shadow_matrix) {
   glUseProgram(programs->shadow);
   set_matrix(programs->shadow, "u_view_projection", view_projection);
   // Faces turned away from the light are hidden behind the ones turned to it on a
-  // closed part, and llvmpipe's cost here is per triangle: cull them, as the camera
-  // pass does. Double-sided materials cast from both sides.
-  for (const GpuMaterial& m : scene->materials()) {
-    if (m.double_sided) glDisable(GL_CULL_FACE); else glEnable(GL_CULL_FACE);
-    scene->draw(m);
-  }
+  // closed part, and llvmpipe's cost here is per triangle: cull them there. Open
+  // parts and double-sided materials cast from both sides.
+  glEnable(GL_CULL_FACE);
+  scene->draw_shadow_casters(true);
   glDisable(GL_CULL_FACE);
+  scene->draw_shadow_casters(false);
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 

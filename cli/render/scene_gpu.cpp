@@ -126,6 +126,7 @@ void SceneGpu::release() {
   screen_geometry_ = {};
   warnings_.clear();
   index_count_ = part_count_ = 0;
+  shadow_culled_ = shadow_open_ = {};
 }
 
 unsigned SceneGpu::texture_for(int image, const std::vector<DecodedImage>& textures) {
@@ -181,8 +182,21 @@ Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>
     materials_.push_back(gm);
   }
   index_count_ = all.size();
+  // The shadow casters again: first the triangles whose faces away from the light
+  // may be culled (closed parts, single-sided materials), then the rest.
+  const std::size_t drawn_indices = all.size();
+  std::vector<std::uint32_t> open;
+  for (std::size_t m = 0; m < materials.size(); ++m)
+    for (std::size_t i = 0; i + 2 < g.indices_by_material[m].size(); i += 3) {
+      const std::uint32_t* t = &g.indices_by_material[m][i];
+      const bool cullable = !materials[m].double_sided && scene.parts[g.vertices[t[0]].part].closed;
+      (cullable ? all : open).insert((cullable ? all : open).end(), t, t + 3);
+    }
+  shadow_culled_ = {drawn_indices, all.size() - drawn_indices};
+  shadow_open_ = {all.size(), open.size()};
+  all.insert(all.end(), open.begin(), open.end());
   part_count_ = scene.parts.size();
-  screen_geometry_ = cpu_copy(g.vertices, all);
+  screen_geometry_ = cpu_copy(g.vertices, std::vector<std::uint32_t>(all.begin(), all.begin() + drawn_indices));
 
   glCreateVertexArrays(1, &vao_);
   glCreateBuffers(1, &vertices_);
@@ -217,10 +231,16 @@ void SceneGpu::bind() const {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, models_);
 }
 
-void SceneGpu::draw(const GpuMaterial& m) const {
-  if (m.index_count == 0) return;
-  glDrawElements(GL_TRIANGLES, GLsizei(m.index_count), GL_UNSIGNED_INT,
-                 reinterpret_cast<const void*>(m.first_index * sizeof(std::uint32_t)));
+void SceneGpu::draw(const GpuMaterial& m) const { draw_range(m.first_index, m.index_count); }
+
+void SceneGpu::draw_range(std::size_t first, std::size_t count) const {
+  if (count == 0) return;
+  glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT, reinterpret_cast<const void*>(first * sizeof(std::uint32_t)));
+}
+
+void SceneGpu::draw_shadow_casters(bool cullable) const {
+  const IndexRange& r = cullable ? shadow_culled_ : shadow_open_;
+  draw_range(r.first, r.count);
 }
 
 }  // namespace shardkit::render

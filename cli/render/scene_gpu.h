@@ -37,6 +37,10 @@ class SceneGpu {
   void set_models(const std::vector<std::array<float, 16>>& models);
   void bind() const;  // the VAO and the model buffer
   void draw(const GpuMaterial& material) const;
+  // Every triangle once, for the shadow map: cullable = of closed parts with
+  // single-sided materials (faces away from the light are hidden behind the others
+  // there), or the rest, which must cast from both sides.
+  void draw_shadow_casters(bool cullable) const;
 
   const std::vector<GpuMaterial>& materials() const { return materials_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -52,6 +56,11 @@ class SceneGpu {
   std::vector<unsigned> textures_;  // by image index, 0 = not uploaded
   std::vector<GpuMaterial> materials_;
   ScreenGeometry screen_geometry_;
+  struct IndexRange {
+    std::size_t first = 0, count = 0;
+  };
+  IndexRange shadow_culled_, shadow_open_;
+  void draw_range(std::size_t first, std::size_t count) const;
   std::vector<std::string> warnings_;
   std::size_t index_count_ = 0, part_count_ = 0;
 };

@@ -324,6 +324,36 @@ TEST(Renderer, DefaultKeyLightCastsAShadow) {
   EXPECT_GT(darker, 200);
 }
 
+// The shadow pass culls faces turned from the light on closed parts only. An open,
+// single-sided quad whose front faces the floor (away from the light) still casts.
+TEST(Renderer, ClosedAndOpenPartsBothCastShadows) {
+  Part floor = make_part(cube_mesh({-3, -1.1, -3}, {3, -1, 3}), {0, -1.05, 0}, "part_000");
+  floor.closed = true;
+  Mesh quad;
+  quad.positions = {{-0.5, 0, -0.5}, {0.5, 0, -0.5}, {0.5, 0, 0.5}, {-0.5, 0, 0.5}};
+  quad.triangles = {{0, 1, 2}, {0, 2, 3}};  // normal -y: toward the floor
+  Part cube = make_part(cube_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}), {}, "part_001");
+  cube.closed = true;
+  Camera camera;
+  camera.eye = {0, 3, 6};
+  camera.target = {0, -1, 0};
+  for (const Part& caster : {cube, make_part(quad, {}, "part_001")}) {
+    RenderInput scene = scene_of({floor, caster});
+    auto renderer = make_renderer(square(128, 1));
+    ASSERT_TRUE(renderer);
+    ASSERT_TRUE(renderer->load(scene, {}).ok());
+    Result<FrameImage> shadowed = renderer->render(0, camera);
+    scene.scene.parts[1].centre_of_mass = {0, -30, 0};
+    ASSERT_TRUE(renderer->load(scene, {}).ok());
+    Result<FrameImage> lit = renderer->render(0, camera);
+    ASSERT_TRUE(shadowed.ok() && lit.ok());
+    int darker = 0;
+    for (std::size_t i = 0; i < shadowed->id.size(); ++i)
+      if (shadowed->id[i] == 1 && lit->id[i] == 1 && shadowed->rgba[i * 4] < lit->rgba[i * 4] * 0.7f) ++darker;
+    EXPECT_GT(darker, 200) << (caster.closed ? "closed cube" : "open quad");
+  }
+}
+
 TEST(Renderer, ErrorsAreResults) {
   RenderSettings bad = square(0, 1);
   EXPECT_EQ(Renderer::create(bad).error().kind, ErrorKind::Input);
