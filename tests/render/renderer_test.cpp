@@ -300,58 +300,40 @@ TEST(Renderer, BaseColourTextureIsDecodedFromSrgb) {
   EXPECT_EQ(renderer->warnings().size(), 1u);
 }
 
-// The default key light casts a shadow: a cube floating over a floor darkens
-// part of the floor that it does not cover.
-TEST(Renderer, DefaultKeyLightCastsAShadow) {
+// Floor pixels (id 1) at least 30% darker with `caster` over the floor than with
+// it moved far below (still inside the shadow map's bounds).
+int pixels_in_its_shadow(const Part& caster) {
   Part floor = make_part(cube_mesh({-3, -1.1, -3}, {3, -1, 3}), {0, -1.05, 0}, "part_000");
-  RenderInput bare = scene_of({floor});
-  RenderInput with_cube = scene_of({floor, make_part(cube_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}), {}, "part_001")});
+  floor.closed = true;
+  RenderInput scene = scene_of({floor, caster});
   Camera camera;
   camera.eye = {0, 3, 6};
   camera.target = {0, -1, 0};
   auto renderer = make_renderer(square(128, 1));
-  ASSERT_TRUE(renderer);
-  ASSERT_TRUE(renderer->load(with_cube, {}).ok());  // the shadow map is fitted to these bounds
+  if (!renderer || !renderer->load(scene, {}).ok()) return -1;  // the shadow map is fitted to these bounds
   Result<FrameImage> shadowed = renderer->render(0, camera);
-  // The same floor with the cube far away (still inside the bounds) casts nothing nearby.
-  with_cube.scene.parts[1].centre_of_mass = {0, -30, 0};
-  ASSERT_TRUE(renderer->load(with_cube, {}).ok());
+  scene.scene.parts[1].centre_of_mass = {0, -30, 0};
+  if (!renderer->load(scene, {}).ok()) return -1;
   Result<FrameImage> lit = renderer->render(0, camera);
-  ASSERT_TRUE(shadowed.ok() && lit.ok());
+  if (!shadowed.ok() || !lit.ok()) return -1;
   int darker = 0;
   for (std::size_t i = 0; i < shadowed->id.size(); ++i)
     if (shadowed->id[i] == 1 && lit->id[i] == 1 && shadowed->rgba[i * 4] < lit->rgba[i * 4] * 0.7f) ++darker;
-  EXPECT_GT(darker, 200);
+  return darker;
 }
 
-// The shadow pass culls faces turned from the light on closed parts only. An open,
-// single-sided quad whose front faces the floor (away from the light) still casts.
-TEST(Renderer, ClosedAndOpenPartsBothCastShadows) {
-  Part floor = make_part(cube_mesh({-3, -1.1, -3}, {3, -1, 3}), {0, -1.05, 0}, "part_000");
-  floor.closed = true;
+// The default key light casts a shadow. Its pass culls the faces turned from the
+// light on closed parts only: an open, single-sided quad whose front faces the floor
+// (away from the light) still casts, and so does an open cube.
+TEST(Renderer, DefaultKeyLightCastsAShadowFromClosedAndOpenParts) {
+  Part cube = make_part(cube_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}), {}, "part_001");
+  EXPECT_GT(pixels_in_its_shadow(cube), 200) << "open cube";
+  cube.closed = true;
+  EXPECT_GT(pixels_in_its_shadow(cube), 200) << "closed cube";
   Mesh quad;
   quad.positions = {{-0.5, 0, -0.5}, {0.5, 0, -0.5}, {0.5, 0, 0.5}, {-0.5, 0, 0.5}};
   quad.triangles = {{0, 1, 2}, {0, 2, 3}};  // normal -y: toward the floor
-  Part cube = make_part(cube_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}), {}, "part_001");
-  cube.closed = true;
-  Camera camera;
-  camera.eye = {0, 3, 6};
-  camera.target = {0, -1, 0};
-  for (const Part& caster : {cube, make_part(quad, {}, "part_001")}) {
-    RenderInput scene = scene_of({floor, caster});
-    auto renderer = make_renderer(square(128, 1));
-    ASSERT_TRUE(renderer);
-    ASSERT_TRUE(renderer->load(scene, {}).ok());
-    Result<FrameImage> shadowed = renderer->render(0, camera);
-    scene.scene.parts[1].centre_of_mass = {0, -30, 0};
-    ASSERT_TRUE(renderer->load(scene, {}).ok());
-    Result<FrameImage> lit = renderer->render(0, camera);
-    ASSERT_TRUE(shadowed.ok() && lit.ok());
-    int darker = 0;
-    for (std::size_t i = 0; i < shadowed->id.size(); ++i)
-      if (shadowed->id[i] == 1 && lit->id[i] == 1 && shadowed->rgba[i * 4] < lit->rgba[i * 4] * 0.7f) ++darker;
-    EXPECT_GT(darker, 200) << (caster.closed ? "closed cube" : "open quad");
-  }
+  EXPECT_GT(pixels_in_its_shadow(make_part(quad, {}, "part_001")), 200) << "open quad";
 }
 
 TEST(Renderer, ErrorsAreResults) {
