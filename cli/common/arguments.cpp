@@ -3,6 +3,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "shardkit/build_info.h"
+
 namespace shardkit::cli {
 
 Result<double> parse_number(const std::string& text, const std::string& what) {
@@ -96,6 +98,11 @@ std::vector<std::string> recorded_arguments(const std::string& tool, const std::
     kept.push_back(a);
   }
   return kept;
+}
+
+std::string version_text(const std::string& tool, const std::string& determinism) {
+  return tool + " (shardkit) " + kVersion + "\nbuild: " + kBuildType + ", " + kCompiler + ", " + kDeterminismFlags +
+         ", " + determinism + "\n";
 }
 
 }  // namespace shardkit::cli

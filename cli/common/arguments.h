@@ -63,6 +63,10 @@ class ArgumentCursor {
   bool has_inline_ = false;
 };
 
+// What `TOOL --version` prints: the version, the build flags that shape the bits of
+// the output, and `determinism`, what the tool promises about them.
+std::string version_text(const std::string& tool, const std::string& determinism);
+
 // A name a glTF writer accepts: .glb or .gltf (any case), or "-" for standard output.
 bool is_gltf_path(const std::string& path);
 

@@ -1,7 +1,6 @@
 #include "settings.h"
 
 #include "arguments.h"
-#include "shardkit/build_info.h"
 
 namespace shardkit::cli {
 namespace {
@@ -47,9 +46,7 @@ Exit codes: 0 success, 1 internal error, 2 usage or input error.
 }
 
 std::string fracture_version() {
-  return std::string("fracture (shardkit) ") + kVersion + "\nbuild: " + kBuildType + ", " + kCompiler + ", " +
-         kDeterminismFlags +
-         ", counter-based randomness only; output identical for any --threads\n";
+  return version_text("fracture", "counter-based randomness only; output identical for any --threads");
 }
 
 Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& args) {

@@ -5,7 +5,6 @@
 #include <set>
 
 #include "arguments.h"
-#include "shardkit/build_info.h"
 
 namespace shardkit::cli {
 namespace {
@@ -262,8 +261,7 @@ Exit codes: 0 success, 1 internal error (or images beyond tolerance), 2 usage or
 }
 
 std::string render_version() {
-  return std::string("render (shardkit) ") + kVersion + "\nbuild: " + kBuildType + ", " + kCompiler + ", " +
-         kDeterminismFlags + ", no randomness; files identical for any --jobs and any chunking of --frames\n";
+  return version_text("render", "no randomness; files identical for any --jobs and any chunking of --frames");
 }
 
 Result<RenderCommand> parse_render_command(const std::vector<std::string>& args) {

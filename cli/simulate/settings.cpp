@@ -1,7 +1,6 @@
 #include "settings.h"
 
 #include "arguments.h"
-#include "shardkit/build_info.h"
 
 namespace shardkit::cli {
 
@@ -35,8 +34,7 @@ Exit codes: 0 success, 1 internal error, 2 usage or input error.
 }
 
 std::string simulate_version() {
-  return std::string("simulate (shardkit) ") + kVersion + "\nbuild: " + kBuildType + ", " + kCompiler + ", " +
-         kDeterminismFlags + ", counter-based randomness only; output identical for any --threads\n";
+  return version_text("simulate", "counter-based randomness only; output identical for any --threads");
 }
 
 Result<SimulateCommand> parse_simulate_command(const std::vector<std::string>& args) {
