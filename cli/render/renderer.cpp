@@ -145,6 +145,8 @@ struct Renderer::State {
   Sphere bounds;
   bool loaded = false;
   std::vector<float> normal_z;  // read-back scratch, kept so that its pages stay mapped
+  std::vector<int> lighting_kinds;  // what programs->lighting was made for
+  int lighting_shadow = -1;
 
   ~State() {
     if (context && !context->make_current()) return;  // leak rather than touch another context
@@ -160,6 +162,7 @@ struct Renderer::State {
   void shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
                     const TileCover& cover, const PixelRect& drawn);
   void clear_frame(const PixelRect& drawn);
+  Status use_lighting_program(const LightSet& lights);
   void set_view_uniforms(const Camera& camera);
   void set_lighting_uniforms(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix);
   void draw_tiles(const std::vector<float>& tiles);
@@ -218,10 +221,9 @@ Status Renderer::State::init() {
   glVertexArrayAttribBinding(programs->tile_vao, 0, 0);
   targets = std::make_unique<RenderTargets>();
   if (Status s = targets->create(settings.width, settings.height, settings.samples); !s) return s;
-  Result<ShadingPrograms> shading = build_shading_programs(targets->samples_used);
-  if (!shading) return shading.error();
-  programs->resolve = shading->resolve;
-  programs->lighting = shading->lighting;
+  Result<GLuint> resolve = build_resolve_program(targets->samples_used);
+  if (!resolve) return resolve.error();
+  programs->resolve = *resolve;
   particles = std::make_unique<ParticlesGpu>();
   particles->create();
   scene = std::make_unique<SceneGpu>();
@@ -330,6 +332,21 @@ void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights,
   glDepthFunc(GL_GREATER);  // for the particles: reversed depth
 }
 
+// The lighting program is compiled for the kinds of the lights and which one casts
+// the shadow; it is remade only when those change (a new scene's lights).
+Status Renderer::State::use_lighting_program(const LightSet& lights) {
+  const std::vector<int> kinds(lights.kind, lights.kind + lights.count);
+  const int shadow = scene->triangle_count() > 0 ? lights.shadow : -1;
+  if (programs->lighting != 0 && kinds == lighting_kinds && shadow == lighting_shadow) return {};
+  Result<GLuint> program = build_lighting_program(targets->samples_used, kinds, shadow);
+  if (!program) return program.error();
+  if (programs->lighting != 0) glDeleteProgram(programs->lighting);
+  programs->lighting = *program;
+  lighting_kinds = kinds;
+  lighting_shadow = shadow;
+  return {};
+}
+
 // What both shading passes need to turn a sample's depth into a world position.
 void Renderer::State::set_view_uniforms(const Camera& camera) {
   const CameraBasis b = basis(camera);
@@ -355,14 +372,11 @@ void Renderer::State::set_lighting_uniforms(const Camera& camera, const LightSet
                      float(bg[3]));
   set_vec3(p, "u_eye", camera.eye);
   set_vec3(p, "u_ambient", lights.ambient);
-  glProgramUniform1i(p, loc(p, "u_light_count"), lights.count);
-  glProgramUniform1iv(p, loc(p, "u_light_kind"), kMaxLights, lights.kind);
   glProgramUniform3fv(p, loc(p, "u_light_position"), kMaxLights, lights.position);
   glProgramUniform3fv(p, loc(p, "u_light_direction"), kMaxLights, lights.direction);
   glProgramUniform3fv(p, loc(p, "u_light_radiance"), kMaxLights, lights.radiance);
   glProgramUniform1fv(p, loc(p, "u_light_range"), kMaxLights, lights.range);
   glProgramUniform2fv(p, loc(p, "u_light_cone"), kMaxLights, lights.cone);
-  glProgramUniform1i(p, loc(p, "u_shadow_light"), lights.shadow);
   set_matrix(p, "u_shadow_matrix", shadow_matrix);
   glProgramUniform1f(p, loc(p, "u_shadow_texel"), 1.0f / kShadowMapSize);
   // About two shadow texels in world units: enough against acne at 2048^2.
@@ -532,6 +546,7 @@ Status Renderer::State::render(int frame, const Camera& camera, FrameImage& imag
   scene->set_models(part_models);
   scene->bind();
   const LightSet lights = this->lights.empty() ? default_lights(camera) : scene_lights(this->lights);
+  if (Status s = use_lighting_program(lights); !s) return s;
   Mat4 shadow_matrix = identity_mat4();
   glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the shadow map's depth is not reversed
   if (lights.shadow >= 0 && scene->triangle_count() > 0) shadow_pass(lights, shadow_matrix);

@@ -194,14 +194,11 @@ layout(location = 0) out vec4 o_color;
 uniform vec4 u_background;  // premultiplied
 uniform vec3 u_eye;
 uniform vec3 u_ambient;
-uniform int u_light_count;
-uniform int u_light_kind[MAX_LIGHTS];
 uniform vec3 u_light_position[MAX_LIGHTS];
 uniform vec3 u_light_direction[MAX_LIGHTS];  // the direction the light travels
 uniform vec3 u_light_radiance[MAX_LIGHTS];
 uniform float u_light_range[MAX_LIGHTS];     // 0 = infinite
 uniform vec2 u_light_cone[MAX_LIGHTS];       // spot: angle scale, offset
-uniform int u_shadow_light;                  // index of the shadowed light, -1 = none
 uniform mat4 u_shadow_matrix;                // world -> shadow map [0,1]^3
 uniform float u_shadow_texel;
 uniform float u_shadow_bias;
@@ -240,8 +237,8 @@ vec3 brdf(vec3 n, vec3 v, vec3 l, vec3 diffuse, vec3 f0, float alpha) {
   return ((1.0 - fresnel) * diffuse / PI + fresnel * distribution * visibility) * nl;
 }
 
-vec3 light_radiance(int i, vec3 world, out vec3 l) {
-  if (u_light_kind[i] == 0) {
+vec3 light_radiance(int kind, int i, vec3 world, out vec3 l) {
+  if (kind == 0) {
     l = -u_light_direction[i];
     return u_light_radiance[i];
   }
@@ -253,7 +250,7 @@ vec3 light_radiance(int i, vec3 world, out vec3 l) {
     float r = dist2 / (u_light_range[i] * u_light_range[i]);
     falloff *= clamp(1.0 - r * r, 0.0, 1.0);
   }
-  if (u_light_kind[i] == 2) {
+  if (kind == 2) {
     float cd = dot(u_light_direction[i], -l);
     float cone = clamp(cd * u_light_cone[i].x + u_light_cone[i].y, 0.0, 1.0);
     falloff *= cone * cone;
@@ -277,15 +274,22 @@ vec3 shade(int s) {
   vec3 diffuse = base * (1.0 - metallic);
   vec3 f0 = mix(vec3(0.04), base, metallic);
   vec3 color = u_ambient * (diffuse + f0);
-  // Looked up outside the loop: inside `if (i == u_shadow_light)` it would be paid
+  // SHADOW_LIGHT and ALL_LIGHTS, one LIGHT(index, kind) per light, are written in
+  // front of this source (see build_lighting_program): with literal kinds each light
+  // keeps only the code of its kind, where uniform kinds would run every kind's code
   // for every light.
+#if SHADOW_LIGHT >= 0
+  float shadow = shadow_factor(world, n, -u_light_direction[SHADOW_LIGHT]);
+#else
   float shadow = 1.0;
-  if (u_shadow_light >= 0) shadow = shadow_factor(world, n, -u_light_direction[u_shadow_light]);
-  for (int i = 0; i < u_light_count; ++i) {
-    vec3 l;
-    vec3 radiance = light_radiance(i, world, l) * (i == u_shadow_light ? shadow : 1.0);
-    color += brdf(n, v, l, diffuse, f0, roughness * roughness) * radiance;  // 0 where n.l <= 0
+#endif
+#define LIGHT(i, kind)                                                                  \
+  {                                                                                     \
+    vec3 l;                                                                             \
+    vec3 radiance = light_radiance(kind, i, world, l) * (i == SHADOW_LIGHT ? shadow : 1.0); \
+    color += brdf(n, v, l, diffuse, f0, roughness * roughness) * radiance;              \
   }
+  ALL_LIGHTS
   return color;
 }
 
@@ -417,19 +421,25 @@ Result<unsigned> build_geometry_program(bool textured) {
   return build_program(kSurfaceVertex, source.c_str(), textured ? "geometry (textured)" : "geometry");
 }
 
-Result<ShadingPrograms> build_shading_programs(int samples) {
-  const std::string head = "#version 450 core\n#define SAMPLES " + std::to_string(samples) + "\n" + kShadingCommon;
-  ShadingPrograms programs;
-  Result<GLuint> resolve = build_program(kTileVertex, (head + kResolveFragment).c_str(), "resolve");
-  if (!resolve) return resolve.error();
-  programs.resolve = *resolve;
-  Result<GLuint> lighting = build_program(kTileVertex, (head + kLightingFragment).c_str(), "lighting");
-  if (!lighting) {
-    glDeleteProgram(programs.resolve);
-    return lighting.error();
-  }
-  programs.lighting = *lighting;
-  return programs;
+namespace {
+
+std::string shading_head(int samples) {
+  return "#version 450 core\n#define SAMPLES " + std::to_string(samples) + "\n" + kShadingCommon;
+}
+
+}  // namespace
+
+Result<unsigned> build_resolve_program(int samples) {
+  return build_program(kTileVertex, (shading_head(samples) + kResolveFragment).c_str(), "resolve");
+}
+
+Result<unsigned> build_lighting_program(int samples, const std::vector<int>& light_kinds, int shadow_light) {
+  std::string lights;
+  for (std::size_t i = 0; i < light_kinds.size(); ++i)
+    lights += " LIGHT(" + std::to_string(i) + ", " + std::to_string(light_kinds[i]) + ")";
+  const std::string defines =
+      "#define SHADOW_LIGHT " + std::to_string(shadow_light) + "\n#define ALL_LIGHTS" + lights + "\n";
+  return build_program(kTileVertex, (shading_head(samples) + defines + kLightingFragment).c_str(), "lighting");
 }
 
 }  // namespace shardkit::render

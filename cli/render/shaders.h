@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "shardkit/result.h"
 
@@ -25,10 +26,10 @@ Result<unsigned> build_program(const char* vertex, const char* fragment, const s
 // The geometry pass's program, with or without the base colour texture.
 Result<unsigned> build_geometry_program(bool textured);
 
-struct ShadingPrograms {
-  unsigned resolve = 0, lighting = 0;
-};
-// The two shading passes' programs for a G-buffer of `samples` samples per pixel.
-Result<ShadingPrograms> build_shading_programs(int samples);
+// The shading passes' programs for a G-buffer of `samples` samples per pixel. The
+// lighting one is made for one set of lights: their kinds (0 directional, 1 point,
+// 2 spot) in order, and the index of the one with the shadow map (-1 for none).
+Result<unsigned> build_resolve_program(int samples);
+Result<unsigned> build_lighting_program(int samples, const std::vector<int>& light_kinds, int shadow_light);
 
 }  // namespace shardkit::render
