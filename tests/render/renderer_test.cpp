@@ -161,6 +161,41 @@ TEST(Renderer, DepthIsAccurateFarBeyondTheNearPlane) {
   EXPECT_NEAR(image->depth[pixel(*image, 3, 40)] / 100.0, 1.0, 0.05);
 }
 
+// KHR_lights_punctual lights replace the default rig (so nothing lights a floor but
+// them: no ambient). A spot lights a disc under it and nothing outside its cone; a
+// point light falls off with distance; both together add up.
+TEST(Renderer, SceneSpotAndPointLights) {
+  Part floor = make_part(cube_mesh({-4, -1.1, -4}, {4, -1, 4}), {0, -1.05, 0}, "part_000");
+  floor.closed = true;
+  RenderInput input = scene_of({floor});
+  SceneLight spot{.kind = SceneLight::Kind::Spot, .position = {0, 1, 0}, .direction = {0, -1, 0}, .intensity = 20};
+  spot.inner_cone = 0.2;
+  spot.outer_cone = 0.3;  // a disc of radius 2 tan(0.3) = 0.62 on the floor
+  SceneLight point{.kind = SceneLight::Kind::Point, .position = {0, 0, 0}, .intensity = 5};
+  Camera camera;
+  camera.eye = {0, 6, 0.001};
+  camera.target = {0, -1, 0};
+  camera.yfov = 1.2;
+  auto brightness = [&](const std::vector<SceneLight>& lights, double floor_x) {
+    input.lights = lights;
+    auto renderer = make_renderer(square(101, 1));
+    if (!renderer || !renderer->load(input, {}).ok()) return -1.0f;
+    Result<FrameImage> image = renderer->render(0, camera);
+    if (!image.ok()) return -1.0f;
+    // Floor point (x, -1, 0) seen from straight above: column 50 + x * 50 / (7 tan(0.6)).
+    const int column = 50 + int(std::lround(floor_x * 50 / (7 * std::tan(0.6))));
+    return image->rgba[pixel(*image, column, 50) * 4];
+  };
+  EXPECT_GT(brightness({spot}, 0), 0.05f);
+  EXPECT_EQ(brightness({spot}, 2), 0.0f);  // outside the cone, no ambient
+  const float near = brightness({point}, 0), far = brightness({point}, 2);
+  // 1 / d^2 and the angle: (1 / 1) against (1 / 5) * cos = 0.2 / sqrt(5).
+  EXPECT_GT(near, far * 5);
+  EXPECT_GT(far, 0.0f);
+  EXPECT_NEAR(brightness({spot, point}, 2), far, far * 1e-3);
+  EXPECT_NEAR(brightness({spot, point}, 0), brightness({spot}, 0) + near, near * 0.01);
+}
+
 TEST(Renderer, TrackMovesPartsPerFrame) {
   RenderInput input = two_cubes();
   input.track.frames = 2;
