@@ -26,6 +26,7 @@ add_library(shardkit_render_core STATIC
   render/shaders.cpp
   render/scene_gpu.cpp
   render/camera.cpp
+  render/lights.cpp
   render/particles_gpu.cpp
   render/render_targets.cpp
   render/screen_tiles.cpp
