@@ -3,12 +3,13 @@
 //
 // AOVs of one FrameImage (row 0 at the top):
 //   rgba   linear, premultiplied; the background colour where nothing is drawn.
-//          With MSAA, the mean of the samples.
+//          With MSAA, the mean of the samples' shading (see shaders.cpp).
 //   depth  Z = |p - eye| in world units, +inf for background.
 //   normal world-space unit normals of the shading surface, 0 for background.
 //   id     part index + 1 (the part's node index in shardkit files), 0 for background.
-// With MSAA, depth, normal and id all come from one sample of the pixel (the one
-// nearest its centre), so they describe the same surface and are never averaged.
+// With MSAA, id is the one covering most of the pixel's samples (ties to the sample
+// nearest the centre), and depth and normal come from that sample, so the three
+// describe the same surface and are never averaged.
 // Particles only touch rgba.
 #pragma once
 
