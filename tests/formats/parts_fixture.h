@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "shardkit/model.h"
+#include "shardkit/track.h"
 
 namespace shardkit::test::parts {
 
@@ -102,6 +103,25 @@ inline PartsScene make_scene() {
   s.arguments = {"fracture", "--parts", "3", "bunny.glb"};
   s.input_hash = "fnv1a64:0123456789abcdef";
   return s;
+}
+
+inline Quat about_z(double angle) { return {0, 0, std::sin(angle / 2), std::cos(angle / 2)}; }
+
+// make_scene()'s three parts in motion, `frames` frames at `fps`: part_000 at rest,
+// part_001 at constant velocity and spin, part_002 falling (a parabola) with a spin
+// that speeds up. In that order; tests arrange them as they need.
+inline std::array<PieceTrack, 3> three_pieces(int frames, double fps) {
+  PieceTrack rest{"part_000", {}, {}}, line{"part_001", {}, {}}, fall{"part_002", {}, {}};
+  for (int i = 0; i < frames; ++i) {
+    const double s = i / fps;
+    rest.translation.push_back({0.1, 1.0 / 3.0, -2.5e-8});
+    rest.rotation.push_back(Quat{});
+    line.translation.push_back(Vec3{2, 0, 0} + Vec3{1, -2, 0.5} * s);
+    line.rotation.push_back(about_z(0.3 * s));
+    fall.translation.push_back({-1, 4 - 4.9 * s * s, 0});
+    fall.rotation.push_back(about_z(2 * s * s));
+  }
+  return {rest, line, fall};
 }
 
 inline std::vector<std::uint8_t> read_file(const std::string& path) {

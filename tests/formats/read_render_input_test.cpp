@@ -22,24 +22,13 @@ namespace {
 using test::test_output_dir;
 using namespace test::parts;
 
-Quat about_z(double angle) { return {0, 0, std::sin(angle / 2), std::cos(angle / 2)}; }
-
 // part_000 at rest, part_001 at constant velocity and spin, part_002 falling with a
 // spin that speeds up, in `order`; particle groups when `particles`.
 Track make_track(int frames, double fps, bool particles) {
   Track t;
   t.fps = fps;
   t.frames = frames;
-  PieceTrack rest{"part_000", {}, {}}, line{"part_001", {}, {}}, fall{"part_002", {}, {}};
-  for (int i = 0; i < frames; ++i) {
-    const double s = i / fps;
-    rest.translation.push_back({0.1, 1.0 / 3.0, -2.5e-8});
-    rest.rotation.push_back(Quat{});
-    line.translation.push_back(Vec3{2, 0, 0} + Vec3{1, -2, 0.5} * s);
-    line.rotation.push_back(about_z(0.3 * s));
-    fall.translation.push_back({-1, 4 - 4.9 * s * s, 0});
-    fall.rotation.push_back(about_z(2 * s * s));
-  }
+  const auto [rest, line, fall] = three_pieces(frames, fps);
   t.pieces = {fall, rest, line};  // not part order: the reader keeps track order
   if (!particles) return t;
   ParticleSnapshot a, wide, empty;
