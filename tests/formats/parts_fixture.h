@@ -31,18 +31,16 @@ inline const std::vector<std::uint8_t> kPng1x1 = {
 
 constexpr std::uint32_t kStone = 0, kPaint = 1, kInterior = 2;
 
-// A box of half-size h with flat normals and per-face UVs; coordinates that are not
-// floats (1/3, 0.1) so float rounding shows. +z faces use top_material.
-inline Mesh box(double h, std::uint32_t side_material, std::uint32_t top_material) {
-  Mesh m;
-  for (int i = 0; i < 8; ++i) {
-    m.positions.push_back({(i & 1) ? h : -h / 3, (i & 2) ? 0.1 : -h, (i & 4) ? h : -h});
-  }
+// The 12 triangles of a box whose 8 corners are m.positions[0..7], corner i at
+// (x, y, z) = (i & 1, i & 2, i & 4) high or low: flat normals, the same 4 UVs on
+// each face, material top_material on the +z face and side_material elsewhere.
+inline void add_box_faces(Mesh& m, const std::array<Vec2, 4>& uv, std::uint32_t side_material,
+                          std::uint32_t top_material) {
+  // Each face: 4 corners counter-clockwise seen from outside, and its normal.
   struct Face { std::array<std::uint32_t, 4> v; Vec3 n; };
   const Face faces[] = {{{0, 2, 3, 1}, {0, 0, -1}}, {{4, 5, 7, 6}, {0, 0, 1}},
                         {{0, 1, 5, 4}, {0, -1, 0}}, {{2, 6, 7, 3}, {0, 1, 0}},
                         {{0, 4, 6, 2}, {-1, 0, 0}}, {{1, 3, 7, 5}, {1, 0, 0}}};
-  const Vec2 uv[4] = {{0, 0}, {1.0 / 3.0, 0}, {1, 0.7}, {0, 1}};
   for (const Face& f : faces) {
     for (const auto& corners : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
       m.triangles.push_back({f.v[corners[0]], f.v[corners[1]], f.v[corners[2]]});
@@ -53,6 +51,16 @@ inline Mesh box(double h, std::uint32_t side_material, std::uint32_t top_materia
       }
     }
   }
+}
+
+// A box of half-size h with flat normals and per-face UVs; coordinates that are not
+// floats (1/3, 0.1) so float rounding shows. +z faces use top_material.
+inline Mesh box(double h, std::uint32_t side_material, std::uint32_t top_material) {
+  Mesh m;
+  for (int i = 0; i < 8; ++i) {
+    m.positions.push_back({(i & 1) ? h : -h / 3, (i & 2) ? 0.1 : -h, (i & 4) ? h : -h});
+  }
+  add_box_faces(m, {{{0, 0}, {1.0 / 3.0, 0}, {1, 0.7}, {0, 1}}}, side_material, top_material);
   return m;
 }
 

@@ -46,22 +46,7 @@ Mesh cube(std::uint32_t side_material, std::uint32_t top_material) {
   for (int i = 0; i < 8; ++i) {
     m.positions.push_back({(i & 1) ? 0.5 : -0.5, (i & 2) ? 0.5 : -0.5, (i & 4) ? 0.5 : -0.5});
   }
-  // Each face: 4 corners counter-clockwise seen from outside, and its normal.
-  struct Face { std::array<std::uint32_t, 4> v; Vec3 n; };
-  const Face faces[] = {{{0, 2, 3, 1}, {0, 0, -1}}, {{4, 5, 7, 6}, {0, 0, 1}},
-                        {{0, 1, 5, 4}, {0, -1, 0}}, {{2, 6, 7, 3}, {0, 1, 0}},
-                        {{0, 4, 6, 2}, {-1, 0, 0}}, {{1, 3, 7, 5}, {1, 0, 0}}};
-  const Vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  for (const Face& f : faces) {
-    for (const auto& corners : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
-      m.triangles.push_back({f.v[corners[0]], f.v[corners[1]], f.v[corners[2]]});
-      m.triangle_material.push_back(f.n.z > 0 ? top_material : side_material);
-      for (int c : corners) {
-        m.corner_normals.push_back(f.n);
-        m.corner_uvs.push_back(uv[c]);
-      }
-    }
-  }
+  test::parts::add_box_faces(m, {{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, side_material, top_material);
   return m;
 }
 
