@@ -1,5 +1,5 @@
 # What every tool shares: the progress bar, argument parsing.
-add_library(shardkit_cli_common STATIC common/progress_bar.cpp common/arguments.cpp)
+add_library(shardkit_cli_common STATIC common/progress_bar.cpp common/arguments.cpp common/tool.cpp)
 target_include_directories(shardkit_cli_common PUBLIC common)
 target_link_libraries(shardkit_cli_common PUBLIC shardkit_model)
 
@@ -17,7 +17,7 @@ find_package(Threads REQUIRED)
 add_executable(render render/main.cpp render/settings.cpp render/frame_pattern.cpp render/render_jobs.cpp
                       render/compare.cpp)
 target_include_directories(render PRIVATE render)
-target_link_libraries(render PRIVATE shardkit_render_core shardkit_formats shardkit_cli_common Threads::Threads)
+target_link_libraries(render PRIVATE shardkit_render_core shardkit_formats shardkit_cli_common shardkit_parallel Threads::Threads)
 
 # render's GL core: EGL surfaceless context, shaders, GPU scene, particles, camera.
 # The render CLI and render_core_tests link it.

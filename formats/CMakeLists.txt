@@ -1,4 +1,6 @@
 # The data model (headers only) and all file IO.
+add_subdirectory(parallel)
+
 add_library(shardkit_model INTERFACE)
 target_include_directories(shardkit_model INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)

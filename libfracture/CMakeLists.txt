@@ -14,4 +14,4 @@ add_library(shardkit_fracture STATIC
   src/cap_simplify.cpp
   src/fracture.cpp)
 target_include_directories(shardkit_fracture PUBLIC include PRIVATE src)
-target_link_libraries(shardkit_fracture PUBLIC shardkit_model PRIVATE CGAL::CGAL)
+target_link_libraries(shardkit_fracture PUBLIC shardkit_model PRIVATE shardkit_parallel CGAL::CGAL)

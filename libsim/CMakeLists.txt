@@ -16,12 +16,10 @@ add_library(shardkit_sim STATIC
   src/actions.cpp
   src/actions_particle.cpp
   src/actions_group.cpp
-  src/worker_pool.cpp
   src/simulation.cpp)
 target_include_directories(shardkit_sim PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_sim PUBLIC shardkit_model)
-find_package(Threads REQUIRED)
-target_link_libraries(shardkit_sim PRIVATE Threads::Threads)  # the engine's worker pool
+target_link_libraries(shardkit_sim PRIVATE shardkit_parallel)  # the engine's chunks run on it
 # The fused particle loops select between computed values; GCC if-converts (and so
 # vectorises) them only when it may assume floating-point traps are off. Values are
 # unchanged: every operation still rounds as IEEE says (only exception flags could differ).

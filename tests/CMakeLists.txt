@@ -46,6 +46,12 @@ if(TARGET pipeline_tests)
   add_dependencies(pipeline_tests fracture simulate render)
 endif()
 
+# Committed digests of every library call's output (Box2D-style determinism check).
+shardkit_test_binary(digest_tests digests shardkit_fracture shardkit_sim shardkit_formats shardkit_render_core)
+if(TARGET digest_tests)
+  target_include_directories(digest_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/render)
+endif()
+
 # Benchmarks: built by `make bench`, never timed in tests.
 add_executable(fracture_bench EXCLUDE_FROM_ALL bench/fracture_bench.cpp)
 target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_formats)

@@ -2,8 +2,10 @@
 
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 
 #include "shardkit/build_info.h"
+#include "shardkit/text.h"
 
 namespace shardkit::cli {
 
@@ -62,6 +64,7 @@ bool ArgumentCursor::next() {
   if (i_ >= args_.size()) return false;
   option_ = args_[i_++];
   has_inline_ = false;
+  taken_.reset();
   if (option_.rfind("--", 0) == 0 && option_.find('=') != std::string::npos) {
     inline_value_ = option_.substr(option_.find('=') + 1);
     option_ = option_.substr(0, option_.find('='));
@@ -71,33 +74,23 @@ bool ArgumentCursor::next() {
 }
 
 Result<std::string> ArgumentCursor::value() {
-  if (has_inline_) return inline_value_;
+  if (has_inline_) return *(taken_ = inline_value_);
   if (i_ >= args_.size()) return input_error(option_ + " needs a value (see " + tool_ + " --help)");
-  return args_[i_++];
+  return *(taken_ = args_[i_++]);
+}
+
+void ArgumentCursor::record_into(std::vector<std::string>& options) const {
+  options.push_back(option_);
+  if (taken_) options.push_back(*taken_);
 }
 
 bool is_gltf_path(const std::string& path) {
-  auto ends_with = [&](std::string suffix) {
-    if (path.size() < suffix.size()) return false;
-    std::string tail = path.substr(path.size() - suffix.size());
-    for (char& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return tail == suffix;
-  };
-  return path == "-" || ends_with(".glb") || ends_with(".gltf");
+  return path == "-" || ends_with_ignoring_case(path, ".glb") || ends_with_ignoring_case(path, ".gltf");
 }
 
-std::vector<std::string> recorded_arguments(const std::string& tool, const std::vector<std::string>& args) {
-  std::vector<std::string> kept{tool};
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-q" || a == "--quiet" || a == "-v" || a == "--verbose" || a.rfind("--threads=", 0) == 0) continue;
-    if (a == "--threads") {
-      ++i;
-      continue;
-    }
-    kept.push_back(a);
-  }
-  return kept;
+std::string file_name_only(const std::string& path) {
+  if (path == "-") return path;
+  return std::filesystem::path(path).filename().string();
 }
 
 std::string version_text(const std::string& tool, const std::string& determinism) {

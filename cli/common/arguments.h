@@ -5,6 +5,7 @@
 
 #include <array>
 #include <charconv>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,9 @@ class ArgumentCursor {
   Status take_text(std::string& target) {
     return take([&](const std::string& v) { return store(Result<std::string>(v), target); });
   }
+  // Appends the current option and the value it took to `options`, as `--opt value`
+  // whichever way it was written, so both spellings record the same bytes.
+  void record_into(std::vector<std::string>& options) const;
 
  private:
   const std::vector<std::string>& args_;
@@ -61,6 +65,7 @@ class ArgumentCursor {
   std::size_t i_ = 0;
   std::string option_, inline_value_;
   bool has_inline_ = false;
+  std::optional<std::string> taken_;  // the value the current option took, if any
 };
 
 // What `TOOL --version` prints: the version, the build flags that shape the bits of
@@ -70,8 +75,7 @@ std::string version_text(const std::string& tool, const std::string& determinism
 // A name a glTF writer accepts: .glb or .gltf (any case), or "-" for standard output.
 bool is_gltf_path(const std::string& path);
 
-// The arguments worth recording in an output file: verbosity and thread counts do
-// not shape the output, and leaving them out keeps the bytes identical across them.
-std::vector<std::string> recorded_arguments(const std::string& tool, const std::vector<std::string>& args);
+// A file's name without its folders ("-" stays "-"): what provenance records.
+std::string file_name_only(const std::string& path);
 
 }  // namespace shardkit::cli

@@ -13,16 +13,23 @@ ProgressBar::ProgressBar(std::string label, bool allowed)
 
 ProgressBar::~ProgressBar() { finish(); }
 
+void ProgressBar::stage(std::string name) {
+  stage_ = std::move(name);
+  last_percent_ = -1;
+  if (drawn_) update(0);
+}
+
 void ProgressBar::update(double fraction) {
   if (!enabled_) return;
-  if (!drawn_ && std::chrono::steady_clock::now() - start_ < std::chrono::seconds(1)) return;
+  if (!drawn_ && std::chrono::steady_clock::now() - start_ < std::chrono::seconds(1)) return;  // quick work stays silent
   int percent = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100);
   if (percent == last_percent_) return;
   last_percent_ = percent;
   constexpr int kWidth = 30;
   std::string bar(kWidth * percent / 100, '#');
   bar.resize(kWidth, '.');
-  std::fprintf(stderr, "\r%s [%s] %3d%%", label_.c_str(), bar.c_str(), percent);
+  const std::string title = stage_.empty() ? label_ : label_ + ": " + stage_;
+  std::fprintf(stderr, "\r\033[K%s [%s] %3d%%", title.c_str(), bar.c_str(), percent);
   std::fflush(stderr);
   drawn_ = true;
 }

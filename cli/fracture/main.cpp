@@ -1,6 +1,5 @@
-// fracture: a thin front-end. Parse arguments, read, cut, write; map errors to exit
-// codes (0 ok, 1 internal, 2 usage or input).
-#include <chrono>
+// fracture: a thin front-end. Parse arguments, read, cut, write; errors map to exit
+// codes through cli/common/tool.h (0 ok, 1 internal, 2 usage or input).
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -8,95 +7,100 @@
 #include "progress_bar.h"
 #include "report.h"
 #include "settings.h"
+#include "shardkit/build_info.h"
 #include "shardkit/fracture/fracture.h"
 #include "shardkit/io/atomic_file.h"
 #include "shardkit/io/content_hash.h"
 #include "shardkit/io/read_model.h"
 #include "shardkit/io/write_gltf.h"
-#include "shardkit/build_info.h"
+#include "shardkit/timer.h"
+#include "tool.h"
 
 namespace {
 
 using namespace shardkit;
 
-int exit_code(const Error& e) { return e.kind == ErrorKind::Input ? 2 : 1; }
-
-int fail(const Error& e) {
-  std::fprintf(stderr, "fracture: %s\n", e.message.c_str());
-  return exit_code(e);
+// Where the input's side files are read from: --side-files, else beside the input
+// (the working directory for standard input).
+std::string side_file_folder(const cli::FractureCommand& cmd, const io::InputLocation& where) {
+  return cmd.side_files.empty() ? where.base_dir : cmd.side_files;
 }
 
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
+// The input as messages name it: the path as given, standard input once as <stdin>.
+std::string display_name(const std::string& input) { return input == "-" ? "<stdin>" : input; }
 
-std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
-
-int run(const cli::FractureCommand& cmd) {
-  for (const std::string* out : {&cmd.output, &cmd.report})
-    if (Status s = io::check_output_path(*out); !s) return fail(s.error());
-  auto start = std::chrono::steady_clock::now();
-  Result<std::vector<std::uint8_t>> bytes = io::read_file_bytes(cmd.input);
-  if (!bytes) return fail(bytes.error());
+Result<Model> read_input(const cli::FractureCommand& cmd, const std::vector<std::uint8_t>& bytes) {
   const io::InputLocation where = io::input_location(cmd.input);
   std::string format = cmd.input_format;
   if (format.empty() && cmd.input != "-") format = io::format_from_extension(cmd.input);
-  if (format.empty()) format = io::sniff_format(*bytes);
-  Result<Model> model = io::read_model_bytes(*bytes, display_name(cmd.input), where.base_dir, format);
-  if (!model) return fail(model.error());
-  if (cmd.input == "-") model->name = "stdin";
-  double read_ms = ms_since(start);
+  if (format.empty()) format = io::sniff_format(bytes);
+  Result<Model> model = io::read_model_bytes(bytes, display_name(cmd.input), side_file_folder(cmd, where), format);
+  if (model && cmd.input == "-") model->name = "stdin";
+  return model;
+}
 
-  cli::ProgressBar bar("fracture", cmd.verbosity != cli::Verbosity::Quiet);
+// The reader's warnings already name their file (which may be a side file); the
+// library's are about the input, so they get its name here.
+void name_warnings(fracture::FractureOutput& out, const Model& model, const std::string& name) {
+  std::vector<std::string> named = model.warnings;
+  for (const std::string& w : out.warnings) named.push_back(name + ": " + w);
+  out.warnings = std::move(named);
+}
+
+Provenance provenance(const cli::FractureCommand& cmd, const std::vector<std::uint8_t>& input) {
+  return {kVersion, cmd.recorded, {{"mesh", cli::file_name_only(cmd.input), io::content_hash(input)}}};
+}
+
+void print_summary(const cli::FractureCommand& cmd, const fracture::FractureOutput& out, const std::string& name) {
+  std::fprintf(stderr, "fracture: %s: %zu triangles, %zu planes -> %zu parts, volume error %.3g -> %s\n", name.c_str(),
+               out.input.input_triangles, cmd.fracture.planes.size(), out.scene.parts.size(), out.volume_error,
+               cmd.common.output.c_str());
+  for (const auto& [phase, ms] : out.timings_ms) std::fprintf(stderr, "  %-10s %9.2f ms\n", phase.c_str(), ms);
+}
+
+int run(const cli::FractureCommand& cmd) {
+  for (const std::string* out : {&cmd.common.output, &cmd.report})
+    if (Status s = io::check_output_path(*out); !s) return cli::fail(s.error());
+  if (Status s = cli::check_binary_stdout(cmd.common.output, "a binary GLB"); !s) return cli::fail(s.error());
+  SteadyTime start = now();
+  Result<std::vector<std::uint8_t>> bytes = io::read_file_bytes(cmd.input);
+  if (!bytes) return cli::fail(bytes.error());
+  Result<Model> model = read_input(cmd, *bytes);
+  if (!model) return cli::fail(model.error());
+  const std::string name = display_name(cmd.input);
+  const double read_ms = ms_since(start);
+
+  cli::ProgressBar bar("fracture", !cmd.common.quiet());
+  bar.stage("cutting");
   fracture::FractureSettings settings = cmd.fracture;
   settings.on_progress = [&](std::size_t done, std::size_t total) { bar.update(double(done) / double(total)); };
   Result<fracture::FractureOutput> out = fracture::fracture_model(*model, settings);
-  bar.finish();
-  if (!out) return fail({out.error().kind, display_name(cmd.input) + ": " + out.error().message});
+  if (!out) return cli::fail({out.error().kind, name + ": " + out.error().message});
   out->timings_ms.insert(out->timings_ms.begin(), {"read", read_ms});
+  name_warnings(*out, *model, name);
 
   PartsScene& scene = out->scene;
-  scene.tool_version = kVersion;
-  scene.arguments = cmd.arguments;
-  scene.input_hash = io::content_hash(*bytes);
-  start = std::chrono::steady_clock::now();
-  if (Status s = io::write_parts_scene(scene, cmd.output); !s) return fail(s.error());
+  scene.provenance = provenance(cmd, *bytes);
+  start = now();
+  bar.stage("writing");
+  if (Status s = io::write_parts_scene(scene, cmd.common.output); !s) return cli::fail(s.error());
+  bar.finish();
   out->timings_ms.push_back({"write", ms_since(start)});
 
-  if (cmd.verbosity != cli::Verbosity::Quiet)
-    for (const std::string& w : out->warnings)
-      std::fprintf(stderr, "fracture: warning: %s: %s\n", display_name(cmd.input).c_str(), w.c_str());
-  if (cmd.verbosity == cli::Verbosity::Verbose) {
-    std::fprintf(stderr, "fracture: %s: %zu triangles, %zu planes -> %zu parts, volume error %.3g -> %s\n",
-                 display_name(cmd.input).c_str(), out->input.input_triangles, cmd.fracture.planes.size(),
-                 scene.parts.size(), out->volume_error, cmd.output.c_str());
-    for (const auto& [phase, ms] : out->timings_ms) std::fprintf(stderr, "  %-10s %9.2f ms\n", phase.c_str(), ms);
-  }
-  if (!cmd.report.empty()) {
+  if (!cmd.common.quiet())
+    for (const std::string& w : out->warnings) cli::warn(w);
+  if (cmd.common.verbose()) print_summary(cmd, *out, name);
+  if (!cmd.report.empty())
     if (Status s = io::write_file_atomically(cmd.report, cli::fracture_report_json(cmd, *out)); !s)
-      return fail(s.error());
-  }
+      return cli::fail(s.error());
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    std::vector<std::string> args(argv + 1, argv + argc);
-    Result<cli::FractureCommand> cmd = cli::parse_fracture_command(args);
-    if (!cmd) return fail(cmd.error());
-    if (cmd->show_help) {
-      std::fputs(cli::fracture_usage().c_str(), stdout);
-      return 0;
-    }
-    if (cmd->show_version) {
-      std::fputs(cli::fracture_version().c_str(), stdout);
-      return 0;
-    }
-    return run(*cmd);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fracture: internal error: %s\n", e.what());
-    return 1;
-  }
+  return shardkit::cli::run_tool<shardkit::cli::FractureCommand>(
+      {"fracture", shardkit::cli::parse_fracture_command, shardkit::cli::fracture_usage,
+       shardkit::cli::fracture_version, run},
+      argc, argv);
 }

@@ -13,7 +13,7 @@ std::string fracture_report_json(const FractureCommand& cmd, const fracture::Fra
   report["tool"] = "fracture";
   report["version"] = kVersion;
   report["input"] = cmd.input;
-  report["output"] = cmd.output;
+  report["output"] = cmd.common.output;
   report["part_count"] = out.scene.parts.size();
   report["input_volume"] = in.volume;
   report["part_volume_sum"] = out.part_volume_sum;

@@ -23,7 +23,9 @@ Cuts a mesh by planes Ax+By+Cz+D=0 (in the input's world units), closes every cu
 with a triangulated cap and writes one glTF node per connected part.
 
 Input: .obj (+.mtl), .ply, .stl, .off, .gltf, .glb, .drc; '-' reads standard input.
-Output: .glb, or .gltf with an embedded buffer; '-' writes GLB to standard output.
+Output: .glb, or .gltf with an embedded buffer; '-' writes GLB to standard output
+(refused when standard output is a terminal). The output records the options that
+shape it and the input's file name and content hash, never a folder or output name.
 
 Options:
   -o, --output FILE           output file (required)
@@ -34,8 +36,12 @@ Options:
   --cap-uv-scale S            cap UVs: 1 UV unit = 1/S world units (default 1)
   --report FILE.json          a JSON report of parts, checks and timings ('-' = stdout)
   --format FMT                input format: obj, ply, stl, off, gltf, glb, drc
+  --side-files DIR            folder of the input's side files (an OBJ's .mtl and textures, a
+                              .gltf's buffers and images); default: the input's folder, or the
+                              working directory for '-'
   --seed N                    recorded; plane cuts use no randomness
-  --threads N                 worker threads (0 = up to 2, the default); the output is the same
+  --threads N                 worker threads (0 = every hardware thread, the default); the
+                              output is the same for any N
   -q, --quiet                 no warnings on stderr
   -v, --verbose               a summary and timings on stderr
   -h, --help                  this text
@@ -49,49 +55,58 @@ std::string fracture_version() {
   return version_text("fracture", "counter-based randomness only; output identical for any --threads");
 }
 
+namespace {
+
+// Options that shape the output are recorded in its provenance; outputs, verbosity,
+// thread counts and folders are not, so they never change the bytes.
+bool shapes_output(const std::string& option) {
+  return option != "-o" && option != "--output" && option != "--report" && option != "--side-files" &&
+         option != "--threads" && option != "-q" && option != "--quiet" && option != "-v" && option != "--verbose";
+}
+
+Status parse_fracture_option(ArgumentCursor& cursor, FractureCommand& cmd, std::vector<std::string>& positional) {
+  const std::string& arg = cursor.option();
+  auto take = [&](auto&& parse_and_store) { return cursor.take(parse_and_store); };
+  if (Status status; take_common_option(cursor, cmd.common, status)) return status;
+  if (arg == "--report") return cursor.take_text(cmd.report);
+  if (arg == "--format") return cursor.take_text(cmd.input_format);
+  if (arg == "--side-files") return cursor.take_text(cmd.side_files);
+  if (arg == "--interior-material")
+    return take([&](const std::string& v) { return store(parse_name(v, arg), cmd.fracture.interior_material_name); });
+  if (arg == "--plane")
+    return take([&](const std::string& v) { return store(parse_plane(v), cmd.fracture.planes.emplace_back()); });
+  if (arg == "--density")
+    return take([&](const std::string& v) { return store(parse_positive(v, arg), cmd.fracture.density); });
+  if (arg == "--cap-uv-scale")
+    return take([&](const std::string& v) { return store(parse_positive(v, arg), cmd.fracture.cap_uv_scale); });
+  if (arg == "--interior-color")
+    return take([&](const std::string& v) { return store(parse_colour(v, arg), cmd.fracture.interior_color); });
+  if (arg.size() > 1 && arg[0] == '-') return unknown_option("fracture", arg);
+  positional.push_back(arg);
+  return {};
+}
+
+}  // namespace
+
 Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& args) {
   FractureCommand cmd;
   std::vector<std::string> positional;
   ArgumentCursor cursor(args, "fracture");
   while (cursor.next()) {
-    const std::string& arg = cursor.option();
-    Status status;
-    auto take = [&](auto&& parse_and_store) { status = cursor.take(parse_and_store); };
-    if (arg == "-h" || arg == "--help") cmd.show_help = true;
-    else if (arg == "--version") cmd.show_version = true;
-    else if (arg == "-q" || arg == "--quiet") cmd.verbosity = Verbosity::Quiet;
-    else if (arg == "-v" || arg == "--verbose") cmd.verbosity = Verbosity::Verbose;
-    else if (arg == "-o" || arg == "--output") status = cursor.take_text(cmd.output);
-    else if (arg == "--report") status = cursor.take_text(cmd.report);
-    else if (arg == "--format") status = cursor.take_text(cmd.input_format);
-    else if (arg == "--interior-material")
-      take([&](const std::string& v) { return store(parse_name(v, arg), cmd.fracture.interior_material_name); });
-    else if (arg == "--plane")
-      take([&](const std::string& v) { return store(parse_plane(v), cmd.fracture.planes.emplace_back()); });
-    else if (arg == "--density")
-      take([&](const std::string& v) { return store(parse_positive(v, arg), cmd.fracture.density); });
-    else if (arg == "--cap-uv-scale")
-      take([&](const std::string& v) { return store(parse_positive(v, arg), cmd.fracture.cap_uv_scale); });
-    else if (arg == "--interior-color")
-      take([&](const std::string& v) { return store(parse_colour(v, arg), cmd.fracture.interior_color); });
-    else if (arg == "--threads")
-      take([&](const std::string& v) { return store(parse_unsigned<unsigned>(v, arg), cmd.fracture.threads); });
-    else if (arg == "--seed")
-      take([&](const std::string& v) { return store(parse_unsigned<std::uint64_t>(v, arg), cmd.seed); });
-    else if (arg.size() > 1 && arg[0] == '-')
-      return input_error("unknown option " + arg + " (see fracture --help)");
-    else positional.push_back(arg);
-    if (!status) return status.error();
+    const std::size_t before = positional.size();
+    if (Status s = parse_fracture_option(cursor, cmd, positional); !s) return s.error();
+    if (positional.size() == before && shapes_output(cursor.option())) cursor.record_into(cmd.recorded);
   }
-  if (cmd.show_help || cmd.show_version) return cmd;
-  cmd.arguments = recorded_arguments("fracture", args);
+  if (cmd.common.show_help || cmd.common.show_version) return cmd;
+  cmd.fracture.threads = cmd.common.threads;
+  const std::string& output = cmd.common.output;
   if (positional.empty()) return input_error("no input file given (see fracture --help)");
   if (positional.size() > 1) return input_error("more than one input file given: " + positional[1]);
   cmd.input = positional[0];
-  if (cmd.output.empty()) return input_error("no output given: use -o OUTPUT.glb");
-  if (!is_gltf_path(cmd.output))
-    return input_error("-o " + cmd.output + ": the output must end in .glb or .gltf (or be '-')");
-  if (cmd.output == "-" && cmd.report == "-")
+  if (output.empty()) return input_error("no output given: use -o OUTPUT.glb");
+  if (!is_gltf_path(output))
+    return input_error("-o " + output + ": the output must end in .glb or .gltf (or be '-')");
+  if (output == "-" && cmd.report == "-")
     return input_error("--report - and -o - would both write to standard output");
   return cmd;
 }

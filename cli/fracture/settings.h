@@ -6,22 +6,18 @@
 
 #include "shardkit/fracture/fracture.h"
 #include "shardkit/result.h"
+#include "tool.h"
 
 namespace shardkit::cli {
 
-enum class Verbosity { Quiet, Normal, Verbose };
-
 struct FractureCommand {
+  CommonOptions common;       // -o: .glb or .gltf, "-" = GLB on stdout; --seed: recorded, planes use none
   std::string input;          // path or "-"
   std::string input_format;   // --format, empty = from extension / content
-  std::string output;         // -o; .glb or .gltf, "-" = GLB on stdout
   std::string report;         // --report, "" = none, "-" = stdout
-  std::uint64_t seed = 0;     // --seed: plane cuts use no randomness; recorded for the pipeline
-  Verbosity verbosity = Verbosity::Normal;
-  bool show_help = false;
-  bool show_version = false;
+  std::string side_files;     // --side-files: where .mtl, textures, .bin are read; "" = beside the input
   fracture::FractureSettings fracture;
-  std::vector<std::string> arguments;  // recorded in the output's asset extras (no -q/-v/--threads)
+  std::vector<std::string> recorded;  // the options that shape the output, for its provenance
 };
 
 // Errors are usage errors: one line, exit code 2.

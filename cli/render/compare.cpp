@@ -5,14 +5,10 @@
 
 #include "shardkit/io/exr.h"
 #include "shardkit/io/image_compare.h"
+#include "tool.h"
 
 namespace shardkit::cli {
 namespace {
-
-int fail(const Error& e) {
-  std::fprintf(stderr, "render: %s\n", e.message.c_str());
-  return e.kind == ErrorKind::Input ? 2 : 1;
-}
 
 // Pixel i's difference in one channel of a difference_image.
 struct ChannelView {

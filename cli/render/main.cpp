@@ -1,8 +1,9 @@
 // render: a thin front-end. Parse arguments, read the scene, pick the frames and the
 // camera, render on N jobs, write EXR (and PNG) files; or compare two EXRs. Errors
-// map to exit codes (0 ok, 1 internal or beyond tolerance, 2 usage or input).
-#include <chrono>
+// map to exit codes through cli/common/tool.h (0 ok, 1 internal or beyond tolerance,
+// 2 usage or input).
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -16,21 +17,15 @@
 #include "shardkit/build_info.h"
 #include "shardkit/io/decode_image.h"
 #include "shardkit/io/read_render_input.h"
+#include "shardkit/parallel.h"
+#include "shardkit/timer.h"
+#include "tool.h"
 
 namespace {
 
 using namespace shardkit;
 
 constexpr double kPi = 3.14159265358979323846;
-
-int fail(const Error& e) {
-  std::fprintf(stderr, "render: %s\n", e.message.c_str());
-  return e.kind == ErrorKind::Input ? 2 : 1;
-}
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 Result<render::Camera> named_camera(const RenderInput& input, const std::string& name) {
   std::string names;
@@ -90,10 +85,10 @@ Result<cli::FrameJobs> plan(const cli::RenderCommand& cmd, const RenderInput& in
   cli::FrameJobs work;
   Result<std::vector<int>> frames = cli::select_frames(cmd.frames, input.track.frames);
   if (!frames) return frames.error();
-  Result<cli::FramePattern> pattern = cli::parse_frame_pattern(cmd.output);
+  Result<cli::FramePattern> pattern = cli::parse_frame_pattern(cmd.common.output);
   if (!pattern) return pattern.error();
   if (!pattern->has_field && frames->size() > 1)
-    return input_error("-o " + cmd.output + ": " + std::to_string(frames->size()) +
+    return input_error("-o " + cmd.common.output + ": " + std::to_string(frames->size()) +
                        " frames but no frame field in the name (add %04d or ####, or pick one frame with --frames)");
   Result<render::Camera> camera = pick_camera(input, cmd);
   if (!camera) return camera.error();
@@ -105,51 +100,50 @@ Result<cli::FrameJobs> plan(const cli::RenderCommand& cmd, const RenderInput& in
   work.pattern = *pattern;
   work.aovs = cmd.aovs;
   work.png = cmd.png;
-  work.jobs = cmd.jobs;
+  const cli::JobPlan jobs = cli::plan_jobs(cmd.common.threads, cmd.jobs, work.frames.size());
+  work.jobs = jobs.jobs;
+  work.raster_threads = jobs.raster_threads;
   work.software = std::string("shardkit render ") + kVersion;
   return work;
 }
 
-int run(const cli::RenderCommand& cmd) {
-  auto start = std::chrono::steady_clock::now();
+int run_render(const cli::RenderCommand& cmd) {
+  SteadyTime start = now();
   Result<RenderInput> input = io::read_render_input(cmd.scene);
-  if (!input) return fail(input.error());
+  if (!input) return cli::fail(input.error());
   Result<std::vector<DecodedImage>> textures = decode_textures(*input);
-  if (!textures) return fail({textures.error().kind, cmd.scene + ": " + textures.error().message});
+  if (!textures) return cli::fail({textures.error().kind, cmd.scene + ": " + textures.error().message});
   Result<cli::FrameJobs> work = plan(cmd, *input, *textures);
-  if (!work) return fail(work.error());
+  if (!work) return cli::fail(work.error());
   const double read_ms = ms_since(start);
 
-  cli::ProgressBar bar("render", !cmd.quiet);
+  cli::ProgressBar bar("render", !cmd.common.quiet());
+  bar.stage("frames");
   const std::size_t total = work->frames.size();
   work->on_frame = [&](std::size_t done) { bar.update(double(done) / double(total)); };
-  start = std::chrono::steady_clock::now();
+  start = now();
   Result<cli::FrameJobsReport> report = cli::render_frame_jobs(*work);
   bar.finish();
-  if (!report) return fail(report.error());
-  if (!cmd.quiet)
-    for (const std::string& w : report->warnings) std::fprintf(stderr, "render: warning: %s: %s\n", cmd.scene.c_str(), w.c_str());
-  if (cmd.verbose) {
-    std::fprintf(stderr, "render: %s: %zu frames at %dx%d, %d samples, %u jobs on %s -> %s\n", cmd.scene.c_str(),
-                 total, cmd.width, cmd.height, report->samples, work->jobs, report->renderer.c_str(), cmd.output.c_str());
+  if (!report) return cli::fail(report.error());
+  if (!cmd.common.quiet())
+    for (const std::string& w : report->warnings) cli::warn(cmd.scene + ": " + w);
+  if (cmd.common.verbose()) {
+    std::fprintf(stderr, "render: %s: %zu frames at %dx%d, %d samples, %u jobs x %u rasteriser threads on %s -> %s\n",
+                 cmd.scene.c_str(), total, cmd.width, cmd.height, report->samples, work->jobs, work->raster_threads,
+                 report->renderer.c_str(), cmd.common.output.c_str());
     std::fprintf(stderr, "  read %.1f ms, render %.1f ms, write %.1f ms (per-frame sums), wall %.1f ms\n", read_ms,
                  report->render_ms, report->write_ms, ms_since(start));
   }
   return 0;
 }
 
+int run(const cli::RenderCommand& cmd) { return cmd.compare ? cli::run_compare(*cmd.compare) : run_render(cmd); }
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    Result<cli::RenderCommand> cmd = cli::parse_render_command({argv + 1, argv + argc});
-    if (!cmd) return fail(cmd.error());
-    if (cmd->show_help) return std::fputs(cli::render_usage().c_str(), stdout), 0;
-    if (cmd->show_version) return std::fputs(cli::render_version().c_str(), stdout), 0;
-    if (cmd->compare) return cli::run_compare(*cmd->compare);
-    return run(*cmd);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "render: internal error: %s\n", e.what());
-    return 1;
-  }
+  return shardkit::cli::run_tool<shardkit::cli::RenderCommand>(
+      {"render", shardkit::cli::parse_render_command, shardkit::cli::render_usage, shardkit::cli::render_version,
+       run},
+      argc, argv);
 }

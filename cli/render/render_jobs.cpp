@@ -1,6 +1,6 @@
 #include "render_jobs.h"
 
-#include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -8,13 +8,11 @@
 
 #include "shardkit/io/exr.h"
 #include "shardkit/io/png_preview.h"
+#include "shardkit/parallel.h"
+#include "shardkit/timer.h"
 
 namespace shardkit::cli {
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // What the jobs share: the first error (by frame), the totals, progress.
 struct Shared {
@@ -79,11 +77,11 @@ Result<std::unique_ptr<render::Renderer>> start_renderer(const FrameJobs& work, 
 // `image` is the job's, reused from frame to frame.
 Status render_one(const FrameJobs& work, render::Renderer& renderer, std::size_t k, Shared& shared,
                   FrameImage& image) {
-  auto start = std::chrono::steady_clock::now();
+  SteadyTime start = now();
   if (Status s = renderer.render_into(work.frames[k], work.camera, image); !s) return s;
   const double render_ms = ms_since(start);
   image.software = work.software;
-  start = std::chrono::steady_clock::now();
+  start = now();
   if (Status s = write_frame(work, image, work.pattern.format(work.frames[k])); !s) return s;
   std::lock_guard lock(shared.mutex);
   shared.report.render_ms += render_ms;
@@ -105,6 +103,23 @@ void run_job(const FrameJobs& work, unsigned job, Shared& shared) {
 
 }  // namespace
 
+JobPlan plan_jobs(unsigned threads, unsigned jobs, std::size_t frames) {
+  const unsigned budget = threads == 0 ? hardware_threads() : threads;
+  JobPlan plan;
+  // Asked for, or one job for every two threads of the budget: measured on llvmpipe,
+  // a job keeps about two threads busy (its own setup thread and the fill).
+  plan.jobs = jobs != 0 ? jobs : std::max(1u, budget / 2);
+  plan.jobs = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(plan.jobs, frames)));
+  plan.raster_threads = std::max(1u, budget / plan.jobs);
+  return plan;
+}
+
+// llvmpipe reads LP_NUM_THREADS when a context is made. A value the user set wins.
+void share_rasteriser_threads(unsigned threads) {
+  if (threads == 0 || std::getenv("LP_NUM_THREADS")) return;
+  ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
+}
+
 std::string png_path_for(const std::string& exr_path) {
   return exr_path.substr(0, exr_path.size() - 4) + ".png";  // the pattern ends in .exr (checked)
 }
@@ -119,6 +134,7 @@ Result<FrameJobsReport> render_frame_jobs(const FrameJobs& work) {
   plan.settings.depth = work.aovs.z;
   plan.settings.normal = work.aovs.n;
   plan.settings.id = work.aovs.id;
+  share_rasteriser_threads(work.raster_threads);
   if (jobs == 1) {
     run_job(plan, 0, shared);  // no thread: the GL context stays on the main thread
   } else {

@@ -27,6 +27,7 @@ struct FrameJobs {
   AovSelection aovs;
   bool png = false;
   unsigned jobs = 1;
+  unsigned raster_threads = 0;  // llvmpipe threads a job, set through LP_NUM_THREADS (0 = Mesa's default)
   std::string software;                            // FrameImage::software
   std::function<void(std::size_t done)> on_frame;  // called under a lock, in any order
 };
@@ -38,6 +39,18 @@ struct FrameJobsReport {
   double render_ms = 0;   // summed over frames: draw, resolve, read back
   double write_ms = 0;    // summed over frames: EXR (and PNG) encode and write
 };
+
+// How a thread budget is shared between frames at once (jobs) and llvmpipe's
+// rasteriser threads within each. llvmpipe's per-draw setup runs on the job's own
+// thread, so several jobs keep more cores busy than one job with many rasteriser
+// threads; each job still gets a share of the rest for the fill.
+struct JobPlan {
+  unsigned jobs = 1;
+  unsigned raster_threads = 1;
+};
+// threads: the budget (0 = every hardware thread); jobs: as asked (0 = chosen here);
+// never more jobs than frames.
+[[nodiscard]] JobPlan plan_jobs(unsigned threads, unsigned jobs, std::size_t frames);
 
 // Stops at the first error; of several jobs' errors the one of the earliest frame
 // is returned, so the message does not depend on timing. Files of frames already

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "arguments.h"
+#include "shardkit/text.h"
 
 namespace shardkit::cli {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 const std::set<std::string> kCompareOnly{"--max-rmse", "--max-diff", "--max-pixels", "--diff"};
 const std::set<std::string> kRenderOnly{"-o",    "--output", "--frames", "--size",  "--samples", "--background",
                                         "--camera", "--eye", "--target", "--fov",   "--aov",     "--png",
-                                        "--jobs",   "--device", "--seed"};
+                                        "--jobs",   "--device", "--seed",   "--threads"};
 
 Result<std::array<int, 2>> parse_size(const std::string& text) {
   auto x = text.find('x');
@@ -116,13 +117,9 @@ Status parse_option(ArgumentCursor& cursor, Parsed& p) {
   const std::string& arg = cursor.option();
   RenderCommand& cmd = p.cmd;
   auto take = [&](auto&& parse_and_store) { return cursor.take(parse_and_store); };
-  if (arg == "-h" || arg == "--help") cmd.show_help = true;
-  else if (arg == "--version") cmd.show_version = true;
-  else if (arg == "-q" || arg == "--quiet") cmd.quiet = true;
-  else if (arg == "-v" || arg == "--verbose") cmd.verbose = true;
-  else if (arg == "--png") cmd.png = true;
+  if (Status status; take_common_option(cursor, cmd.common, status)) return status;
+  if (arg == "--png") cmd.png = true;
   else if (arg == "--compare") p.seen.insert(arg);
-  else if (arg == "-o" || arg == "--output") return cursor.take_text(cmd.output);
   else if (arg == "--camera") return take([&](const std::string& v) { return store(parse_name(v, arg), cmd.camera); });
   else if (arg == "--device") return cursor.take_text(p.device);
   else if (arg == "--diff") return cursor.take_text(p.compare.diff);
@@ -147,20 +144,13 @@ Status parse_option(ArgumentCursor& cursor, Parsed& p) {
   else if (arg == "--jobs")
     return take([&](const std::string& v) {
       Status s = store(parse_unsigned<unsigned>(v, arg), cmd.jobs);
-      if (s && (cmd.jobs < 1 || cmd.jobs > 64)) return Status(input_error("--jobs: must be 1 to 64, got " + v));
-      return s;
-    });
-  else if (arg == "--seed")
-    return take([&](const std::string& v) {
-      std::uint64_t seed = 0;
-      Status s = store(parse_unsigned<std::uint64_t>(v, arg), seed);
-      if (s) cmd.seed = seed;
+      if (s && cmd.jobs > 64) return Status(input_error("--jobs: must be 0 (automatic) to 64, got " + v));
       return s;
     });
   else if (kCompareOnly.count(arg))
     return take([&](const std::string& v) { return store_tolerance(p.compare, arg, v); });
   else if (arg.size() > 1 && arg[0] == '-')
-    return input_error("unknown option " + arg + " (see render --help)");
+    return unknown_option("render", arg);
   else p.positional.push_back(arg);
   return {};
 }
@@ -175,13 +165,6 @@ Status check_compare(Parsed& p) {
   return {};
 }
 
-bool ends_with_exr(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string tail = path.substr(path.size() - 4);
-  for (char& c : tail) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return tail == ".exr";
-}
-
 Status check_render(Parsed& p) {
   RenderCommand& cmd = p.cmd;
   for (const std::string& o : p.seen)
@@ -189,9 +172,10 @@ Status check_render(Parsed& p) {
   if (p.positional.empty()) return input_error("no scene given (see render --help)");
   if (p.positional.size() > 1) return input_error("too many files given: " + p.positional[1] + " (see render --help)");
   cmd.scene = p.positional[0];
-  if (cmd.output.empty()) return input_error("no output given: use -o 'frames/%04d.exr'");
-  if (!ends_with_exr(cmd.output)) return input_error("-o " + cmd.output + ": the output must end in .exr");
-  if (Result<FramePattern> pattern = parse_frame_pattern(cmd.output); !pattern) return pattern.error();
+  const std::string& output = cmd.common.output;
+  if (output.empty()) return input_error("no output given: use -o 'frames/%04d.exr'");
+  if (!ends_with_ignoring_case(output, ".exr")) return input_error("-o " + output + ": the output must end in .exr");
+  if (Result<FramePattern> pattern = parse_frame_pattern(output); !pattern) return pattern.error();
   if (p.device != "software" && p.device != "gpu")
     return input_error("--device: '" + p.device + "' is not software or gpu");
   cmd.gpu = p.device == "gpu";
@@ -238,8 +222,11 @@ Options:
   --fov DEG               vertical field of view for --eye or the automatic camera (default 45)
   --aov LIST              channel groups to write: rgba,z,n,id (default all)
   --png                   also an 8-bit sRGB PNG preview beside each EXR
-  --jobs N                frames rendered in parallel, each job with its own GL context
-                          (default 1); the files are the same for every N
+  --jobs N                frames rendered at once, each job with its own GL context
+                          (default 0: chosen from --threads, see docs/render.md); the
+                          files are the same for every N
+  --threads N             threads in all, llvmpipe's rasteriser threads included
+                          (default 0: every hardware thread); the files are the same
   --device software|gpu   Mesa llvmpipe (default, deterministic) or a hardware EGL device
   --seed N                accepted for pipeline uniformity; render uses no randomness
   -q, --quiet             no warnings on stderr
@@ -272,7 +259,7 @@ Result<RenderCommand> parse_render_command(const std::vector<std::string>& args)
       p.seen.insert(cursor.option());
     if (Status s = parse_option(cursor, p); !s) return s.error();
   }
-  if (p.cmd.show_help || p.cmd.show_version) return p.cmd;
+  if (p.cmd.common.show_help || p.cmd.common.show_version) return p.cmd;
   Status checked = p.seen.count("--compare") ? check_compare(p) : check_render(p);
   if (!checked) return checked.error();
   return p.cmd;

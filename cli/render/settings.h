@@ -12,6 +12,7 @@
 #include "frame_pattern.h"
 #include "shardkit/result.h"
 #include "shardkit/vec.h"
+#include "tool.h"
 
 namespace shardkit::cli {
 
@@ -44,8 +45,8 @@ struct CompareCommand {
 };
 
 struct RenderCommand {
+  CommonOptions common;  // -o pattern, e.g. frames/%04d.exr; --seed accepted, render has no randomness
   std::string scene;     // SCENE.glb
-  std::string output;    // -o pattern, e.g. frames/%04d.exr
   FrameRange frames;
   int width = 1280, height = 720;
   int samples = 4;
@@ -55,10 +56,8 @@ struct RenderCommand {
   double fov_degrees = 45;                        // vertical
   AovSelection aovs;
   bool png = false;
-  unsigned jobs = 1;
+  unsigned jobs = 0;     // frames at once; 0 = chosen from --threads (render_jobs.h)
   bool gpu = false;
-  std::optional<std::uint64_t> seed;  // accepted for pipeline uniformity; render has no randomness
-  bool quiet = false, verbose = false, show_help = false, show_version = false;
   std::optional<CompareCommand> compare;  // --compare A.exr B.exr: no rendering at all
 };
 

@@ -1,27 +1,40 @@
 // simulate: a thin front-end. Parse arguments, read the parts and the script, run,
-// write; map errors to exit codes (0 ok, 1 internal, 2 usage or input).
+// write; errors map to exit codes through cli/common/tool.h (0 ok, 1 internal, 2 usage or input).
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "progress_bar.h"
 #include "settings.h"
 #include "shardkit/build_info.h"
 #include "shardkit/io/atomic_file.h"
+#include "shardkit/io/content_hash.h"
 #include "shardkit/io/read_model.h"
 #include "shardkit/io/read_parts.h"
 #include "shardkit/io/write_animation.h"
 #include "shardkit/io/write_track.h"
 #include "shardkit/sim/script.h"
 #include "shardkit/sim/simulate.h"
+#include "tool.h"
 
 namespace {
 
 using namespace shardkit;
 
-int fail(const Error& e, bool prefix = true) {
-  std::fprintf(stderr, "%s%s\n", prefix ? "simulate: " : "", e.message.c_str());
-  return e.kind == ErrorKind::Input ? 2 : 1;
+// A file read whole, with what its provenance records.
+struct InputFile {
+  std::vector<std::uint8_t> bytes;
+  std::string name;  // for messages: the path as given, "<stdin>" for "-"
+  InputRecord record;
+};
+
+Result<InputFile> read_input(const std::string& path, const char* role) {
+  Result<std::vector<std::uint8_t>> bytes = io::read_file_bytes(path);
+  if (!bytes) return bytes.error();
+  InputFile in{std::move(*bytes), path == "-" ? "<stdin>" : path, {role, cli::file_name_only(path), ""}};
+  in.record.hash = io::content_hash(in.bytes);
+  return in;
 }
 
 std::string stem(const std::string& path) {
@@ -29,66 +42,74 @@ std::string stem(const std::string& path) {
   return name.substr(0, name.find('.'));
 }
 
-int run(const cli::SimulateCommand& cmd) {
-  for (const std::string* out : {&cmd.output, &cmd.track, &cmd.particle_track})
-    if (Status s = io::check_output_path(*out); !s) return fail(s.error());
-  Result<std::vector<std::uint8_t>> script_bytes = io::read_file_bytes(cmd.script);
-  if (!script_bytes) return fail(script_bytes.error());
-  const std::string script_name = cmd.script == "-" ? "<stdin>" : cmd.script;
-  Result<sim::Script> script =
-      sim::parse_script(std::string_view(reinterpret_cast<const char*>(script_bytes->data()), script_bytes->size()),
-                        script_name);
-  if (!script) return fail(script.error(), /*prefix=*/false);  // already FILE:LINE:COL
-
-  PartsScene parts;
-  if (!cmd.parts.empty()) {
-    Result<PartsScene> read = io::read_parts_scene(cmd.parts);
-    if (!read) return fail(read.error());
-    parts = std::move(*read);
-  } else {
-    parts.root_name = stem(cmd.script);
+// The parts file, or an empty scene named after the script for a particles-only run.
+Result<PartsScene> read_parts(const cli::SimulateCommand& cmd, Provenance& made) {
+  if (cmd.parts.empty()) {
+    PartsScene empty;
+    empty.root_name = stem(cmd.script);
+    return empty;
   }
-  parts.tool_version = kVersion;
-  parts.arguments = cmd.arguments;
+  Result<InputFile> in = read_input(cmd.parts, "parts");
+  if (!in) return in.error();
+  made.inputs.push_back(in->record);
+  return io::read_parts_scene_bytes(in->bytes, in->name, io::input_location(cmd.parts).base_dir);
+}
 
-  cli::ProgressBar bar("simulate", !cmd.quiet);
-  sim::SimulateSettings settings;
-  settings.seed = cmd.seed;
-  settings.threads = cmd.threads;
-  settings.on_progress = [&](int done, int total) { bar.update(double(done) / total); };
-  Result<Track> track = sim::simulate(*script, cmd.parts.empty() ? nullptr : &parts, settings);
-  bar.finish();
-  if (!track) return fail({track.error().kind, script_name + ": " + track.error().message});
-
+Status write_outputs(const cli::SimulateCommand& cmd, const PartsScene& parts, const Track& track) {
   io::AnimationOptions animation;
   animation.key_tolerance = cmd.key_tolerance;
-  if (Status s = io::write_animated_scene(parts, *track, animation, cmd.output); !s) return fail(s.error());
+  if (Status s = io::write_animated_scene(parts, track, animation, cmd.common.output); !s) return s;
   if (!cmd.track.empty())
-    if (Status s = io::write_piece_track(*track, cmd.track); !s) return fail(s.error());
+    if (Status s = io::write_piece_track(track, cmd.track); !s) return s;
   if (!cmd.particle_track.empty())
-    if (Status s = io::write_particle_track(*track, cmd.particle_track); !s) return fail(s.error());
-  if (cmd.verbose) {
-    std::size_t particles = 0;
-    for (const ParticleTrack& g : track->groups)
-      if (!g.frames.empty()) particles += g.frames.back().id.size();
-    std::fprintf(stderr, "simulate: %s: %d frames at %g fps, %zu pieces, %zu particle groups (%zu live at the end) -> %s\n",
-                 script_name.c_str(), track->frames, track->fps, track->pieces.size(), track->groups.size(), particles,
-                 cmd.output.c_str());
-  }
+    if (Status s = io::write_particle_track(track, cmd.particle_track); !s) return s;
+  return {};
+}
+
+void print_summary(const cli::SimulateCommand& cmd, const Track& track, const std::string& script_name) {
+  std::size_t particles = 0;
+  for (const ParticleTrack& g : track.groups)
+    if (!g.frames.empty()) particles += g.frames.back().id.size();
+  std::fprintf(stderr, "simulate: %s: %d frames at %g fps, %zu pieces, %zu particle groups (%zu live at the end) -> %s\n",
+               script_name.c_str(), track.frames, track.fps, track.pieces.size(), track.groups.size(), particles,
+               cmd.common.output.c_str());
+}
+
+int run(const cli::SimulateCommand& cmd) {
+  for (const std::string* out : {&cmd.common.output, &cmd.track, &cmd.particle_track})
+    if (Status s = io::check_output_path(*out); !s) return cli::fail(s.error());
+  if (Status s = cli::check_binary_stdout(cmd.common.output, "a binary GLB"); !s) return cli::fail(s.error());
+  Provenance made{kVersion, cmd.recorded, {}};
+  Result<PartsScene> parts = read_parts(cmd, made);
+  if (!parts) return cli::fail(parts.error());
+  Result<InputFile> script_file = read_input(cmd.script, "script");
+  if (!script_file) return cli::fail(script_file.error());
+  made.inputs.push_back(script_file->record);
+  const std::string_view text(reinterpret_cast<const char*>(script_file->bytes.data()), script_file->bytes.size());
+  Result<sim::Script> script = sim::parse_script(text, script_file->name);
+  if (!script) return cli::fail(script.error());
+  parts->provenance = std::move(made);
+
+  cli::ProgressBar bar("simulate", !cmd.common.quiet());
+  bar.stage("stepping");
+  sim::SimulateSettings settings;
+  settings.seed = cmd.common.seed;
+  settings.threads = cmd.common.threads;
+  settings.on_progress = [&](int done, int total) { bar.update(double(done) / total); };
+  Result<Track> track = sim::simulate(*script, cmd.parts.empty() ? nullptr : &*parts, settings);
+  if (!track) return cli::fail({track.error().kind, script_file->name + ": " + track.error().message});
+  bar.stage("writing");
+  if (Status s = write_outputs(cmd, *parts, *track); !s) return cli::fail(s.error());
+  bar.finish();
+  if (cmd.common.verbose()) print_summary(cmd, *track, script_file->name);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    Result<cli::SimulateCommand> cmd = cli::parse_simulate_command({argv + 1, argv + argc});
-    if (!cmd) return fail(cmd.error());
-    if (cmd->show_help) return std::fputs(cli::simulate_usage().c_str(), stdout), 0;
-    if (cmd->show_version) return std::fputs(cli::simulate_version().c_str(), stdout), 0;
-    return run(*cmd);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "simulate: internal error: %s\n", e.what());
-    return 1;
-  }
+  return shardkit::cli::run_tool<shardkit::cli::SimulateCommand>(
+      {"simulate", shardkit::cli::parse_simulate_command, shardkit::cli::simulate_usage,
+       shardkit::cli::simulate_version, run},
+      argc, argv);
 }

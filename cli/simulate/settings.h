@@ -7,20 +7,18 @@
 #include <vector>
 
 #include "shardkit/result.h"
+#include "tool.h"
 
 namespace shardkit::cli {
 
 struct SimulateCommand {
+  CommonOptions common;        // -o OUT.glb ("-" = standard output); --seed overrides the script's
   std::string parts;           // PARTS.glb, "" = particles only
   std::string script;          // SCRIPT, "-" = standard input
-  std::string output;          // -o OUT.glb, "-" = standard output
   std::string track;           // --track FILE.csv|FILE.jsonl
   std::string particle_track;  // --particle-track FILE.csv|FILE.jsonl
-  std::optional<std::uint64_t> seed;
   double key_tolerance = 0;
-  unsigned threads = 0;
-  bool quiet = false, verbose = false, show_help = false, show_version = false;
-  std::vector<std::string> arguments;  // recorded in the output's asset extras
+  std::vector<std::string> recorded;  // the options that shape the output, for its provenance
 };
 
 // Errors are usage errors: one line, exit code 2.

@@ -379,18 +379,37 @@ bool optional_string(const Json& extras, const char* key, std::string& out, Fail
   return true;
 }
 
+// asset.extras.inputs: [{"role", "name", "hash"}], each member a string.
+bool read_inputs(const Json& extras, std::vector<InputRecord>& inputs, Failure& failure) {
+  const Json* list = member(extras, "inputs");
+  if (!list) return true;
+  if (!list->is_array()) return failure.fail("asset.extras.inputs is not an array");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const Json& item = (*list)[i];
+    const std::string where = "asset.extras.inputs[" + std::to_string(i) + "]";
+    if (!item.is_object()) return failure.fail(where + " is not an object");
+    InputRecord& in = inputs.emplace_back();
+    for (auto [key, field] : {std::pair{"role", &in.role}, {"name", &in.name}, {"hash", &in.hash}}) {
+      const Json* v = member(item, key);
+      if (!v || !v->is_string()) return failure.fail(where + "." + key + " is not a string");
+      *field = v->get<std::string>();
+    }
+  }
+  return true;
+}
+
 // Asset extras are optional (a hand-made file still simulates); wrong types are not.
 // Without interior_material the contract's rule applies: the last material.
 bool read_asset(const Json& doc, PartsScene& scene, Failure& failure) {
   const Json* asset = member(doc, "asset");
   const Json* found = asset ? member(*asset, "extras") : nullptr;
   const Json extras = found ? *found : Json::object();
-  if (!optional_string(extras, "tool_version", scene.tool_version, failure) ||
-      !optional_string(extras, "input_hash", scene.input_hash, failure)) {
+  if (!optional_string(extras, "tool_version", scene.provenance.tool_version, failure) ||
+      !read_inputs(extras, scene.provenance.inputs, failure)) {
     return false;
   }
-  if (const Json* args = member(extras, "arguments"); args && !string_list(*args, scene.arguments)) {
-    return failure.fail("asset.extras.arguments is not an array of strings");
+  if (const Json* options = member(extras, "options"); options && !string_list(*options, scene.provenance.options)) {
+    return failure.fail("asset.extras.options is not an array of strings");
   }
   const auto count = static_cast<std::int64_t>(scene.materials.size());
   scene.interior_material = static_cast<int>(count - 1);

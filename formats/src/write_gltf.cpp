@@ -424,11 +424,14 @@ void add_images(const PartsScene& scene, BinaryBuffer& buffer, Json& gltf) {
 
 // interior_material is written so a reader need not guess which material caps use.
 Json asset_json(const PartsScene& scene, const std::string& tool) {
-  return Json{{"generator", "shardkit " + tool + " " + scene.tool_version},
+  const Provenance& made = scene.provenance;
+  Json inputs = Json::array();
+  for (const InputRecord& in : made.inputs) inputs.push_back(Json{{"role", in.role}, {"name", in.name}, {"hash", in.hash}});
+  return Json{{"generator", "shardkit " + tool + " " + made.tool_version},
               {"version", "2.0"},
-              {"extras", Json{{"tool_version", scene.tool_version},
-                              {"arguments", scene.arguments},
-                              {"input_hash", scene.input_hash},
+              {"extras", Json{{"tool_version", made.tool_version},
+                              {"options", made.options},
+                              {"inputs", std::move(inputs)},
                               {"interior_material", scene.interior_material}}}};
 }
 

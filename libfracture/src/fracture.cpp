@@ -1,17 +1,19 @@
 #include "shardkit/fracture/fracture.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <limits>
+#include <mutex>
+
+#include "shardkit/parallel.h"
+#include "shardkit/timer.h"
 
 #include "components.h"
 #include "exact_predicates.h"
 #include "mass_properties.h"
 #include "mesh_topology.h"
-#include "parallel.h"
 #include "cap_attributes.h"
 #include "cap_simplify.h"
 #include "plane_cut.h"
@@ -36,21 +38,18 @@ class PhaseTimer {
   }
   template <class F>
   auto time(const std::string& phase, F&& f) {
-    auto start = std::chrono::steady_clock::now();
+    const SteadyTime start = now();
     if constexpr (std::is_void_v<decltype(f())>) {
       f();
-      add(phase, elapsed(start));
+      add(phase, ms_since(start));
     } else {
       auto value = f();
-      add(phase, elapsed(start));
+      add(phase, ms_since(start));
       return value;
     }
   }
 
  private:
-  static double elapsed(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  }
   std::vector<std::pair<std::string, double>>& out_;
 };
 
@@ -181,14 +180,16 @@ void order_parts(std::vector<Part>& parts) {
   }
 }
 
-// The two sides of a cut are independent, so a large one is split on a second
-// thread. Results land in fixed slots: the output does not depend on the timing.
-std::pair<Solids, Solids> split_sides(CutResult&& cut, unsigned threads) {
-  constexpr std::size_t kWorthAThread = 20000;  // triangles
-  const bool small = cut.positive.triangles.size() + cut.negative.triangles.size() < kWorthAThread;
+// The two sides of a cut are independent, so a large cut splits them as two jobs.
+// Results land in fixed slots: the output does not depend on the timing.
+std::pair<Solids, Solids> split_sides(CutResult&& cut, const Parallel& parallel) {
+  constexpr std::size_t kWorthAJob = 20000;  // triangles
+  const bool small = cut.positive.triangles.size() + cut.negative.triangles.size() < kWorthAJob;
   Solids sides[2];
   WorkMesh* meshes[2] = {&cut.positive, &cut.negative};
-  for_each_index(2, small ? 1 : threads, [&](std::size_t i) { sides[i] = split_into_solids(std::move(*meshes[i])); });
+  auto split = [&](std::size_t i) { sides[i] = split_into_solids(std::move(*meshes[i])); };
+  if (small) split(0), split(1);
+  else parallel.for_each(2, split);
   return {std::move(sides[0]), std::move(sides[1])};
 }
 
@@ -236,13 +237,64 @@ PartsScene make_scene(const Model& model, const FractureSettings& settings, std:
   return scene;
 }
 
+// One part cut by one plane, with what the report needs from it. Parts of one plane
+// are cut as independent jobs; their slots are joined in part order afterwards.
+struct PartCut {
+  std::vector<WorkMesh> solids;  // the part itself when the plane missed it
+  std::size_t open_chains = 0, cap_defects = 0;
+  double cut_ms = 0, cap_ms = 0, components_ms = 0;
+};
+
+PartCut cut_part(WorkMesh&& part, std::uint32_t plane, std::uint32_t plane_id, std::uint32_t cap_material,
+                 const FractureSettings& settings, const Parallel& parallel) {
+  PartCut out;
+  CutResult cut = cut_by_plane(part, settings.planes[plane], plane_id, plane, CapStyle{cap_material + plane});
+  out.cut_ms = cut.cut_ms;
+  out.cap_ms = cut.cap_ms;
+  out.open_chains = cut.open_chains;
+  out.cap_defects = cut.cap_defects;
+  if (!cut.crossed) {
+    out.solids.push_back(std::move(part));
+    return out;
+  }
+  SteadyTime start = now();
+  auto [positive, negative] = split_sides(std::move(cut), parallel);
+  for (auto* side : {&positive, &negative})
+    for (WorkMesh& solid : side->meshes) out.solids.push_back(std::move(solid));
+  out.components_ms = ms_since(start);
+  start = now();
+  for (WorkMesh& solid : out.solids) simplify_caps(solid, cap_material, settings.planes);
+  out.cap_ms += ms_since(start);
+  return out;
+}
+
+// Reports progress in planes, interpolated over each plane's parts. Jobs finish in
+// any order, so the count is shared and the callback runs under a lock.
+class CutProgress {
+ public:
+  CutProgress(const FractureSettings& settings, std::size_t planes) : settings_(settings), planes_(planes) {}
+  void part_done(std::size_t plane, std::size_t parts) {
+    if (!settings_.on_progress) return;
+    std::lock_guard lock(mutex_);
+    ++done_in_plane_;
+    settings_.on_progress(plane * parts + done_in_plane_, planes_ * parts);
+  }
+  void next_plane() { done_in_plane_ = 0; }
+
+ private:
+  const FractureSettings& settings_;
+  std::size_t planes_, done_in_plane_ = 0;
+  std::mutex mutex_;
+};
+
 Result<FractureOutput> run(const Model& model, const FractureSettings& settings) {
   if (Status s = validate(model, settings); !s) return s.error();
   FractureOutput out;
   PhaseTimer timer(out.timings_ms);
+  const Parallel parallel(settings.threads);
 
   WeldStats weld;
-  WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld, settings.threads); });
+  WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld, parallel); });
   if (mesh.triangles.empty()) return input_error("the mesh has no faces left after dropping degenerate triangles");
   out.input.area = surface_area(mesh);
   Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true); });
@@ -252,34 +304,24 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
   // Cap triangles of plane i carry material cap_material + i until the parts are final.
   const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
   const std::vector<std::uint32_t> plane_ids = canonical_plane_ids(settings.planes);
+  CutProgress progress(settings, settings.planes.size());
   for (std::uint32_t i = 0; i < settings.planes.size(); ++i) {
+    std::vector<PartCut> cuts(parts.size());
+    progress.next_plane();
+    parallel.for_each(parts.size(), [&](std::size_t k) {
+      cuts[k] = cut_part(std::move(parts[k]), i, plane_ids[i], cap_material, settings, parallel);
+      progress.part_done(i, parts.size());
+    });
     std::vector<WorkMesh> next;
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      WorkMesh& part = parts[k];
-      // Progress in planes, interpolated over this plane's parts.
-      if (settings.on_progress) settings.on_progress(i * parts.size() + k, settings.planes.size() * parts.size());
-      CutResult cut = cut_by_plane(part, settings.planes[i], plane_ids[i], i, CapStyle{cap_material + i});
+    for (PartCut& cut : cuts) {
       timer.add("cut", cut.cut_ms);
       timer.add("cap", cut.cap_ms);
+      timer.add("components", cut.components_ms);
       out.open_cut_chains += cut.open_chains;
       if (cut.cap_defects > 0)
         out.warnings.push_back("plane " + std::to_string(i + 1) + ": " + std::to_string(cut.cap_defects) +
                                " cap points were added where cut loops cross (the mesh intersects itself)");
-      if (!cut.crossed) {
-        next.push_back(std::move(part));
-        continue;
-      }
-      std::vector<WorkMesh> solids;
-      timer.time("components", [&] {
-        auto [positive, negative] = split_sides(std::move(cut), settings.threads);
-        for (auto* side : {&positive, &negative})
-          for (WorkMesh& solid : side->meshes) solids.push_back(std::move(solid));
-      });
-      timer.time("cap", [&] {
-        for_each_index(solids.size(), settings.threads,
-                       [&](std::size_t s) { simplify_caps(solids[s], cap_material, settings.planes); });
-      });
-      for (WorkMesh& solid : solids) next.push_back(std::move(solid));
+      for (WorkMesh& solid : cut.solids) next.push_back(std::move(solid));
     }
     parts = std::move(next);
   }
@@ -289,13 +331,13 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
 
   out.scene = make_scene(model, settings, cap_material);
   timer.time("attributes", [&] {
-    for_each_index(parts.size(), settings.threads, [&](std::size_t i) {
+    parallel.for_each(parts.size(), [&](std::size_t i) {
       complete_attributes(parts[i], cap_material, settings.planes, settings.cap_uv_scale);
     });
   });
   timer.time("mass", [&] {
     out.scene.parts.resize(parts.size());
-    for_each_index(parts.size(), settings.threads, [&](std::size_t i) {
+    parallel.for_each(parts.size(), [&](std::size_t i) {
       out.scene.parts[i] = make_part(std::move(parts[i]), settings, cap_material);
     });
     order_parts(out.scene.parts);
@@ -310,7 +352,6 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
                            " closed parts have negative volume: slivers where the mesh intersects itself");
   if (out.input.closed && out.input.volume != 0)
     out.volume_error = std::fabs(out.part_volume_sum - out.input.volume) / std::fabs(out.input.volume);
-  out.warnings.insert(out.warnings.begin(), model.warnings.begin(), model.warnings.end());
   return out;
 }
 

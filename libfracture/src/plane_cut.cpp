@@ -1,7 +1,6 @@
 #include "plane_cut.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <tuple>
 #include <unordered_map>
@@ -9,13 +8,10 @@
 #include "cap_loops.h"
 #include "cap_triangulation.h"
 #include "exact_predicates.h"
+#include "shardkit/timer.h"
 
 namespace shardkit::fracture::detail {
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 double evaluate(const Plane& p, const Vec3& v) { return p.a * v.x + p.b * v.y + p.c * v.z + p.d; }
 
@@ -427,7 +423,7 @@ bool is_reverse_of(std::vector<Edge> a, std::vector<Edge> b) {
 CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t plane_id,
                        std::uint32_t plane_index, const CapStyle& style) {
   CutResult result;
-  auto start = std::chrono::steady_clock::now();
+  SteadyTime start = now();
   Splitter splitter(mesh, plane, plane_id);
   if (!splitter.crosses()) {
     result.cut_ms = ms_since(start);
@@ -439,7 +435,7 @@ CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t p
   splitter.split_all(result.positive, result.negative);
   result.cut_ms = ms_since(start);
 
-  start = std::chrono::steady_clock::now();
+  start = now();
   std::vector<Edge> pos_open = open_plane_edges(result.positive, splitter);
   std::vector<Edge> neg_open = open_plane_edges(result.negative, splitter);
   bool mirrored = is_reverse_of(pos_open, neg_open);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "parallel.h"
+#include "shardkit/parallel.h"
 
 namespace shardkit::fracture::detail {
 namespace {
@@ -17,7 +17,7 @@ struct Keyed {
 
 // For each input vertex, the lowest index of a vertex at the same position. Working
 // in input indices keeps the later passes in the input's (cache-friendly) order.
-std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions, unsigned threads) {
+std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions, const Parallel& parallel) {
   std::vector<Keyed> keyed(positions.size());
   for (std::uint32_t i = 0; i < positions.size(); ++i) {
     const Vec3& p = positions[i];
@@ -32,10 +32,12 @@ std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions, u
     return a.index < b.index;
   };
   const auto middle = keyed.begin() + keyed.size() / 2;
-  for_each_index(2, keyed.size() < 50000 ? 1 : threads, [&](std::size_t half) {
+  auto sort_half = [&](std::size_t half) {
     if (half == 0) std::sort(keyed.begin(), middle, less);
     else std::sort(middle, keyed.end(), less);
-  });
+  };
+  if (keyed.size() < 50000) sort_half(0), sort_half(1);
+  else parallel.for_each(2, sort_half);
   std::inplace_merge(keyed.begin(), middle, keyed.end(), less);
   std::vector<std::uint32_t> rep(positions.size());
   std::uint32_t current = 0;
@@ -51,8 +53,8 @@ Vec3 canonical(const Vec3& p) { return {canonical_zero(p.x), canonical_zero(p.y)
 
 }  // namespace
 
-WorkMesh weld_exact(const Mesh& mesh, WeldStats& stats, unsigned threads) {
-  const std::vector<std::uint32_t> rep = representatives(mesh.positions, threads);
+WorkMesh weld_exact(const Mesh& mesh, WeldStats& stats, const Parallel& parallel) {
+  const std::vector<std::uint32_t> rep = representatives(mesh.positions, parallel);
   WorkMesh out;
   out.has_normals = mesh.has_normals();
   out.has_uvs = mesh.has_uvs();

@@ -4,6 +4,7 @@
 // stay apart, because merging them would change the geometry at small scales.
 #pragma once
 
+#include "shardkit/parallel.h"
 #include "work_mesh.h"
 
 namespace shardkit::fracture::detail {
@@ -14,7 +15,7 @@ struct WeldStats {
   std::size_t degenerate_triangles = 0;
 };
 
-// threads: as FractureSettings::threads; the result is the same for any value.
-WorkMesh weld_exact(const Mesh& mesh, WeldStats& stats, unsigned threads = 1);
+// The result is the same for any thread count.
+WorkMesh weld_exact(const Mesh& mesh, WeldStats& stats, const Parallel& parallel = Parallel(1));
 
 }  // namespace shardkit::fracture::detail

@@ -11,12 +11,11 @@
 #include "domains.h"
 #include "particles.h"
 #include "pieces_hook.h"
+#include "shardkit/parallel.h"
 #include "shardkit/result.h"
 #include "shardkit/sim/script.h"
 
 namespace shardkit::sim::detail {
-
-class WorkerPool;
 
 struct SourceInit {  // SourceState with its domains compiled
   Domain velocity, rot_velocity, up;
@@ -60,6 +59,6 @@ void run_particle_op(const OpRun& r, ParticleGroup& g, std::size_t begin, std::s
 // Runs an op that needs the whole group. Kill-type backend ops fill dead (sized and
 // zeroed by the caller) and the caller compacts.
 void run_group_op(const OpRun& r, ParticleGroup& g, const SourceInit& source, PiecesBackend* backend,
-                  WorkerPool& pool, std::vector<std::uint8_t>& dead);
+                  const Parallel& parallel, std::vector<std::uint8_t>& dead);
 
 }  // namespace shardkit::sim::detail

@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include "actions.h"
-#include "worker_pool.h"
+#include "shardkit/parallel.h"
 
 namespace shardkit::sim::detail {
 namespace {
@@ -80,13 +80,13 @@ double pair_weight(Vec3 d, double mag_dt, double eps, double max_r, double& r) {
 
 // Gravitate: v_i += sum_j d^ magnitude dt / (|d|^2 + eps). Reads positions only, so
 // particles can be done in any split; each sum runs over j in index order.
-void gravitate(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
+void gravitate(const OpRun& r, ParticleGroup& g, const Parallel& parallel) {
   const Op& op = *r.op;
   const double mag_dt = op.num[0] * r.ctx.dt;
   std::size_t n = g.size();
   std::vector<Vec3> p(n);
   for (std::size_t i = 0; i < n; ++i) p[i] = g.pos.get(i);
-  pool.for_range(n, 256, [&](std::size_t b, std::size_t e) {
+  parallel.for_blocks(n, 256, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       Vec3 dv{};
       for (std::size_t j = 0; j < n; ++j) {
@@ -104,7 +104,7 @@ void gravitate(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
 // MatchVelocity / MatchRotVelocity: v_i += sum_j (v_j - v_i) magnitude dt / (|d|^2 + eps),
 // all from the velocities before the action (the API updates in place, so its result
 // depends on the particles' order).
-void match(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
+void match(const OpRun& r, ParticleGroup& g, const Parallel& parallel) {
   const Op& op = *r.op;
   const double mag_dt = op.num[0] * r.ctx.dt;
   Channel3& c = op.kind == K::MatchVelocity ? g.vel : g.rvel;
@@ -114,7 +114,7 @@ void match(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
     p[i] = g.pos.get(i);
     v[i] = c.get(i);
   }
-  pool.for_range(n, 256, [&](std::size_t b, std::size_t e) {
+  parallel.for_blocks(n, 256, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       Vec3 dv{};
       for (std::size_t j = 0; j < n; ++j) {
@@ -144,7 +144,7 @@ void follow(const OpRun& r, ParticleGroup& g) {
 
 }  // namespace
 
-void run_group_op(const OpRun& r, ParticleGroup& g, const SourceInit& s, PiecesBackend* backend, WorkerPool& pool,
+void run_group_op(const OpRun& r, ParticleGroup& g, const SourceInit& s, PiecesBackend* backend, const Parallel& parallel,
                   std::vector<std::uint8_t>& dead) {
   const Op& op = *r.op;
   if (op.backend) {
@@ -160,9 +160,9 @@ void run_group_op(const OpRun& r, ParticleGroup& g, const SourceInit& s, PiecesB
     case K::Source: source(r, g, s); break;
     case K::Vertex: vertex(r, g, s); break;
     case K::Sort: sort(r, g); break;
-    case K::Gravitate: gravitate(r, g, pool); break;
+    case K::Gravitate: gravitate(r, g, parallel); break;
     case K::MatchVelocity:
-    case K::MatchRotVelocity: match(r, g, pool); break;
+    case K::MatchRotVelocity: match(r, g, parallel); break;
     case K::Follow: follow(r, g); break;
     default: break;
   }

@@ -21,7 +21,7 @@ Result<Track> run(const Script& script, const PartsScene* parts, const SimulateS
   PartsBackend backend(parts ? *parts : empty);
   SimulationOptions options;
   options.seed = settings.seed;
-  options.threads = settings.threads == 0 ? 2 : settings.threads;
+  options.threads = settings.threads;  // 0: every hardware thread
   options.pieces = parts ? &backend : nullptr;
   Result<Simulation> created = Simulation::create(script, options);
   if (!created) return created.error();

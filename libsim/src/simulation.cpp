@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "actions.h"
-#include "worker_pool.h"
+#include "shardkit/parallel.h"
 
 namespace shardkit::sim::detail {
 namespace {
@@ -94,7 +94,7 @@ struct Simulation::State {
   PiecesBackend* backend = nullptr;
   std::vector<ParticleGroup> groups;
   std::vector<GroupProgram> programs;
-  std::unique_ptr<WorkerPool> pool;
+  std::unique_ptr<Parallel> parallel;  // made once: the threads outlive the steps
   std::vector<std::uint8_t> dead;  // scratch for kills
   std::vector<OpRun> runs;         // scratch: this step's active ops of one group
 
@@ -134,7 +134,7 @@ Result<Simulation> Simulation::create(const Script& script, SimulationOptions op
       Status st = s->backend->init_group(g);
       if (!st) return st.error();
     }
-  s->pool = std::make_unique<WorkerPool>(std::max(1u, options.threads));
+  s->parallel = std::make_unique<Parallel>(options.threads);
   return Simulation(std::move(s));
 }
 
@@ -143,12 +143,9 @@ void Simulation::State::run_fused(ParticleGroup& g, std::size_t first, std::size
   for (std::size_t k = first; k < last; ++k) kills |= runs[k].op->kills;
   std::size_t n = g.size();
   if (kills) dead.assign(n, 0);
-  std::size_t chunks = (n + kChunk - 1) / kChunk;
-  pool->for_range(chunks, 2, [&](std::size_t cb, std::size_t ce) {
-    for (std::size_t c = cb; c < ce; ++c) {
-      std::size_t b = c * kChunk, e = std::min(n, b + kChunk);
-      for (std::size_t k = first; k < last; ++k) run_particle_op(runs[k], g, b, e, dead.data());
-    }
+  // Chunks are fixed by the particle count; each writes only its own particles.
+  parallel->for_blocks(n, kChunk, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = first; k < last; ++k) run_particle_op(runs[k], g, b, e, dead.data());
   });
   if (kills) g.compact(dead);
 }
@@ -175,7 +172,7 @@ void Simulation::State::step_group(std::size_t gi) {
       r.moves = g.moves;
       bool kills = r.op->backend && r.op->kind == ActionKind::Sink;
       if (kills) dead.assign(g.size(), 0);
-      run_group_op(r, g, prog.source, backend, *pool, dead);
+      run_group_op(r, g, prog.source, backend, *parallel, dead);
       if (kills) g.compact(dead);
       if (r.op->kind == ActionKind::Move) ++g.moves;
       ++k;

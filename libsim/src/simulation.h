@@ -26,7 +26,7 @@ namespace shardkit::sim::detail {
 
 struct SimulationOptions {
   std::optional<std::uint64_t> seed;  // the command line's --seed; Script::seed when absent
-  unsigned threads = 1;               // 0 is taken as 1
+  unsigned threads = 0;               // 0: every hardware thread
   PiecesBackend* pieces = nullptr;    // not owned; must outlive the Simulation
 };
 

@@ -107,9 +107,9 @@ inline PartsScene make_scene() {
   empty.cap_count = 0;
   empty.planes.clear();
   s.parts.push_back(std::move(empty));
-  s.tool_version = "0.1.0";
-  s.arguments = {"fracture", "--parts", "3", "bunny.glb"};
-  s.input_hash = "fnv1a64:0123456789abcdef";
+  s.provenance.tool_version = "0.1.0";
+  s.provenance.options = {"--plane", "1,0,0,0", "--density", "3"};
+  s.provenance.inputs = {{"mesh", "bunny.glb", "fnv1a64:0123456789abcdef"}};
   return s;
 }
 

@@ -103,9 +103,14 @@ void expect_same_scene(const PartsScene& got, const PartsScene& want) {
     EXPECT_EQ(got.images[i].bytes, want.images[i].bytes);
   }
   EXPECT_EQ(got.interior_material, want.interior_material);
-  EXPECT_EQ(got.tool_version, want.tool_version);
-  EXPECT_EQ(got.arguments, want.arguments);
-  EXPECT_EQ(got.input_hash, want.input_hash);
+  EXPECT_EQ(got.provenance.tool_version, want.provenance.tool_version);
+  EXPECT_EQ(got.provenance.options, want.provenance.options);
+  ASSERT_EQ(got.provenance.inputs.size(), want.provenance.inputs.size());
+  for (std::size_t i = 0; i < want.provenance.inputs.size(); ++i) {
+    EXPECT_EQ(got.provenance.inputs[i].role, want.provenance.inputs[i].role);
+    EXPECT_EQ(got.provenance.inputs[i].name, want.provenance.inputs[i].name);
+    EXPECT_EQ(got.provenance.inputs[i].hash, want.provenance.inputs[i].hash);
+  }
   ASSERT_EQ(got.parts.size(), want.parts.size());
   for (std::size_t i = 0; i < want.parts.size(); ++i) {
     expect_same_extras(got.parts[i], want.parts[i]);
@@ -233,8 +238,9 @@ TEST(ReadParts, WithoutAssetExtrasTheLastMaterialIsInterior) {
   j["asset"].erase("extras");
   const PartsScene back = read_ok(write_json(dir, "bare.gltf", j));
   EXPECT_EQ(back.interior_material, 2);
-  EXPECT_EQ(back.tool_version, "");
-  EXPECT_TRUE(back.arguments.empty());
+  EXPECT_EQ(back.provenance.tool_version, "");
+  EXPECT_TRUE(back.provenance.options.empty());
+  EXPECT_TRUE(back.provenance.inputs.empty());
   EXPECT_EQ(back.parts.size(), 3u);
 }
 

@@ -77,9 +77,9 @@ PartsScene make_scene() {
   s.images = {{"stone_albedo", "image/png", kPng1x1}};
   s.parts.push_back(make_part("part_000", cube(kStone, kInterior), {0.1, 1.0 / 3.0, -2.5e-8}));
   s.parts.push_back(make_part("part_001", tetrahedron(), {2, 0, 0}));
-  s.tool_version = "0.1.0";
-  s.arguments = {"fracture", "--parts", "2", "bunny.glb"};
-  s.input_hash = "0123abcd";
+  s.provenance.tool_version = "0.1.0";
+  s.provenance.options = {"--plane", "1,0,0,0", "--density", "2"};
+  s.provenance.inputs = {{"mesh", "bunny.glb", "0123abcd"}};
   return s;
 }
 
@@ -200,12 +200,17 @@ TEST(WriteGltf, AssetExtras) {
   const auto& extras = m.asset.extras;
   ASSERT_TRUE(extras.IsObject());
   EXPECT_EQ(extras.Get("tool_version").Get<std::string>(), "0.1.0");
-  EXPECT_EQ(extras.Get("input_hash").Get<std::string>(), "0123abcd");
-  const auto& args = extras.Get("arguments");
-  ASSERT_TRUE(args.IsArray());
-  ASSERT_EQ(args.ArrayLen(), 4u);
-  EXPECT_EQ(args.Get(0).Get<std::string>(), "fracture");
-  EXPECT_EQ(args.Get(3).Get<std::string>(), "bunny.glb");
+  const auto& options = extras.Get("options");
+  ASSERT_TRUE(options.IsArray());
+  ASSERT_EQ(options.ArrayLen(), 4u);
+  EXPECT_EQ(options.Get(0).Get<std::string>(), "--plane");
+  EXPECT_EQ(options.Get(3).Get<std::string>(), "2");
+  const auto& inputs = extras.Get("inputs");
+  ASSERT_TRUE(inputs.IsArray());
+  ASSERT_EQ(inputs.ArrayLen(), 1u);
+  EXPECT_EQ(inputs.Get(0).Get("role").Get<std::string>(), "mesh");
+  EXPECT_EQ(inputs.Get(0).Get("name").Get<std::string>(), "bunny.glb");
+  EXPECT_EQ(inputs.Get(0).Get("hash").Get<std::string>(), "0123abcd");
 }
 
 TEST(WriteGltf, OnePrimitivePerMaterialCapsLast) {

@@ -1,5 +1,7 @@
 #include "cli_runner.h"
 
+#include <cstring>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,6 +32,14 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
+nlohmann::json glb_json(const std::string& bytes) {
+  // GLB: 12-byte header, then the JSON chunk (length, type, data).
+  if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return {};
+  std::uint32_t length;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  return nlohmann::json::parse(bytes.substr(20, length));
+}
+
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
@@ -43,15 +53,16 @@ std::vector<std::string> list_dir(const std::string& dir) {
   return names;
 }
 
-CliRun run_tool(const std::string& exe, const std::vector<std::string>& args, const std::string& stdin_file) {
+namespace {
+
+// Runs a shell command line with stdout and stderr captured into files beside the
+// test outputs, then reads them back.
+CliRun run_shell(const std::string& command_line, const std::string& stdin_redirect) {
   static int counter = 0;
   const std::string dir = std::filesystem::path(SHARDKIT_TEST_OUTPUT_DIR).string();
   std::filesystem::create_directories(dir);
   const std::string base = dir + "/cli_run_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  std::string command = quote(exe);
-  for (const std::string& a : args) command += " " + quote(a);
-  if (!stdin_file.empty()) command += " < " + quote(stdin_file);
-  else command += " < /dev/null";
+  std::string command = command_line + " " + stdin_redirect;
   command += " > " + quote(base + ".out") + " 2> " + quote(base + ".err");
   int status = std::system(command.c_str());
   CliRun run;
@@ -63,6 +74,27 @@ CliRun run_tool(const std::string& exe, const std::vector<std::string>& args, co
   std::filesystem::remove(base + ".out");
   std::filesystem::remove(base + ".err");
   return run;
+}
+
+std::string command_for(const std::string& exe, const std::vector<std::string>& args) {
+  std::string command = quote(exe);
+  for (const std::string& a : args) command += " " + quote(a);
+  return command;
+}
+
+}  // namespace
+
+CliRun run_tool(const std::string& exe, const std::vector<std::string>& args, const std::string& stdin_file) {
+  return run_shell(command_for(exe, args), stdin_file.empty() ? "< /dev/null" : "< " + quote(stdin_file));
+}
+
+CliRun run_tool_in(const std::string& cwd, const std::string& exe, const std::vector<std::string>& args) {
+  return run_shell("cd " + quote(cwd) + " && " + command_for(exe, args), "< /dev/null");
+}
+
+CliRun run_tool_on_terminal(const std::string& exe, const std::vector<std::string>& args) {
+  // script -e returns the command's exit code; the tool's stderr goes to the terminal too.
+  return run_shell("script -qec " + quote(command_for(exe, args)) + " /dev/null", "< /dev/null");
 }
 
 }  // namespace shardkit::test

@@ -13,14 +13,6 @@ namespace {
 
 using json = nlohmann::json;
 
-json glb_json(const std::string& bytes) {
-  // GLB: 12-byte header, then the JSON chunk (length, type, data).
-  if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return {};
-  std::uint32_t length;
-  std::memcpy(&length, bytes.data() + 12, 4);
-  return json::parse(bytes.substr(20, length));
-}
-
 std::string cube_off() {
   Mesh m = cube_mesh({0, 0, 0}, {1, 1, 1});
   std::string s = "OFF\n8 12 0\n";
@@ -45,8 +37,14 @@ TEST(GlbContract, CubeHalvesCarryAnalyticExtras) {
   const json& root = g["nodes"][0];
   EXPECT_EQ(root["name"], "cube");
   EXPECT_EQ(root["children"], json::array({1, 2}));
-  EXPECT_EQ(g["asset"]["extras"]["input_hash"].get<std::string>().rfind("fnv1a64:", 0), 0u);
-  EXPECT_EQ(g["asset"]["extras"]["arguments"][0], "fracture");
+  // What made the file, and nothing of where: the input by name and hash, no paths.
+  const json& extras = g["asset"]["extras"];
+  ASSERT_EQ(extras["inputs"].size(), 1u);
+  EXPECT_EQ(extras["inputs"][0]["role"], "mesh");
+  EXPECT_EQ(extras["inputs"][0]["name"], "cube.off");
+  EXPECT_EQ(extras["inputs"][0]["hash"].get<std::string>().rfind("fnv1a64:", 0), 0u);
+  EXPECT_EQ(extras["options"][0], "--plane");
+  EXPECT_EQ(extras.dump().find(dir), std::string::npos);
 
   const json& materials = g["materials"];
   ASSERT_EQ(materials.size(), 2u);

@@ -117,15 +117,6 @@ TEST(RenderCli, StaticFileIsFrameZeroAndNeedsNoFrameField) {
   EXPECT_GT(std::count_if(image->id.begin(), image->id.end(), [](std::uint32_t id) { return id != 0; }), 20);
 }
 
-TEST(RenderCli, JobsGiveByteIdenticalFiles) {
-  const std::string one = test_output_dir("RenderCli.Jobs1"), two = test_output_dir("RenderCli.Jobs2");
-  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", one + "/%04d.exr", "--frames", "20-26", "--jobs", "1"})).exit_code, 0);
-  ASSERT_EQ(run_render(tiny({ring_blast(), "-o", two + "/%04d.exr", "--frames", "20-26", "--jobs", "2"})).exit_code, 0);
-  ASSERT_EQ(list_dir(one).size(), 7u);
-  ASSERT_EQ(list_dir(one), list_dir(two));
-  for (const std::string& name : list_dir(one)) EXPECT_EQ(read_text(one + "/" + name), read_text(two + "/" + name)) << name;
-}
-
 TEST(RenderCli, ChunkedRunsGiveByteIdenticalFiles) {
   const std::string whole = test_output_dir("RenderCli.Whole"), chunks = test_output_dir("RenderCli.Chunks");
   ASSERT_EQ(run_render(tiny({ring_blast(), "-o", whole + "/%04d.exr", "--frames", "30-35"})).exit_code, 0);

@@ -72,6 +72,23 @@ struct Part {
   int cap_count = 0;      // edge-connected groups of cap triangles
 };
 
+// One file that shaped an output: by its name without folders and the hash of its
+// bytes, so moving or renaming nothing but folders changes nothing.
+struct InputRecord {
+  std::string role;  // "mesh", "parts", "script", ...
+  std::string name;  // file name without folders; "-" for standard input
+  std::string hash;  // content_hash() of its bytes
+};
+
+// What made an output, written into its asset extras: what a build cache or a farm
+// needs to tell two outputs apart, and nothing that differs between two runs of the
+// same job (no output paths, folders, working directory, clock or thread count).
+struct Provenance {
+  std::string tool_version;
+  std::vector<std::string> options;  // the options that shape the result, as given
+  std::vector<InputRecord> inputs;
+};
+
 // A fractured model: what `fracture` writes and `simulate` reads.
 struct PartsScene {
   std::string root_name;
@@ -79,10 +96,7 @@ struct PartsScene {
   std::vector<Material> materials;  // surface materials first, then the interior one
   std::vector<Image> images;
   int interior_material = -1;       // index into materials
-  // Written into the asset's extras.
-  std::string tool_version;
-  std::vector<std::string> arguments;
-  std::string input_hash;  // hex digest of the input file's bytes
+  Provenance provenance;            // written into the asset's extras
 };
 
 }  // namespace shardkit

@@ -25,7 +25,7 @@ inline Error internal_error(std::string message) {
 }
 
 template <class T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : state_(std::move(value)) {}
   Result(Error error) : state_(std::move(error)) {}
@@ -44,7 +44,7 @@ class Result {
 };
 
 // A Result with no value.
-class Status {
+class [[nodiscard]] Status {
  public:
   Status() = default;
   Status(Error error) : error_(std::move(error)) {}

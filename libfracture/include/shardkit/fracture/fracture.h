@@ -26,7 +26,7 @@ struct FractureSettings {
   std::string interior_material_name = "interior";
   std::array<double, 3> interior_color{0.8, 0.35, 0.25};  // linear RGB of the caps
   double cap_uv_scale = 1.0;                     // UV units per world unit on caps
-  unsigned threads = 0;                          // 0: up to two; 1: none. Output is the same.
+  unsigned threads = 0;                          // 0: every hardware thread. Output is the same.
   // Called after each part is cut: (work done, total), for a progress display.
   std::function<void(std::size_t, std::size_t)> on_progress;
 };

@@ -17,7 +17,7 @@ namespace shardkit::sim {
 
 struct SimulateSettings {
   std::optional<std::uint64_t> seed;  // overrides the script's `seed`
-  unsigned threads = 0;               // 0: up to two; the result is the same for any value
+  unsigned threads = 0;               // 0: every hardware thread; the result is the same for any value
   std::function<void(int, int)> on_progress;  // (frames done, frames), for a progress bar
 };
 

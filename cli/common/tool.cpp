@@ -1,0 +1,71 @@
+#include "tool.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace shardkit::cli {
+namespace {
+
+std::string& name_slot() {
+  static std::string name = "shardkit";
+  return name;
+}
+
+}  // namespace
+
+namespace detail {
+
+void set_tool_name(const char* name) { name_slot() = name; }
+
+int internal_failure(const char* what) {
+  std::fprintf(stderr, "%s: internal error: %s\n", name_slot().c_str(), what);
+  return 1;
+}
+
+}  // namespace detail
+
+const std::string& tool_name() { return name_slot(); }
+
+bool take_common_option(ArgumentCursor& cursor, CommonOptions& common, Status& status) {
+  const std::string& arg = cursor.option();
+  auto take = [&](auto&& parse_and_store) { status = cursor.take(parse_and_store); };
+  if (arg == "-h" || arg == "--help") common.show_help = true;
+  else if (arg == "--version") common.show_version = true;
+  else if (arg == "-q" || arg == "--quiet") common.verbosity = Verbosity::Quiet;
+  else if (arg == "-v" || arg == "--verbose") common.verbosity = Verbosity::Verbose;
+  else if (arg == "-o" || arg == "--output") status = cursor.take_text(common.output);
+  else if (arg == "--threads")
+    take([&](const std::string& v) { return store(parse_unsigned<unsigned>(v, arg), common.threads); });
+  else if (arg == "--seed")
+    take([&](const std::string& v) {
+      Result<std::uint64_t> seed = parse_unsigned<std::uint64_t>(v, arg);
+      if (seed) common.seed = *seed;
+      return seed ? Status() : Status(seed.error());
+    });
+  else return false;
+  return true;
+}
+
+Error unknown_option(const std::string& tool, const std::string& option) {
+  return input_error("unknown option " + option + " (see " + tool + " --help)");
+}
+
+int exit_code(const Error& e) { return e.kind == ErrorKind::Input ? 2 : 1; }
+
+int fail(const Error& e) {
+  std::fprintf(stderr, "%s: %s\n", tool_name().c_str(), e.message.c_str());
+  return exit_code(e);
+}
+
+void warn(const std::string& message) {
+  std::fprintf(stderr, "%s: warning: %s\n", tool_name().c_str(), message.c_str());
+}
+
+Status check_binary_stdout(const std::string& output, const std::string& what) {
+  if (output != "-" || !::isatty(STDOUT_FILENO)) return {};
+  return input_error("-o -: refusing to write " + what +
+                     " to a terminal; redirect standard output to a file or a pipe");
+}
+
+}  // namespace shardkit::cli

@@ -1,0 +1,61 @@
+#include "shardkit/parallel.h"
+
+#include <algorithm>
+#include <optional>
+
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+namespace shardkit {
+
+// An arena of its own per Parallel, so a tool's --threads bounds this work without
+// touching TBB's process-wide settings (a library may be called from several places).
+// Asking for more threads than the machine has (tests run --threads 8 on two cores)
+// needs TBB's worker limit raised for as long as the arena lives; otherwise TBB warns
+// and runs with fewer.
+struct Parallel::Arena {
+  explicit Arena(unsigned threads) {
+    if (threads > hardware_threads()) allow_more.emplace(tbb::global_control::max_allowed_parallelism, threads);
+    arena.initialize(static_cast<int>(threads));
+  }
+  std::optional<tbb::global_control> allow_more;
+  tbb::task_arena arena;  // made lazily, so initialize() can size it
+};
+
+unsigned hardware_threads() {
+  // TBB's count honours the process's CPU affinity mask (taskset, cgroups, Slurm).
+  return static_cast<unsigned>(std::max(1, tbb::info::default_concurrency()));
+}
+
+Parallel::Parallel(unsigned threads) : threads_(threads == 0 ? hardware_threads() : threads) {
+  if (threads_ > 1) arena_ = std::make_unique<Arena>(threads_);
+}
+
+Parallel::~Parallel() = default;
+
+void Parallel::for_each(std::size_t count, const std::function<void(std::size_t)>& job) const {
+  if (!arena_ || count < 2) {
+    for (std::size_t i = 0; i < count; ++i) job(i);
+    return;
+  }
+  arena_->arena.execute([&] {
+    // One index a task: callers hand in coarse jobs (a part, a side of a cut).
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) job(i);
+                      },
+                      tbb::simple_partitioner());
+  });
+}
+
+void Parallel::for_blocks(std::size_t count, std::size_t block,
+                          const std::function<void(std::size_t, std::size_t)>& job) const {
+  block = std::max<std::size_t>(block, 1);
+  const std::size_t blocks = (count + block - 1) / block;
+  for_each(blocks, [&](std::size_t b) { job(b * block, std::min(count, (b + 1) * block)); });
+}
+
+}  // namespace shardkit
