@@ -1,6 +1,7 @@
 # The simulator: the action-list script and the particle system that runs it.
 add_library(shardkit_sim STATIC
   src/catalogue.cpp
+  src/arg_reader.cpp
   src/parse_script.cpp
   src/script_error.cpp
   src/script_lexer.cpp
@@ -13,6 +14,7 @@ add_library(shardkit_sim STATIC
   # the particle engine
   src/particles.cpp
   src/domains.cpp
+  src/action_params.cpp
   src/actions.cpp
   src/actions_particle.cpp
   src/actions_group.cpp

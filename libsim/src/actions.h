@@ -1,5 +1,6 @@
-// Actions compiled from ActionCalls: parameters resolved once (and the dt-dependent
-// factors precomputed in float for the hot loops), domains compiled. The engine
+// Actions compiled from ActionCalls: parameters read by name into their struct
+// (action_params.h), range-checked, domains compiled, and the dt-dependent factors
+// precomputed in float for the hot loops. The engine
 // runs a step's consecutive per-particle actions fused over cache-sized chunks
 // (run_particle_op), and the others, which need the whole group, alone
 // (run_group_op). Formulas: particle-api.md's action table, defects fixed as listed.
@@ -8,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "action_params.h"
 #include "domains.h"
 #include "particles.h"
 #include "pieces_hook.h"
@@ -33,16 +35,17 @@ struct Op {
   bool kills = false;                // marks dead particles
   bool backend = false;              // pieces group: Bounce/Sink/Move go to the PiecesBackend
 
-  // Parameters, by kind, in catalogue order: numbers in num[], vectors in vec[], flags in flag[].
-  double num[7] = {};
-  Vec3 vec[3];
-  bool flag[2] = {};
-  Domain dom, dom2;  // the action's domain(s)
-  // Float factors of the fused hot paths (Gravity: dir*dt; Damping: 1-(1-d)*dt; ...).
-  float f[8] = {};
+  ActionParams params;  // the struct of `kind`, with its derived hot-loop factors
+
+  // The parameters as kind's struct; kind and struct are matched by compile_op.
+  template <class P>
+  const P& get() const {
+    return std::get<P>(params);
+  }
 };
 
-Result<Op> compile_op(const ActionCall& call, double dt, bool pieces_group, const PiecesBackend* backend);
+// Errors are "FILE:LINE:COL: Action: message" at the call (located()).
+[[nodiscard]] Result<Op> compile_op(const ActionCall& call, double dt, bool pieces_group, const PiecesBackend* backend);
 
 // One op as it runs in this step: what changes from step to step.
 struct OpRun {
@@ -53,6 +56,10 @@ struct OpRun {
   double radius = 0;        // Explosion's blast front this step
   double time_left = 0;     // Restore's, counted down from its block's start
 };
+
+// Sets what depends on the time `since` its block started: Explosion's blast front
+// (grown at its velocity, or its fixed radius) and Restore's time left.
+void set_block_timing(OpRun& r, double since);
 
 // Runs a per-particle op on particles [begin, end). Kill ops set dead[i].
 void run_particle_op(const OpRun& r, ParticleGroup& g, std::size_t begin, std::size_t end, std::uint8_t* dead);

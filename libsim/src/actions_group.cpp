@@ -33,8 +33,8 @@ ParticleInit make_init(const SourceInit& s, Vec3 position, Draws& d) {
 // floor(rate dt) particles, plus one with probability of the fraction. That draw is
 // the group's, keyed by step and action, so it does not depend on any particle.
 void source(const OpRun& r, ParticleGroup& g, const SourceInit& s) {
-  const Op& op = *r.op;
-  double expected = op.num[0] * r.ctx.dt;
+  const auto& p = r.op->get<SourceParams>();
+  double expected = p.rate * r.ctx.dt;
   if (!(expected > 0)) return;
   double whole = std::floor(expected);
   Draws group_draws(r.key, kGroupDraw);
@@ -42,9 +42,9 @@ void source(const OpRun& r, ParticleGroup& g, const SourceInit& s) {
   std::size_t n = static_cast<std::size_t>(std::min(count, static_cast<double>(g.room())));
   for (std::size_t k = 0; k < n; ++k) {
     Draws d(r.key, g.next_id);  // a new particle's draws are keyed by its (future) id
-    Vec3 p = op.dom.generate(d);
-    if (!is_finite(p)) return;  // nothing to emit from (a Pieces domain with no fast piece)
-    g.append(make_init(s, p, d));
+    Vec3 x = p.domain.generate(d);
+    if (!is_finite(x)) return;  // nothing to emit from (a Pieces domain with no fast piece)
+    g.append(make_init(s, x, d));
   }
 }
 
@@ -52,19 +52,19 @@ void source(const OpRun& r, ParticleGroup& g, const SourceInit& s) {
 void vertex(const OpRun& r, ParticleGroup& g, const SourceInit& s) {
   if (g.room() == 0) return;
   Draws d(r.key, g.next_id);
-  g.append(make_init(s, r.op->vec[0], d));
+  g.append(make_init(s, r.op->get<VertexParams>().position, d));
 }
 
 // By distance along `look` from `eye`: back to front (for blending) unless
 // front_to_back. Stable, so ties keep creation order.
 void sort(const OpRun& r, ParticleGroup& g) {
-  const Op& op = *r.op;
+  const auto& p = r.op->get<SortParams>();
   std::size_t n = g.size();
   std::vector<double> key(n);
-  for (std::size_t i = 0; i < n; ++i) key[i] = dot(g.pos.get(i) - op.vec[0], op.vec[1]);
+  for (std::size_t i = 0; i < n; ++i) key[i] = dot(g.pos.get(i) - p.eye, p.look);
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  if (op.flag[0])
+  if (p.front_to_back)
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
   else
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] > key[b]; });
@@ -81,8 +81,8 @@ double pair_weight(Vec3 d, double mag_dt, double eps, double max_r, double& r) {
 // Gravitate: v_i += sum_j d^ magnitude dt / (|d|^2 + eps). Reads positions only, so
 // particles can be done in any split; each sum runs over j in index order.
 void gravitate(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
-  const Op& op = *r.op;
-  const double mag_dt = op.num[0] * r.ctx.dt;
+  const auto& f = r.op->get<FalloffParams>();
+  const double mag_dt = f.magnitude * r.ctx.dt;
   std::size_t n = g.size();
   std::vector<Vec3> p(n);
   for (std::size_t i = 0; i < n; ++i) p[i] = g.pos.get(i);
@@ -93,7 +93,7 @@ void gravitate(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
         if (j == i) continue;
         Vec3 d = p[j] - p[i];
         double dist;
-        double w = pair_weight(d, mag_dt, op.num[1], op.num[2], dist);
+        double w = pair_weight(d, mag_dt, f.epsilon, f.max_radius, dist);
         if (w != 0) dv = dv + d * (w / dist);
       }
       g.vel.set(i, g.vel.get(i) + dv);
@@ -105,9 +105,9 @@ void gravitate(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
 // all from the velocities before the action (the API updates in place, so its result
 // depends on the particles' order).
 void match(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
-  const Op& op = *r.op;
-  const double mag_dt = op.num[0] * r.ctx.dt;
-  Channel3& c = op.kind == K::MatchVelocity ? g.vel : g.rvel;
+  const auto& f = r.op->get<FalloffParams>();
+  const double mag_dt = f.magnitude * r.ctx.dt;
+  Channel3& c = r.op->kind == K::MatchVelocity ? g.vel : g.rvel;
   std::size_t n = g.size();
   std::vector<Vec3> p(n), v(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -120,7 +120,7 @@ void match(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
       for (std::size_t j = 0; j < n; ++j) {
         if (j == i) continue;
         double dist;
-        double w = pair_weight(p[j] - p[i], mag_dt, op.num[1], op.num[2], dist);
+        double w = pair_weight(p[j] - p[i], mag_dt, f.epsilon, f.max_radius, dist);
         if (w != 0) dv = dv + (v[j] - v[i]) * w;
       }
       c.set(i, v[i] + dv);
@@ -131,13 +131,13 @@ void match(const OpRun& r, ParticleGroup& g, WorkerPool& pool) {
 // Follow: each particle is pulled toward the next in order; the last is unaffected
 // (the API wraps it to the first).
 void follow(const OpRun& r, ParticleGroup& g) {
-  const Op& op = *r.op;
-  const double mag_dt = op.num[0] * r.ctx.dt;
+  const auto& f = r.op->get<FalloffParams>();
+  const double mag_dt = f.magnitude * r.ctx.dt;
   std::size_t n = g.size();
   for (std::size_t i = 0; i + 1 < n; ++i) {
     Vec3 d = g.pos.get(i + 1) - g.pos.get(i);
     double dist;
-    double w = pair_weight(d, mag_dt, op.num[1], op.num[2], dist);
+    double w = pair_weight(d, mag_dt, f.epsilon, f.max_radius, dist);
     if (w != 0) g.vel.set(i, g.vel.get(i) + d * (w / dist));
   }
 }
@@ -149,9 +149,9 @@ void run_group_op(const OpRun& r, ParticleGroup& g, const SourceInit& s, PiecesB
   const Op& op = *r.op;
   if (op.backend) {
     switch (op.kind) {
-      case K::Bounce: backend->bounce(g, *op.call, r.ctx); break;
-      case K::Sink: backend->sink(g, *op.call, r.ctx, dead); break;
-      case K::Move: backend->move(g, *op.call, r.ctx); break;
+      case K::Bounce: backend->bounce(g, op.get<BounceParams>(), r.ctx); break;
+      case K::Sink: backend->sink(g, op.get<SinkParams>(), r.ctx, dead); break;
+      case K::Move: backend->move(g, op.get<MoveParams>(), r.ctx); break;
       default: break;
     }
     return;

@@ -26,11 +26,11 @@ using K = ActionKind;
 #define HOT_LOOP
 #endif
 
-HOT_LOOP void gravity(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e) {
+HOT_LOOP void gravity(const GravityParams& p, ParticleGroup& g, std::size_t b, std::size_t e) {
   float* __restrict vx = g.vel.x.data() + b;
   float* __restrict vy = g.vel.y.data() + b;
   float* __restrict vz = g.vel.z.data() + b;
-  const float gx = op.f[0], gy = op.f[1], gz = op.f[2];
+  const float gx = p.dv[0], gy = p.dv[1], gz = p.dv[2];
   const std::size_t n = e - b;
   for (std::size_t i = 0; i < n; ++i) {
     vx[i] += gx;
@@ -41,11 +41,11 @@ HOT_LOOP void gravity(const Op& op, ParticleGroup& g, std::size_t b, std::size_t
 
 // Damping and RotDamping: scale each component when min^2 <= |v|^2 <= max^2.
 // Outside the band the factor is 1, and x * 1 is x exactly.
-HOT_LOOP void damping(const Op& op, Channel3& c, std::size_t b, std::size_t e) {
+HOT_LOOP void damping(const DampingParams& p, Channel3& c, std::size_t b, std::size_t e) {
   float* __restrict x = c.x.data() + b;
   float* __restrict y = c.y.data() + b;
   float* __restrict z = c.z.data() + b;
-  const float fx = op.f[0], fy = op.f[1], fz = op.f[2], lo = op.f[3], hi = op.f[4];
+  const float fx = p.scale[0], fy = p.scale[1], fz = p.scale[2], lo = p.min2, hi = p.max2;
   const std::size_t n = e - b;
   for (std::size_t i = 0; i < n; ++i) {
     float s = x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
@@ -73,16 +73,14 @@ void move_channel(Channel3& p, const Channel3& v, float dt, std::size_t b, std::
 
 // Move: semi-implicit Euler with the velocity the earlier actions left. The age
 // (+dt) is the group's move counter (particles.h).
-void move(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e) {
-  if (op.flag[1]) move_channel(g.up, g.rvel, op.f[0], b, e);
-  if (op.flag[0]) move_channel(g.pos, g.vel, op.f[0], b, e);
+void move(const MoveParams& p, ParticleGroup& g, std::size_t b, std::size_t e) {
+  if (p.move_rotational_velocity) move_channel(g.up, g.rvel, p.dt, b, e);
+  if (p.move_velocity) move_channel(g.pos, g.vel, p.dt, b, e);
 }
 
 // Bounce on a plane, branch-free so it vectorises: the API's response where p and
-// p + v dt lie strictly on opposite sides (particle-api.md, Bounce).
-struct PlaneBounce {
-  float keep, res, cut2, dt, nx, ny, nz, d;  // 1 - friction, resilience, fric_min_vel^2, dt, plane
-};
+// p + v dt lie strictly on opposite sides (particle-api.md, Bounce). The factors
+// are BounceParams::plane.
 
 // The side of p + v dt is n.p - d + (n.v) dt: the same test as n.(p + v dt) - d up
 // to rounding, with n.v shared with the response.
@@ -107,18 +105,17 @@ HOT_LOOP void bounce_plane_arrays(const float* __restrict px, const float* __res
   }
 }
 
-void bounce_plane(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e) {
-  PlaneBounce k{op.f[0], op.f[1], op.f[2], op.f[3], op.f[4], op.f[5], op.f[6], op.f[7]};
+void bounce_plane(const BounceParams& p, ParticleGroup& g, std::size_t b, std::size_t e) {
   bounce_plane_arrays(g.pos.x.data() + b, g.pos.y.data() + b, g.pos.z.data() + b, g.vel.x.data() + b,
-                      g.vel.y.data() + b, g.vel.z.data() + b, k, e - b);
+                      g.vel.y.data() + b, g.vel.z.data() + b, p.plane, e - b);
 }
 
 // The API's bounce response for a unit normal n at the hit point.
-Vec3 respond(const Op& op, Vec3 v, Vec3 n) {
+Vec3 respond(const BounceParams& p, Vec3 v, Vec3 n) {
   Vec3 vn = n * dot(v, n);
   Vec3 vt = v - vn;
-  double f = dot(vt, vt) <= op.num[2] * op.num[2] ? 1.0 : 1.0 - op.num[0];
-  return vt * f - vn * op.num[1];
+  double f = dot(vt, vt) <= p.fric_min_vel * p.fric_min_vel ? 1.0 : 1.0 - p.friction;
+  return vt * f - vn * p.resilience;
 }
 
 // Where a planar patch is crossed by p -> p + w, strictly, inside the patch: the
@@ -167,8 +164,8 @@ int box_face(const Domain& d, Vec3 p, Vec3 w, bool leaving) {
   return best;
 }
 
-void bounce_general(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
-  const Domain& dom = op.dom;
+void bounce_general(const BounceParams& bp, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
+  const Domain& dom = bp.domain;
   for (std::size_t i = b; i < e; ++i) {
     Vec3 p = g.pos.get(i), v = g.vel.get(i), w = v * dt;
     Vec3 n;
@@ -191,16 +188,16 @@ void bounce_general(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e
       if (cross_patch(dom, p, w) < 0) continue;
       n = dom.n;
     }
-    g.vel.set(i, respond(op, v, n));
+    g.vel.set(i, respond(bp, v, n));
   }
 }
 
 // Avoid: if the particle would hit the surface within look_ahead, turn v toward the
 // escape direction by magnitude dt / (t^2 + epsilon), t the time to the hit, keeping
 // the speed.
-void avoid(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
-  const Domain& dom = op.dom;
-  const double mag_dt = op.num[0] * dt, eps = op.num[1], look = op.num[2];
+void avoid(const AvoidParams& ap, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
+  const Domain& dom = ap.domain;
+  const double mag_dt = ap.magnitude * dt, eps = ap.epsilon, look = ap.look_ahead;
   for (std::size_t i = b; i < e; ++i) {
     Vec3 p = g.pos.get(i), v = g.vel.get(i);
     double vm = length(v);
@@ -241,26 +238,26 @@ void inverse_square(ParticleGroup& g, std::size_t i, Vec3 to, double mag_dt, dou
   g.vel.set(i, g.vel.get(i) + to / r * (mag_dt / (r * r + eps)));
 }
 
-void orbit_point(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
+void orbit_point(const OrbitPointParams& p, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
   for (std::size_t i = b; i < e; ++i)
-    inverse_square(g, i, op.vec[0] - g.pos.get(i), op.num[0] * dt, op.num[1], op.num[2]);
+    inverse_square(g, i, p.center - g.pos.get(i), p.magnitude * dt, p.epsilon, p.max_radius);
 }
 
-void orbit_line(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
-  Vec3 axis = normalized(op.vec[1]);
+void orbit_line(const OrbitLineParams& p, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
+  Vec3 axis = normalized(p.axis);
   for (std::size_t i = b; i < e; ++i) {
-    Vec3 w = g.pos.get(i) - op.vec[0];
+    Vec3 w = g.pos.get(i) - p.point;
     Vec3 to_line = axis * dot(w, axis) - w;  // perpendicular, toward the line
-    inverse_square(g, i, to_line, op.num[0] * dt, op.num[1], op.num[2]);
+    inverse_square(g, i, to_line, p.magnitude * dt, p.epsilon, p.max_radius);
   }
 }
 
 void explosion(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t e) {
-  const Op& op = *r.op;
-  const double mag_dt = op.num[1] * r.ctx.dt, sigma = op.num[2], eps = op.num[3];
+  const auto& p = r.op->get<ExplosionParams>();
+  const double mag_dt = p.magnitude * r.ctx.dt, sigma = p.sigma, eps = p.epsilon;
   const double norm = 1.0 / (sigma * std::sqrt(2 * 3.14159265358979323846));
   for (std::size_t i = b; i < e; ++i) {
-    Vec3 d = g.pos.get(i) - op.vec[0];
+    Vec3 d = g.pos.get(i) - p.center;
     double dist = length(d);
     if (!(dist > 0)) continue;  // a particle at the centre has no direction
     double front = r.radius - dist;
@@ -269,17 +266,17 @@ void explosion(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t e) {
   }
 }
 
-void vortex(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
-  const Vec3 tip = op.vec[0], axis = op.vec[1];
-  const double tight = op.num[0], max_r = op.num[1], in_s = op.num[2], up_s = op.num[3], around = op.num[4];
+void vortex(const VortexParams& p, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
+  const Vec3 tip = p.tip, axis = p.axis;
+  const double tight = p.tightness, max_r = p.max_radius, in_s = p.in_speed, up_s = p.up_speed, around = p.around_speed;
   const double len2 = dot(axis, axis);
   if (!(len2 > 0)) return;
   const Vec3 ahat = axis / std::sqrt(len2);
   for (std::size_t i = b; i < e; ++i) {
-    Vec3 p = g.pos.get(i);
-    double a = dot(p - tip, axis) / len2;
+    Vec3 x = g.pos.get(i);
+    double a = dot(x - tip, axis) / len2;
     if (a < 0 || a > 1) continue;
-    Vec3 r_in = tip + axis * a - p;  // toward the axis
+    Vec3 r_in = tip + axis * a - x;  // toward the axis
     double r = length(r_in);
     if (r >= max_r) continue;
     Vec3 rhat = r > 0 ? r_in / r : Vec3{};
@@ -301,15 +298,25 @@ void with_draws(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t e, 
   }
 }
 
-void random_action(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t e) {
-  const Op& op = *r.op;
+// Jet: accelerate by a draw from `acceleration` where `domain` contains the particle.
+void jet(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t e) {
+  const auto& p = r.op->get<JetParams>();
   const double dt = r.ctx.dt;
   with_draws(r, g, b, e, [&](std::size_t i, Draws& d) {
-    if (op.kind == K::Jet && !op.dom.contains(g.pos.get(i), d)) return;
-    Vec3 x = (op.kind == K::Jet ? op.dom2 : op.dom).generate(d);
+    if (!p.domain.contains(g.pos.get(i), d)) return;
+    Vec3 x = p.acceleration.generate(d);
+    if (is_finite(x)) g.vel.set(i, g.vel.get(i) + x * dt);
+  });
+}
+
+void random_action(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t e) {
+  const Op& op = *r.op;
+  const Domain& domain = op.get<RandomParams>().domain;
+  const double dt = r.ctx.dt;
+  with_draws(r, g, b, e, [&](std::size_t i, Draws& d) {
+    Vec3 x = domain.generate(d);
     if (!is_finite(x)) return;
     switch (op.kind) {
-      case K::Jet:
       case K::RandomAccel: g.vel.set(i, g.vel.get(i) + x * dt); break;
       case K::RandomDisplace: g.pos.set(i, g.pos.get(i) + x * dt); break;
       case K::RandomVelocity: g.vel.set(i, x); break;
@@ -321,13 +328,13 @@ void random_action(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t 
 
 // ---- targets, clamps, vertex B ----
 
-void speed_clamp(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e) {
+void speed_clamp(const SpeedClampParams& p, ParticleGroup& g, std::size_t b, std::size_t e) {
   for (std::size_t i = b; i < e; ++i) {
     Vec3 v = g.vel.get(i);
     double s = length(v);
     if (!(s > 0)) continue;  // zero stays zero
-    if (s < op.num[0]) g.vel.set(i, v * (op.num[0] / s));
-    else if (s > op.num[1]) g.vel.set(i, v * (op.num[1] / s));
+    if (s < p.min_speed) g.vel.set(i, v * (p.min_speed / s));
+    else if (s > p.max_speed) g.vel.set(i, v * (p.max_speed / s));
   }
 }
 
@@ -344,15 +351,23 @@ void toward(std::vector<float>& c, double target, double k, std::size_t b, std::
 
 void target(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e, double dt) {
   switch (op.kind) {
-    case K::TargetColor:
-      toward(g.color, op.vec[0], op.num[1] * dt, b, e);
-      toward(g.alpha, op.num[0], op.num[1] * dt, b, e);
+    case K::TargetColor: {
+      const auto& p = op.get<TargetColorParams>();
+      toward(g.color, p.color, p.scale * dt, b, e);
+      toward(g.alpha, p.alpha, p.scale * dt, b, e);
       break;
-    case K::TargetSize:  // our particles have one size: the vector's x
-      toward(g.psize, op.vec[0].x, op.num[0] * dt, b, e);
+    }
+    case K::TargetSize: {  // our particles have one size: the vector's x
+      const auto& p = op.get<TargetSizeParams>();
+      toward(g.psize, p.size.x, p.scale * dt, b, e);
       break;
-    case K::TargetVelocity: toward(g.vel, op.vec[0], op.num[0] * dt, b, e); break;
-    case K::TargetRotVelocity: toward(g.rvel, op.vec[0], op.num[0] * dt, b, e); break;
+    }
+    case K::TargetVelocity:
+    case K::TargetRotVelocity: {
+      const auto& p = op.get<TargetVelocityParams>();
+      toward(op.kind == K::TargetVelocity ? g.vel : g.rvel, p.velocity, p.scale * dt, b, e);
+      break;
+    }
     default: break;
   }
 }
@@ -363,12 +378,12 @@ void copy_channel(Channel3& to, const Channel3& from, std::size_t b, std::size_t
   std::copy(from.z.begin() + b, from.z.begin() + e, to.z.begin() + b);
 }
 
-void copy_vertex_b(const Op& op, ParticleGroup& g, std::size_t b, std::size_t e) {
-  if (op.flag[0]) {
+void copy_vertex_b(const CopyVertexBParams& p, ParticleGroup& g, std::size_t b, std::size_t e) {
+  if (p.copy_position) {
     copy_channel(g.pos_b, g.pos, b, e);
     copy_channel(g.up_b, g.up, b, e);
   }
-  if (op.flag[1]) copy_channel(g.vel_b, g.vel, b, e);
+  if (p.copy_velocity) copy_channel(g.vel_b, g.vel, b, e);
 }
 
 // The velocity change that brings x to x_b with zero velocity in time T along a
@@ -382,41 +397,41 @@ Vec3 restore_dv(Vec3 x, Vec3 xb, Vec3 v, double T, double dt) {
 }
 
 void restore(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t e) {
-  const Op& op = *r.op;
+  const auto& p = r.op->get<RestoreParams>();
   const double T = r.time_left, dt = r.ctx.dt;
   for (std::size_t i = b; i < e; ++i) {
     if (T <= 0) {  // time is up: snap to vertex B
       g.pos.set(i, g.pos_b.get(i));
       g.up.set(i, g.up_b.get(i));
-      if (op.flag[0]) g.vel.set(i, {});
-      if (op.flag[1]) g.rvel.set(i, {});
+      if (p.restore_velocity) g.vel.set(i, {});
+      if (p.restore_rotational_velocity) g.rvel.set(i, {});
       continue;
     }
-    if (op.flag[0]) g.vel.set(i, g.vel.get(i) + restore_dv(g.pos.get(i), g.pos_b.get(i), g.vel.get(i), T, dt));
-    if (op.flag[1]) g.rvel.set(i, g.rvel.get(i) + restore_dv(g.up.get(i), g.up_b.get(i), g.rvel.get(i), T, dt));
+    if (p.restore_velocity) g.vel.set(i, g.vel.get(i) + restore_dv(g.pos.get(i), g.pos_b.get(i), g.vel.get(i), T, dt));
+    if (p.restore_rotational_velocity) g.rvel.set(i, g.rvel.get(i) + restore_dv(g.up.get(i), g.up_b.get(i), g.rvel.get(i), T, dt));
   }
 }
 
 // ---- kills: mark, the engine compacts after the fused run ----
 
 void kill_old(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t e, std::uint8_t* dead) {
-  const Op& op = *r.op;
+  const auto& p = r.op->get<KillOldParams>();
   const double dt = r.ctx.dt;
   // Ages are multiples of dt up to one rounding; the slack keeps "age >= limit" exact
   // for a limit that is a whole number of steps.
-  const double limit = op.num[0] - 1e-9 * dt;
+  const double limit = p.age_limit - 1e-9 * dt;
   for (std::size_t i = b; i < e; ++i) {
     double age = static_cast<double>(r.moves - g.born[i]) * dt + g.age0[i];
     bool old = age >= limit;
-    if (op.flag[0] ? !old : old) dead[i] = 1;
+    if (p.kill_less_than ? !old : old) dead[i] = 1;
   }
 }
 
 void sink(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_t e, std::uint8_t* dead) {
-  const Op& op = *r.op;
-  const Channel3& c = op.kind == K::Sink ? g.pos : g.vel;
+  const auto& p = r.op->get<SinkParams>();
+  const Channel3& c = r.op->kind == K::Sink ? g.pos : g.vel;
   with_draws(r, g, b, e, [&](std::size_t i, Draws& d) {
-    if (op.dom.contains(c.get(i), d) == op.flag[0]) dead[i] = 1;
+    if (p.domain.contains(c.get(i), d) == p.kill_inside) dead[i] = 1;
   });
 }
 
@@ -426,30 +441,32 @@ void run_particle_op(const OpRun& r, ParticleGroup& g, std::size_t b, std::size_
   const Op& op = *r.op;
   const double dt = r.ctx.dt;
   switch (op.kind) {
-    case K::Gravity: gravity(op, g, b, e); break;
-    case K::Damping: damping(op, g.vel, b, e); break;
-    case K::RotDamping: damping(op, g.rvel, b, e); break;
-    case K::Move: move(op, g, b, e); break;
-    case K::Bounce:
-      if (op.dom.kind == DomainKind::Plane) bounce_plane(op, g, b, e);
-      else bounce_general(op, g, b, e, dt);
+    case K::Gravity: gravity(op.get<GravityParams>(), g, b, e); break;
+    case K::Damping: damping(op.get<DampingParams>(), g.vel, b, e); break;
+    case K::RotDamping: damping(op.get<DampingParams>(), g.rvel, b, e); break;
+    case K::Move: move(op.get<MoveParams>(), g, b, e); break;
+    case K::Bounce: {
+      const auto& p = op.get<BounceParams>();
+      if (p.domain.kind == DomainKind::Plane) bounce_plane(p, g, b, e);
+      else bounce_general(p, g, b, e, dt);
       break;
-    case K::Avoid: avoid(op, g, b, e, dt); break;
+    }
+    case K::Avoid: avoid(op.get<AvoidParams>(), g, b, e, dt); break;
     case K::Explosion: explosion(r, g, b, e); break;
-    case K::OrbitPoint: orbit_point(op, g, b, e, dt); break;
-    case K::OrbitLine: orbit_line(op, g, b, e, dt); break;
-    case K::Vortex: vortex(op, g, b, e, dt); break;
-    case K::Jet:
+    case K::OrbitPoint: orbit_point(op.get<OrbitPointParams>(), g, b, e, dt); break;
+    case K::OrbitLine: orbit_line(op.get<OrbitLineParams>(), g, b, e, dt); break;
+    case K::Vortex: vortex(op.get<VortexParams>(), g, b, e, dt); break;
+    case K::Jet: jet(r, g, b, e); break;
     case K::RandomAccel:
     case K::RandomDisplace:
     case K::RandomVelocity:
     case K::RandomRotVelocity: random_action(r, g, b, e); break;
-    case K::SpeedClamp: speed_clamp(op, g, b, e); break;
+    case K::SpeedClamp: speed_clamp(op.get<SpeedClampParams>(), g, b, e); break;
     case K::TargetColor:
     case K::TargetSize:
     case K::TargetVelocity:
     case K::TargetRotVelocity: target(op, g, b, e, dt); break;
-    case K::CopyVertexB: copy_vertex_b(op, g, b, e); break;
+    case K::CopyVertexB: copy_vertex_b(op.get<CopyVertexBParams>(), g, b, e); break;
     case K::Restore: restore(r, g, b, e); break;
     case K::KillOld: kill_old(r, g, b, e, dead); break;
     case K::Sink:

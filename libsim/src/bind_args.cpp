@@ -55,7 +55,9 @@ std::string prefix(std::string_view owner) { return std::string(owner) + ": "; }
 
 }  // namespace
 
-SourceLocation Binder::location(std::size_t offset) const { return {line_number_, column_of(line_, offset)}; }
+SourceLocation Binder::location(std::size_t offset) const {
+  return {line_start_.file, line_start_.line, column_of(line_, offset)};
+}
 
 std::string Binder::describe(const Item& item) const {
   switch (item.kind) {

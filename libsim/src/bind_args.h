@@ -21,7 +21,8 @@ struct Bound {
 
 class Binder {
  public:
-  Binder(std::string_view line, int line_number) : line_(line), line_number_(line_number) {}
+  // line_start: the file and line number of `line` (its column is unused).
+  Binder(std::string_view line, SourceLocation line_start) : line_(line), line_start_(std::move(line_start)) {}
 
   // Positional arguments first, in the catalogue's order; a Vector parameter takes a
   // "(x, y, z)" item or three positional numbers. Then named ones, then defaults.
@@ -48,7 +49,7 @@ class Binder {
   DomainSpec union_of(const Item& item, bool pieces_ok);
 
   std::string_view line_;
-  int line_number_;
+  SourceLocation line_start_;
   std::optional<std::size_t> pieces_offset_;
 };
 

@@ -5,19 +5,17 @@
 #include <limits>
 #include <string>
 
+#include "arg_reader.h"
 #include "catalogue.h"
+#include "check_ranges.h"
 
 namespace shardkit::sim::detail {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Vec3 arg_vec(const DomainSpec& s, std::size_t i) { return std::get<Vec3>(s.args.at(i)); }
-double arg_num(const DomainSpec& s, std::size_t i) { return std::get<double>(s.args.at(i)); }
-
 Error domain_error(const DomainSpec& s, const std::string& what) {
-  std::string where = s.at.line > 0 ? std::to_string(s.at.line) + ":" + std::to_string(s.at.column) + ": " : "";
-  return input_error(where + domain_info(s.kind).name + ": " + what);
+  return input_error(located(s.at, std::string(domain_info(s.kind).name) + ": " + what));
 }
 
 float to_float(double x) { return static_cast<float>(x); }
@@ -38,35 +36,26 @@ void patch_coordinates(const Domain& d, Vec3 p, double& s, double& t) {
   t = (d.g_uu * b - d.g_uv * a) * d.inv_det;
 }
 
-Status set_patch(Domain& d, const DomainSpec& spec) {
-  Vec3 c = cross(d.u, d.v);
+// u and v span an area (check_ranges.h's spans_area, checked before).
+void set_patch(Domain& d) {
   double det = dot(d.u, d.u) * dot(d.v, d.v) - dot(d.u, d.v) * dot(d.u, d.v);
-  if (!(length(c) > 0) || !(det > 0)) return domain_error(spec, "its edges span no area");
-  d.n = normalized(c);
+  d.n = normalized(cross(d.u, d.v));
   d.d = dot(d.n, d.p0);
   d.g_uu = dot(d.u, d.u);
   d.g_uv = dot(d.u, d.v);
   d.g_vv = dot(d.v, d.v);
   d.inv_det = 1.0 / det;
   d.scale = std::sqrt(std::max(d.g_uu, d.g_vv));
-  return {};
 }
 
-Status check_radii(const Domain& d, const DomainSpec& spec) {
-  if (!(d.r_out >= 0) || !(d.r_in >= 0)) return domain_error(spec, "radii must not be negative");
-  if (d.r_in > d.r_out) return domain_error(spec, "inner_radius is larger than outer_radius");
-  return {};
-}
-
-Status set_axis(Domain& d, const DomainSpec& spec) {
-  d.p0 = arg_vec(spec, 0);
-  d.u = arg_vec(spec, 1) - d.p0;
-  d.r_out = arg_num(spec, 2);
-  d.r_in = arg_num(spec, 3);
-  if (!(length(d.u) > 0)) return domain_error(spec, "its two ends are the same point");
+// Cylinder and cone: the two ends differ (checked before).
+void set_axis(Domain& d, ArgReader& r, const char* start, const char* end) {
+  d.p0 = r.vector(start);
+  d.u = r.vector(end) - d.p0;
+  d.r_out = r.number("outer_radius");
+  d.r_in = r.number("inner_radius");
   orthonormal_basis(normalized(d.u), d.b1, d.b2);
   d.scale = std::max(length(d.u), d.r_out);
-  return check_radii(d, spec);
 }
 
 // Axial fraction a and distance from the axis of p, for cylinder and cone.
@@ -76,83 +65,81 @@ void axial(const Domain& d, Vec3 p, double& a, double& r) {
   r = length(w - d.u * a);
 }
 
-Status compile_geometry(Domain& d, const DomainSpec& spec, const PiecesBackend* backend) {
+// The geometry from the parameters, read by name; their ranges were checked before,
+// so this only derives.
+void read_geometry(Domain& d, ArgReader& r) {
   using K = DomainKind;
-  switch (spec.kind) {
+  switch (d.kind) {
     case K::Point:
-      d.p0 = arg_vec(spec, 0);
-      return {};
+      d.p0 = r.vector("point");
+      break;
     case K::Line:
-      d.p0 = arg_vec(spec, 0);
-      d.p1 = arg_vec(spec, 1);
+      d.p0 = r.vector("e0");
+      d.p1 = r.vector("e1");
       d.u = d.p1 - d.p0;
       d.scale = std::max(length(d.u), 1e-300);
-      return {};
+      break;
     case K::Triangle:
-      d.p0 = arg_vec(spec, 0);
-      d.p1 = arg_vec(spec, 1);
-      d.p2 = arg_vec(spec, 2);
+      d.p0 = r.vector("p0");
+      d.p1 = r.vector("p1");
+      d.p2 = r.vector("p2");
       d.u = d.p1 - d.p0;
       d.v = d.p2 - d.p0;
-      return set_patch(d, spec);
+      set_patch(d);
+      break;
     case K::Rectangle:
-      d.p0 = arg_vec(spec, 0);
-      d.u = arg_vec(spec, 1);
-      d.v = arg_vec(spec, 2);
-      return set_patch(d, spec);
+      d.p0 = r.vector("origin");
+      d.u = r.vector("u");
+      d.v = r.vector("v");
+      set_patch(d);
+      break;
     case K::Disc:
-      d.p0 = arg_vec(spec, 0);
-      d.n = normalized(arg_vec(spec, 1));
-      d.r_out = arg_num(spec, 2);
-      d.r_in = arg_num(spec, 3);
-      if (!(length(arg_vec(spec, 1)) > 0)) return domain_error(spec, "its normal is zero");
+      d.p0 = r.vector("center");
+      d.n = normalized(r.vector("normal"));
+      d.r_out = r.number("outer_radius");
+      d.r_in = r.number("inner_radius");
       orthonormal_basis(d.n, d.u, d.v);
       d.d = dot(d.n, d.p0);
       d.scale = std::max(d.r_out, 1e-300);
-      return check_radii(d, spec);
+      break;
     case K::Plane:
-      d.p0 = arg_vec(spec, 0);
-      d.n = normalized(arg_vec(spec, 1));
-      if (!(length(arg_vec(spec, 1)) > 0)) return domain_error(spec, "its normal is zero");
+      d.p0 = r.vector("point");
+      d.n = normalized(r.vector("normal"));
       d.d = dot(d.n, d.p0);
       d.scale = std::max(1.0, length(d.p0));
-      return {};
+      break;
     case K::Box: {
-      Vec3 a = arg_vec(spec, 0), b = arg_vec(spec, 1);
+      Vec3 a = r.vector("e0"), b = r.vector("e1");
       d.p0 = {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
       d.p1 = {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
       d.scale = std::max(length(d.p1 - d.p0), 1e-300);
-      return {};
+      break;
     }
-    case K::Cylinder:
-    case K::Cone:
-      return set_axis(d, spec);
+    case K::Cylinder: set_axis(d, r, "e0", "e1"); break;
+    case K::Cone: set_axis(d, r, "apex", "base_center"); break;
     case K::Sphere:
-      d.p0 = arg_vec(spec, 0);
-      d.r_out = arg_num(spec, 1);
-      d.r_in = arg_num(spec, 2);
+      d.p0 = r.vector("center");
+      d.r_out = r.number("outer_radius");
+      d.r_in = r.number("inner_radius");
       d.scale = std::max(d.r_out, 1e-300);
-      return check_radii(d, spec);
+      break;
     case K::Blob:
-      d.p0 = arg_vec(spec, 0);
-      d.r_out = arg_num(spec, 1);
-      if (!(d.r_out >= 0)) return domain_error(spec, "sigma must not be negative");
-      return {};
-    case K::Union:
-      if (spec.members.empty()) return domain_error(spec, "it has no members");
-      for (const DomainSpec& m : spec.members) {
-        Result<Domain> md = Domain::compile(m, backend);
-        if (!md) return md.error();
-        d.members.push_back(std::move(md.value()));
-      }
-      return {};
-    case K::Pieces:
-      if (backend == nullptr) return domain_error(spec, "there are no pieces in this simulation");
-      d.backend = backend;
-      d.r_out = spec.args.empty() ? 0.0 : arg_num(spec, 0);
-      return {};
+      d.p0 = r.vector("center");
+      d.r_out = r.number("sigma");
+      break;
+    case K::Union: break;  // members, not parameters
+    case K::Pieces: d.r_out = r.number("min_speed"); break;
   }
-  return domain_error(spec, "unknown domain");
+}
+
+Status compile_members(Domain& d, const DomainSpec& spec, const PiecesBackend* backend) {
+  if (spec.members.empty()) return domain_error(spec, "it has no members");
+  for (const DomainSpec& m : spec.members) {
+    Result<Domain> md = Domain::compile(m, backend);
+    if (!md) return md.error();
+    d.members.push_back(std::move(md.value()));
+  }
+  return {};
 }
 
 // Isotropic unit vector by rejection from the cube: only arithmetic and sqrt, which
@@ -191,8 +178,19 @@ void orthonormal_basis(Vec3 n, Vec3& a, Vec3& b) {
 Result<Domain> Domain::compile(const DomainSpec& spec, const PiecesBackend* backend) {
   Domain d;
   d.kind = spec.kind;
-  Status s = compile_geometry(d, spec, backend);
-  if (!s) return s.error();
+  // Read first: a spec that disagrees with the catalogue is an internal error, and
+  // only a spec that agrees can be range-checked. A rejected d is thrown away.
+  ArgReader args(spec);
+  read_geometry(d, args);
+  if (Status s = args.finish(); !s) return s.error();
+  if (std::optional<RangeError> e = domain_range_error(domain_info(spec.kind), spec.args))
+    return domain_error(spec, e->message);
+  if (spec.kind == DomainKind::Union)
+    if (Status s = compile_members(d, spec, backend); !s) return s.error();
+  if (spec.kind == DomainKind::Pieces) {
+    if (backend == nullptr) return domain_error(spec, "there are no pieces in this simulation");
+    d.backend = backend;
+  }
   return d;
 }
 

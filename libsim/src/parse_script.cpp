@@ -12,13 +12,14 @@ Result<Script> parse_script(std::string_view text, const std::string& file_name)
   std::vector<std::string_view> lines;
   try {
     lines = detail::split_lines(text);
-    return detail::ScriptParser(lines).parse();
+    return detail::ScriptParser(lines, file_name).parse();
   } catch (const detail::ScriptError& e) {
-    return input_error(detail::format_error(file_name, e.line + 1, lines[e.line], e.offset, e.message));
+    const SourceLocation at{file_name, static_cast<int>(e.line + 1), 0};
+    return input_error(detail::format_error(at, lines[e.line], e.offset, e.message));
   } catch (const std::bad_alloc&) {
-    return internal_error(file_name + ": out of memory while reading the script");
+    return internal_error(located({file_name}, "out of memory while reading the script"));
   } catch (const std::exception& e) {
-    return internal_error(file_name + ": internal error while reading the script: " + e.what());
+    return internal_error(located({file_name}, std::string("internal error while reading the script: ") + e.what()));
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "action_params.h"
 #include "domains.h"
 #include "particles.h"
 
@@ -10,13 +11,6 @@ namespace shardkit::sim::detail {
 namespace {
 
 constexpr std::size_t kExtraArrays = 7;  // position (double) x y z, orientation x y z w
-
-const DomainSpec& domain_arg(const ActionCall& call) {
-  for (const Value& v : call.args)
-    if (auto d = std::get_if<std::vector<DomainSpec>>(&v)) return d->front();
-  static const DomainSpec none;
-  return none;
-}
 
 }  // namespace
 
@@ -44,8 +38,8 @@ Status PartsBackend::init_group(ParticleGroup& g) {
   return {};
 }
 
-Status PartsBackend::validate(const ActionCall& call) const {
-  if (call.kind == ActionKind::Bounce && domain_arg(call).kind != DomainKind::Plane)
+Status PartsBackend::check_bounce(const BounceParams& p) const {
+  if (p.domain.kind != DomainKind::Plane)
     return input_error("pieces bounce off Plane domains only (their convex hulls against the plane)");
   return {};
 }
@@ -79,27 +73,22 @@ void PartsBackend::write(ParticleGroup& g, std::size_t i, const RigidState& s) {
   bodies_[g.id[i]].state = s;  // what surface_*() and snapshots read
 }
 
-void PartsBackend::bounce(ParticleGroup& g, const ActionCall& call, const StepContext& ctx) {
-  const double friction = call.number(0), resilience = call.number(1), fric_min_vel = call.number(2);
-  const DomainSpec& plane = call.domain(3);
-  const Vec3 point = std::get<Vec3>(plane.args[0]);
-  const Vec3 normal = shardkit::normalized(std::get<Vec3>(plane.args[1]));
+void PartsBackend::bounce(ParticleGroup& g, const BounceParams& p, const StepContext& ctx) {
+  const Vec3 point = p.domain.p0, normal = p.domain.n;  // the Plane's point and unit normal
   for (std::size_t i = 0; i < g.size(); ++i) {
     Body& body = bodies_[g.id[i]];
     RigidState s = read(g, i);
     // Approaches slower than about what this step's accelerations added are resting
     // contact, not impacts.
     const double resting = 2 * length(s.velocity - body.last_velocity) + 1e-9;
-    if (bounce_on_plane(body.shape, s, point, normal, friction, resilience, fric_min_vel, resting, ctx.dt))
+    if (bounce_on_plane(body.shape, s, point, normal, p.friction, p.resilience, p.fric_min_vel, resting, ctx.dt))
       write(g, i, s);
   }
 }
 
-void PartsBackend::sink(ParticleGroup& g, const ActionCall& call, const StepContext& ctx,
+void PartsBackend::sink(ParticleGroup& g, const SinkParams& p, const StepContext& ctx,
                         std::vector<std::uint8_t>& dead) {
-  const bool kill_inside = call.flag(0);
-  Result<Domain> domain = Domain::compile(call.domain(1), this);
-  if (!domain) return;
+  const Domain& domain = p.domain;
   for (std::size_t i = 0; i < g.size(); ++i) {
     const Body& body = bodies_[g.id[i]];
     const RigidState s = read(g, i);
@@ -108,8 +97,8 @@ void PartsBackend::sink(ParticleGroup& g, const ActionCall& call, const StepCont
     bool all = !body.shape.hull.empty();
     Draws draws(ctx.key(), g.id[i]);
     for (const Vec3& h : body.shape.hull) {
-      const Vec3 p = s.position + rotate(s.orientation, h);
-      if (domain->contains(p, draws) != kill_inside) {
+      const Vec3 x = s.position + rotate(s.orientation, h);
+      if (domain.contains(x, draws) != p.kill_inside) {
         all = false;
         break;
       }
@@ -122,12 +111,11 @@ void PartsBackend::sink(ParticleGroup& g, const ActionCall& call, const StepCont
   }
 }
 
-void PartsBackend::move(ParticleGroup& g, const ActionCall& call, const StepContext& ctx) {
-  const bool move_velocity = call.flag(0), move_rotation = call.flag(1);
+void PartsBackend::move(ParticleGroup& g, const MoveParams& p, const StepContext& ctx) {
   for (std::size_t i = 0; i < g.size(); ++i) {
     RigidState s = read(g, i);
-    if (move_velocity) s.position = s.position + s.velocity * ctx.dt;
-    if (move_rotation) s.orientation = integrate(s.orientation, s.angular_velocity, ctx.dt);
+    if (p.move_velocity) s.position = s.position + s.velocity * ctx.dt;
+    if (p.move_rotational_velocity) s.orientation = integrate(s.orientation, s.angular_velocity, ctx.dt);
     write(g, i, s);
     bodies_[g.id[i]].last_velocity = s.velocity;
   }

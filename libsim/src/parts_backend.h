@@ -18,11 +18,11 @@ class PartsBackend final : public PiecesBackend {
   explicit PartsBackend(const PartsScene& scene);
 
   Status init_group(ParticleGroup& pieces) override;
-  Status validate(const ActionCall& call) const override;
-  void bounce(ParticleGroup& pieces, const ActionCall& call, const StepContext& ctx) override;
-  void sink(ParticleGroup& pieces, const ActionCall& call, const StepContext& ctx,
+  Status check_bounce(const BounceParams& p) const override;
+  void bounce(ParticleGroup& pieces, const BounceParams& p, const StepContext& ctx) override;
+  void sink(ParticleGroup& pieces, const SinkParams& p, const StepContext& ctx,
             std::vector<std::uint8_t>& dead) override;
-  void move(ParticleGroup& pieces, const ActionCall& call, const StepContext& ctx) override;
+  void move(ParticleGroup& pieces, const MoveParams& p, const StepContext& ctx) override;
   double surface_size(double min_speed) const override;
   bool surface_generate(double min_speed, Draws& draws, Vec3& out) const override;
   bool surface_contains(double min_speed, Vec3 p) const override;

@@ -11,9 +11,9 @@
 //  - Every other action of the pieces group (Gravity, Damping, RotDamping, Jet,
 //    KillOld, ...) runs on those arrays as on any group. Bounce, Sink and Move are
 //    not run as point actions: the engine calls bounce(), sink() and move() instead,
-//    in the action's place in the list, on one thread. `call` holds the action's
-//    arguments in catalogue order (libsim/src/catalogue.cpp). The engine counts the
-//    Move for the pieces' ages itself; move() only moves.
+//    in the action's place in the list, on one thread, with the action's named
+//    parameters (action_params.h; domains compiled). The engine counts the Move for
+//    the pieces' ages itself; move() only moves.
 //  - The Pieces(min_speed) domain (emit on piece surfaces, e.g. smoke) is answered by
 //    surface_*(). Other groups' actions call these, possibly from two threads at
 //    once, while the pieces group is not being changed: they must only read.
@@ -32,6 +32,9 @@
 namespace shardkit::sim::detail {
 
 class ParticleGroup;
+struct BounceParams;
+struct SinkParams;
+struct MoveParams;
 
 // Where in the simulation an action is running.
 struct StepContext {
@@ -51,15 +54,16 @@ class PiecesBackend {
   virtual ~PiecesBackend() = default;
 
   virtual Status init_group(ParticleGroup& pieces) = 0;
-  // Called by create() for each Bounce, Sink and Move of the pieces group: reject
-  // arguments the rigid versions do not support (e.g. a Bounce domain other than Plane).
-  virtual Status validate(const ActionCall& call) const = 0;
+  // Called by create() for each Bounce of the pieces group: reject what the rigid
+  // version does not support (e.g. a domain other than Plane). The message names
+  // neither the action nor its place; the engine adds both.
+  virtual Status check_bounce(const BounceParams& p) const = 0;
 
-  virtual void bounce(ParticleGroup& pieces, const ActionCall& call, const StepContext& ctx) = 0;
+  virtual void bounce(ParticleGroup& pieces, const BounceParams& p, const StepContext& ctx) = 0;
   // Sets dead[i] = 1 for the pieces to remove (dead has pieces.size() zeros).
-  virtual void sink(ParticleGroup& pieces, const ActionCall& call, const StepContext& ctx,
+  virtual void sink(ParticleGroup& pieces, const SinkParams& p, const StepContext& ctx,
                     std::vector<std::uint8_t>& dead) = 0;
-  virtual void move(ParticleGroup& pieces, const ActionCall& call, const StepContext& ctx) = 0;
+  virtual void move(ParticleGroup& pieces, const MoveParams& p, const StepContext& ctx) = 0;
 
   // The Pieces(min_speed) domain. size: its weight in a Union (e.g. the surface area
   // of the pieces faster than min_speed). generate: false when no piece qualifies

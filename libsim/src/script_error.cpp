@@ -19,8 +19,7 @@ int column_of(std::string_view line, std::size_t offset) {
   return column;
 }
 
-std::string format_error(std::string_view file, std::size_t line_number, std::string_view line,
-                         std::size_t offset, std::string_view message) {
+std::string format_error(SourceLocation at, std::string_view line, std::size_t offset, std::string_view message) {
   std::string caret;
   for (std::size_t i = 0; i < offset && i < line.size(); ++i) {
     if (line[i] == '\t')
@@ -29,9 +28,8 @@ std::string format_error(std::string_view file, std::size_t line_number, std::st
       caret += ' ';
   }
   caret += '^';
-  std::string out;
-  out.append(file).append(":").append(std::to_string(line_number)).append(":");
-  out.append(std::to_string(column_of(line, offset))).append(": ").append(message);
+  at.column = column_of(line, offset);
+  std::string out = located(at, message);
   out.append("\n").append(line).append("\n").append(caret);
   return out;
 }
@@ -56,3 +54,17 @@ std::string number_text(double value) {
 }
 
 }  // namespace shardkit::sim::detail
+
+namespace shardkit::sim {
+
+std::string located(const SourceLocation& at, std::string_view message) {
+  std::string out = at.file;
+  if (at.line > 0) {
+    if (!out.empty()) out.append(":");
+    out.append(std::to_string(at.line)).append(":").append(std::to_string(at.column));
+  }
+  if (!out.empty()) out.append(": ");
+  return out.append(message);
+}
+
+}  // namespace shardkit::sim

@@ -1,4 +1,4 @@
-// Errors of the script parser. Inside the parser they travel as exceptions (they
+// Errors of the script parser, and where messages get their location. Inside the parser they travel as exceptions (they
 // never leave parse_script); the user sees "FILE:LINE:COL: message", the line as
 // written and a caret under the column.
 #pragma once
@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+
+#include "shardkit/sim/script.h"
 
 namespace shardkit::sim::detail {
 
@@ -28,9 +30,10 @@ struct ScriptError {
 // column is in characters and matches the caret line.
 int column_of(std::string_view line, std::size_t offset);
 
-// The three-line message. Tabs before the column stay tabs so the caret aligns.
-std::string format_error(std::string_view file, std::size_t line_number, std::string_view line,
-                         std::size_t offset, std::string_view message);
+// The three-line message: located(at, message) (at's column is the offset's), the
+// line as written, and a caret. Tabs before the column stay tabs so the caret aligns.
+[[nodiscard]] std::string format_error(SourceLocation at, std::string_view line, std::size_t offset,
+                                       std::string_view message);
 
 // Text for messages: a token as written (shortened if very long), a number as the
 // shortest text that reads back the same.

@@ -20,6 +20,7 @@ std::vector<std::string_view> action_names() {
 }  // namespace
 
 Script ScriptParser::parse() {
+  script_.at.file = file_;
   for (line_ = 0; line_ < lines_.size(); ++line_) {
     try {
       std::vector<Token> tokens = tokenize_line(lines_[line_]);
@@ -33,7 +34,7 @@ Script ScriptParser::parse() {
 }
 
 SourceLocation ScriptParser::location(std::size_t offset) const {
-  return {static_cast<int>(line_ + 1), column_of(lines_[line_], offset)};
+  return {file_, static_cast<int>(line_ + 1), column_of(lines_[line_], offset)};
 }
 
 void ScriptParser::statement(const std::vector<Token>& tokens) {

@@ -24,7 +24,7 @@ constexpr int kMaxSubsteps = 1000;
 
 class ScriptParser {
  public:
-  explicit ScriptParser(const std::vector<std::string_view>& lines) : lines_(lines) {}
+  ScriptParser(const std::vector<std::string_view>& lines, const std::string& file) : lines_(lines), file_(file) {}
 
   // Throws ScriptError at the first error.
   Script parse();
@@ -58,11 +58,12 @@ class ScriptParser {
                        std::size_t index);
   std::uint64_t whole_number(std::string_view what, const Item& item, std::uint64_t low, std::uint64_t high);
   SourceLocation location(std::size_t offset) const;
-  Binder binder() const { return Binder(lines_[line_], static_cast<int>(line_ + 1)); }
+  Binder binder() const { return Binder(lines_[line_], SourceLocation{file_, static_cast<int>(line_ + 1), 0}); }
   GroupSpec& group() { return script_.groups.back(); }
   TimedBlock& block() { return std::get<TimedBlock>(group().steps.back()); }
 
   const std::vector<std::string_view>& lines_;
+  const std::string& file_;  // for every SourceLocation
   std::size_t line_ = 0;  // the line being parsed
   Script script_;
   std::array<std::optional<Place>, kGlobalCount> globals_;

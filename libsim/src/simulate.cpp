@@ -50,9 +50,9 @@ Result<Track> simulate(const Script& script, const PartsScene* parts, const Simu
   try {
     return run(script, parts, settings);
   } catch (const std::bad_alloc&) {
-    return internal_error("out of memory");
+    return internal_error(located(script.at, "out of memory"));
   } catch (const std::exception& e) {
-    return internal_error(std::string("internal error: ") + e.what());
+    return internal_error(located(script.at, std::string("internal error: ") + e.what()));
   }
 }
 

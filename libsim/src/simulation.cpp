@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "actions.h"
+#include "check_ranges.h"
 #include "worker_pool.h"
 
 namespace shardkit::sim::detail {
@@ -32,6 +33,15 @@ Result<Domain> compile_state_domain(const DomainSpec& spec, Vec3 fallback, const
   return Domain::compile(spec, backend);
 }
 
+// The `source` settings' ranges, as the parser checks them (for Scripts built without it).
+Status check_source_settings(const SourceState& s, const SourceLocation& group_at) {
+  const std::pair<const char*, double> settings[] = {{"alpha", s.alpha}, {"size", s.size}, {"mass", s.mass}};
+  for (const auto& [name, value] : settings)
+    if (std::optional<std::string> e = source_setting_range_error(name, value))
+      return input_error(located(group_at, "source: " + *e));
+  return {};
+}
+
 Status compile_source(const SourceState& s, const PiecesBackend* backend, SourceInit& out) {
   Result<Domain> v = compile_state_domain(s.velocity, {0, 0, 0}, backend);
   if (!v) return v.error();
@@ -51,8 +61,8 @@ Status compile_source(const SourceState& s, const PiecesBackend* backend, Source
 }
 
 Status compile_program(const GroupSpec& spec, double dt, const PiecesBackend* backend, GroupProgram& out) {
-  Status s = compile_source(spec.source, backend, out.source);
-  if (!s) return s;
+  if (Status s = check_source_settings(spec.source, spec.at); !s) return s;
+  if (Status s = compile_source(spec.source, backend, out.source); !s) return s;
   std::uint32_t index = 0;
   auto add = [&](const ActionCall& call, int block) -> Status {
     Result<Op> op = compile_op(call, dt, spec.pieces, backend);
@@ -113,12 +123,13 @@ Result<Simulation> Simulation::create(const Script& script, SimulationOptions op
   s->seed = options.seed.value_or(script.seed);
   s->dt = script.time_step();
   s->backend = options.pieces;
-  if (!(s->dt > 0)) return input_error("the time step must be positive (fps and substeps)");
+  if (!(s->dt > 0)) return input_error(located(script.at, "the time step must be positive (fps and substeps)"));
   const Script& own = s->script;
   s->programs.resize(own.groups.size());
   for (std::size_t gi = 0; gi < own.groups.size(); ++gi) {
     const GroupSpec& spec = own.groups[gi];
-    if (spec.pieces && s->backend == nullptr) return input_error("group '" + spec.name + "' needs the parts' pieces");
+    if (spec.pieces && s->backend == nullptr)
+      return input_error(located(spec.at, "group '" + spec.name + "' needs the parts' pieces"));
     Status st = compile_program(spec, s->dt, s->backend, s->programs[gi]);
     if (!st) return st.error();
     ParticleGroup g;
@@ -164,9 +175,7 @@ void Simulation::State::step_group(std::size_t gi) {
     r.op = &op;
     r.ctx = {seed, step, dt, t, op.block >= 0 ? prog.blocks[op.block].start : 0.0, g.index, op.index};
     r.key = r.ctx.key();
-    double since = t - r.ctx.block_start;
-    r.radius = op.num[4] > 0 && op.kind == ActionKind::Explosion ? op.num[4] * since : op.num[0];
-    r.time_left = op.num[0] - since;
+    set_block_timing(r, t - r.ctx.block_start);
     runs.push_back(r);
   }
   for (std::size_t k = 0; k < runs.size();) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "arg_reader.h"
 #include "shardkit/sim/script.h"
 
 namespace shardkit::sim {
@@ -59,6 +60,9 @@ ActionCall only_action(const Script& s) {
   return std::get<ActionCall>(s.groups[0].steps[0]);
 }
 
+// A call's arguments by their catalogue names, as the engine reads them.
+detail::ArgReader named(const ActionCall& call) { return detail::ArgReader(call); }
+
 std::string error_of(const std::string& text) {
   Result<Script> r = parse_script(text, "s.txt");
   if (r.ok()) return "(parsed without error)";
@@ -89,15 +93,15 @@ TEST(ParseScript, ExamplePiecesGroup) {
   ASSERT_EQ(g.steps.size(), 3u);
   const auto& gravity = std::get<ActionCall>(g.steps[0]);
   EXPECT_EQ(gravity.kind, ActionKind::Gravity);
-  EXPECT_EQ(gravity.vector(0), (Vec3{0, -9.81, 0}));
+  EXPECT_EQ(named(gravity).vector("direction"), (Vec3{0, -9.81, 0}));
   EXPECT_EQ(gravity.at.line, 8);
   EXPECT_EQ(gravity.at.column, 3);
   const auto& bounce = std::get<ActionCall>(g.steps[1]);
   ASSERT_EQ(bounce.args.size(), 4u);
-  EXPECT_EQ(bounce.number(0), 0.3);
-  EXPECT_EQ(bounce.number(1), 0.5);
-  EXPECT_EQ(bounce.number(2), 0.05);
-  const DomainSpec& plane = bounce.domain(3);
+  EXPECT_EQ(named(bounce).number("friction"), 0.3);
+  EXPECT_EQ(named(bounce).number("resilience"), 0.5);
+  EXPECT_EQ(named(bounce).number("fric_min_vel"), 0.05);
+  const DomainSpec& plane = named(bounce).domain("domain");
   EXPECT_EQ(plane.kind, DomainKind::Plane);
   EXPECT_EQ(std::get<Vec3>(plane.args[0]), (Vec3{0, 0, 0}));
   EXPECT_EQ(std::get<Vec3>(plane.args[1]), (Vec3{0, 1, 0}));
@@ -105,8 +109,8 @@ TEST(ParseScript, ExamplePiecesGroup) {
   EXPECT_EQ(plane.at.column, 23);
   const auto& move = std::get<ActionCall>(g.steps[2]);
   EXPECT_EQ(move.kind, ActionKind::Move);
-  EXPECT_TRUE(move.flag(0));
-  EXPECT_TRUE(move.flag(1));
+  EXPECT_TRUE(named(move).flag("move_velocity"));
+  EXPECT_TRUE(named(move).flag("move_rotational_velocity"));
 }
 
 TEST(ParseScript, ExampleSmokeGroupAndSourceState) {
@@ -127,16 +131,16 @@ TEST(ParseScript, ExampleSmokeGroupAndSourceState) {
   EXPECT_EQ(g.source.mass, 1);
   ASSERT_EQ(g.steps.size(), 5u);
   const auto& source = std::get<ActionCall>(g.steps[0]);
-  EXPECT_EQ(source.number(0), 200);
-  EXPECT_EQ(source.domain(1).kind, DomainKind::Pieces);
-  EXPECT_EQ(std::get<double>(source.domain(1).args[0]), 1.0);
+  EXPECT_EQ(named(source).number("rate"), 200);
+  EXPECT_EQ(named(source).domain("domain").kind, DomainKind::Pieces);
+  EXPECT_EQ(std::get<double>(named(source).domain("domain").args[0]), 1.0);
   const auto& color = std::get<ActionCall>(g.steps[1]);
-  EXPECT_EQ(color.vector(0), (Vec3{0.2, 0.2, 0.2}));
-  EXPECT_EQ(color.number(1), 0.0);
-  EXPECT_EQ(color.number(2), 0.5);
+  EXPECT_EQ(named(color).vector("color"), (Vec3{0.2, 0.2, 0.2}));
+  EXPECT_EQ(named(color).number("alpha"), 0.0);
+  EXPECT_EQ(named(color).number("scale"), 0.5);
   const auto& kill = std::get<ActionCall>(g.steps[3]);
-  EXPECT_EQ(kill.number(0), 2.5);
-  EXPECT_FALSE(kill.flag(1));
+  EXPECT_EQ(named(kill).number("age_limit"), 2.5);
+  EXPECT_FALSE(named(kill).flag("kill_less_than"));
 }
 
 TEST(ParseScript, ExampleTimedBlocks) {
@@ -152,19 +156,19 @@ TEST(ParseScript, ExampleTimedBlocks) {
   const ActionCall& blast = at.actions[0];
   EXPECT_EQ(blast.kind, ActionKind::Explosion);
   ASSERT_EQ(blast.args.size(), 6u);
-  EXPECT_EQ(blast.vector(0), (Vec3{0, 0, 0}));
-  EXPECT_EQ(blast.number(1), 0.0);   // radius: default
-  EXPECT_EQ(blast.number(2), 40.0);  // magnitude
-  EXPECT_EQ(blast.number(3), 0.5);   // sigma
-  EXPECT_EQ(blast.number(4), 1e-3);  // epsilon: default
-  EXPECT_EQ(blast.number(5), 8.0);   // velocity
+  EXPECT_EQ(named(blast).vector("center"), (Vec3{0, 0, 0}));
+  EXPECT_EQ(named(blast).number("radius"), 0.0);  // default
+  EXPECT_EQ(named(blast).number("magnitude"), 40.0);
+  EXPECT_EQ(named(blast).number("sigma"), 0.5);
+  EXPECT_EQ(named(blast).number("epsilon"), 1e-3);  // default
+  EXPECT_EQ(named(blast).number("velocity"), 8.0);
   const auto& during = std::get<TimedBlock>(g.steps[1]);
   EXPECT_FALSE(during.once);
   EXPECT_EQ(during.start, 0.0);
   EXPECT_EQ(during.end, 1.0);
   ASSERT_EQ(during.actions.size(), 1u);
-  const DomainSpec& sphere = during.actions[0].domain(1);
-  EXPECT_EQ(during.actions[0].number(0), 300);
+  const DomainSpec& sphere = named(during.actions[0]).domain("domain");
+  EXPECT_EQ(named(during.actions[0]).number("rate"), 300);
   EXPECT_EQ(sphere.kind, DomainKind::Sphere);
   EXPECT_EQ(std::get<double>(sphere.args[1]), 0.2);
   EXPECT_EQ(std::get<double>(sphere.args[2]), 0.0);  // inner_radius: default
@@ -187,18 +191,18 @@ TEST(ParseScript, GlobalDefaultsAndFramesFromDuration) {
 TEST(ParseScript, PositionalNamedAndDefaultArguments) {
   ActionCall a = only_action(parse_ok(in_group("OrbitPoint (1,2,3) max_radius=5")));
   ASSERT_EQ(a.args.size(), 4u);
-  EXPECT_EQ(a.vector(0), (Vec3{1, 2, 3}));
-  EXPECT_EQ(a.number(1), 1.0);
-  EXPECT_EQ(a.number(2), 1e-3);
-  EXPECT_EQ(a.number(3), 5.0);
+  EXPECT_EQ(named(a).vector("center"), (Vec3{1, 2, 3}));
+  EXPECT_EQ(named(a).number("magnitude"), 1.0);
+  EXPECT_EQ(named(a).number("epsilon"), 1e-3);
+  EXPECT_EQ(named(a).number("max_radius"), 5.0);
   ActionCall b = only_action(parse_ok(in_group("Damping 0.9 0.8 0.7 0.1")));
-  EXPECT_EQ(b.vector(0), (Vec3{0.9, 0.8, 0.7}));
-  EXPECT_EQ(b.number(1), 0.1);
-  EXPECT_TRUE(std::isinf(b.number(2)));
+  EXPECT_EQ(named(b).vector("damping"), (Vec3{0.9, 0.8, 0.7}));
+  EXPECT_EQ(named(b).number("min_velocity"), 0.1);
+  EXPECT_TRUE(std::isinf(named(b).number("max_velocity")));
   ActionCall c = only_action(parse_ok(in_group("Damping max_velocity=inf damping=(1 1 1) min_velocity=2")));
-  EXPECT_EQ(c.vector(0), (Vec3{1, 1, 1}));
-  EXPECT_EQ(c.number(1), 2.0);
-  EXPECT_TRUE(std::isinf(c.number(2)));
+  EXPECT_EQ(named(c).vector("damping"), (Vec3{1, 1, 1}));
+  EXPECT_EQ(named(c).number("min_velocity"), 2.0);
+  EXPECT_TRUE(std::isinf(named(c).number("max_velocity")));
 }
 
 TEST(ParseScript, VectorForms) {
@@ -206,24 +210,24 @@ TEST(ParseScript, VectorForms) {
                            "Gravity direction=(0,-9.81,0)", "Gravity 0, -9.81, 0", "Gravity ( 0 , -981e-2 , +0 )",
                            "Gravity (-0.0e0, -.981E1, 0.)"}) {
     ActionCall a = only_action(parse_ok(in_group(line)));
-    EXPECT_EQ(a.vector(0), (Vec3{0, -9.81, 0})) << line;
+    EXPECT_EQ(named(a).vector("direction"), (Vec3{0, -9.81, 0})) << line;
   }
 }
 
 TEST(ParseScript, Flags) {
   ActionCall move = only_action(parse_ok(in_group("Move false 1")));
-  EXPECT_FALSE(move.flag(0));
-  EXPECT_TRUE(move.flag(1));
+  EXPECT_FALSE(named(move).flag("move_velocity"));
+  EXPECT_TRUE(named(move).flag("move_rotational_velocity"));
   ActionCall kill = only_action(parse_ok(in_group("KillOld 1 kill_less_than=true")));
-  EXPECT_TRUE(kill.flag(1));
+  EXPECT_TRUE(named(kill).flag("kill_less_than"));
   ActionCall sink = only_action(parse_ok(in_group("Sink 0 Sphere((0,0,0), 1)")));
-  EXPECT_FALSE(sink.flag(0));
+  EXPECT_FALSE(named(sink).flag("kill_inside"));
 }
 
 TEST(ParseScript, NestedUnion) {
   ActionCall a = only_action(parse_ok(
       in_group("RandomVelocity Union(Sphere((0,0,0), 2, 1), Box((0,0,0), (1,1,1)) Union(Point(1 2 3)))")));
-  const DomainSpec& u = a.domain(0);
+  const DomainSpec& u = named(a).domain("domain");
   EXPECT_EQ(u.kind, DomainKind::Union);
   EXPECT_TRUE(u.args.empty());
   ASSERT_EQ(u.members.size(), 3u);
@@ -242,7 +246,7 @@ TEST(ParseScript, CommentsBlankLinesCrlfAndTabs) {
   EXPECT_EQ(s.frames, 5);
   ASSERT_EQ(s.groups.size(), 1u);
   ActionCall a = only_action(s);
-  EXPECT_EQ(a.vector(0), (Vec3{0, 1, 0}));
+  EXPECT_EQ(named(a).vector("direction"), (Vec3{0, 1, 0}));
   EXPECT_EQ(a.at.line, 6);
   EXPECT_EQ(a.at.column, 2);
 }

@@ -15,9 +15,16 @@
 
 namespace shardkit::sim {
 
+// Where something was written. Parse errors and the errors simulate() finds later
+// both print from it, so the user sees one form: "FILE:LINE:COL: message".
 struct SourceLocation {
-  int line = 0, column = 0;  // 1-based; 0 = not from a script
+  std::string file;          // as given to parse_script ("<stdin>" for standard input); empty: not from a file
+  int line = 0, column = 0;  // 1-based; 0 = not from a line of the script
 };
+
+// "FILE:LINE:COL: message", "FILE: message" without a line, the message alone
+// without a file. The tool's name ("simulate: ") is the caller's to put in front.
+[[nodiscard]] std::string located(const SourceLocation& at, std::string_view message);
 
 enum class DomainKind {
   Point, Line, Triangle, Rectangle, Disc, Plane, Box, Cylinder, Cone, Sphere, Blob, Union,
@@ -47,11 +54,7 @@ struct ActionCall {
   ActionKind kind = ActionKind::Move;
   std::vector<Value> args;  // in the catalogue's order (libsim/src/catalogue.h), defaults filled in
   SourceLocation at;
-
-  double number(std::size_t i) const { return std::get<double>(args[i]); }
-  Vec3 vector(std::size_t i) const { return std::get<Vec3>(args[i]); }
-  bool flag(std::size_t i) const { return std::get<bool>(args[i]); }
-  const DomainSpec& domain(std::size_t i) const { return std::get<std::vector<DomainSpec>>(args[i]).front(); }
+  // The engine reads args by their catalogue names (libsim/src/arg_reader.h), never by position.
 };
 
 // Actions that run only at a moment or during an interval of simulated time.
@@ -91,12 +94,13 @@ struct Script {
   int substeps = 1;             // simulation steps per frame: dt = 1 / (fps * substeps)
   std::uint64_t seed = 0;       // the command line's --seed overrides it when given
   std::vector<GroupSpec> groups;
+  SourceLocation at;            // the script's file (no line): where errors of the whole script point
 
   double time_step() const { return 1.0 / (fps * substeps); }
 };
 
-// Parses a whole script. file_name is only used in messages, which are
-// "FILE:LINE:COL: message" followed by the line and a caret under the column.
+// Parses a whole script. file_name goes into every SourceLocation, for messages:
+// "FILE:LINE:COL: message" (located()) followed by the line and a caret under the column.
 Result<Script> parse_script(std::string_view text, const std::string& file_name);
 
 }  // namespace shardkit::sim
