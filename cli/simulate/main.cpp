@@ -19,8 +19,8 @@ namespace {
 
 using namespace shardkit;
 
-int fail(const Error& e, bool prefix = true) {
-  std::fprintf(stderr, "%s%s\n", prefix ? "simulate: " : "", e.message.c_str());
+int fail(const Error& e) {
+  std::fprintf(stderr, "simulate: %s\n", e.message.c_str());
   return e.kind == ErrorKind::Input ? 2 : 1;
 }
 
@@ -38,7 +38,9 @@ int run(const cli::SimulateCommand& cmd) {
   Result<sim::Script> script =
       sim::parse_script(std::string_view(reinterpret_cast<const char*>(script_bytes->data()), script_bytes->size()),
                         script_name);
-  if (!script) return fail(script.error(), /*prefix=*/false);  // already FILE:LINE:COL
+  // Errors of the script, found by the parser or by the run, are "FILE:LINE:COL: message"
+  // (sim::located()), printed alike after the tool's name.
+  if (!script) return fail(script.error());
 
   PartsScene parts;
   if (!cmd.parts.empty()) {
@@ -58,7 +60,7 @@ int run(const cli::SimulateCommand& cmd) {
   settings.on_progress = [&](int done, int total) { bar.update(double(done) / total); };
   Result<Track> track = sim::simulate(*script, cmd.parts.empty() ? nullptr : &parts, settings);
   bar.finish();
-  if (!track) return fail({track.error().kind, script_name + ": " + track.error().message});
+  if (!track) return fail(track.error());
 
   io::AnimationOptions animation;
   animation.key_tolerance = cmd.key_tolerance;

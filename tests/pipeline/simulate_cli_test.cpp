@@ -88,10 +88,36 @@ TEST(SimulateCli, ScriptErrorsPointAtTheLineAndLeaveNoOutput) {
   write_text(dir + "/bad.txt", "fps 30\nframes 10\ngroup pieces\n  Gravty (0, -9.81, 0)\nend\n");
   CliRun run = run_simulate({ring_parts(), dir + "/bad.txt", "-o", dir + "/out.glb"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_EQ(run.err, dir + "/bad.txt:4:3: unknown action 'Gravty'; did you mean 'Gravity'?\n"
-                               "  Gravty (0, -9.81, 0)\n"
-                               "  ^\n");
+  EXPECT_EQ(run.err, "simulate: " + dir + "/bad.txt:4:3: unknown action 'Gravty'; did you mean 'Gravity'?\n"
+                     "  Gravty (0, -9.81, 0)\n"
+                     "  ^\n");
   EXPECT_FALSE(file_exists(dir + "/out.glb"));
+}
+
+// An error the run finds (the script parses, but its pieces group has no parts) has
+// the parse errors' form: the tool, FILE:LINE:COL, the message.
+TEST(SimulateCli, RunErrorsHaveTheParseErrorsForm) {
+  const std::string dir = test_output_dir("SimulateCli.RunError");
+  const std::string script = "fps 30\nframes 10\ngroup pieces\n  Gravity (0, -9.81, 0)\nend\n";
+  write_text(dir + "/needs_parts.txt", script);
+  CliRun run = run_simulate({dir + "/needs_parts.txt", "-o", dir + "/out.glb"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "simulate: " + dir + "/needs_parts.txt:3:1: group 'pieces' needs the parts' pieces\n");
+  EXPECT_FALSE(file_exists(dir + "/out.glb"));
+}
+
+// Standard input is named <stdin>, once, in parse errors and run errors alike.
+TEST(SimulateCli, StandardInputIsNamedOnce) {
+  const std::string dir = test_output_dir("SimulateCli.Stdin");
+  write_text(dir + "/bad.txt", "frames 1\ngroup g\n  Gravty 0 1 0\nend\n");
+  CliRun parse = run_simulate({"-", "-o", dir + "/out.glb"}, dir + "/bad.txt");
+  EXPECT_EQ(parse.exit_code, 2);
+  EXPECT_EQ(parse.err.substr(0, parse.err.find('\n')),
+            "simulate: <stdin>:3:3: unknown action 'Gravty'; did you mean 'Gravity'?");
+  write_text(dir + "/needs_parts.txt", "frames 1\ngroup pieces\nend\n");
+  CliRun run = run_simulate({"-", "-o", dir + "/out.glb"}, dir + "/needs_parts.txt");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "simulate: <stdin>:2:1: group 'pieces' needs the parts' pieces\n");
 }
 
 TEST(SimulateCli, ABadTrackPathLeavesNoGlbBehind) {
