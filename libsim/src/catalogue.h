@@ -1,6 +1,7 @@
 // The catalogue of actions and domains: names, parameters in the Particle System
 // API's order, their types and defaults. The parser validates scripts against it and
-// fills in defaults; the simulator reads ActionCall::args by these positions.
+// fills in defaults; the engine reads ActionCall::args by these names (arg_reader.h),
+// never by position.
 #pragma once
 
 #include <limits>
