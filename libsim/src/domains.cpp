@@ -36,7 +36,7 @@ void patch_coordinates(const Domain& d, Vec3 p, double& s, double& t) {
   t = (d.g_uu * b - d.g_uv * a) * d.inv_det;
 }
 
-// u and v span an area (check_ranges.h's spans_area, checked before).
+// Needs u and v to span an area (spans_area); compile() rejects the domain otherwise.
 void set_patch(Domain& d) {
   double det = dot(d.u, d.u) * dot(d.v, d.v) - dot(d.u, d.v) * dot(d.u, d.v);
   d.n = normalized(cross(d.u, d.v));
@@ -48,7 +48,7 @@ void set_patch(Domain& d) {
   d.scale = std::sqrt(std::max(d.g_uu, d.g_vv));
 }
 
-// Cylinder and cone: the two ends differ (checked before).
+// Cylinder and cone, from the ends named start and end (compile() rejects equal ends).
 void set_axis(Domain& d, ArgReader& r, const char* start, const char* end) {
   d.p0 = r.vector(start);
   d.u = r.vector(end) - d.p0;
@@ -65,8 +65,8 @@ void axial(const Domain& d, Vec3 p, double& a, double& r) {
   r = length(w - d.u * a);
 }
 
-// The geometry from the parameters, read by name; their ranges were checked before,
-// so this only derives.
+// The geometry from the parameters, read by name. It only derives: compile() checks
+// the ranges (check_ranges.h) and throws away a domain that breaks one.
 void read_geometry(Domain& d, ArgReader& r) {
   using K = DomainKind;
   switch (d.kind) {
