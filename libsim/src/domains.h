@@ -36,7 +36,9 @@ struct Domain {
   std::vector<Domain> members;              // Union
   const PiecesBackend* backend = nullptr;   // Pieces (min_speed in r_out)
 
-  static Result<Domain> compile(const DomainSpec& spec, const PiecesBackend* backend);
+  // Reads the spec by name, checks its ranges (check_ranges.h); errors are
+  // "FILE:LINE:COL: Domain: message" at spec.at.
+  [[nodiscard]] static Result<Domain> compile(const DomainSpec& spec, const PiecesBackend* backend);
 
   // Blob's test is random (with Gaussian probability), hence the draws.
   bool contains(Vec3 p, Draws& draws) const;
