@@ -62,6 +62,7 @@ ActionCall only_action(const Script& s) {
 
 // A call's arguments by their catalogue names, as the engine reads them.
 detail::ArgReader named(const ActionCall& call) { return detail::ArgReader(call); }
+detail::ArgReader named(const DomainSpec& spec) { return detail::ArgReader(spec); }
 
 std::string error_of(const std::string& text) {
   Result<Script> r = parse_script(text, "s.txt");
@@ -103,8 +104,8 @@ TEST(ParseScript, ExamplePiecesGroup) {
   EXPECT_EQ(named(bounce).number("fric_min_vel"), 0.05);
   const DomainSpec& plane = named(bounce).domain("domain");
   EXPECT_EQ(plane.kind, DomainKind::Plane);
-  EXPECT_EQ(std::get<Vec3>(plane.args[0]), (Vec3{0, 0, 0}));
-  EXPECT_EQ(std::get<Vec3>(plane.args[1]), (Vec3{0, 1, 0}));
+  EXPECT_EQ(named(plane).vector("point"), (Vec3{0, 0, 0}));
+  EXPECT_EQ(named(plane).vector("normal"), (Vec3{0, 1, 0}));
   EXPECT_EQ(plane.at.line, 9);
   EXPECT_EQ(plane.at.column, 23);
   const auto& move = std::get<ActionCall>(g.steps[2]);
@@ -119,11 +120,11 @@ TEST(ParseScript, ExampleSmokeGroupAndSourceState) {
   EXPECT_FALSE(g.pieces);
   EXPECT_EQ(g.capacity, 20000u);
   EXPECT_EQ(g.source.velocity.kind, DomainKind::Blob);
-  EXPECT_EQ(std::get<Vec3>(g.source.velocity.args[0]), (Vec3{0, 1, 0}));
-  EXPECT_EQ(std::get<double>(g.source.velocity.args[1]), 0.3);
+  EXPECT_EQ(named(g.source.velocity).vector("center"), (Vec3{0, 1, 0}));
+  EXPECT_EQ(named(g.source.velocity).number("sigma"), 0.3);
   EXPECT_EQ(g.source.rot_velocity.kind, DomainKind::Point);  // defaults stay
-  EXPECT_EQ(std::get<Vec3>(g.source.rot_velocity.args[0]), (Vec3{0, 0, 0}));
-  EXPECT_EQ(std::get<Vec3>(g.source.up.args[0]), (Vec3{0, 1, 0}));
+  EXPECT_EQ(named(g.source.rot_velocity).vector("point"), (Vec3{0, 0, 0}));
+  EXPECT_EQ(named(g.source.up).vector("point"), (Vec3{0, 1, 0}));
   EXPECT_EQ(g.source.color, (Vec3{0.6, 0.6, 0.6}));
   EXPECT_EQ(g.source.alpha, 0.8);
   EXPECT_EQ(g.source.size, 0.05);
@@ -133,7 +134,7 @@ TEST(ParseScript, ExampleSmokeGroupAndSourceState) {
   const auto& source = std::get<ActionCall>(g.steps[0]);
   EXPECT_EQ(named(source).number("rate"), 200);
   EXPECT_EQ(named(source).domain("domain").kind, DomainKind::Pieces);
-  EXPECT_EQ(std::get<double>(named(source).domain("domain").args[0]), 1.0);
+  EXPECT_EQ(named(named(source).domain("domain")).number("min_speed"), 1.0);
   const auto& color = std::get<ActionCall>(g.steps[1]);
   EXPECT_EQ(named(color).vector("color"), (Vec3{0.2, 0.2, 0.2}));
   EXPECT_EQ(named(color).number("alpha"), 0.0);
@@ -170,8 +171,8 @@ TEST(ParseScript, ExampleTimedBlocks) {
   const DomainSpec& sphere = named(during.actions[0]).domain("domain");
   EXPECT_EQ(named(during.actions[0]).number("rate"), 300);
   EXPECT_EQ(sphere.kind, DomainKind::Sphere);
-  EXPECT_EQ(std::get<double>(sphere.args[1]), 0.2);
-  EXPECT_EQ(std::get<double>(sphere.args[2]), 0.0);  // inner_radius: default
+  EXPECT_EQ(named(sphere).number("outer_radius"), 0.2);
+  EXPECT_EQ(named(sphere).number("inner_radius"), 0.0);  // default
   EXPECT_EQ(std::get<ActionCall>(g.steps[2]).kind, ActionKind::Move);
 }
 
@@ -232,12 +233,12 @@ TEST(ParseScript, NestedUnion) {
   EXPECT_TRUE(u.args.empty());
   ASSERT_EQ(u.members.size(), 3u);
   EXPECT_EQ(u.members[0].kind, DomainKind::Sphere);
-  EXPECT_EQ(std::get<double>(u.members[0].args[1]), 2.0);
-  EXPECT_EQ(std::get<double>(u.members[0].args[2]), 1.0);
+  EXPECT_EQ(named(u.members[0]).number("outer_radius"), 2.0);
+  EXPECT_EQ(named(u.members[0]).number("inner_radius"), 1.0);
   EXPECT_EQ(u.members[1].kind, DomainKind::Box);
-  EXPECT_EQ(std::get<Vec3>(u.members[1].args[1]), (Vec3{1, 1, 1}));
+  EXPECT_EQ(named(u.members[1]).vector("e1"), (Vec3{1, 1, 1}));
   ASSERT_EQ(u.members[2].members.size(), 1u);
-  EXPECT_EQ(std::get<Vec3>(u.members[2].members[0].args[0]), (Vec3{1, 2, 3}));
+  EXPECT_EQ(named(u.members[2].members[0]).vector("point"), (Vec3{1, 2, 3}));
   EXPECT_EQ(u.members[2].at.column, 67);
 }
 
@@ -255,8 +256,8 @@ TEST(ParseScript, SourceLinesMergeAndBareVectorIsPoint) {
   Script s = parse_ok(in_group("source velocity=(1,2,3) up=Point((0,0,1))\nsource mass=2 age=-1 rot_velocity=Sphere((0,0,0),1)"));
   const SourceState& st = s.groups[0].source;
   EXPECT_EQ(st.velocity.kind, DomainKind::Point);
-  EXPECT_EQ(std::get<Vec3>(st.velocity.args[0]), (Vec3{1, 2, 3}));
-  EXPECT_EQ(std::get<Vec3>(st.up.args[0]), (Vec3{0, 0, 1}));
+  EXPECT_EQ(named(st.velocity).vector("point"), (Vec3{1, 2, 3}));
+  EXPECT_EQ(named(st.up).vector("point"), (Vec3{0, 0, 1}));
   EXPECT_EQ(st.rot_velocity.kind, DomainKind::Sphere);
   EXPECT_EQ(st.mass, 2);
   EXPECT_EQ(st.age, -1);
