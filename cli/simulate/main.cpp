@@ -97,7 +97,9 @@ int run(const cli::SimulateCommand& cmd) {
   settings.threads = cmd.common.threads;
   settings.on_progress = [&](int done, int total) { bar.update(double(done) / total); };
   Result<Track> track = sim::simulate(*script, cmd.parts.empty() ? nullptr : &*parts, settings);
-  if (!track) return cli::fail({track.error().kind, script_file->name + ": " + track.error().message});
+  // Errors of the script, found by the parser or by the run, are "FILE:LINE:COL: message"
+  // (sim::located()), printed alike after the tool's name.
+  if (!track) return cli::fail(track.error());
   bar.stage("writing");
   if (Status s = write_outputs(cmd, *parts, *track); !s) return cli::fail(s.error());
   bar.finish();

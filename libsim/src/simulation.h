@@ -3,7 +3,7 @@
 // TimedBlock's actions run in its place when it is active (`at T`: the first step
 // whose start time is >= T; `during T0 T1`: steps with T0 <= t < T1, t the step's
 // start time). Consecutive per-particle actions run fused over chunks of particles
-// on the pool's threads; Source, Vertex, Sort, Follow, the n-body actions and the
+// on the parallel layer (shardkit/parallel.h); Source, Vertex, Sort, Follow, the n-body actions and the
 // pieces backend's actions run alone, in order. Results are the same bits for any
 // thread count (randomness is keyed, see rng.h; work splits are fixed ranges).
 //
