@@ -45,7 +45,7 @@ console.log(`  smoke track: ${process.argv[2]} (${smoke} particle rows)`);
 # flight, far-flung ones included.
 render="$build/cli/render"
 mkdir -p "$out/frames"
-"$render" "$out/ring_blast.glb" -o "$out/frames/ring_blast_%04d.exr" --frames 0-119:10 --size 640x360 --png --jobs 2 \
+"$render" "$out/ring_blast.glb" -o "$out/frames/ring_blast_%04d.exr" --frames 0-119:10 --size 640x360 --png \
   --eye 10,6,14 --target 0,-1,0 -q
 echo "render: $out/ring_blast.glb: frames 0-110, every 10th, at 640x360, 4x MSAA (software OpenGL)"
 echo "  EXR frames (R,G,B,A, Z, N.X,N.Y,N.Z, id): $out/frames/ring_blast_0000.exr ... ring_blast_0110.exr"

@@ -28,7 +28,7 @@ if(TARGET formats_tests)
   target_include_directories(formats_tests PRIVATE ${CMAKE_SOURCE_DIR}/formats/src)  # half_floats.h
 endif()
 shardkit_test_binary(fracture_tests fracture shardkit_fracture)
-shardkit_test_binary(sim_tests sim shardkit_sim)
+shardkit_test_binary(sim_tests sim shardkit_sim shardkit_parallel)  # its private headers use the parallel layer
 if(TARGET sim_tests)
   # The engine's tests reach its private headers (particles.h, simulation.h, ...).
   target_include_directories(sim_tests PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
@@ -57,7 +57,7 @@ add_executable(fracture_bench EXCLUDE_FROM_ALL bench/fracture_bench.cpp)
 target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_formats)
 add_executable(particles_bench EXCLUDE_FROM_ALL bench/particles_bench.cpp)
 target_include_directories(particles_bench PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
-target_link_libraries(particles_bench PRIVATE shardkit_sim)
+target_link_libraries(particles_bench PRIVATE shardkit_sim shardkit_parallel)
 
 # render's GL core, on Mesa's software rasteriser (EGL surfaceless).
 shardkit_test_binary(render_core_tests render shardkit_render_core)
