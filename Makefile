@@ -7,7 +7,7 @@ CMAKE_FLAGS ?=
 # its benchmarks (python3-venv holds the peers: trimesh, numpy, pyrender).
 DEBIAN_PACKAGES := build-essential cmake ninja-build pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
-  libdraco-dev libtinyobjloader-dev libopenexr-dev libgtest-dev libgmock-dev \
+  libdraco-dev libtinyobjloader-dev libopenexr-dev libtbb-dev libgtest-dev libgmock-dev \
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri \
   blender python3-numpy python3-venv
 # Node runs the glTF-Validator. Debian's nodejs and npm are installed only when no
