@@ -84,6 +84,17 @@ std::string command_for(const std::string& exe, const std::vector<std::string>& 
 
 }  // namespace
 
+const std::string& ring_parts() {
+  static const std::string path = [] {
+    const std::string glb = process_output_dir("Pipeline.RingParts") + "/ring_parts.glb";
+    CliRun run = run_fracture({std::string(SHARDKIT_EXAMPLES_DIR) + "/data/ring.obj", "-o", glb, "--plane",
+                               "0,0,1,-0.1", "--plane", "1,0,0,-0.3", "--plane", "0,1,0,0.2", "-q"});
+    if (run.exit_code != 0) std::fprintf(stderr, "fracture of the demo ring failed: %s\n", run.err.c_str());
+    return glb;
+  }();
+  return path;
+}
+
 CliRun run_tool(const std::string& exe, const std::vector<std::string>& args, const std::string& stdin_file) {
   return run_shell(command_for(exe, args), stdin_file.empty() ? "< /dev/null" : "< " + quote(stdin_file));
 }

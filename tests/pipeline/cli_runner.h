@@ -32,6 +32,10 @@ inline CliRun run_render(const std::vector<std::string>& args, const std::string
   return run_tool(SHARDKIT_RENDER_EXE, args, stdin_file);
 }
 
+// The demo ring (examples/data/ring.obj) cut into eight arcs by the demo's planes:
+// made once per test process, the input of the simulate and render tests.
+const std::string& ring_parts();
+
 std::string read_text(const std::string& path);
 // A GLB's JSON chunk, parsed (null when the bytes are not a GLB).
 nlohmann::json glb_json(const std::string& bytes);

@@ -51,18 +51,6 @@ TEST(Determinism, FractureBytesIgnoreThreadsNamesFoldersAndWorkingDirectory) {
   EXPECT_EQ(outputs[0].find(root), std::string::npos) << "a path reached the output";
 }
 
-// The ring cut by the demo's planes, once per process, as simulate's input.
-const std::string& ring_parts() {
-  static const std::string path = [] {
-    const std::string glb = process_output_dir("Determinism.Parts") + "/ring_parts.glb";
-    CliRun run = run_fracture({kExamples + "/data/ring.obj", "-o", glb, "--plane", "0,0,1,-0.1", "--plane",
-                               "1,0,0,-0.3", "--plane", "0,1,0,0.2", "-q"});
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    return glb;
-  }();
-  return path;
-}
-
 TEST(Determinism, SimulateBytesIgnoreThreadsNamesFoldersAndWorkingDirectory) {
   const std::string root = test_output_dir("Determinism.Simulate");
   std::vector<std::string> outputs;

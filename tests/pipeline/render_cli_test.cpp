@@ -19,18 +19,6 @@ using json = nlohmann::json;
 const std::string kExamples = SHARDKIT_EXAMPLES_DIR;
 const std::string kGoldens = SHARDKIT_GOLDENS_DIR;
 
-// The demo ring cut into eight arcs (the demo's planes), made once per test run.
-const std::string& ring_parts() {
-  static const std::string path = [] {
-    const std::string glb = process_output_dir("RenderCli.Parts") + "/ring_parts.glb";
-    CliRun run = run_fracture({kExamples + "/data/ring.obj", "-o", glb, "--plane", "0,0,1,-0.1", "--plane",
-                               "1,0,0,-0.3", "--plane", "0,1,0,0.2", "-q"});
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    return glb;
-  }();
-  return path;
-}
-
 // Those parts thrown by the smoke-trails blast: 120 frames with parts and smoke.
 const std::string& ring_blast() {
   static const std::string path = [] {

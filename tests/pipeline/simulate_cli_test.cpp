@@ -12,19 +12,6 @@ namespace {
 
 const std::string kExamples = SHARDKIT_EXAMPLES_DIR;
 
-// The demo ring cut into eight arcs, made once per test run.
-const std::string& ring_parts() {
-  static const std::string path = [] {
-    const std::string dir = process_output_dir("SimulateCli.Parts");
-    const std::string glb = dir + "/ring_parts.glb";
-    CliRun run = run_fracture({kExamples + "/data/ring.obj", "-o", glb, "--plane", "0,0,1,-0.1", "--plane",
-                               "1,0,0,-0.3", "--plane", "0,1,0,0.2", "-q"});
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    return glb;
-  }();
-  return path;
-}
-
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream ss(text);
