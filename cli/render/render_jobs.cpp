@@ -8,6 +8,7 @@
 
 #include "shardkit/io/exr.h"
 #include "shardkit/io/png_preview.h"
+#include "shardkit/guard.h"
 #include "shardkit/parallel.h"
 #include "shardkit/timer.h"
 
@@ -139,13 +140,12 @@ Result<FrameJobsReport> render_frame_jobs(const FrameJobs& work) {
     run_job(plan, 0, shared);  // no thread: the GL context stays on the main thread
   } else {
     std::vector<std::thread> threads;
-    // An exception must not leave a thread (that would end the process unreported).
+    // Jobs are threads of their own, not pool tasks: each owns a GL context, which is
+    // bound to the thread that made it current. An exception must not leave a thread
+    // (that would end the process unreported).
     auto guarded = [&](unsigned j) {
-      try {
-        run_job(plan, j, shared);
-      } catch (const std::exception& e) {
-        shared.fail(j, internal_error(std::string("internal error: ") + e.what()));
-      }
+      Status s = guard("", "rendering", [&]() -> Status { return run_job(plan, j, shared), Status(); });
+      if (!s) shared.fail(j, s.error());
     };
     for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(guarded, j);
     for (std::thread& t : threads) t.join();

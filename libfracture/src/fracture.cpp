@@ -7,6 +7,7 @@
 #include <limits>
 #include <mutex>
 
+#include "shardkit/guard.h"
 #include "shardkit/parallel.h"
 #include "shardkit/timer.h"
 
@@ -358,15 +359,7 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
 }  // namespace
 
 Result<FractureOutput> fracture_model(const Model& model, const FractureSettings& settings) {
-  try {
-    return run(model, settings);
-  } catch (const std::bad_alloc&) {
-    return internal_error("out of memory");
-  } catch (const std::exception& e) {
-    return internal_error(std::string("internal error: ") + e.what());
-  } catch (...) {
-    return internal_error("internal error");
-  }
+  return guard("", "cutting", [&] { return run(model, settings); });  // the caller names the input
 }
 
 }  // namespace shardkit::fracture

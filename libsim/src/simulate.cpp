@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "parts_backend.h"
+#include "shardkit/guard.h"
 #include "simulation.h"
 
 namespace shardkit::sim {
@@ -47,13 +48,7 @@ Result<Track> run(const Script& script, const PartsScene* parts, const SimulateS
 }  // namespace
 
 Result<Track> simulate(const Script& script, const PartsScene* parts, const SimulateSettings& settings) {
-  try {
-    return run(script, parts, settings);
-  } catch (const std::bad_alloc&) {
-    return internal_error(located(script.at, "out of memory"));
-  } catch (const std::exception& e) {
-    return internal_error(located(script.at, std::string("internal error: ") + e.what()));
-  }
+  return guard(script.at.file, "simulating", [&] { return run(script, parts, settings); });
 }
 
 }  // namespace shardkit::sim
