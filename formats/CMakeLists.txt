@@ -18,6 +18,7 @@ add_library(shardkit_formats STATIC
   src/image_bytes.cpp
   src/ply_format.cpp
   src/gltf_load.cpp
+  src/glb_json.cpp
   src/gltf_accessor.cpp
   src/gltf_materials.cpp
   src/gltf_transform.cpp

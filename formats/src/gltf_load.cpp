@@ -74,4 +74,20 @@ bool load_gltf(const std::vector<std::uint8_t>& bytes, bool binary, const std::s
   return false;
 }
 
+bool load_document(const std::vector<std::uint8_t>& bytes, const std::string& base_dir,
+                   GltfDocument& doc, std::string& error) {
+  if (bytes.size() > 0xFFFFFFFFu) {
+    error = "file too large for glTF";
+    return false;
+  }
+  std::vector<std::string> warnings;
+  if (!load_gltf(bytes, is_glb(bytes), base_dir, doc.gltf, error, warnings)) return false;
+  Failure failure;
+  if (!parse_document_json(bytes, doc.json, failure)) {
+    error = failure.message;
+    return false;
+  }
+  return true;
+}
+
 }  // namespace shardkit::io::detail

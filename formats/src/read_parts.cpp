@@ -1,70 +1,39 @@
 // Reads the parts layout of docs/fracture.md ("Output contract") back into a
 // PartsScene. tinygltf parses the file and decodes the meshes, materials and images;
-// the extras are read from the JSON text with nlohmann, which gives shortest-form
-// numbers back as the same doubles. The checks turn a file that is not ours into one
+// the extras are read from the JSON text with nlohmann (glb_json.h), which gives
+// shortest-form numbers back as the same doubles. The checks turn a file that is not ours into one
 // message naming what is missing.
 #include "shardkit/io/read_parts.h"
 
 #include <array>
 #include <bit>
 #include <climits>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <map>
 #include <new>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "gltf_accessor.h"
 #include "gltf_load.h"
 #include "image_bytes.h"
 #include "read_guard.h"
+#include "read_parts_document.h"
 #include "shardkit/io/read_model.h"
 
 namespace shardkit::io {
 namespace {
 
-// Every check reports through this: false, with the message kept for the caller.
-struct Failure {
-  std::string message;
-  bool fail(std::string m) {
-    message = std::move(m);
-    return false;
-  }
-};
+using detail::Failure;
+using detail::Json;
+using detail::member;
 
 std::string not_ours(const std::string& what) { return "not a Shardkit parts file: " + what; }
 
 // ---------------------------------------------------------------------------------------
-// Extras values, from the document's JSON: tinygltf's own copy of extras drops empty
-// arrays (a part with no cut planes) and narrows integers to int.
-
-using Json = nlohmann::json;
-
-// The JSON text of a .gltf file or of a GLB's first chunk (tinygltf has checked the
-// container by now). A discarded value when it cannot be parsed.
-Json document_json(const std::vector<std::uint8_t>& bytes, bool binary) {
-  const std::uint8_t* begin = bytes.data();
-  const std::uint8_t* end = begin + bytes.size();
-  if (binary) {
-    if (bytes.size() < 20) return Json(Json::value_t::discarded);
-    std::uint32_t length = 0;
-    std::memcpy(&length, begin + 12, 4);  // GLB is little-endian, like every host we build on
-    if (length > bytes.size() - 20) return Json(Json::value_t::discarded);
-    begin += 20;
-    end = begin + length;
-  }
-  return Json::parse(begin, end, nullptr, false);
-}
-
-const Json* member(const Json& object, const char* key) {
-  if (!object.is_object()) return nullptr;
-  auto it = object.find(key);
-  return it == object.end() ? nullptr : &*it;
-}
+// Extras values, from the document's JSON (see glb_json.h for why not tinygltf's).
 
 bool numbers(const Json& array, std::size_t n, double* out) {
   if (!array.is_array() || array.size() != n) return false;
@@ -407,30 +376,25 @@ bool read_asset(const Json& doc, PartsScene& scene, Failure& failure) {
 // ---------------------------------------------------------------------------------------
 // Scene and nodes.
 
-bool root_node(const tinygltf::Model& gltf, int& root, Failure& failure) {
+// `chosen`: the root the caller picked among the scene's roots.
+bool root_node(const tinygltf::Model& gltf, std::optional<int> chosen, int& root, Failure& failure) {
   if (gltf.scenes.empty()) return failure.fail(not_ours("no scene"));
   const int s = gltf.defaultScene >= 0 && std::size_t(gltf.defaultScene) < gltf.scenes.size()
                     ? gltf.defaultScene
                     : 0;
   const std::vector<int>& roots = gltf.scenes[s].nodes;
-  if (roots.size() != 1) {
+  if (!chosen && roots.size() != 1) {
     return failure.fail(not_ours("the scene has " + std::to_string(roots.size()) +
                                  " root nodes, not 1"));
   }
-  root = roots[0];
+  root = chosen ? *chosen : roots[0];
   if (root < 0 || std::size_t(root) >= gltf.nodes.size()) {
     return failure.fail("root node " + std::to_string(root) + " does not exist");
   }
   return true;
 }
 
-// The same node in both views of the file: tinygltf's (meshes) and the JSON (extras).
-struct Document {
-  const tinygltf::Model& gltf;
-  const Json& json;
-};
-
-bool read_part(const Document& doc, int index, Part& part, Failure& failure) {
+bool read_part(const detail::GltfDocument& doc, int index, Part& part, Failure& failure) {
   const Json* nodes = member(doc.json, "nodes");
   if (index < 0 || std::size_t(index) >= doc.gltf.nodes.size() || !nodes ||
       !nodes->is_array() || std::size_t(index) >= nodes->size()) {
@@ -442,9 +406,10 @@ bool read_part(const Document& doc, int index, Part& part, Failure& failure) {
          read_part_mesh(doc.gltf, node, part, failure);
 }
 
-bool read_scene(const Document& doc, PartsScene& scene, Failure& failure) {
+bool read_scene(const detail::GltfDocument& doc, std::optional<int> chosen_root, PartsScene& scene,
+                Failure& failure) {
   int root = 0;
-  if (!root_node(doc.gltf, root, failure) || !read_images(doc.gltf, scene, failure) ||
+  if (!root_node(doc.gltf, chosen_root, root, failure) || !read_images(doc.gltf, scene, failure) ||
       !read_materials(doc.gltf, scene, failure) || !read_asset(doc.json, scene, failure)) {
     return false;
   }
@@ -457,28 +422,23 @@ bool read_scene(const Document& doc, PartsScene& scene, Failure& failure) {
   return true;
 }
 
-bool is_glb(const std::vector<std::uint8_t>& bytes) {
-  return bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-}
-
 Result<PartsScene> read_checked(const std::vector<std::uint8_t>& bytes, const std::string& name,
                                 const std::string& base_dir) {
-  if (bytes.size() > 0xFFFFFFFFu) return input_error(name + ": file too large for glTF");
-  tinygltf::Model gltf;
+  detail::GltfDocument doc;
   std::string error;
-  std::vector<std::string> warnings;  // tinygltf's; nothing here depends on them
-  if (!detail::load_gltf(bytes, is_glb(bytes), base_dir, gltf, error, warnings)) {
-    return input_error(name + ": " + error);
-  }
-  const Json json = document_json(bytes, is_glb(bytes));
-  if (json.is_discarded()) return input_error(name + ": cannot parse the glTF JSON");
+  if (!detail::load_document(bytes, base_dir, doc, error)) return input_error(name + ": " + error);
   PartsScene scene;
   Failure failure;
-  if (!read_scene({gltf, json}, scene, failure)) return input_error(name + ": " + failure.message);
+  if (!read_scene(doc, std::nullopt, scene, failure)) return input_error(name + ": " + failure.message);
   return scene;
 }
 
 }  // namespace
+
+bool detail::read_parts_document(const GltfDocument& doc, std::optional<int> root, PartsScene& scene,
+                                 Failure& failure) {
+  return read_scene(doc, root, scene, failure);
+}
 
 Result<PartsScene> read_parts_scene_bytes(const std::vector<std::uint8_t>& bytes, const std::string& display_name,
                                          const std::string& base_dir) {

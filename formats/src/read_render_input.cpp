@@ -1,14 +1,13 @@
 // Reads a fracture / simulate output into a RenderInput (rules in read_render_input.h).
-// The parts come from read_parts.cpp; this file adds what that reader ignores: the
-// "simulate" animation, SHARDKIT_particles, cameras and lights. tinygltf parses the
-// file once more for accessors and nodes; extensions are read from the JSON text with
-// nlohmann, like read_parts.cpp reads extras.
+// The file is parsed once (gltf_load.h); the parts come from read_parts.cpp's reader
+// on that parse, and this file adds what that reader ignores: the "simulate"
+// animation, SHARDKIT_particles, cameras and lights. Extensions are read from the JSON
+// text, like read_parts.cpp reads extras.
 #include "read_guard.h"
 #include "shardkit/io/read_render_input.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -17,101 +16,24 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "gltf_accessor.h"
 #include "gltf_load.h"
 #include "gltf_transform.h"
+#include "read_parts_document.h"
 #include "shardkit/io/read_model.h"
-#include "shardkit/io/read_parts.h"
 
 namespace shardkit::io {
 namespace {
 
-using Json = nlohmann::json;
-
-// Every step reports through this: false, with the message kept for the caller.
-struct Failure {
-  std::string message;
-  bool fail(std::string m) {
-    message = std::move(m);
-    return false;
-  }
-};
-
-const Json* member(const Json& object, const char* key) {
-  if (!object.is_object()) return nullptr;
-  auto it = object.find(key);
-  return it == object.end() ? nullptr : &*it;
-}
-
-// ---------------------------------------------------------------------------------------
-// The container: the JSON document, and for a GLB where its chunk ends, so the file
-// can be rebuilt with a changed document and the same binary chunk.
-
-struct Container {
-  bool binary = false;
-  Json json;
-  std::size_t rest = 0;  // GLB: offset of what follows the JSON chunk
-};
-
-bool is_glb(const std::vector<std::uint8_t>& bytes) {
-  return bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-}
-
-std::uint32_t u32(const std::vector<std::uint8_t>& b, std::size_t at) {
-  std::uint32_t v = 0;
-  std::memcpy(&v, b.data() + at, 4);  // GLB is little-endian, like every host we build on
-  return v;
-}
-
-bool split(const std::vector<std::uint8_t>& bytes, Container& c, Failure& failure) {
-  c.binary = is_glb(bytes);
-  const std::uint8_t* begin = bytes.data();
-  const std::uint8_t* end = begin + bytes.size();
-  if (c.binary) {
-    if (bytes.size() < 20 || u32(bytes, 12) > bytes.size() - 20) {
-      return failure.fail("GLB JSON chunk runs past the end of the file");
-    }
-    c.rest = 20 + std::size_t(u32(bytes, 12));
-    begin += 20;
-    end = begin + u32(bytes, 12);
-  }
-  c.json = Json::parse(begin, end, nullptr, false);
-  if (c.json.is_discarded() || !c.json.is_object()) return failure.fail("cannot parse the glTF JSON");
-  return true;
-}
-
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-  out.insert(out.end(), p, p + 4);
-}
-
-// The same file with `json` as its document (GLB: same binary chunk).
-std::vector<std::uint8_t> repack(const std::vector<std::uint8_t>& bytes, const Container& c,
-                                 const Json& json) {
-  std::string text = json.dump();
-  if (!c.binary) return {text.begin(), text.end()};
-  while (text.size() % 4 != 0) text.push_back(' ');  // chunks are 4-byte aligned
-  std::vector<std::uint8_t> out(bytes.begin(), bytes.begin() + 8);  // magic, version
-  const std::size_t rest = bytes.size() - c.rest;
-  put_u32(out, static_cast<std::uint32_t>(20 + text.size() + rest));
-  put_u32(out, static_cast<std::uint32_t>(text.size()));
-  put_u32(out, 0x4E4F534Au);  // "JSON"
-  out.insert(out.end(), text.begin(), text.end());
-  out.insert(out.end(), bytes.begin() + c.rest, bytes.end());
-  return out;
-}
+using detail::Failure;
+using detail::GltfDocument;
+using detail::Json;
+using detail::member;
 
 // ---------------------------------------------------------------------------------------
 // Scene roots: the parts root and camera / light rigs.
 
-struct Document {
-  const tinygltf::Model& gltf;
-  const Json& json;
-};
-
-int light_of(const Document& doc, int node) {
+int light_of(const GltfDocument& doc, int node) {
   const Json* nodes = member(doc.json, "nodes");
   if (!nodes || !nodes->is_array() || std::size_t(node) >= nodes->size()) return -1;
   const Json* ext = member((*nodes)[node], "extensions");
@@ -127,7 +49,7 @@ int scene_of(const tinygltf::Model& gltf) {
 }
 
 // Whether a subtree holds meshes and cameras / lights; `seen` stops a cyclic file.
-void survey(const Document& doc, int node, std::vector<bool>& seen, bool& mesh, bool& rig) {
+void survey(const GltfDocument& doc, int node, std::vector<bool>& seen, bool& mesh, bool& rig) {
   if (node < 0 || std::size_t(node) >= doc.gltf.nodes.size() || seen[node]) return;
   seen[node] = true;
   const tinygltf::Node& n = doc.gltf.nodes[node];
@@ -137,7 +59,7 @@ void survey(const Document& doc, int node, std::vector<bool>& seen, bool& mesh, 
 }
 
 // The scene's roots without the rigs; empty when there is nothing to drop.
-bool parts_root(const Document& doc, std::optional<int>& root, Failure& failure) {
+bool parts_root(const GltfDocument& doc, std::optional<int>& root, Failure& failure) {
   if (doc.gltf.scenes.empty()) return true;  // read_parts names the problem
   const std::vector<int>& roots = doc.gltf.scenes[scene_of(doc.gltf)].nodes;
   if (roots.size() <= 1) return true;
@@ -186,7 +108,7 @@ Quat rotation_of(const Mat4& m) {
 
 class RigReader {
  public:
-  RigReader(const Document& doc, RenderInput& out, Failure& failure)
+  RigReader(const GltfDocument& doc, RenderInput& out, Failure& failure)
       : doc_(doc), out_(out), failure_(failure), world_(doc.gltf.nodes.size()) {}
 
   // World matrices of every node reachable from the scene, then cameras and lights in
@@ -262,7 +184,7 @@ class RigReader {
     return true;
   }
 
-  const Document& doc_;
+  const GltfDocument& doc_;
   RenderInput& out_;
   Failure& failure_;
   std::vector<std::optional<Mat4>> world_;  // empty for nodes outside the scene
@@ -573,7 +495,7 @@ int root_of(const tinygltf::Model& gltf, const std::optional<int>& chosen) {
   return gltf.scenes[scene_of(gltf)].nodes[0];  // read_parts checked there is one
 }
 
-bool read_track(const Document& doc, const PartsScene& scene, int root, Track& track, Failure& failure) {
+bool read_track(const GltfDocument& doc, const PartsScene& scene, int root, Track& track, Failure& failure) {
   std::optional<int> frames;
   const Json* ext = member(doc.json, "extensions");
   const Json* particles = ext ? member(*ext, "SHARDKIT_particles") : nullptr;
@@ -607,29 +529,14 @@ bool read_track(const Document& doc, const PartsScene& scene, int root, Track& t
 
 Result<RenderInput> read_checked(const std::vector<std::uint8_t>& bytes, const std::string& name,
                                  const std::string& base_dir) {
-  if (bytes.size() > 0xFFFFFFFFu) return input_error(name + ": file too large for glTF");
-  tinygltf::Model gltf;
+  GltfDocument doc;
   std::string error;
-  std::vector<std::string> warnings;
-  if (!detail::load_gltf(bytes, is_glb(bytes), base_dir, gltf, error, warnings)) {
-    return input_error(name + ": " + error);
-  }
-  Container c;
+  if (!detail::load_document(bytes, base_dir, doc, error)) return input_error(name + ": " + error);
   Failure failure;
   std::optional<int> root;
-  if (!split(bytes, c, failure)) return input_error(name + ": " + failure.message);
-  const Document doc{gltf, c.json};
-  if (!parts_root(doc, root, failure)) return input_error(name + ": " + failure.message);
   RenderInput out;
-  {
-    Json parts_only = c.json;
-    if (root) parts_only["scenes"][scene_of(gltf)]["nodes"] = Json::array({*root});
-    Result<PartsScene> scene =
-        read_parts_scene_bytes(root ? repack(bytes, c, parts_only) : bytes, name, base_dir);
-    if (!scene) return scene.error();
-    out.scene = std::move(*scene);
-  }
-  if (!read_track(doc, out.scene, root_of(gltf, root), out.track, failure) ||
+  if (!parts_root(doc, root, failure) || !detail::read_parts_document(doc, root, out.scene, failure) ||
+      !read_track(doc, out.scene, root_of(doc.gltf, root), out.track, failure) ||
       !RigReader(doc, out, failure).read()) {
     return input_error(name + ": " + failure.message);
   }
