@@ -27,13 +27,13 @@ find_package(TinyGLTF CONFIG REQUIRED)  # only for its header; we compile our ow
 find_package(draco CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(OpenEXR 3.1 CONFIG REQUIRED)  # render's EXR frames (formats/src/exr.cpp)
+find_package(OpenEXR 3.1 CONFIG REQUIRED)  # render's EXR frames (formats/frames/src/exr.cpp)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # render: libOpenGL + libEGL through glvnd (software Mesa llvmpipe by default).
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
-configure_file(formats/include/shardkit/build_info.h.in
+configure_file(formats/model/include/shardkit/build_info.h.in
                ${CMAKE_BINARY_DIR}/generated/shardkit/build_info.h @ONLY)
 
 add_subdirectory(formats)

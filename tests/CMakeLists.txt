@@ -23,9 +23,12 @@ function(shardkit_test_binary name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-shardkit_test_binary(formats_tests formats shardkit_formats)
+# write_gltf_test parses the writer's output with tinygltf itself (shardkit_gltf_io
+# holds its one implementation TU), so no reader bug can hide a writer bug.
+shardkit_test_binary(formats_tests formats shardkit_import shardkit_interchange shardkit_frames
+                     shardkit_gltf_io)
 if(TARGET formats_tests)
-  target_include_directories(formats_tests PRIVATE ${CMAKE_SOURCE_DIR}/formats/src)  # half_floats.h
+  target_include_directories(formats_tests PRIVATE ${CMAKE_SOURCE_DIR}/formats/frames/src)  # half_floats.h
 endif()
 shardkit_test_binary(fracture_tests fracture shardkit_fracture)
 shardkit_test_binary(sim_tests sim shardkit_sim)
@@ -33,7 +36,7 @@ if(TARGET sim_tests)
   # The engine's tests reach its private headers (particles.h, simulation.h, ...).
   target_include_directories(sim_tests PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
 endif()
-shardkit_test_binary(pipeline_tests pipeline shardkit_fracture shardkit_formats nlohmann_json::nlohmann_json)
+shardkit_test_binary(pipeline_tests pipeline shardkit_import shardkit_frames nlohmann_json::nlohmann_json)
 if(TARGET pipeline_tests)
   # Pipeline tests run the real command line.
   target_compile_definitions(pipeline_tests PRIVATE
@@ -48,15 +51,16 @@ endif()
 
 # Benchmarks: built by `make bench`, never timed in tests.
 add_executable(fracture_bench EXCLUDE_FROM_ALL bench/fracture_bench.cpp)
-target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_formats)
+target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_import)
 add_executable(particles_bench EXCLUDE_FROM_ALL bench/particles_bench.cpp)
 target_include_directories(particles_bench PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
 target_link_libraries(particles_bench PRIVATE shardkit_sim)
 
 # render's GL core, on Mesa's software rasteriser (EGL surfaceless).
-shardkit_test_binary(render_core_tests render shardkit_render_core)
+shardkit_test_binary(render_core_tests render shardkit_render_core shardkit_image_compare)
 if(TARGET render_core_tests)
   target_include_directories(render_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/render)
 endif()
 add_executable(render_bench EXCLUDE_FROM_ALL bench/render_bench.cpp)
-target_link_libraries(render_bench PRIVATE shardkit_render_core shardkit_fracture shardkit_formats)
+target_link_libraries(render_bench PRIVATE shardkit_render_core shardkit_fracture shardkit_interchange
+                                           shardkit_frames)

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "shardkit/io/exr.h"
-#include "shardkit/io/image_compare.h"
+#include "shardkit/render/image_compare.h"
 
 namespace shardkit::cli {
 namespace {
@@ -63,15 +63,15 @@ int run_compare(const CompareCommand& cmp) {
   if (!a) return fail(a.error());
   Result<FrameImage> b = io::read_exr(cmp.second);
   if (!b) return fail(b.error());
-  Result<std::vector<io::ChannelDiff>> diffs = io::compare_images(*a, *b);
+  Result<std::vector<render::ChannelDiff>> diffs = render::compare_images(*a, *b);
   if (!diffs) return fail({diffs.error().kind, cmp.first + " vs " + cmp.second + ": " + diffs.error().message});
-  const FrameImage diff = io::difference_image(*a, *b);
+  const FrameImage diff = render::difference_image(*a, *b);
   if (!cmp.diff.empty())
     if (Status s = io::write_exr(diff, cmp.diff); !s) return fail(s.error());
 
   std::string beyond;
   std::printf("%-8s %12s %12s %16s\n", "channel", "rmse", "max_abs", "differing_pixels");
-  for (const io::ChannelDiff& d : *diffs) {
+  for (const render::ChannelDiff& d : *diffs) {
     const std::string why = verdict(diff, d.channel, cmp.for_channel(d.channel));
     std::printf("%-8s %12.6g %12.6g %16zu%s\n", d.channel.c_str(), d.rmse, d.max_abs, d.differing_pixels,
                 why.empty() ? "" : ("  beyond: " + why).c_str());

@@ -8,7 +8,7 @@
 #include "settings.h"
 #include "shardkit/build_info.h"
 #include "shardkit/io/atomic_file.h"
-#include "shardkit/io/read_model.h"
+#include "shardkit/io/read_file.h"
 #include "shardkit/io/read_parts.h"
 #include "shardkit/io/write_animation.h"
 #include "shardkit/io/write_track.h"

@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-// Must match formats/src/tinygltf_impl.cpp, which compiles the implementation: these
+// Must match formats/gltf_common/src/gltf_load.cpp, which compiles the implementation: these
 // change TinyGLTF's inline member initialisers.
 #define TINYGLTF_NO_STB_IMAGE
 #define TINYGLTF_NO_STB_IMAGE_WRITE

@@ -1,0 +1,151 @@
+// Channel-by-channel comparison of two FrameImages (rules in image_compare.h). Each
+// channel is a strided view into its interleaved array, so colour, depth and normals
+// share one loop.
+#include "shardkit/render/image_compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace shardkit::render {
+namespace {
+
+// |a - b|, with equal values (inf == inf, NaN and NaN) at 0 and a non-finite value
+// against a different one at +inf (inf - finite would be inf anyway; NaN would not).
+double difference(double a, double b) {
+  if (a == b || (std::isnan(a) && std::isnan(b))) return 0;
+  if (!std::isfinite(a) || !std::isfinite(b)) return std::numeric_limits<double>::infinity();
+  return std::abs(a - b);
+}
+
+// One channel of both images: element i of the channel is at data[i * stride + offset].
+struct ChannelView {
+  const char* name;
+  int stride, offset;
+  bool in_a, in_b;
+  const float* fa;
+  const float* fb;
+  const std::uint32_t* ua = nullptr;  // id only
+  const std::uint32_t* ub = nullptr;
+
+  double diff(std::size_t i) const {
+    if (ua) return ua[i] == ub[i] ? 0.0 : 1.0;
+    const std::size_t at = i * std::size_t(stride) + std::size_t(offset);
+    return difference(fa[at], fb[at]);
+  }
+};
+
+std::vector<ChannelView> channels(const FrameImage& a, const FrameImage& b) {
+  std::vector<ChannelView> out;
+  const char* rgba[4] = {"R", "G", "B", "A"};
+  const char* normal[3] = {"N.X", "N.Y", "N.Z"};
+  for (int c = 0; c < 4; ++c) {
+    out.push_back({rgba[c], 4, c, !a.rgba.empty(), !b.rgba.empty(), a.rgba.data(), b.rgba.data()});
+  }
+  out.push_back({"Z", 1, 0, !a.depth.empty(), !b.depth.empty(), a.depth.data(), b.depth.data()});
+  for (int c = 0; c < 3; ++c) {
+    out.push_back({normal[c], 3, c, !a.normal.empty(), !b.normal.empty(), a.normal.data(), b.normal.data()});
+  }
+  out.push_back({"id", 1, 0, !a.id.empty(), !b.id.empty(), nullptr, nullptr, a.id.data(), b.id.data()});
+  return out;
+}
+
+std::string size_text(const FrameImage& im) {
+  return std::to_string(im.width) + "x" + std::to_string(im.height);
+}
+
+// Arrays that do not match the size would be read out of bounds: refuse them.
+bool arrays_fit(const FrameImage& im) {
+  const std::size_t n = std::size_t(std::max(im.width, 0)) * std::size_t(std::max(im.height, 0));
+  const auto fits = [n](std::size_t size, std::size_t k) { return size == 0 || size == n * k; };
+  return fits(im.rgba.size(), 4) && fits(im.depth.size(), 1) && fits(im.normal.size(), 3) &&
+         fits(im.id.size(), 1);
+}
+
+ChannelDiff measure(const ChannelView& v, std::size_t pixels) {
+  ChannelDiff d{v.name, 0, 0, 0};
+  double sum = 0;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const double e = v.diff(i);
+    if (e == 0) continue;
+    ++d.differing_pixels;
+    sum += e * e;
+    d.max_abs = std::max(d.max_abs, e);
+  }
+  d.rmse = pixels > 0 ? std::sqrt(sum / double(pixels)) : 0;
+  return d;
+}
+
+Result<std::vector<ChannelDiff>> compare(const FrameImage& a, const FrameImage& b) {
+  if (a.width != b.width || a.height != b.height) {
+    return input_error("image sizes differ: " + size_text(a) + " vs " + size_text(b));
+  }
+  if (!arrays_fit(a) || !arrays_fit(b)) {
+    return internal_error("image arrays do not match the image size " + size_text(a));
+  }
+  const std::size_t pixels = std::size_t(std::max(a.width, 0)) * std::size_t(std::max(a.height, 0));
+  std::vector<ChannelDiff> out;
+  for (const ChannelView& v : channels(a, b)) {
+    if (v.in_a != v.in_b) {
+      return input_error(std::string("channel ") + v.name + " is in the " +
+                         (v.in_a ? "first" : "second") + " image only");
+    }
+    if (v.in_a) out.push_back(measure(v, pixels));
+  }
+  return out;
+}
+
+// Fills out[i * stride + offset] with the channel's differences.
+void fill(const ChannelView& v, std::size_t pixels, float* out) {
+  for (std::size_t i = 0; i < pixels; ++i) {
+    out[i * std::size_t(v.stride) + std::size_t(v.offset)] = static_cast<float>(v.diff(i));
+  }
+}
+
+}  // namespace
+
+Result<std::vector<ChannelDiff>> compare_images(const FrameImage& a, const FrameImage& b) {
+  try {
+    return compare(a, b);
+  } catch (const std::exception& e) {
+    return internal_error(std::string("comparing images: ") + e.what());
+  }
+}
+
+FrameImage difference_image(const FrameImage& a, const FrameImage& b) {
+  FrameImage out;
+  try {
+    if (a.width != b.width || a.height != b.height || !arrays_fit(a) || !arrays_fit(b)) return out;
+    out.width = a.width;
+    out.height = a.height;
+    out.frame = a.frame;
+    out.world_to_camera = a.world_to_camera;
+    out.world_to_ndc = a.world_to_ndc;
+    out.software = a.software;
+    const std::size_t pixels = std::size_t(a.width) * std::size_t(a.height);
+    const bool rgba = !a.rgba.empty() && !b.rgba.empty(), depth = !a.depth.empty() && !b.depth.empty();
+    const bool normal = !a.normal.empty() && !b.normal.empty(), id = !a.id.empty() && !b.id.empty();
+    if (rgba) out.rgba.assign(pixels * 4, 0.0f);
+    if (depth) out.depth.assign(pixels, 0.0f);
+    if (normal) out.normal.assign(pixels * 3, 0.0f);
+    if (id) out.id.assign(pixels, 0);
+    for (const ChannelView& v : channels(a, b)) {
+      if (!v.in_a || !v.in_b) continue;
+      if (v.ua) {
+        for (std::size_t i = 0; i < pixels; ++i) out.id[i] = v.diff(i) == 0 ? 0u : 1u;
+      } else {
+        float* target = v.stride == 4 ? out.rgba.data() : v.stride == 3 ? out.normal.data() : out.depth.data();
+        fill(v, pixels, target);
+      }
+    }
+  } catch (...) {
+    return FrameImage{};  // out of memory: the empty image, as for mismatched sizes
+  }
+  return out;
+}
+
+}  // namespace shardkit::render

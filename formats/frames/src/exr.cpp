@@ -1,0 +1,291 @@
+// OpenEXR frames (layout in shardkit/io/exr.h). OpenEXR reports every failure by
+// throwing, so each entry point runs its body inside guard(), which turns any
+// exception into a one-line error naming the file. Files are built in memory
+// (StdOSStream) and written with write_file_atomically, so a failed write never
+// leaves a partial file; reading parses the bytes from memory too, which keeps
+// OpenEXR's own file-name messages out of ours.
+#include "shardkit/io/exr.h"
+
+#include "half_floats.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <mutex>
+#include <new>
+#include <string>
+#include <vector>
+
+#include <Imath/half.h>
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfIntAttribute.h>
+#include <ImfOutputFile.h>
+#include <ImfStandardAttributes.h>
+#include <ImfStdIO.h>
+#include <ImfStringAttribute.h>
+#include <ImfThreading.h>
+
+#include "shardkit/io/atomic_file.h"
+#include "shardkit/io/read_file.h"
+
+namespace shardkit::io {
+namespace {
+
+constexpr const char* kRgba[4] = {"R", "G", "B", "A"};
+constexpr const char* kNormal[3] = {"N.X", "N.Y", "N.Z"};
+constexpr std::int64_t kMaxPixels = std::int64_t{1} << 28;  // 16k x 16k: beyond that, a bad header
+
+// Exception text on one line (OpenEXR messages can span lines).
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
+}
+
+template <class T, class Body>
+Result<T> guard(const std::string& name, const char* doing, ErrorKind kind, Body body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    return internal_error(name + ": out of memory while " + doing);
+  } catch (const std::exception& e) {
+    return Error{kind, name + ": " + doing + " failed: " + one_line(e.what())};
+  } catch (...) {
+    return Error{kind, name + ": " + doing + " failed"};
+  }
+}
+
+// FrameImage matrices are column-vector (p' = M p), row-major; Imath's are row-vector
+// (p' = p M), so the same transform is the transpose.
+Imath::M44f to_imath(const std::array<double, 16>& m) {
+  Imath::M44f out;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) out[i][j] = static_cast<float>(m[j * 4 + i]);
+  }
+  return out;
+}
+
+std::array<double, 16> from_imath(const Imath::M44f& m) {
+  std::array<double, 16> out{};
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) out[j * 4 + i] = m[i][j];
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// Writing.
+
+Status check_sizes(const FrameImage& im) {
+  if (im.width <= 0 || im.height <= 0 || std::int64_t(im.width) * im.height > kMaxPixels) {
+    return internal_error("EXR frame has an invalid size " + std::to_string(im.width) + "x" +
+                          std::to_string(im.height));
+  }
+  const std::size_t n = std::size_t(im.width) * std::size_t(im.height);
+  const auto fits = [n](std::size_t size, std::size_t per_pixel) { return size == 0 || size == n * per_pixel; };
+  if (!fits(im.rgba.size(), 4) || !fits(im.depth.size(), 1) || !fits(im.normal.size(), 3) ||
+      !fits(im.id.size(), 1)) {
+    return internal_error("EXR frame: a channel array does not match " + std::to_string(im.width) +
+                          "x" + std::to_string(im.height));
+  }
+  if (im.rgba.empty() && im.depth.empty() && im.normal.empty() && im.id.empty()) {
+    return internal_error("EXR frame has no channels");
+  }
+  return {};
+}
+
+Imf::Header make_header(const FrameImage& im) {
+  Imf::Header header(im.width, im.height);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  // zlib level 1, not OpenEXR's 4: a 1080p frame of every AOV takes about 100 ms
+  // less to write and its file is 4% larger.
+  header.zipCompressionLevel() = 1;
+  header.lineOrder() = Imf::INCREASING_Y;
+  Imf::addWorldToCamera(header, to_imath(im.world_to_camera));
+  Imf::addWorldToNDC(header, to_imath(im.world_to_ndc));
+  header.insert("frame", Imf::IntAttribute(im.frame));
+  header.insert("software", Imf::StringAttribute(im.software));
+  return header;
+}
+
+// One FLOAT channel and slice per component of an interleaved float array.
+void add_float_slices(Imf::Header& header, Imf::FrameBuffer& fb, const char* const* names,
+                      int components, float* data, int width) {
+  const std::size_t xs = sizeof(float) * components;
+  for (int c = 0; c < components; ++c) {
+    header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+    fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(data + c), xs, xs * width));
+  }
+}
+
+// OpenEXR's Slice takes a mutable pointer even for writing; nothing is written to it.
+template <class T>
+T* mutable_data(const std::vector<T>& v) {
+  return const_cast<T*>(v.data());
+}
+
+// One HALF channel and slice per component of an interleaved half array.
+void add_half_slices(Imf::Header& header, Imf::FrameBuffer& fb, const char* const* names, int components,
+                     std::uint16_t* data, int width) {
+  const std::size_t xs = sizeof(std::uint16_t) * components;
+  for (int c = 0; c < components; ++c) {
+    header.channels().insert(names[c], Imf::Channel(Imf::HALF));
+    fb.insert(names[c], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(data + c), xs, xs * width));
+  }
+}
+
+// OpenEXR converts pixel types when reading only: half channels are rounded here
+// (round to nearest even, as Imath does) and written from half buffers.
+std::vector<std::uint16_t> to_halves(const std::vector<float>& values) {
+  std::vector<std::uint16_t> out(values.size());
+  floats_to_halves(values.data(), values.size(), out.data());
+  return out;
+}
+
+std::vector<std::uint8_t> encode_unchecked(const FrameImage& im) {
+  Imf::Header header = make_header(im);
+  Imf::FrameBuffer fb;
+  const int w = im.width;
+  std::vector<std::uint16_t> rgba = to_halves(im.rgba), normal = to_halves(im.normal);
+  if (!rgba.empty()) add_half_slices(header, fb, kRgba, 4, rgba.data(), w);
+  if (!im.depth.empty()) {
+    const char* z[1] = {"Z"};
+    add_float_slices(header, fb, z, 1, mutable_data(im.depth), w);
+  }
+  if (!normal.empty()) add_half_slices(header, fb, kNormal, 3, normal.data(), w);
+  if (!im.id.empty()) {
+    header.channels().insert("id", Imf::Channel(Imf::UINT));
+    fb.insert("id", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(mutable_data(im.id)),
+                               sizeof(std::uint32_t), sizeof(std::uint32_t) * w));
+  }
+  Imf::StdOSStream out;
+  {
+    // ZIP compresses each 16-line block on its own, so two threads write the same
+    // bytes as one; they halve the EXR's share of a frame.
+    static std::once_flag pool;
+    std::call_once(pool, [] { Imf::setGlobalThreadCount(2); });
+    Imf::OutputFile file(out, header, 2);
+    file.setFrameBuffer(fb);
+    file.writePixels(im.height);
+  }  // the destructor finishes the file (line offset table)
+  const std::string bytes = out.str();
+  return {bytes.begin(), bytes.end()};
+}
+
+// ---------------------------------------------------------------------------------------
+// Reading.
+
+bool has_any(const Imf::ChannelList& channels, const char* const* names, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (channels.findChannel(names[i])) return true;
+  }
+  return false;
+}
+
+// Interleaved float channels: a missing one reads as `fill[c]` (OpenEXR fills it).
+void read_float_group(Imf::FrameBuffer& fb, const Imath::Box2i& window, const char* const* names,
+                      int components, const float* fill, std::vector<float>& out,
+                      std::size_t pixels) {
+  out.assign(pixels * components, 0.0f);
+  const std::size_t xs = sizeof(float) * components;
+  const std::size_t ys = xs * std::size_t(window.max.x - window.min.x + 1);
+  for (int c = 0; c < components; ++c) {
+    fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, out.data() + c, window, xs, ys, 1, 1, fill[c]));
+  }
+}
+
+template <class T>
+const T* attribute(const Imf::Header& header, const char* name) {
+  return header.findTypedAttribute<T>(name);
+}
+
+void read_attributes(const Imf::Header& header, FrameImage& im) {
+  if (Imf::hasWorldToCamera(header)) im.world_to_camera = from_imath(Imf::worldToCamera(header));
+  if (Imf::hasWorldToNDC(header)) im.world_to_ndc = from_imath(Imf::worldToNDC(header));
+  if (const auto* f = attribute<Imf::IntAttribute>(header, "frame")) im.frame = f->value();
+  if (const auto* s = attribute<Imf::StringAttribute>(header, "software")) im.software = s->value();
+}
+
+Result<FrameImage> decode_unchecked(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+  Imf::StdISStream in;
+  in.str(std::string(bytes.begin(), bytes.end()));
+  Imf::InputFile file(in);
+  const Imf::Header& header = file.header();
+  const Imath::Box2i window = header.dataWindow();
+  const std::int64_t w = std::int64_t(window.max.x) - window.min.x + 1;
+  const std::int64_t h = std::int64_t(window.max.y) - window.min.y + 1;
+  if (w <= 0 || h <= 0 || w * h > kMaxPixels) {
+    return input_error(name + ": EXR data window " + std::to_string(w) + "x" + std::to_string(h) +
+                       " is empty or too large");
+  }
+  FrameImage im;
+  im.width = static_cast<int>(w);
+  im.height = static_cast<int>(h);
+  read_attributes(header, im);
+  const auto pixels = static_cast<std::size_t>(w * h);
+  const Imf::ChannelList& channels = header.channels();
+  Imf::FrameBuffer fb;
+  if (has_any(channels, kRgba, 4)) {
+    const float fill[4] = {0, 0, 0, 1};
+    read_float_group(fb, window, kRgba, 4, fill, im.rgba, pixels);
+  }
+  if (channels.findChannel("Z")) {
+    const char* z[1] = {"Z"};
+    const float fill[1] = {0};
+    read_float_group(fb, window, z, 1, fill, im.depth, pixels);
+  }
+  if (has_any(channels, kNormal, 3)) {
+    const float fill[3] = {0, 0, 0};
+    read_float_group(fb, window, kNormal, 3, fill, im.normal, pixels);
+  }
+  if (channels.findChannel("id")) {
+    im.id.assign(pixels, 0);
+    fb.insert("id", Imf::Slice::Make(Imf::UINT, im.id.data(), window, sizeof(std::uint32_t),
+                                     sizeof(std::uint32_t) * std::size_t(w)));
+  }
+  file.setFrameBuffer(fb);
+  file.readPixels(window.min.y, window.max.y);
+  return im;
+}
+
+}  // namespace
+
+Result<std::vector<std::uint8_t>> encode_exr(const FrameImage& image) {
+  return guard<std::vector<std::uint8_t>>("EXR frame", "encoding", ErrorKind::Internal,
+                                          [&]() -> Result<std::vector<std::uint8_t>> {
+                                            if (Status s = check_sizes(image); !s) return s.error();
+                                            return encode_unchecked(image);
+                                          });
+}
+
+Status write_exr(const FrameImage& image, const std::string& path) {
+  Result<std::vector<std::uint8_t>> bytes = encode_exr(image);
+  if (!bytes) return Error{bytes.error().kind, path + ": " + bytes.error().message};
+  try {
+    return write_file_atomically(path, *bytes);
+  } catch (const std::exception& e) {
+    return internal_error(path + ": cannot write: " + one_line(e.what()));
+  }
+}
+
+Result<FrameImage> decode_exr(const std::vector<std::uint8_t>& bytes, const std::string& display_name) {
+  return guard<FrameImage>(display_name, "reading EXR", ErrorKind::Input,
+                           [&] { return decode_unchecked(bytes, display_name); });
+}
+
+Result<FrameImage> read_exr(const std::string& path) {
+  try {
+    std::vector<std::uint8_t> bytes;
+    std::string why;
+    if (!read_whole_file(path, bytes, why)) return input_error(path + ": cannot read: " + why);
+    return decode_exr(bytes, path);
+  } catch (const std::exception& e) {
+    return internal_error(path + ": cannot read: " + one_line(e.what()));
+  }
+}
+
+}  // namespace shardkit::io

@@ -1,0 +1,81 @@
+// Entry points: read the bytes, pick the format (name, extension, then content),
+// hand over to one reader, and keep every exception inside.
+#include "shardkit/io/read_model.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <new>
+
+#include "read_guard.h"
+#include "readers.h"
+#include "sniff.h"
+
+namespace shardkit::io {
+namespace {
+
+const char* const kExpected = "(expected .obj, .ply, .stl, .off, .gltf, .glb or .drc)";
+
+bool is_format(const std::string& f) {
+  return f == "obj" || f == "ply" || f == "stl" || f == "off" || f == "gltf" || f == "glb" ||
+         f == "drc";
+}
+
+// The display name's stem; "stdin" for standard input.
+std::string model_name(const std::string& display_name) {
+  if (display_name == "-" || display_name == "stdin") return "stdin";
+  return std::filesystem::path(display_name).stem().string();
+}
+
+Result<Model> dispatch(const detail::Source& source, const std::string& format) {
+  if (format == "obj") return detail::read_obj(source);
+  if (format == "ply") return detail::read_ply(source);
+  if (format == "stl") return detail::read_stl(source);
+  if (format == "off") return detail::read_off(source);
+  if (format == "gltf") return detail::read_gltf(source, false);
+  if (format == "glb") return detail::read_gltf(source, true);
+  return detail::read_drc(source);
+}
+
+Result<Model> read_checked(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                           const std::string& base_dir, std::string format) {
+  if (format.empty()) format = format_from_extension(name);
+  if (format.empty()) format = sniff_format(bytes);
+  if (!is_format(format)) return input_error(name + ": unknown mesh format " + kExpected);
+  detail::Source source{bytes, name, base_dir};
+  Result<Model> model = dispatch(source, format);
+  if (model.ok()) model->name = model_name(name);
+  return model;
+}
+
+}  // namespace
+
+std::string format_from_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return is_format(ext) ? ext : std::string();
+}
+
+std::string sniff_format(const std::vector<std::uint8_t>& bytes) {
+  return detail::sniff(bytes);
+}
+
+Result<Model> read_model_bytes(const std::vector<std::uint8_t>& bytes,
+                               const std::string& display_name, const std::string& base_dir,
+                               const std::string& format) {
+  return detail::guarded_read<Model>(display_name, "mesh",
+                                     [&] { return read_checked(bytes, display_name, base_dir, format); });
+}
+
+Result<Model> read_model(const std::string& path, const ReadOptions& options) {
+  if (!options.format.empty() && !is_format(options.format)) {
+    return input_error(path + ": unknown mesh format '" + options.format + "' " + kExpected);
+  }
+  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
+  if (!bytes) return bytes.error();
+  const InputLocation where = input_location(path);
+  return read_model_bytes(*bytes, where.name, where.base_dir, options.format);
+}
+
+}  // namespace shardkit::io

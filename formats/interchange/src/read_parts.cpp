@@ -1,0 +1,456 @@
+// Reads the parts layout of docs/fracture.md ("Output contract") back into a
+// PartsScene. tinygltf parses the file and decodes the meshes, materials and images;
+// the extras are read from the JSON text with nlohmann (glb_json.h), which gives
+// shortest-form numbers back as the same doubles. The checks turn a file that is not ours into one
+// message naming what is missing.
+#include "shardkit/io/read_parts.h"
+
+#include <array>
+#include <bit>
+#include <climits>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <new>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gltf_accessor.h"
+#include "gltf_load.h"
+#include "image_bytes.h"
+#include "read_guard.h"
+#include "read_parts_document.h"
+#include "shardkit/io/read_file.h"
+
+namespace shardkit::io {
+namespace {
+
+using detail::Failure;
+using detail::Json;
+using detail::member;
+
+std::string not_ours(const std::string& what) { return "not a Shardkit parts file: " + what; }
+
+// ---------------------------------------------------------------------------------------
+// Extras values, from the document's JSON (see glb_json.h for why not tinygltf's).
+
+bool numbers(const Json& array, std::size_t n, double* out) {
+  if (!array.is_array() || array.size() != n) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!array[i].is_number()) return false;
+    out[i] = array[i].get<double>();
+  }
+  return true;
+}
+
+class NodeExtras {
+ public:
+  NodeExtras(const Json& extras, const std::string& node, Failure& failure)
+      : extras_(extras), node_(node), failure_(failure) {}
+
+  bool number(const char* key, double& out) {
+    const Json* v = present(key);
+    if (!v) return false;
+    if (!v->is_number()) return wrong(key, "a number");
+    out = v->get<double>();
+    return true;
+  }
+
+  bool vec3(const char* key, Vec3& out) {
+    double v[3];
+    const Json* j = present(key);
+    if (!j) return false;
+    if (!numbers(*j, 3, v)) return wrong(key, "an array of 3 numbers");
+    out = {v[0], v[1], v[2]};
+    return true;
+  }
+
+  bool array9(const char* key, std::array<double, 9>& out) {
+    const Json* j = present(key);
+    if (!j) return false;
+    if (!numbers(*j, 9, out.data())) return wrong(key, "an array of 9 numbers");
+    return true;
+  }
+
+  bool planes(const char* key, std::vector<std::array<double, 4>>& out) {
+    const Json* list = present(key);
+    if (!list) return false;
+    if (!list->is_array()) return wrong(key, "an array of [a, b, c, d] planes");
+    out.resize(list->size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (!numbers((*list)[i], 4, out[i].data())) return wrong(key, "an array of [a, b, c, d] planes");
+    }
+    return true;
+  }
+
+  bool boolean(const char* key, bool& out) {
+    const Json* v = present(key);
+    if (!v) return false;
+    if (!v->is_boolean()) return wrong(key, "true or false");
+    out = v->get<bool>();
+    return true;
+  }
+
+  bool integer(const char* key, int& out) {
+    const Json* v = present(key);
+    if (!v) return false;
+    if (!v->is_number_integer() || v->get<std::int64_t>() < INT_MIN ||
+        v->get<std::int64_t>() > INT_MAX) {
+      return wrong(key, "an integer");
+    }
+    out = v->get<int>();
+    return true;
+  }
+
+ private:
+  const Json* present(const char* key) {
+    if (const Json* v = member(extras_, key)) return v;
+    failure_.fail(not_ours("node '" + node_ + "' has no extras." + key));
+    return nullptr;
+  }
+  bool wrong(const char* key, const std::string& expected) {
+    return failure_.fail("node '" + node_ + "': extras." + key + " is not " + expected);
+  }
+
+  const Json& extras_;
+  const std::string& node_;
+  Failure& failure_;
+};
+
+bool read_part_extras(const Json& node, Part& part, Failure& failure) {
+  const Json* extras = member(node, "extras");
+  if (!extras || !extras->is_object()) {
+    return failure.fail(not_ours("node '" + part.name + "' has no extras"));
+  }
+  NodeExtras e(*extras, part.name, failure);
+  return e.number("volume", part.volume) && e.number("area", part.area) &&
+         e.number("mass", part.mass) && e.vec3("centre_of_mass", part.centre_of_mass) &&
+         e.array9("inertia", part.inertia) && e.vec3("bbox_min", part.bbox_min) &&
+         e.vec3("bbox_max", part.bbox_max) && e.planes("planes", part.planes) &&
+         e.boolean("closed", part.closed) && e.integer("cap_count", part.cap_count);
+}
+
+// ---------------------------------------------------------------------------------------
+// Meshes: primitives merged back into one Mesh per part.
+
+// Which triangles one primitive gave, and which corner attributes it had.
+struct PrimitiveRange {
+  std::size_t first = 0, count = 0;
+  bool normals = false, uvs = false;
+};
+
+class MeshAssembler {
+ public:
+  MeshAssembler(const tinygltf::Model& gltf, const std::string& part, Failure& failure)
+      : gltf_(gltf), part_(part), failure_(failure) {}
+
+  bool add_primitive(std::size_t index, const tinygltf::Primitive& p) {
+    const std::string where = "part '" + part_ + "': primitive " + std::to_string(index);
+    if (p.mode != TINYGLTF_MODE_TRIANGLES) {
+      return failure_.fail(where + " is not TRIANGLES (mode " + std::to_string(p.mode) + ")");
+    }
+    if (p.material < 0 || std::size_t(p.material) >= gltf_.materials.size()) {
+      return failure_.fail(not_ours(where + " has no material"));
+    }
+    std::vector<double> pos, nrm, uv;
+    std::vector<std::uint32_t> indices;
+    if (!attribute(p, "POSITION", 3, pos, where, true)) return false;
+    const std::size_t n = pos.size() / 3;
+    if (!attribute(p, "NORMAL", 3, nrm, where, false) || !same_count(nrm, 3, n, where, "NORMAL") ||
+        !attribute(p, "TEXCOORD_0", 2, uv, where, false) ||
+        !same_count(uv, 2, n, where, "TEXCOORD_0") || !read_triangle_indices(p, n, indices, where)) {
+      return false;
+    }
+    append(pos, nrm, uv, indices, static_cast<std::uint32_t>(p.material));
+    return true;
+  }
+
+  Mesh finish() {
+    fill_normals();
+    fill_uvs();
+    return std::move(mesh_);
+  }
+
+ private:
+  bool attribute(const tinygltf::Primitive& p, const char* name, int components,
+                 std::vector<double>& out, const std::string& where, bool required) {
+    auto it = p.attributes.find(name);
+    if (it == p.attributes.end()) {
+      return !required || failure_.fail(where + " has no " + std::string(name));
+    }
+    std::string error;
+    if (!detail::read_accessor(gltf_, it->second, components, out, error)) {
+      return failure_.fail(where + " " + name + ": " + error);
+    }
+    return true;
+  }
+
+  bool same_count(const std::vector<double>& values, std::size_t components, std::size_t n,
+                  const std::string& where, const char* name) {
+    if (values.empty() || values.size() == components * n) return true;
+    return failure_.fail(where + ": " + name + " count differs from POSITION's");
+  }
+
+  bool read_triangle_indices(const tinygltf::Primitive& p, std::size_t vertices,
+                             std::vector<std::uint32_t>& out, const std::string& where) {
+    std::string error;
+    if (p.indices < 0) {
+      for (std::size_t i = 0; i < vertices; ++i) out.push_back(static_cast<std::uint32_t>(i));
+    } else if (!detail::read_indices(gltf_, p.indices, out, error)) {
+      return failure_.fail(where + " indices: " + error);
+    }
+    if (out.size() % 3 != 0) return failure_.fail(where + ": index count is not a multiple of 3");
+    for (std::uint32_t i : out) {
+      if (i >= vertices) return failure_.fail(where + ": index " + std::to_string(i) + " is out of range");
+    }
+    return true;
+  }
+
+  // The welded vertex of a written position. The key is the float's bits, with -0
+  // folded onto +0 so the two zeros weld like the equal values they are.
+  std::uint32_t vertex(const double* p) {
+    std::array<std::uint32_t, 3> key;
+    for (int k = 0; k < 3; ++k) key[k] = std::bit_cast<std::uint32_t>(static_cast<float>(p[k]) + 0.0f);
+    auto [it, added] = weld_.try_emplace(key, static_cast<std::uint32_t>(mesh_.positions.size()));
+    if (added) mesh_.positions.push_back({p[0], p[1], p[2]});
+    return it->second;
+  }
+
+  void append(const std::vector<double>& pos, const std::vector<double>& nrm,
+              const std::vector<double>& uv, const std::vector<std::uint32_t>& indices,
+              std::uint32_t material) {
+    ranges_.push_back({mesh_.triangles.size(), indices.size() / 3, !nrm.empty(), !uv.empty()});
+    std::vector<std::uint32_t> welded(pos.size() / 3);
+    for (std::size_t v = 0; v < welded.size(); ++v) welded[v] = vertex(&pos[3 * v]);
+    for (std::size_t c = 0; c < indices.size(); c += 3) {
+      mesh_.triangles.push_back({welded[indices[c]], welded[indices[c + 1]], welded[indices[c + 2]]});
+      mesh_.triangle_material.push_back(material);
+    }
+    for (std::uint32_t i : indices) {
+      mesh_.corner_normals.push_back(nrm.empty() ? Vec3{} : Vec3{nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]});
+      mesh_.corner_uvs.push_back(uv.empty() ? Vec2{} : Vec2{uv[2 * i], uv[2 * i + 1]});
+    }
+  }
+
+  // A primitive without normals in a part whose other primitives have them (not
+  // something our writer produces) gets its faces' geometric normals.
+  void fill_normals() {
+    bool any = false;
+    for (const PrimitiveRange& r : ranges_) any = any || r.normals;
+    if (!any) {
+      mesh_.corner_normals.clear();
+      return;
+    }
+    for (const PrimitiveRange& r : ranges_) {
+      if (r.normals) continue;
+      for (std::size_t t = r.first; t < r.first + r.count; ++t) {
+        const auto& tri = mesh_.triangles[t];
+        const Vec3 p0 = mesh_.positions[tri[0]];
+        Vec3 n = normalized(cross(mesh_.positions[tri[1]] - p0, mesh_.positions[tri[2]] - p0));
+        if (n == Vec3{}) n = {0, 0, 1};
+        for (int c = 0; c < 3; ++c) mesh_.corner_normals[3 * t + c] = n;
+      }
+    }
+  }
+
+  // The writer gives textured primitives (0, 0) UVs when the mesh has none; a part
+  // whose UVs are all (0, 0) and that has a primitive without any had none.
+  void fill_uvs() {
+    bool any = false, all = true;
+    for (const PrimitiveRange& r : ranges_) {
+      any = any || r.uvs;
+      all = all && r.uvs;
+    }
+    bool all_zero = true;
+    for (const Vec2& uv : mesh_.corner_uvs) all_zero = all_zero && uv == Vec2{};
+    if (!any || (!all && all_zero)) mesh_.corner_uvs.clear();
+  }
+
+  const tinygltf::Model& gltf_;
+  const std::string& part_;
+  Failure& failure_;
+  Mesh mesh_;
+  std::map<std::array<std::uint32_t, 3>, std::uint32_t> weld_;
+  std::vector<PrimitiveRange> ranges_;
+};
+
+bool read_part_mesh(const tinygltf::Model& gltf, const tinygltf::Node& node, Part& part,
+                    Failure& failure) {
+  if (node.mesh < 0) return true;  // a part without triangles
+  if (std::size_t(node.mesh) >= gltf.meshes.size()) {
+    return failure.fail("node '" + node.name + "': mesh " + std::to_string(node.mesh) +
+                        " does not exist");
+  }
+  MeshAssembler assembler(gltf, part.name, failure);
+  const auto& primitives = gltf.meshes[node.mesh].primitives;
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    if (!assembler.add_primitive(i, primitives[i])) return false;
+  }
+  part.mesh = assembler.finish();
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// Materials, images, asset.
+
+bool read_materials(const tinygltf::Model& gltf, PartsScene& scene, Failure& failure) {
+  for (const tinygltf::Material& m : gltf.materials) {
+    const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+    Material out;
+    out.name = m.name;
+    for (std::size_t i = 0; i < 4 && i < pbr.baseColorFactor.size(); ++i) {
+      out.base_color[i] = pbr.baseColorFactor[i];
+    }
+    out.metallic = pbr.metallicFactor;
+    out.roughness = pbr.roughnessFactor;
+    out.double_sided = m.doubleSided;
+    const int texture = pbr.baseColorTexture.index;
+    if (texture >= 0) {
+      if (std::size_t(texture) >= gltf.textures.size() || gltf.textures[texture].source < 0 ||
+          std::size_t(gltf.textures[texture].source) >= gltf.images.size()) {
+        return failure.fail("material '" + m.name + "': texture " + std::to_string(texture) +
+                            " has no image");
+      }
+      out.base_color_image = gltf.textures[texture].source;
+    }
+    scene.materials.push_back(std::move(out));
+  }
+  return true;
+}
+
+// Every image, in file order, so base_color_image indices carry over unchanged.
+bool read_images(const tinygltf::Model& gltf, PartsScene& scene, Failure& failure) {
+  for (std::size_t i = 0; i < gltf.images.size(); ++i) {
+    const tinygltf::Image& source = gltf.images[i];
+    Image image{source.name, source.mimeType, {source.image.begin(), source.image.end()}};
+    if (image.bytes.empty()) return failure.fail("image " + std::to_string(i) + " has no bytes");
+    if (image.mime_type.empty()) image.mime_type = detail::image_mime_type(image.bytes);
+    scene.images.push_back(std::move(image));
+  }
+  return true;
+}
+
+bool string_list(const Json& v, std::vector<std::string>& out) {
+  if (!v.is_array()) return false;
+  for (const Json& s : v) {
+    if (!s.is_string()) return false;
+    out.push_back(s.get<std::string>());
+  }
+  return true;
+}
+
+bool optional_string(const Json& extras, const char* key, std::string& out, Failure& failure) {
+  const Json* v = member(extras, key);
+  if (!v) return true;
+  if (!v->is_string()) return failure.fail("asset.extras." + std::string(key) + " is not a string");
+  out = v->get<std::string>();
+  return true;
+}
+
+// Asset extras are optional (a hand-made file still simulates); wrong types are not.
+// Without interior_material the contract's rule applies: the last material.
+bool read_asset(const Json& doc, PartsScene& scene, Failure& failure) {
+  const Json* asset = member(doc, "asset");
+  const Json* found = asset ? member(*asset, "extras") : nullptr;
+  const Json extras = found ? *found : Json::object();
+  if (!optional_string(extras, "tool_version", scene.tool_version, failure) ||
+      !optional_string(extras, "input_hash", scene.input_hash, failure)) {
+    return false;
+  }
+  if (const Json* args = member(extras, "arguments"); args && !string_list(*args, scene.arguments)) {
+    return failure.fail("asset.extras.arguments is not an array of strings");
+  }
+  const auto count = static_cast<std::int64_t>(scene.materials.size());
+  scene.interior_material = static_cast<int>(count - 1);
+  if (const Json* v = member(extras, "interior_material")) {
+    if (!v->is_number_integer() || v->get<std::int64_t>() < -1 || v->get<std::int64_t>() >= count) {
+      return failure.fail("asset.extras.interior_material is not -1 or a material index below " +
+                          std::to_string(count));
+    }
+    scene.interior_material = v->get<int>();
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// Scene and nodes.
+
+// `chosen`: the root the caller picked among the scene's roots.
+bool root_node(const tinygltf::Model& gltf, std::optional<int> chosen, int& root, Failure& failure) {
+  if (gltf.scenes.empty()) return failure.fail(not_ours("no scene"));
+  const int s = gltf.defaultScene >= 0 && std::size_t(gltf.defaultScene) < gltf.scenes.size()
+                    ? gltf.defaultScene
+                    : 0;
+  const std::vector<int>& roots = gltf.scenes[s].nodes;
+  if (!chosen && roots.size() != 1) {
+    return failure.fail(not_ours("the scene has " + std::to_string(roots.size()) +
+                                 " root nodes, not 1"));
+  }
+  root = chosen ? *chosen : roots[0];
+  if (root < 0 || std::size_t(root) >= gltf.nodes.size()) {
+    return failure.fail("root node " + std::to_string(root) + " does not exist");
+  }
+  return true;
+}
+
+bool read_part(const detail::GltfDocument& doc, int index, Part& part, Failure& failure) {
+  const Json* nodes = member(doc.json, "nodes");
+  if (index < 0 || std::size_t(index) >= doc.gltf.nodes.size() || !nodes ||
+      !nodes->is_array() || std::size_t(index) >= nodes->size()) {
+    return failure.fail("node " + std::to_string(index) + " does not exist");
+  }
+  const tinygltf::Node& node = doc.gltf.nodes[index];
+  part.name = node.name;
+  return read_part_extras((*nodes)[index], part, failure) &&
+         read_part_mesh(doc.gltf, node, part, failure);
+}
+
+bool read_scene(const detail::GltfDocument& doc, std::optional<int> chosen_root, PartsScene& scene,
+                Failure& failure) {
+  int root = 0;
+  if (!root_node(doc.gltf, chosen_root, root, failure) || !read_images(doc.gltf, scene, failure) ||
+      !read_materials(doc.gltf, scene, failure) || !read_asset(doc.json, scene, failure)) {
+    return false;
+  }
+  scene.root_name = doc.gltf.nodes[root].name;
+  for (int child : doc.gltf.nodes[root].children) {
+    Part part;
+    if (!read_part(doc, child, part, failure)) return false;
+    scene.parts.push_back(std::move(part));
+  }
+  return true;
+}
+
+Result<PartsScene> read_checked(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                                const std::string& base_dir) {
+  detail::GltfDocument doc;
+  std::string error;
+  if (!detail::load_document(bytes, base_dir, doc, error)) return input_error(name + ": " + error);
+  PartsScene scene;
+  Failure failure;
+  if (!read_scene(doc, std::nullopt, scene, failure)) return input_error(name + ": " + failure.message);
+  return scene;
+}
+
+}  // namespace
+
+bool detail::read_parts_document(const GltfDocument& doc, std::optional<int> root, PartsScene& scene,
+                                 Failure& failure) {
+  return read_scene(doc, root, scene, failure);
+}
+
+Result<PartsScene> read_parts_scene_bytes(const std::vector<std::uint8_t>& bytes, const std::string& display_name,
+                                         const std::string& base_dir) {
+  return detail::guarded_read<PartsScene>(display_name, "parts",
+                                     [&] { return read_checked(bytes, display_name, base_dir); });
+}
+
+Result<PartsScene> read_parts_scene(const std::string& path) {
+  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
+  if (!bytes) return bytes.error();
+  const InputLocation where = input_location(path);
+  return read_parts_scene_bytes(*bytes, where.name, where.base_dir);
+}
+
+}  // namespace shardkit::io

@@ -1,0 +1,561 @@
+// Reads a fracture / simulate output into a RenderInput (rules in read_render_input.h).
+// The file is parsed once (gltf_load.h); the parts come from read_parts.cpp's reader
+// on that parse, and this file adds what that reader ignores: the "simulate"
+// animation, SHARDKIT_particles, cameras and lights. Extensions are read from the JSON
+// text, like read_parts.cpp reads extras.
+#include "read_guard.h"
+#include "shardkit/io/read_render_input.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <new>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gltf_accessor.h"
+#include "gltf_load.h"
+#include "gltf_transform.h"
+#include "read_parts_document.h"
+#include "shardkit/io/read_file.h"
+
+namespace shardkit::io {
+namespace {
+
+using detail::Failure;
+using detail::GltfDocument;
+using detail::Json;
+using detail::member;
+
+// ---------------------------------------------------------------------------------------
+// Scene roots: the parts root and camera / light rigs.
+
+int light_of(const GltfDocument& doc, int node) {
+  const Json* nodes = member(doc.json, "nodes");
+  if (!nodes || !nodes->is_array() || std::size_t(node) >= nodes->size()) return -1;
+  const Json* ext = member((*nodes)[node], "extensions");
+  const Json* khr = ext ? member(*ext, "KHR_lights_punctual") : nullptr;
+  const Json* light = khr ? member(*khr, "light") : nullptr;
+  return light && light->is_number_integer() ? light->get<int>() : -1;
+}
+
+int scene_of(const tinygltf::Model& gltf) {
+  return gltf.defaultScene >= 0 && std::size_t(gltf.defaultScene) < gltf.scenes.size()
+             ? gltf.defaultScene
+             : 0;
+}
+
+// Whether a subtree holds meshes and cameras / lights; `seen` stops a cyclic file.
+void survey(const GltfDocument& doc, int node, std::vector<bool>& seen, bool& mesh, bool& rig) {
+  if (node < 0 || std::size_t(node) >= doc.gltf.nodes.size() || seen[node]) return;
+  seen[node] = true;
+  const tinygltf::Node& n = doc.gltf.nodes[node];
+  mesh = mesh || n.mesh >= 0;
+  rig = rig || n.camera >= 0 || light_of(doc, node) >= 0;
+  for (int child : n.children) survey(doc, child, seen, mesh, rig);
+}
+
+// The scene's roots without the rigs; empty when there is nothing to drop.
+bool parts_root(const GltfDocument& doc, std::optional<int>& root, Failure& failure) {
+  if (doc.gltf.scenes.empty()) return true;  // read_parts names the problem
+  const std::vector<int>& roots = doc.gltf.scenes[scene_of(doc.gltf)].nodes;
+  if (roots.size() <= 1) return true;
+  std::vector<int> others;
+  for (int r : roots) {
+    std::vector<bool> seen(doc.gltf.nodes.size(), false);
+    bool mesh = false, rig = false;
+    survey(doc, r, seen, mesh, rig);
+    if (!rig || mesh) others.push_back(r);
+  }
+  if (others.size() != 1) {
+    return failure.fail("not a Shardkit parts file: the scene has " + std::to_string(others.size()) +
+                        " root nodes that are not camera or light rigs, not 1");
+  }
+  root = others[0];
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// World transforms of cameras and lights.
+
+Quat rotation_of(const Mat4& m) {
+  // Columns without scale, then the standard matrix-to-quaternion conversion.
+  Vec3 c[3];
+  for (int k = 0; k < 3; ++k) c[k] = normalized(Vec3{m[4 * k], m[4 * k + 1], m[4 * k + 2]});
+  const double r00 = c[0].x, r11 = c[1].y, r22 = c[2].z;  // r[row][col] = c[col][row]
+  const double trace = r00 + r11 + r22;
+  Quat q;
+  if (trace > 0) {
+    const double s = 2 * std::sqrt(1 + trace);
+    q = {(c[1].z - c[2].y) / s, (c[2].x - c[0].z) / s, (c[0].y - c[1].x) / s, s / 4};
+  } else if (r00 >= r11 && r00 >= r22) {
+    const double s = 2 * std::sqrt(std::max(1e-300, 1 + r00 - r11 - r22));
+    q = {s / 4, (c[1].x + c[0].y) / s, (c[2].x + c[0].z) / s, (c[1].z - c[2].y) / s};
+  } else if (r11 >= r22) {
+    const double s = 2 * std::sqrt(std::max(1e-300, 1 + r11 - r00 - r22));
+    q = {(c[1].x + c[0].y) / s, s / 4, (c[2].y + c[1].z) / s, (c[2].x - c[0].z) / s};
+  } else {
+    const double s = 2 * std::sqrt(std::max(1e-300, 1 + r22 - r00 - r11));
+    q = {(c[2].x + c[0].z) / s, (c[2].y + c[1].z) / s, s / 4, (c[0].y - c[1].x) / s};
+  }
+  // Unit length, w >= 0: one of the two quaternions of the rotation, always the same one.
+  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w) * (q.w < 0 ? -1 : 1);
+  return n != 0 ? Quat{q.x / n, q.y / n, q.z / n, q.w / n} : Quat{};
+}
+
+class RigReader {
+ public:
+  RigReader(const GltfDocument& doc, RenderInput& out, Failure& failure)
+      : doc_(doc), out_(out), failure_(failure), world_(doc.gltf.nodes.size()) {}
+
+  // World matrices of every node reachable from the scene, then cameras and lights in
+  // node order (deterministic, independent of the hierarchy).
+  bool read() {
+    std::vector<bool> seen(doc_.gltf.nodes.size(), false);
+    if (!doc_.gltf.scenes.empty()) {
+      for (int r : doc_.gltf.scenes[scene_of(doc_.gltf)].nodes) walk(r, identity_mat4(), seen);
+    }
+    for (std::size_t i = 0; i < world_.size(); ++i) {
+      if (!world_[i]) continue;
+      if (!camera(int(i)) || !light(int(i))) return false;
+    }
+    return true;
+  }
+
+ private:
+  void walk(int node, const Mat4& parent, std::vector<bool>& seen) {
+    if (node < 0 || std::size_t(node) >= world_.size() || seen[node]) return;
+    seen[node] = true;
+    const tinygltf::Node& n = doc_.gltf.nodes[node];
+    world_[node] = detail::mul(parent, detail::local_matrix(n.matrix, n.translation, n.rotation, n.scale));
+    for (int child : n.children) walk(child, *world_[node], seen);
+  }
+
+  static Vec3 position(const Mat4& m) { return {m[12], m[13], m[14]}; }
+
+  bool camera(int node) {
+    const tinygltf::Node& n = doc_.gltf.nodes[node];
+    if (n.camera < 0) return true;
+    if (std::size_t(n.camera) >= doc_.gltf.cameras.size()) {
+      return failure_.fail("node '" + n.name + "': camera " + std::to_string(n.camera) + " does not exist");
+    }
+    const tinygltf::Camera& c = doc_.gltf.cameras[n.camera];
+    if (c.type != "perspective") {
+      return failure_.fail("node '" + n.name + "': camera type '" + c.type +
+                           "' is not supported (only perspective)");
+    }
+    SceneCamera cam;
+    cam.name = n.name;
+    cam.position = position(*world_[node]);
+    cam.rotation = rotation_of(*world_[node]);
+    cam.yfov = c.perspective.yfov;
+    cam.znear = c.perspective.znear;
+    cam.zfar = c.perspective.zfar;  // 0 when absent: infinite
+    out_.cameras.push_back(cam);
+    return true;
+  }
+
+  bool light(int node) {
+    const int index = light_of(doc_, node);
+    if (index < 0) return true;
+    const tinygltf::Node& n = doc_.gltf.nodes[node];
+    if (std::size_t(index) >= doc_.gltf.lights.size()) {
+      return failure_.fail("node '" + n.name + "': light " + std::to_string(index) + " does not exist");
+    }
+    const tinygltf::Light& l = doc_.gltf.lights[index];
+    SceneLight out;
+    if (l.type == "directional") out.kind = SceneLight::Kind::Directional;
+    else if (l.type == "point") out.kind = SceneLight::Kind::Point;
+    else if (l.type == "spot") out.kind = SceneLight::Kind::Spot;
+    else return failure_.fail("light " + std::to_string(index) + ": unknown type '" + l.type + "'");
+    out.name = n.name.empty() ? l.name : n.name;
+    const Mat4& m = *world_[node];
+    out.position = position(m);
+    out.direction = normalized(Vec3{-m[8], -m[9], -m[10]});
+    if (l.color.size() == 3) out.color = {l.color[0], l.color[1], l.color[2]};
+    out.intensity = l.intensity;
+    out.range = l.range;
+    out.inner_cone = l.spot.innerConeAngle;
+    out.outer_cone = l.spot.outerConeAngle;
+    out_.lights.push_back(out);
+    return true;
+  }
+
+  const GltfDocument& doc_;
+  RenderInput& out_;
+  Failure& failure_;
+  std::vector<std::optional<Mat4>> world_;  // empty for nodes outside the scene
+};
+
+// ---------------------------------------------------------------------------------------
+// The animation, resampled at every frame.
+
+struct Channel {
+  std::vector<double> times;   // seconds, as written
+  std::vector<double> values;  // 3 or 4 per key
+  std::vector<long> frames;    // key frames, once the rate is known
+};
+
+struct PieceChannels {
+  int node = -1;
+  std::optional<Channel> translation, rotation;
+};
+
+const tinygltf::Animation* simulate_animation(const tinygltf::Model& gltf) {
+  for (const tinygltf::Animation& a : gltf.animations) {
+    if (a.name == "simulate") return &a;
+  }
+  return nullptr;
+}
+
+class AnimationReader {
+ public:
+  AnimationReader(const tinygltf::Model& gltf, const PartsScene& scene, int root, Failure& failure)
+      : gltf_(gltf), scene_(scene), root_(root), failure_(failure) {}
+
+  bool read(const tinygltf::Animation& anim, std::vector<PieceChannels>& out) {
+    for (std::size_t i = 0; i < anim.channels.size(); ++i) {
+      if (!read_channel(i, anim, out)) return false;
+    }
+    return true;
+  }
+
+ private:
+  bool read_channel(std::size_t i, const tinygltf::Animation& anim, std::vector<PieceChannels>& out) {
+    const tinygltf::AnimationChannel& ch = anim.channels[i];
+    const std::string where = "animation 'simulate' channel " + std::to_string(i);
+    if (part_index(ch.target_node) < 0) {
+      return failure_.fail(where + " targets node " + std::to_string(ch.target_node) + ", which is not a part");
+    }
+    const bool is_t = ch.target_path == "translation";
+    if (!is_t && ch.target_path != "rotation") {
+      return failure_.fail(where + " animates '" + ch.target_path + "' (only translation and rotation are read)");
+    }
+    if (ch.sampler < 0 || std::size_t(ch.sampler) >= anim.samplers.size()) {
+      return failure_.fail(where + ": sampler " + std::to_string(ch.sampler) + " does not exist");
+    }
+    const tinygltf::AnimationSampler& s = anim.samplers[ch.sampler];
+    if (s.interpolation != "LINEAR") {
+      return failure_.fail(where + ": interpolation " + s.interpolation + " is not LINEAR");
+    }
+    Channel c;
+    std::string error;
+    if (!detail::read_accessor(gltf_, s.input, 1, c.times, error) ||
+        !detail::read_accessor(gltf_, s.output, is_t ? 3 : 4, c.values, error)) {
+      return failure_.fail(where + ": " + error);
+    }
+    if (c.times.empty() || c.values.size() != c.times.size() * (is_t ? 3 : 4)) {
+      return failure_.fail(where + ": key times and values differ in count");
+    }
+    PieceChannels& piece = piece_for(ch.target_node, out);
+    std::optional<Channel>& slot = is_t ? piece.translation : piece.rotation;
+    if (slot) return failure_.fail(where + " animates " + ch.target_path + " of that node a second time");
+    slot = std::move(c);
+    return true;
+  }
+
+  // Part i is the parts root's child i.
+  int part_index(int node) const {
+    const std::vector<int>& children = gltf_.nodes[root_].children;
+    for (std::size_t i = 0; i < children.size() && i < scene_.parts.size(); ++i) {
+      if (children[i] == node) return int(i);
+    }
+    return -1;
+  }
+
+  static PieceChannels& piece_for(int node, std::vector<PieceChannels>& out) {
+    for (PieceChannels& p : out) {
+      if (p.node == node) return p;
+    }
+    out.push_back({node, {}, {}});
+    return out.back();
+  }
+
+  const tinygltf::Model& gltf_;
+  const PartsScene& scene_;
+  int root_;
+  Failure& failure_;
+};
+
+// 1 / the smallest first gap: frame 1's time when any channel kept frame 1.
+double inferred_fps(const std::vector<PieceChannels>& pieces) {
+  double gap = 0;
+  for (const PieceChannels& p : pieces) {
+    for (const std::optional<Channel>* c : {&p.translation, &p.rotation}) {
+      if (!*c || (*c)->times.size() < 2) continue;
+      const double g = (*c)->times[1] - (*c)->times[0];
+      if (g > 0 && (gap == 0 || g < gap)) gap = g;
+    }
+  }
+  if (gap == 0) return 30;  // single keys only: any rate gives frame 0
+  const double fps = 1 / gap;
+  const double whole = std::round(fps);
+  return std::abs(fps - whole) <= 1e-6 * whole ? whole : fps;
+}
+
+bool key_frames(Channel& c, double fps, const std::string& node, Failure& failure) {
+  for (double t : c.times) {
+    const double f = t * fps;
+    const double k = std::round(f);
+    if (!std::isfinite(f) || k < 0 || k > 1e9 || std::abs(f - k) > 1e-3 + 1e-6 * k) {
+      return failure.fail("node '" + node + "': key time " + std::to_string(t) +
+                          " is not on a frame at " + std::to_string(fps) + " fps");
+    }
+    if (!c.frames.empty() && long(k) <= c.frames.back()) {
+      return failure.fail("node '" + node + "': key times do not increase by whole frames");
+    }
+    c.frames.push_back(long(k));
+  }
+  return true;
+}
+
+// The segment of keys around `frame` and how far along it is; the ends hold.
+void locate(const Channel& c, long frame, std::size_t& a, std::size_t& b, double& s) {
+  const std::vector<long>& f = c.frames;
+  if (frame <= f.front()) { a = b = 0; s = 0; return; }
+  if (frame >= f.back()) { a = b = f.size() - 1; s = 0; return; }
+  b = std::size_t(std::upper_bound(f.begin(), f.end(), frame) - f.begin());
+  a = b - 1;
+  s = double(frame - f[a]) / double(f[b] - f[a]);
+}
+
+Vec3 vec3_at(const Channel& c, std::size_t k) {
+  return {c.values[3 * k], c.values[3 * k + 1], c.values[3 * k + 2]};
+}
+
+Quat quat_at(const Channel& c, std::size_t k) {
+  return {c.values[4 * k], c.values[4 * k + 1], c.values[4 * k + 2], c.values[4 * k + 3]};
+}
+
+double qdot(const Quat& a, const Quat& b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+
+// glTF's LINEAR for rotations: the shorter arc; nearly equal keys interpolate
+// componentwise (sin theta -> 0). s == 0 gives a back unchanged, so keys stay exact.
+Quat slerp(const Quat& a, Quat b, double s) {
+  if (s == 0) return a;
+  double d = qdot(a, b);
+  if (d < 0) {
+    b = {-b.x, -b.y, -b.z, -b.w};
+    d = -d;
+  }
+  double wa = 1 - s, wb = s;
+  const double theta = std::acos(std::min(1.0, d));
+  if (std::sin(theta) > 1e-9) {
+    wa = std::sin((1 - s) * theta) / std::sin(theta);
+    wb = std::sin(s * theta) / std::sin(theta);
+  }
+  Quat r{wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
+  const double n = std::sqrt(qdot(r, r));
+  return n > 0 ? Quat{r.x / n, r.y / n, r.z / n, r.w / n} : a;
+}
+
+PieceTrack resample(const PieceChannels& p, const Part& part, int frames) {
+  PieceTrack out{part.name, {}, {}};
+  for (long i = 0; i < frames; ++i) {
+    std::size_t a = 0, b = 0;
+    double s = 0;
+    if (p.translation) {
+      locate(*p.translation, i, a, b, s);
+      out.translation.push_back(s == 0 ? vec3_at(*p.translation, a)
+                                       : lerp(vec3_at(*p.translation, a), vec3_at(*p.translation, b), s));
+    } else {
+      out.translation.push_back(part.centre_of_mass);  // the node's rest translation
+    }
+    if (p.rotation) {
+      locate(*p.rotation, i, a, b, s);
+      out.rotation.push_back(slerp(quat_at(*p.rotation, a), quat_at(*p.rotation, b), s));
+    } else {
+      out.rotation.push_back(Quat{});
+    }
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// SHARDKIT_particles.
+
+class ParticleReader {
+ public:
+  ParticleReader(const tinygltf::Model& gltf, Failure& failure) : gltf_(gltf), failure_(failure) {}
+
+  bool read(const Json& ext, Track& track, std::optional<int>& frames) {
+    const Json* fps = member(ext, "fps");
+    if (!fps || !fps->is_number() || !(fps->get<double>() > 0) || !std::isfinite(fps->get<double>())) {
+      return failure_.fail("SHARDKIT_particles.fps is not a positive number");
+    }
+    track.fps = fps->get<double>();
+    const Json* groups = member(ext, "groups");
+    if (!groups || !groups->is_array()) return failure_.fail("SHARDKIT_particles.groups is not an array");
+    for (std::size_t g = 0; g < groups->size(); ++g) {
+      ParticleTrack group;
+      if (!read_group((*groups)[g], g, group)) return false;
+      if (frames && int(group.frames.size()) != *frames) {
+        return failure_.fail("SHARDKIT_particles group '" + group.group + "' has " +
+                             std::to_string(group.frames.size()) + " frames, not " + std::to_string(*frames));
+      }
+      frames = int(group.frames.size());
+      track.groups.push_back(std::move(group));
+    }
+    return true;
+  }
+
+ private:
+  bool read_group(const Json& g, std::size_t index, ParticleTrack& out) {
+    const Json* name = member(g, "name");
+    const Json* counts = member(g, "frame_counts");
+    where_ = "SHARDKIT_particles group " + std::to_string(index);
+    if (!name || !name->is_string()) return failure_.fail(where_ + " has no name");
+    out.group = name->get<std::string>();
+    where_ = "SHARDKIT_particles group '" + out.group + "'";
+    if (!counts || !counts->is_array() || counts->size() > 100000000) {
+      return failure_.fail(where_ + ": frame_counts is not an array");
+    }
+    std::size_t total = 0;
+    for (const Json& c : *counts) {
+      if (!c.is_number_unsigned() || c.get<std::uint64_t>() > 0xFFFFFFFFu) {
+        return failure_.fail(where_ + ": frame_counts holds something that is not a count");
+      }
+      total += c.get<std::size_t>();
+    }
+    out.frames.resize(counts->size());
+    if (total == 0) return true;  // no attributes needed
+    const Json* attributes = member(g, "attributes");
+    if (!attributes || !attributes->is_object()) return failure_.fail(where_ + " has particles but no attributes");
+    Arrays arrays;
+    if (!read_arrays(*attributes, total, arrays)) return false;
+    split_frames(*counts, arrays, out);
+    return true;
+  }
+
+  struct Arrays {
+    std::vector<double> position, velocity, color, size, alpha, age, id;
+    int id_words = 1;
+  };
+
+  bool attribute(const Json& attributes, const char* key, int components, std::size_t count,
+                 std::vector<double>& out) {
+    const Json* a = member(attributes, key);
+    if (!a || !a->is_number_integer()) return failure_.fail(where_ + " has no attributes." + key);
+    std::string error;
+    if (!detail::read_accessor(gltf_, a->get<int>(), components, out, error)) {
+      return failure_.fail(where_ + " attributes." + key + ": " + error);
+    }
+    if (out.size() != count * std::size_t(components)) {
+      return failure_.fail(where_ + " attributes." + key + " has " + std::to_string(out.size() / components) +
+                           " elements, frame_counts add up to " + std::to_string(count));
+    }
+    return true;
+  }
+
+  bool read_arrays(const Json& attributes, std::size_t n, Arrays& a) {
+    const Json* id = member(attributes, "id");
+    if (id && id->is_number_integer() && id->get<int>() >= 0 &&
+        std::size_t(id->get<int>()) < gltf_.accessors.size() &&
+        gltf_.accessors[id->get<int>()].type == TINYGLTF_TYPE_VEC2) {
+      a.id_words = 2;
+    }
+    return attribute(attributes, "position", 3, n, a.position) &&
+           attribute(attributes, "velocity", 3, n, a.velocity) &&
+           attribute(attributes, "color", 3, n, a.color) && attribute(attributes, "size", 1, n, a.size) &&
+           attribute(attributes, "alpha", 1, n, a.alpha) && attribute(attributes, "age", 1, n, a.age) &&
+           attribute(attributes, "id", a.id_words, n, a.id);
+  }
+
+  static void split_frames(const Json& counts, const Arrays& a, ParticleTrack& out) {
+    std::size_t at = 0;
+    for (std::size_t f = 0; f < counts.size(); ++f) {
+      ParticleSnapshot& s = out.frames[f];
+      for (std::size_t end = at + counts[f].get<std::size_t>(); at < end; ++at) {
+        std::uint64_t id = static_cast<std::uint64_t>(a.id[at * a.id_words]);
+        if (a.id_words == 2) id |= static_cast<std::uint64_t>(a.id[at * 2 + 1]) << 32;
+        s.id.push_back(id);
+        s.position.push_back({a.position[3 * at], a.position[3 * at + 1], a.position[3 * at + 2]});
+        s.velocity.push_back({a.velocity[3 * at], a.velocity[3 * at + 1], a.velocity[3 * at + 2]});
+        s.color.push_back({a.color[3 * at], a.color[3 * at + 1], a.color[3 * at + 2]});
+        s.size.push_back(a.size[at]);
+        s.alpha.push_back(a.alpha[at]);
+        s.age.push_back(a.age[at]);
+      }
+    }
+  }
+
+  const tinygltf::Model& gltf_;
+  Failure& failure_;
+  std::string where_;
+};
+
+// ---------------------------------------------------------------------------------------
+// The track: particles first (they carry fps and the frame count), then the pieces.
+
+int root_of(const tinygltf::Model& gltf, const std::optional<int>& chosen) {
+  if (chosen) return *chosen;
+  return gltf.scenes[scene_of(gltf)].nodes[0];  // read_parts checked there is one
+}
+
+bool read_track(const GltfDocument& doc, const PartsScene& scene, int root, Track& track, Failure& failure) {
+  std::optional<int> frames;
+  const Json* ext = member(doc.json, "extensions");
+  const Json* particles = ext ? member(*ext, "SHARDKIT_particles") : nullptr;
+  if (particles && !ParticleReader(doc.gltf, failure).read(*particles, track, frames)) return false;
+  std::vector<PieceChannels> pieces;
+  if (const tinygltf::Animation* anim = simulate_animation(doc.gltf)) {
+    if (!AnimationReader(doc.gltf, scene, root, failure).read(*anim, pieces)) return false;
+  }
+  if (!particles && !pieces.empty()) track.fps = inferred_fps(pieces);
+  long last = -1;
+  for (PieceChannels& p : pieces) {
+    const std::string& name = doc.gltf.nodes[p.node].name;
+    for (std::optional<Channel>* c : {&p.translation, &p.rotation}) {
+      if (!*c) continue;
+      if (!key_frames(**c, track.fps, name, failure)) return false;
+      last = std::max(last, (*c)->frames.back());
+    }
+  }
+  if (frames && last >= *frames) {
+    return failure.fail("animation 'simulate' has keys at frame " + std::to_string(last) +
+                        ", past the particles' " + std::to_string(*frames) + " frames");
+  }
+  track.frames = frames ? *frames : int(last + 1);
+  const std::vector<int>& children = doc.gltf.nodes[root].children;
+  for (const PieceChannels& p : pieces) {
+    const std::size_t part = std::size_t(std::find(children.begin(), children.end(), p.node) - children.begin());
+    track.pieces.push_back(resample(p, scene.parts[part], track.frames));
+  }
+  return true;
+}
+
+Result<RenderInput> read_checked(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                                 const std::string& base_dir) {
+  GltfDocument doc;
+  std::string error;
+  if (!detail::load_document(bytes, base_dir, doc, error)) return input_error(name + ": " + error);
+  Failure failure;
+  std::optional<int> root;
+  RenderInput out;
+  if (!parts_root(doc, root, failure) || !detail::read_parts_document(doc, root, out.scene, failure) ||
+      !read_track(doc, out.scene, root_of(doc.gltf, root), out.track, failure) ||
+      !RigReader(doc, out, failure).read()) {
+    return input_error(name + ": " + failure.message);
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<RenderInput> read_render_input_bytes(const std::vector<std::uint8_t>& bytes, const std::string& display_name,
+                                           const std::string& base_dir) {
+  return detail::guarded_read<RenderInput>(display_name, "render input",
+                                     [&] { return read_checked(bytes, display_name, base_dir); });
+}
+
+Result<RenderInput> read_render_input(const std::string& path) {
+  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
+  if (!bytes) return bytes.error();
+  const InputLocation where = input_location(path);
+  return read_render_input_bytes(*bytes, where.name, where.base_dir);
+}
+
+}  // namespace shardkit::io
