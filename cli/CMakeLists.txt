@@ -12,7 +12,8 @@ add_executable(simulate simulate/main.cpp simulate/settings.cpp)
 target_include_directories(simulate PRIVATE simulate)
 target_link_libraries(simulate PRIVATE shardkit_sim shardkit_interchange shardkit_cli_common)
 
-# render's command line; one thread per --jobs job.
+# render's front-end: settings, frame patterns, jobs (one thread per --jobs job) and
+# --compare; the files directly in render/.
 find_package(Threads REQUIRED)
 add_executable(render render/main.cpp render/settings.cpp render/frame_pattern.cpp render/render_jobs.cpp
                       render/compare.cpp)
@@ -26,17 +27,19 @@ add_library(shardkit_image_compare STATIC render/image_compare/src/image_compare
 target_include_directories(shardkit_image_compare PUBLIC render/image_compare/include)
 target_link_libraries(shardkit_image_compare PUBLIC shardkit_model)
 
-# render's GL core: EGL surfaceless context, shaders, GPU scene, particles, camera.
-# The render CLI and render_core_tests link it.
+# render's core: the Renderer (EGL surfaceless context, shaders, GPU scene, particles,
+# render targets) behind core/include/shardkit/render/ (renderer.h, camera.h,
+# gl_context.h); everything in core/src is private to it. The render front-end above
+# and render_core_tests link it.
 add_library(shardkit_render_core STATIC
-  render/gl_context.cpp
-  render/shaders.cpp
-  render/scene_gpu.cpp
-  render/camera.cpp
-  render/lights.cpp
-  render/particles_gpu.cpp
-  render/render_targets.cpp
-  render/screen_tiles.cpp
-  render/renderer.cpp)
-target_include_directories(shardkit_render_core PUBLIC render)
+  render/core/src/gl_context.cpp
+  render/core/src/shaders.cpp
+  render/core/src/scene_gpu.cpp
+  render/core/src/camera.cpp
+  render/core/src/lights.cpp
+  render/core/src/particles_gpu.cpp
+  render/core/src/render_targets.cpp
+  render/core/src/screen_tiles.cpp
+  render/core/src/renderer.cpp)
+target_include_directories(shardkit_render_core PUBLIC render/core/include PRIVATE render/core/src)
 target_link_libraries(shardkit_render_core PUBLIC shardkit_model PRIVATE OpenGL::OpenGL OpenGL::EGL)

@@ -59,7 +59,9 @@ target_link_libraries(particles_bench PRIVATE shardkit_sim)
 # render's GL core, on Mesa's software rasteriser (EGL surfaceless).
 shardkit_test_binary(render_core_tests render shardkit_render_core shardkit_image_compare)
 if(TARGET render_core_tests)
-  target_include_directories(render_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/render)
+  # Two unit tests reach the core's internals (screen_tiles.h, particles_gpu.h's
+  # sorted_particles); the rest include shardkit/render/ only.
+  target_include_directories(render_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/render/core/src)
 endif()
 add_executable(render_bench EXCLUDE_FROM_ALL bench/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE shardkit_render_core shardkit_fracture shardkit_interchange

@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "camera.h"
 #include "compare.h"
 #include "progress_bar.h"
 #include "render_jobs.h"
-#include "renderer.h"
 #include "settings.h"
 #include "shardkit/build_info.h"
 #include "shardkit/io/decode_image.h"
 #include "shardkit/io/read_render_input.h"
+#include "shardkit/render/camera.h"
+#include "shardkit/render/renderer.h"
 
 namespace {
 

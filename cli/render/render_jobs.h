@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "frame_pattern.h"
-#include "renderer.h"
 #include "settings.h"
 #include "shardkit/image.h"
+#include "shardkit/render/renderer.h"
 #include "shardkit/render_input.h"
 #include "shardkit/result.h"
 

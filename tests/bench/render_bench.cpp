@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "bench_shapes.h"
-#include "camera.h"
-#include "renderer.h"
 #include "shardkit/fracture/fracture.h"
 #include "shardkit/io/exr.h"
 #include "shardkit/io/write_gltf.h"
+#include "shardkit/render/camera.h"
+#include "shardkit/render/renderer.h"
 
 namespace {
 

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "camera.h"
 #include "particles_gpu.h"
 #include "render_test_util.h"
+#include "shardkit/render/camera.h"
 
 namespace shardkit::render::test {
 namespace {

@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "renderer.h"
 #include "shapes.h"
+#include "shardkit/render/renderer.h"
 
 namespace shardkit::render::test {
 

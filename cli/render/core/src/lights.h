@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "camera.h"
 #include "shaders.h"
+#include "shardkit/render/camera.h"
 #include "shardkit/render_input.h"
 
 namespace shardkit::render {

@@ -1,4 +1,4 @@
-#include "renderer.h"
+#include "shardkit/render/renderer.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>

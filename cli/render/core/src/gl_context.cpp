@@ -1,4 +1,4 @@
-#include "gl_context.h"
+#include "shardkit/render/gl_context.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <EGL/egl.h>

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "camera.h"
-#include "gl_context.h"
 #include "shardkit/image.h"
+#include "shardkit/render/camera.h"
+#include "shardkit/render/gl_context.h"
 #include "shardkit/render_input.h"
 #include "shardkit/result.h"
 

@@ -1,4 +1,4 @@
-#include "camera.h"
+#include "shardkit/render/camera.h"
 
 #include <algorithm>
 #include <cmath>
