@@ -6,11 +6,11 @@ target_link_libraries(shardkit_cli_common PUBLIC shardkit_model)
 add_executable(fracture fracture/main.cpp fracture/settings.cpp fracture/report.cpp)
 target_include_directories(fracture PRIVATE fracture)
 target_link_libraries(fracture PRIVATE shardkit_fracture shardkit_import shardkit_interchange
-                                       shardkit_cli_common nlohmann_json::nlohmann_json)
+                                       shardkit_files shardkit_cli_common nlohmann_json::nlohmann_json)
 
 add_executable(simulate simulate/main.cpp simulate/settings.cpp)
 target_include_directories(simulate PRIVATE simulate)
-target_link_libraries(simulate PRIVATE shardkit_sim shardkit_interchange shardkit_cli_common)
+target_link_libraries(simulate PRIVATE shardkit_sim shardkit_interchange shardkit_files shardkit_cli_common)
 
 # render's front-end: settings, frame patterns, jobs (one thread per --jobs job) and
 # --compare; the files directly in render/.
