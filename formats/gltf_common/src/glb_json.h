@@ -33,4 +33,20 @@ bool is_glb(const std::vector<std::uint8_t>& bytes);
 // with the reason in `failure` when the chunk or the text is broken.
 bool parse_document_json(const std::vector<std::uint8_t>& bytes, Json& out, Failure& failure);
 
+// A GLB's first chunk, which holds the JSON text: a 12-byte header, then the chunk's
+// length and type, then `size` bytes of text from `begin`.
+struct GlbJsonChunk {
+  std::size_t begin = 0, size = 0;
+  std::uint32_t type = 0;  // kGlbJson in a valid file
+};
+inline constexpr std::uint32_t kGlbJson = 0x4E4F534A;  // "JSON"
+
+// False when the file is too short for the chunk header or the chunk runs past the end.
+bool find_glb_json_chunk(const std::vector<std::uint8_t>& glb, GlbJsonChunk& chunk);
+
+// `glb` with `text` (padded with spaces to 4 bytes) as its JSON chunk and every later
+// chunk unchanged.
+std::vector<std::uint8_t> with_glb_json(const std::vector<std::uint8_t>& glb, const GlbJsonChunk& chunk,
+                                        std::string text);
+
 }  // namespace shardkit::io::detail

@@ -1,10 +1,11 @@
 #include "gltf_draco_json.h"
 
 #include <algorithm>
-#include <cstring>
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "glb_json.h"
 
 namespace shardkit::io::detail {
 namespace {
@@ -30,34 +31,14 @@ bool drop_in(json& gltf) {
   return changed;
 }
 
-std::uint32_t u32(const std::uint8_t* p) {
-  std::uint32_t v;
-  std::memcpy(&v, p, 4);
-  return v;
-}
-
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  std::uint8_t raw[4];
-  std::memcpy(raw, &v, 4);
-  out.insert(out.end(), raw, raw + 4);
-}
-
-// GLB: 12-byte header, then the JSON chunk (length, "JSON", text), then the rest.
+// GLB: the JSON chunk rewritten, the binary chunk as it was.
 bool rewrite_glb(const std::vector<std::uint8_t>& bytes, std::vector<std::uint8_t>& out) {
-  if (bytes.size() < 20 || u32(bytes.data() + 16) != 0x4E4F534A) return false;
-  std::uint64_t json_size = u32(bytes.data() + 12);
-  if (20 + json_size > bytes.size()) return false;
-  json gltf = json::parse(bytes.begin() + 20, bytes.begin() + 20 + json_size, nullptr, false);
+  GlbJsonChunk chunk;
+  if (!find_glb_json_chunk(bytes, chunk) || chunk.type != kGlbJson) return false;
+  const auto text = bytes.begin() + std::ptrdiff_t(chunk.begin);
+  json gltf = json::parse(text, text + std::ptrdiff_t(chunk.size), nullptr, false);
   if (gltf.is_discarded() || !drop_in(gltf)) return false;
-  std::string text = gltf.dump();
-  while (text.size() % 4 != 0) text += ' ';
-  std::size_t rest = 20 + json_size;
-  out.assign(bytes.begin(), bytes.begin() + 8);  // magic and version
-  put_u32(out, static_cast<std::uint32_t>(20 + text.size() + (bytes.size() - rest)));
-  put_u32(out, static_cast<std::uint32_t>(text.size()));
-  put_u32(out, 0x4E4F534A);
-  out.insert(out.end(), text.begin(), text.end());
-  out.insert(out.end(), bytes.begin() + rest, bytes.end());
+  out = with_glb_json(bytes, chunk, gltf.dump());
   return true;
 }
 
