@@ -10,7 +10,7 @@
 #include "shardkit/build_info.h"
 #include "shardkit/io/atomic_file.h"
 #include "shardkit/io/content_hash.h"
-#include "shardkit/io/read_model.h"
+#include "shardkit/io/read_file.h"
 #include "shardkit/io/read_parts.h"
 #include "shardkit/io/write_animation.h"
 #include "shardkit/io/write_track.h"

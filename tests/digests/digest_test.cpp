@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "renderer.h"
+#include "shardkit/render/renderer.h"
 #include "shapes.h"
 #include "shardkit/fracture/fracture.h"
 #include "shardkit/io/content_hash.h"

@@ -1,0 +1,574 @@
+#include "shardkit/render/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <unordered_map>
+
+#include "lights.h"
+#include "particles_gpu.h"
+#include "render_targets.h"
+#include "scene_gpu.h"
+#include "shaders.h"
+
+namespace shardkit::render {
+namespace {
+
+struct Programs {
+  GLuint geometry = 0, geometry_textured = 0, shadow = 0, particles = 0, resolve = 0, lighting = 0;
+  GLuint tile_vao = 0, tile_buffer = 0;  // the shading pass's screen tiles
+  std::size_t tile_capacity = 0;          // floats the buffer holds
+  ~Programs() {
+    for (GLuint p : {geometry, geometry_textured, shadow, particles, resolve, lighting})
+      if (p != 0) glDeleteProgram(p);
+    if (tile_vao != 0) glDeleteVertexArrays(1, &tile_vao);
+    if (tile_buffer != 0) glDeleteBuffers(1, &tile_buffer);
+  }
+};
+
+std::array<float, 16> to_float(const Mat4& m) {
+  std::array<float, 16> f{};
+  for (int i = 0; i < 16; ++i) f[i] = float(m[i]);
+  return f;
+}
+
+GLint loc(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
+
+void set_matrix(GLuint program, const char* name, const Mat4& m) {
+  const std::array<float, 16> f = to_float(m);
+  glProgramUniformMatrix4fv(program, loc(program, name), 1, GL_FALSE, f.data());
+}
+
+void set_vec3(GLuint program, const char* name, Vec3 v) {
+  glProgramUniform3f(program, loc(program, name), float(v.x), float(v.y), float(v.z));
+}
+
+Status validate_camera(const Camera& c) {
+  const bool ok = is_finite(c.eye) && is_finite(c.target) && length(c.target - c.eye) > 0 && c.yfov > 0 &&
+                  c.yfov < 3.14 && c.znear > 0 && (c.zfar <= 0 || c.zfar > c.znear);
+  if (ok) return {};
+  return input_error("bad camera (needs eye != target, 0 < yfov < pi, 0 < znear < zfar)");
+}
+
+// Clip y negated: the first framebuffer row is then the top of the picture, the
+// row order of FrameImage, so nothing is flipped after reading back. It mirrors
+// the winding too, which is why the passes that cull set glFrontFace(GL_CW).
+Mat4 top_row_first(const Mat4& view_projection) {
+  Mat4 m = view_projection;
+  for (int column = 0; column < 4; ++column) m[column * 4 + 1] = -m[column * 4 + 1];
+  return m;
+}
+
+}  // namespace
+
+// Everything a Renderer owns. Members are destroyed in reverse order: the GL
+// objects before the context.
+struct Renderer::State {
+  RenderSettings settings;
+  std::unique_ptr<GlContext> context;
+  std::unique_ptr<RenderTargets> targets;
+  std::unique_ptr<Programs> programs;
+  std::unique_ptr<SceneGpu> scene;
+  std::unique_ptr<ParticlesGpu> particles;
+  // What load kept of the input: per part its piece track (or none) and rest pose.
+  std::vector<int> piece_of_part;
+  std::vector<Vec3> rest_translation;
+  Track track;
+  std::vector<SceneLight> lights;
+  Sphere bounds;
+  bool loaded = false;
+  std::vector<float> normal_z;  // read-back scratch, kept so that its pages stay mapped
+  std::vector<int> lighting_kinds;  // what programs->lighting was made for
+  int lighting_shadow = -1;
+
+  ~State() {
+    if (context && !context->make_current()) return;  // leak rather than touch another context
+    particles.reset();
+    scene.reset();
+    programs.reset();
+    targets.reset();
+  }
+  Status init();
+  std::vector<std::array<float, 16>> models(int frame) const;
+  void shadow_pass(const LightSet& lights, Mat4& shadow_matrix);
+  void geometry_pass(const Mat4& view_projection);
+  void shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
+                    const TileCover& cover, const PixelRect& drawn);
+  void clear_frame(const PixelRect& drawn);
+  Status use_lighting_program(const LightSet& lights);
+  void set_view_uniforms(const Camera& camera);
+  void set_lighting_uniforms(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix);
+  void draw_tiles(const std::vector<float>& tiles);
+  void particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera, const Mat4& view_projection);
+  void clear_gbuffer();
+  void read_back(FrameImage& image, const PixelRect& drawn);
+  Status render(int frame, const Camera& camera, FrameImage& image);
+};
+
+namespace {
+
+Status check_settings(const RenderSettings& s) {
+  if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
+    return input_error("image size must be 1..16384 pixels a side");
+  if (s.samples < 1) return input_error("samples must be at least 1");
+  return {};
+}
+
+int max_samples() {
+  GLint color = 1, depth = 1, integer = 1;
+  glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &color);
+  glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depth);
+  glGetIntegerv(GL_MAX_INTEGER_SAMPLES, &integer);
+  return std::min({color, depth, integer});
+}
+
+}  // namespace
+
+Status Renderer::State::init() {
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  if (settings.width > max_size || settings.height > max_size)
+    return input_error("image size exceeds this GL's limit of " + std::to_string(max_size));
+  if (settings.samples > 1 && settings.samples > max_samples())
+    return input_error("" + std::to_string(settings.samples) + " samples not supported (at most " +
+                       std::to_string(max_samples()) + ")");
+  programs = std::make_unique<Programs>();
+  struct Spec { GLuint* out; const char* vs; const char* fs; const char* name; };
+  for (bool textured : {false, true}) {
+    Result<GLuint> p = build_geometry_program(textured);
+    if (!p) return p.error();
+    (textured ? programs->geometry_textured : programs->geometry) = *p;
+  }
+  const Spec specs[] = {{&programs->shadow, kShadowVertex, kShadowFragment, "shadow"},
+                        {&programs->particles, kParticleVertex, kParticleFragment, "particles"}};
+  for (const Spec& s : specs) {
+    Result<GLuint> p = build_program(s.vs, s.fs, s.name);
+    if (!p) return p.error();
+    *s.out = *p;
+  }
+  glCreateVertexArrays(1, &programs->tile_vao);
+  glEnableVertexArrayAttrib(programs->tile_vao, 0);
+  glVertexArrayAttribFormat(programs->tile_vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(programs->tile_vao, 0, 0);
+  targets = std::make_unique<RenderTargets>();
+  if (Status s = targets->create(settings.width, settings.height, settings.samples); !s) return s;
+  Result<GLuint> resolve = build_resolve_program(targets->samples_used);
+  if (!resolve) return resolve.error();
+  programs->resolve = *resolve;
+  particles = std::make_unique<ParticlesGpu>();
+  particles->create();
+  scene = std::make_unique<SceneGpu>();
+  if (glGetError() != GL_NO_ERROR) return internal_error("OpenGL: setting up the renderer failed");
+  return {};
+}
+
+std::vector<std::array<float, 16>> Renderer::State::models(int frame) const {
+  std::vector<std::array<float, 16>> out(piece_of_part.size());
+  for (std::size_t p = 0; p < piece_of_part.size(); ++p) {
+    Vec3 t = rest_translation[p];
+    Quat q;
+    if (piece_of_part[p] >= 0) {
+      const PieceTrack& piece = track.pieces[std::size_t(piece_of_part[p])];
+      if (!piece.translation.empty()) t = piece.translation[std::min<std::size_t>(frame, piece.translation.size() - 1)];
+      if (!piece.rotation.empty()) q = piece.rotation[std::min<std::size_t>(frame, piece.rotation.size() - 1)];
+    }
+    out[p] = to_float(rigid_transform(t, q));
+  }
+  return out;
+}
+
+// Orthographic depth map from the shadowed directional light, fitted to the whole
+// animation's bounds so it does not swim from frame to frame.
+void Renderer::State::shadow_pass(const LightSet& lights, Mat4& shadow_matrix) {
+  const double r = bounds.radius;
+  Vec3 d{lights.direction[3 * lights.shadow], lights.direction[3 * lights.shadow + 1],
+         lights.direction[3 * lights.shadow + 2]};
+  const Mat4 view = look_at(bounds.centre - d * (2 * r), bounds.centre, safe_up(d, {0, 1, 0}));
+  const Mat4 view_projection = multiply(orthographic(-r, r, -r, r, r * 0.9, r * 3.1), view);
+  const Mat4 to_unit{0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1};
+  shadow_matrix = multiply(to_unit, view_projection);
+  glBindFramebuffer(GL_FRAMEBUFFER, targets->shadow_fbo);
+  glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.5f, 2.0f);
+  glUseProgram(programs->shadow);
+  set_matrix(programs->shadow, "u_view_projection", view_projection);
+  // Faces turned away from the light are hidden behind the ones turned to it on a
+  // closed part, and llvmpipe's cost here is per triangle: cull them there. Open
+  // parts and double-sided materials cast from both sides.
+  glEnable(GL_CULL_FACE);
+  scene->draw_shadow_casters(true);
+  glDisable(GL_CULL_FACE);
+  scene->draw_shadow_casters(false);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void Renderer::State::geometry_pass(const Mat4& view_projection) {
+  for (GLuint p : {programs->geometry, programs->geometry_textured}) set_matrix(p, "u_view_projection", view_projection);
+  glFrontFace(GL_CW);  // see top_row_first
+  for (std::size_t i = 0; i < scene->materials().size(); ++i) {
+    const GpuMaterial& m = scene->materials()[i];
+    if (m.index_count == 0) continue;
+    const GLuint p = m.texture != 0 ? programs->geometry_textured : programs->geometry;
+    glUseProgram(p);
+    if (m.double_sided) glDisable(GL_CULL_FACE); else glEnable(GL_CULL_FACE);
+    glProgramUniform4fv(p, loc(p, "u_base_color"), 1, m.base_color.data());
+    glProgramUniform1f(p, loc(p, "u_metallic"), m.metallic);
+    glProgramUniform1f(p, loc(p, "u_roughness"), m.roughness);
+    glBindTextureUnit(0, m.texture);
+    scene->draw(m);
+  }
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+}
+
+// The G-buffer into the frame targets: ids, normal + Z, depth and stencil, then
+// the lit colour where the stencil says a part is (see shaders.cpp).
+void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
+                                   const TileCover& cover, const PixelRect& drawn) {
+  clear_frame(drawn);
+  const std::vector<float>& tiles = cover.triangles;
+  if (tiles.empty()) return;
+  set_view_uniforms(camera);
+  for (int i = 0; i < 4; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);  // the resolve writes the depth particles are tested against
+  glDepthMask(GL_TRUE);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 1, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glUseProgram(programs->resolve);
+  draw_tiles(tiles);
+  glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+  glDisable(GL_DEPTH_TEST);
+  glStencilFunc(GL_EQUAL, 1, 0xff);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  set_lighting_uniforms(camera, lights, shadow_matrix);
+  glBindTextureUnit(1, targets->shadow_map);
+  glUseProgram(programs->lighting);
+  draw_tiles(tiles);
+  glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDisable(GL_STENCIL_TEST);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);  // for the particles: reversed depth
+}
+
+// The lighting program is compiled for the kinds of the lights and which one casts
+// the shadow; it is remade only when those change (a new scene's lights).
+Status Renderer::State::use_lighting_program(const LightSet& lights) {
+  const std::vector<int> kinds(lights.kind, lights.kind + lights.count);
+  const int shadow = scene->triangle_count() > 0 ? lights.shadow : -1;
+  if (programs->lighting != 0 && kinds == lighting_kinds && shadow == lighting_shadow) return {};
+  Result<GLuint> program = build_lighting_program(targets->samples_used, kinds, shadow);
+  if (!program) return program.error();
+  if (programs->lighting != 0) glDeleteProgram(programs->lighting);
+  programs->lighting = *program;
+  lighting_kinds = kinds;
+  lighting_shadow = shadow;
+  return {};
+}
+
+// What both shading passes need to turn a sample's depth into a world position.
+void Renderer::State::set_view_uniforms(const Camera& camera) {
+  const CameraBasis b = basis(camera);
+  const double tan_half = std::tan(camera.yfov * 0.5);
+  const double aspect = double(settings.width) / settings.height;
+  const std::array<double, 2> depth = depth_to_view(camera);
+  for (GLuint p : {programs->resolve, programs->lighting}) {
+    const std::vector<int>& order = targets->sample_order;
+    glProgramUniform1iv(p, loc(p, "u_order"), GLsizei(order.size()), order.data());
+    glProgramUniform2fv(p, loc(p, "u_sample_position"), GLsizei(order.size()), targets->sample_positions.data());
+    glProgramUniform2f(p, loc(p, "u_viewport"), float(settings.width), float(settings.height));
+    set_vec3(p, "u_forward", b.forward);
+    set_vec3(p, "u_ray_x", b.right * (tan_half * aspect));
+    set_vec3(p, "u_ray_y", b.up * -tan_half);  // framebuffer y runs down the picture
+    glProgramUniform2f(p, loc(p, "u_depth_to_view"), float(depth[0]), float(depth[1]));
+  }
+}
+
+void Renderer::State::set_lighting_uniforms(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix) {
+  const GLuint p = programs->lighting;
+  const auto& bg = settings.background;
+  glProgramUniform4f(p, loc(p, "u_background"), float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]),
+                     float(bg[3]));
+  set_vec3(p, "u_eye", camera.eye);
+  set_vec3(p, "u_ambient", lights.ambient);
+  glProgramUniform3fv(p, loc(p, "u_light_position"), kMaxLights, lights.position);
+  glProgramUniform3fv(p, loc(p, "u_light_direction"), kMaxLights, lights.direction);
+  glProgramUniform3fv(p, loc(p, "u_light_radiance"), kMaxLights, lights.radiance);
+  glProgramUniform1fv(p, loc(p, "u_light_range"), kMaxLights, lights.range);
+  glProgramUniform2fv(p, loc(p, "u_light_cone"), kMaxLights, lights.cone);
+  set_matrix(p, "u_shadow_matrix", shadow_matrix);
+  glProgramUniform1f(p, loc(p, "u_shadow_texel"), 1.0f / kShadowMapSize);
+  // About two shadow texels in world units: enough against acne at 2048^2.
+  glProgramUniform1f(p, loc(p, "u_shadow_bias"), float(4.0 * bounds.radius / kShadowMapSize));
+}
+
+// Background colour, normal 0 and Z +inf, id 0, depth 0 (far): what the shading pass
+// leaves where it draws nothing. Only inside `drawn`: read_back fills the rest.
+void Renderer::State::clear_frame(const PixelRect& drawn) {
+  if (drawn.empty()) return;
+  glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo);
+  glViewport(0, 0, settings.width, settings.height);
+  const auto& bg = settings.background;
+  const GLfloat color[] = {GLfloat(bg[0] * bg[3]), GLfloat(bg[1] * bg[3]), GLfloat(bg[2] * bg[3]), GLfloat(bg[3])};
+  const GLfloat normal_z[] = {0, 0, 0, std::numeric_limits<GLfloat>::infinity()};
+  const GLuint zero_id[] = {0, 0, 0, 0};
+  const GLfloat far_depth = 0.0f;  // reversed depth
+  glDepthMask(GL_TRUE);
+  glStencilMask(0xff);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(drawn.x0, drawn.y0, drawn.x1 - drawn.x0, drawn.y1 - drawn.y0);
+  glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 0, color);
+  glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 1, normal_z);
+  glClearNamedFramebufferuiv(targets->frame_fbo, GL_COLOR, 2, zero_id);
+  glClearNamedFramebufferfi(targets->frame_fbo, GL_DEPTH_STENCIL, 0, far_depth, 0);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::State::draw_tiles(const std::vector<float>& tiles) {
+  Programs& p = *programs;
+  if (tiles.size() > p.tile_capacity) {
+    if (p.tile_buffer != 0) glDeleteBuffers(1, &p.tile_buffer);
+    p.tile_capacity = std::max<std::size_t>(tiles.size(), 4096);
+    glCreateBuffers(1, &p.tile_buffer);
+    glNamedBufferStorage(p.tile_buffer, GLsizeiptr(p.tile_capacity * sizeof(float)), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    glVertexArrayVertexBuffer(p.tile_vao, 0, p.tile_buffer, 0, 2 * sizeof(float));
+  }
+  glNamedBufferSubData(p.tile_buffer, 0, GLsizeiptr(tiles.size() * sizeof(float)), tiles.data());
+  glBindVertexArray(p.tile_vao);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(tiles.size() / 2));
+}
+
+void Renderer::State::particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera,
+                                    const Mat4& view_projection) {
+  if (sorted.empty()) return;
+  const CameraBasis b = basis(camera);
+  const GLuint p = programs->particles;
+  glUseProgram(p);
+  set_matrix(p, "u_view_projection", view_projection);
+  set_vec3(p, "u_right", b.right);
+  set_vec3(p, "u_up", b.up);
+  // Colour only: particles have no id, normal or Z, and never hide what is behind.
+  glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glDepthMask(GL_FALSE);
+  glEnablei(GL_BLEND, 0);
+  glBlendFunci(0, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  particles->draw(sorted);
+  glDisablei(GL_BLEND, 0);
+  glDepthMask(GL_TRUE);
+  glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+namespace {
+
+// Calls fill(begin, end) for the runs of pixel indices outside `r` in a w x h image.
+template <class Fill>
+void for_each_outside(const PixelRect& r, int w, int h, Fill fill) {
+  const std::size_t width = std::size_t(w);
+  if (r.empty()) return fill(std::size_t(0), width * std::size_t(h));
+  fill(std::size_t(0), std::size_t(r.y0) * width);
+  for (int y = r.y0; y < r.y1; ++y) {
+    fill(std::size_t(y) * width, std::size_t(y) * width + std::size_t(r.x0));
+    fill(std::size_t(y) * width + std::size_t(r.x1), std::size_t(y + 1) * width);
+  }
+  fill(std::size_t(r.y1) * width, std::size_t(h) * width);
+}
+
+// glReadPixels of rectangle r into an image-sized array of w-pixel rows.
+template <class T>
+void read_rect(const PixelRect& r, int w, GLenum format, GLenum type, int channels, T* image) {
+  glPixelStorei(GL_PACK_ROW_LENGTH, w);
+  glReadPixels(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, format, type,
+               image + (std::size_t(r.y0) * std::size_t(w) + std::size_t(r.x0)) * std::size_t(channels));
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+}
+
+}  // namespace
+
+// Into `image`'s own vectors: resizing them to the size they had keeps their
+// memory, and a 1080p frame that allocated anew would spend tens of milliseconds
+// on page faults alone. Only `drawn` is read back (every target has the format it
+// is read in, so that is a plain copy); the rest is background, filled here.
+void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn) {
+  const int w = targets->width, h = targets->height;
+  const std::size_t n = std::size_t(w) * std::size_t(h);
+  image.width = w;
+  image.height = h;
+  image.rgba.resize(settings.color ? n * 4 : 0);
+  image.depth.resize(settings.depth ? n : 0);
+  image.normal.resize(settings.normal ? n * 3 : 0);
+  image.id.resize(settings.id ? n : 0);
+  const auto& bg = settings.background;
+  const float background[4] = {float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3])};
+  for_each_outside(drawn, w, h, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end && settings.color; ++i) std::copy(background, background + 4, &image.rgba[i * 4]);
+    if (settings.depth)
+      std::fill(image.depth.begin() + begin, image.depth.begin() + end, std::numeric_limits<float>::infinity());
+    if (settings.normal) std::fill(image.normal.begin() + begin * 3, image.normal.begin() + end * 3, 0.0f);
+    if (settings.id) std::fill(image.id.begin() + begin, image.id.begin() + end, 0u);
+  });
+  if (drawn.empty()) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, targets->frame_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  if (settings.color) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    read_rect(drawn, w, GL_RGBA, GL_FLOAT, 4, image.rgba.data());
+  }
+  if (settings.depth || settings.normal) {
+    normal_z.resize(n * 4);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    read_rect(drawn, w, GL_RGBA, GL_FLOAT, 4, normal_z.data());
+    for (int y = drawn.y0; y < drawn.y1; ++y) {
+      const std::size_t row = std::size_t(y) * std::size_t(w);
+      if (settings.depth)
+        for (std::size_t i = row + drawn.x0; i < row + drawn.x1; ++i) image.depth[i] = normal_z[i * 4 + 3];
+      if (settings.normal)
+        for (std::size_t i = row + drawn.x0; i < row + drawn.x1; ++i)
+          for (int c = 0; c < 3; ++c) image.normal[i * 3 + c] = normal_z[i * 4 + c];
+    }
+  }
+  if (settings.id) {
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    read_rect(drawn, w, GL_RED_INTEGER, GL_UNSIGNED_INT, 1, image.id.data());
+  }
+}
+
+// id 0 and depth 0 (far, reversed). Base colour and normal + material are read
+// only where a part was drawn (id != 0), so they are not cleared.
+void Renderer::State::clear_gbuffer() {
+  glBindFramebuffer(GL_FRAMEBUFFER, targets->gbuffer_fbo);
+  glViewport(0, 0, settings.width, settings.height);
+  const GLuint zero_id[] = {0, 0, 0, 0};
+  const GLfloat far_depth = 0.0f;  // reversed depth
+  glClearNamedFramebufferuiv(targets->gbuffer_fbo, GL_COLOR, 2, zero_id);
+  glClearNamedFramebufferfv(targets->gbuffer_fbo, GL_DEPTH, 0, &far_depth);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);
+  glDepthMask(GL_TRUE);
+}
+
+Status Renderer::State::render(int frame, const Camera& camera, FrameImage& image) {
+  if (!loaded) return internal_error("render() called before load()");
+  const int frames = std::max(track.frames, 1);
+  if (frame < 0 || frame >= frames)
+    return input_error("frame " + std::to_string(frame) + " is outside 0.." + std::to_string(frames - 1));
+  if (Status s = validate_camera(camera); !s) return s;
+  if (Status s = context->make_current(); !s) return s;
+  const double aspect = double(settings.width) / settings.height;
+  const Mat4 view = view_matrix(camera);
+  const Mat4 view_projection = multiply(projection_matrix(camera, aspect), view);
+  // Drawn with reversed depth and the top row first; the EXR's worldToNDC is
+  // OpenGL's usual projection.
+  const Mat4 draw_view_projection = top_row_first(multiply(reversed_depth_projection(camera, aspect), view));
+  const std::vector<std::array<float, 16>> part_models = models(frame);
+  scene->set_models(part_models);
+  scene->bind();
+  const LightSet lights = this->lights.empty() ? default_lights(camera) : scene_lights(this->lights);
+  if (Status s = use_lighting_program(lights); !s) return s;
+  Mat4 shadow_matrix = identity_mat4();
+  glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the shadow map's depth is not reversed
+  if (lights.shadow >= 0 && scene->triangle_count() > 0) shadow_pass(lights, shadow_matrix);
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // reversed depth from here on
+
+  clear_gbuffer();
+  scene->bind();
+  geometry_pass(draw_view_projection);
+  // llvmpipe rasterises what was drawn once it is flushed, on its own threads, while
+  // this one works out the tiles to shade.
+  glFlush();
+  const TileCover cover =
+      covered_tiles(scene->screen_geometry(), part_models, draw_view_projection, settings.width, settings.height);
+  const std::vector<ParticleInstance> sorted = sorted_particles(track, frame, camera.eye, basis(camera).forward);
+  // Where anything is drawn: particles can be anywhere.
+  const PixelRect drawn = sorted.empty() ? cover.bounds : PixelRect{0, 0, settings.width, settings.height};
+  shading_pass(camera, lights, shadow_matrix, cover, drawn);
+  particle_pass(sorted, camera, draw_view_projection);
+  glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+  read_back(image, drawn);
+  if (glGetError() != GL_NO_ERROR) return internal_error("OpenGL: drawing frame " + std::to_string(frame) + " failed");
+  image.frame = frame;
+  image.world_to_camera = row_major(view);
+  image.world_to_ndc = row_major(view_projection);
+  return {};
+}
+
+Renderer::Renderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
+Renderer::~Renderer() = default;
+
+Result<std::unique_ptr<Renderer>> Renderer::create(const RenderSettings& settings) {
+  try {
+    if (Status s = check_settings(settings); !s) return s.error();
+    auto state = std::make_unique<State>();
+    state->settings = settings;
+    Result<std::unique_ptr<GlContext>> context = GlContext::create(settings.device);
+    if (!context) return context.error();
+    state->context = std::move(*context);
+    if (Status s = state->init(); !s) return s.error();
+    return std::unique_ptr<Renderer>(new Renderer(std::move(state)));
+  } catch (const std::exception& e) {
+    return internal_error(std::string("internal error: ") + e.what());
+  }
+}
+
+Status Renderer::load(const RenderInput& input, const std::vector<DecodedImage>& textures) {
+  try {
+    State& s = *state_;
+    if (Status c = s.context->make_current(); !c) return c;
+    s.loaded = false;
+    if (Status u = s.scene->upload(input.scene, textures); !u) return u;
+    s.piece_of_part.assign(input.scene.parts.size(), -1);
+    s.rest_translation.clear();
+    std::unordered_map<std::string, int> piece_by_name;
+    for (std::size_t k = 0; k < input.track.pieces.size(); ++k)
+      piece_by_name.try_emplace(input.track.pieces[k].node, int(k));  // the first of a name wins
+    for (std::size_t p = 0; p < input.scene.parts.size(); ++p) {
+      const Part& part = input.scene.parts[p];
+      s.rest_translation.push_back(part.centre_of_mass);
+      if (auto it = piece_by_name.find(part.name); it != piece_by_name.end()) s.piece_of_part[p] = it->second;
+    }
+    s.track = input.track;
+    s.lights = input.lights;
+    s.bounds = animation_bounds(input);
+    s.loaded = true;
+    return {};
+  } catch (const std::exception& e) {
+    return internal_error(std::string("internal error: ") + e.what());
+  }
+}
+
+Result<FrameImage> Renderer::render(int frame, const Camera& camera) {
+  FrameImage image;
+  if (Status s = render_into(frame, camera, image); !s) return s.error();
+  return image;
+}
+
+Status Renderer::render_into(int frame, const Camera& camera, FrameImage& image) {
+  try {
+    return state_->render(frame, camera, image);
+  } catch (const std::exception& e) {
+    return internal_error(std::string("internal error: ") + e.what());
+  }
+}
+
+const std::vector<std::string>& Renderer::warnings() const { return state_->scene->warnings(); }
+const std::string& Renderer::device_description() const { return state_->context->description(); }
+int Renderer::samples() const { return state_->targets->samples_used; }
+
+}  // namespace shardkit::render
