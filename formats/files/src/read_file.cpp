@@ -1,4 +1,5 @@
 #include "shardkit/io/read_file.h"
+#include "shardkit/guard.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -26,17 +27,12 @@ Result<std::vector<std::uint8_t>> read_stream(std::FILE* file, const std::string
 }  // namespace
 
 Result<std::vector<std::uint8_t>> read_file_bytes(const std::string& path) {
-  try {
+  return guard(path, "reading", [&]() -> Result<std::vector<std::uint8_t>> {
     if (path == "-") return read_stream(stdin, "stdin");
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                         std::fclose);
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
     if (!file) return input_error(path + ": cannot open: " + std::strerror(errno));
     return read_stream(file.get(), path);
-  } catch (const std::bad_alloc&) {
-    return internal_error(path + ": out of memory while reading");
-  } catch (const std::exception& e) {
-    return internal_error(path + ": cannot read: " + e.what());
-  }
+  });
 }
 
 InputLocation input_location(const std::string& path) {

@@ -3,6 +3,7 @@
 // and STBI_ONLY_JPEG keep the decoder to the two formats glTF allows, and static
 // functions keep it private to this file.
 #include "shardkit/io/decode_image.h"
+#include "shardkit/guard.h"
 
 #include <climits>
 #include <cstddef>
@@ -49,11 +50,7 @@ Result<DecodedImage> decode(const Image& image) {
 }  // namespace
 
 Result<DecodedImage> decode_image(const Image& image) {
-  try {
-    return decode(image);
-  } catch (const std::exception& e) {
-    return internal_error(label(image) + ": decoding: " + e.what());
-  }
+  return guard(label(image), "decoding", [&] { return decode(image); });
 }
 
 }  // namespace shardkit::io

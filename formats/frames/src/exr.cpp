@@ -5,6 +5,7 @@
 // leaves a partial file; reading parses the bytes from memory too, which keeps
 // OpenEXR's own file-name messages out of ours.
 #include "shardkit/io/exr.h"
+#include "shardkit/guard.h"
 
 #include "half_floats.h"
 
@@ -38,26 +39,6 @@ constexpr const char* kRgba[4] = {"R", "G", "B", "A"};
 constexpr const char* kNormal[3] = {"N.X", "N.Y", "N.Z"};
 constexpr std::int64_t kMaxPixels = std::int64_t{1} << 28;  // 16k x 16k: beyond that, a bad header
 
-// Exception text on one line (OpenEXR messages can span lines).
-std::string one_line(std::string s) {
-  for (char& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return s;
-}
-
-template <class T, class Body>
-Result<T> guard(const std::string& name, const char* doing, ErrorKind kind, Body body) {
-  try {
-    return body();
-  } catch (const std::bad_alloc&) {
-    return internal_error(name + ": out of memory while " + doing);
-  } catch (const std::exception& e) {
-    return Error{kind, name + ": " + doing + " failed: " + one_line(e.what())};
-  } catch (...) {
-    return Error{kind, name + ": " + doing + " failed"};
-  }
-}
 
 // FrameImage matrices are column-vector (p' = M p), row-major; Imath's are row-vector
 // (p' = p M), so the same transform is the transpose.
@@ -255,37 +236,30 @@ Result<FrameImage> decode_unchecked(const std::vector<std::uint8_t>& bytes, cons
 }  // namespace
 
 Result<std::vector<std::uint8_t>> encode_exr(const FrameImage& image) {
-  return guard<std::vector<std::uint8_t>>("EXR frame", "encoding", ErrorKind::Internal,
-                                          [&]() -> Result<std::vector<std::uint8_t>> {
-                                            if (Status s = check_sizes(image); !s) return s.error();
-                                            return encode_unchecked(image);
-                                          });
+  return guard("EXR frame", "encoding", [&]() -> Result<std::vector<std::uint8_t>> {
+    if (Status s = check_sizes(image); !s) return s.error();
+    return encode_unchecked(image);
+  });
 }
 
 Status write_exr(const FrameImage& image, const std::string& path) {
   Result<std::vector<std::uint8_t>> bytes = encode_exr(image);
   if (!bytes) return Error{bytes.error().kind, path + ": " + bytes.error().message};
-  try {
-    return write_file_atomically(path, *bytes);
-  } catch (const std::exception& e) {
-    return internal_error(path + ": cannot write: " + one_line(e.what()));
-  }
+  return guard(path, "writing", [&] { return write_file_atomically(path, *bytes); });
 }
 
 Result<FrameImage> decode_exr(const std::vector<std::uint8_t>& bytes, const std::string& display_name) {
-  return guard<FrameImage>(display_name, "reading EXR", ErrorKind::Input,
-                           [&] { return decode_unchecked(bytes, display_name); });
+  // OpenEXR throws on damaged bytes: that is the file's fault, an input error.
+  return guard(display_name, "reading EXR", [&] { return decode_unchecked(bytes, display_name); }, ErrorKind::Input);
 }
 
 Result<FrameImage> read_exr(const std::string& path) {
-  try {
+  return guard(path, "reading", [&]() -> Result<FrameImage> {
     std::vector<std::uint8_t> bytes;
     std::string why;
     if (!read_whole_file(path, bytes, why)) return input_error(path + ": cannot read: " + why);
     return decode_exr(bytes, path);
-  } catch (const std::exception& e) {
-    return internal_error(path + ": cannot read: " + one_line(e.what()));
-  }
+  });
 }
 
 }  // namespace shardkit::io

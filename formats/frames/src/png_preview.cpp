@@ -3,6 +3,7 @@
 // TINYGLTF_NO_STB_IMAGE_WRITE. The functions are made static so they cannot clash
 // with another copy linked into the same program.
 #include "shardkit/io/png_preview.h"
+#include "shardkit/guard.h"
 
 #include <algorithm>
 #include <cmath>
@@ -72,21 +73,13 @@ std::uint8_t linear_to_srgb8(double v) {
 }
 
 Result<std::vector<std::uint8_t>> encode_png_preview(const FrameImage& image) {
-  try {
-    return encode(image);
-  } catch (const std::exception& e) {
-    return internal_error(std::string("PNG preview: ") + e.what());
-  }
+  return guard("PNG preview", "encoding", [&] { return encode(image); });
 }
 
 Status write_png_preview(const FrameImage& image, const std::string& path) {
   Result<std::vector<std::uint8_t>> png = encode_png_preview(image);
   if (!png) return Error{png.error().kind, path + ": " + png.error().message};
-  try {
-    return write_file_atomically(path, *png);
-  } catch (const std::exception& e) {
-    return internal_error(path + ": cannot write: " + e.what());
-  }
+  return guard(path, "writing", [&] { return write_file_atomically(path, *png); });
 }
 
 }  // namespace shardkit::io

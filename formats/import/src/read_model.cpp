@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <new>
 
-#include "read_guard.h"
+#include "shardkit/guard.h"
 #include "readers.h"
 #include "sniff.h"
 
@@ -64,8 +64,7 @@ std::string sniff_format(const std::vector<std::uint8_t>& bytes) {
 Result<Model> read_model_bytes(const std::vector<std::uint8_t>& bytes,
                                const std::string& display_name, const std::string& base_dir,
                                const std::string& format) {
-  return detail::guarded_read<Model>(display_name, "mesh",
-                                     [&] { return read_checked(bytes, display_name, base_dir, format); });
+  return guard(display_name, "reading the mesh", [&] { return read_checked(bytes, display_name, base_dir, format); });
 }
 
 Result<Model> read_model(const std::string& path, const ReadOptions& options) {

@@ -19,7 +19,7 @@
 #include "gltf_accessor.h"
 #include "gltf_load.h"
 #include "image_bytes.h"
-#include "read_guard.h"
+#include "shardkit/guard.h"
 #include "read_parts_document.h"
 #include "shardkit/io/read_file.h"
 
@@ -461,8 +461,7 @@ bool detail::read_parts_document(const GltfDocument& doc, std::optional<int> roo
 
 Result<PartsScene> read_parts_scene_bytes(const std::vector<std::uint8_t>& bytes, const std::string& display_name,
                                          const std::string& base_dir) {
-  return detail::guarded_read<PartsScene>(display_name, "parts",
-                                     [&] { return read_checked(bytes, display_name, base_dir); });
+  return guard(display_name, "reading the parts", [&] { return read_checked(bytes, display_name, base_dir); });
 }
 
 Result<PartsScene> read_parts_scene(const std::string& path) {

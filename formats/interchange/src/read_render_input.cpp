@@ -3,7 +3,7 @@
 // on that parse, and this file adds what that reader ignores: the "simulate"
 // animation, SHARDKIT_particles, cameras and lights. Extensions are read from the JSON
 // text, like read_parts.cpp reads extras.
-#include "read_guard.h"
+#include "shardkit/guard.h"
 #include "shardkit/io/read_render_input.h"
 
 #include <algorithm>
@@ -547,8 +547,7 @@ Result<RenderInput> read_checked(const std::vector<std::uint8_t>& bytes, const s
 
 Result<RenderInput> read_render_input_bytes(const std::vector<std::uint8_t>& bytes, const std::string& display_name,
                                            const std::string& base_dir) {
-  return detail::guarded_read<RenderInput>(display_name, "render input",
-                                     [&] { return read_checked(bytes, display_name, base_dir); });
+  return guard(display_name, "reading the render input", [&] { return read_checked(bytes, display_name, base_dir); });
 }
 
 Result<RenderInput> read_render_input(const std::string& path) {

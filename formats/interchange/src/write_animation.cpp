@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gltf_writer_core.h"
+#include "shardkit/guard.h"
 #include "track_check.h"
 
 namespace shardkit::io {
@@ -354,19 +355,14 @@ Result<std::vector<std::uint8_t>> encode(const PartsScene& scene, const Track& t
 Result<std::vector<std::uint8_t>> encode_animated_scene(const PartsScene& scene, const Track& track,
                                                         const AnimationOptions& options,
                                                         GltfContainer container) {
-  return detail::guard_encode([&] { return encode(scene, track, options, container); });
+  return guard("", "encoding glTF", [&] { return encode(scene, track, options, container); });
 }
 
 Status write_animated_scene(const PartsScene& scene, const Track& track,
                             const AnimationOptions& options, const std::string& path) {
-  try {
-    return detail::write_encoded(
-        path, encode_animated_scene(scene, track, options, detail::container_for_path(path)));
-  } catch (const std::exception& e) {
-    return internal_error(path + ": cannot write: " + e.what());
-  } catch (...) {
-    return internal_error(path + ": cannot write: unknown exception");
-  }
+  return guard(path, "writing", [&] {
+    return detail::write_encoded(path, encode_animated_scene(scene, track, options, detail::container_for_path(path)));
+  });
 }
 
 }  // namespace shardkit::io

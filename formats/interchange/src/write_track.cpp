@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "shardkit/io/atomic_file.h"
+#include "shardkit/guard.h"
+#include "shardkit/text.h"
 #include "track_check.h"
 
 namespace shardkit::io {
@@ -163,25 +165,15 @@ std::string particle_text(const Track& track, TrackFormat format) {
 }
 
 template <class Text>
-Result<std::string> guarded(const Track& track, Text text) {
-  try {
+Result<std::string> checked(const Track& track, Text text) {
+  return guard("", "formatting the track", [&]() -> Result<std::string> {
     if (Status s = detail::check_track(track); !s) return s.error();
     return text();
-  } catch (const std::bad_alloc&) {
-    return internal_error("out of memory while formatting the track");
-  } catch (const std::exception& e) {
-    return internal_error(std::string("cannot format the track: ") + e.what());
-  }
+  });
 }
 
 TrackFormat format_for_path(const std::string& path) {
-  constexpr std::string_view kExt = ".jsonl";
-  if (path.size() < kExt.size()) return TrackFormat::Csv;
-  for (std::size_t i = 0; i < kExt.size(); ++i) {
-    const char c = path[path.size() - kExt.size() + i];
-    if (std::tolower(static_cast<unsigned char>(c)) != kExt[i]) return TrackFormat::Csv;
-  }
-  return TrackFormat::JsonLines;
+  return ends_with_ignoring_case(path, ".jsonl") ? TrackFormat::JsonLines : TrackFormat::Csv;
 }
 
 Status write_text(const std::string& path, const Result<std::string>& text) {
@@ -195,27 +187,19 @@ Status write_text(const std::string& path, const Result<std::string>& text) {
 }  // namespace
 
 Result<std::string> format_piece_track(const Track& track, TrackFormat format) {
-  return guarded(track, [&] { return piece_text(track, format); });
+  return checked(track, [&] { return piece_text(track, format); });
 }
 
 Result<std::string> format_particle_track(const Track& track, TrackFormat format) {
-  return guarded(track, [&] { return particle_text(track, format); });
+  return checked(track, [&] { return particle_text(track, format); });
 }
 
 Status write_piece_track(const Track& track, const std::string& path) {
-  try {
-    return write_text(path, format_piece_track(track, format_for_path(path)));
-  } catch (const std::exception& e) {
-    return internal_error(path + ": cannot write: " + e.what());
-  }
+  return guard(path, "writing", [&] { return write_text(path, format_piece_track(track, format_for_path(path))); });
 }
 
 Status write_particle_track(const Track& track, const std::string& path) {
-  try {
-    return write_text(path, format_particle_track(track, format_for_path(path)));
-  } catch (const std::exception& e) {
-    return internal_error(path + ": cannot write: " + e.what());
-  }
+  return guard(path, "writing", [&] { return write_text(path, format_particle_track(track, format_for_path(path))); });
 }
 
 }  // namespace shardkit::io

@@ -14,6 +14,7 @@
 #include "render_targets.h"
 #include "scene_gpu.h"
 #include "shaders.h"
+#include "shardkit/guard.h"
 
 namespace shardkit::render {
 namespace {
@@ -513,7 +514,7 @@ Renderer::Renderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
 Renderer::~Renderer() = default;
 
 Result<std::unique_ptr<Renderer>> Renderer::create(const RenderSettings& settings) {
-  try {
+  return guard("", "starting the renderer", [&]() -> Result<std::unique_ptr<Renderer>> {
     if (Status s = check_settings(settings); !s) return s.error();
     auto state = std::make_unique<State>();
     state->settings = settings;
@@ -522,13 +523,11 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RenderSettings& setting
     state->context = std::move(*context);
     if (Status s = state->init(); !s) return s.error();
     return std::unique_ptr<Renderer>(new Renderer(std::move(state)));
-  } catch (const std::exception& e) {
-    return internal_error(std::string("internal error: ") + e.what());
-  }
+  });
 }
 
 Status Renderer::load(const RenderInput& input, const std::vector<DecodedImage>& textures) {
-  try {
+  return guard("", "loading the scene", [&]() -> Status {
     State& s = *state_;
     if (Status c = s.context->make_current(); !c) return c;
     s.loaded = false;
@@ -548,9 +547,7 @@ Status Renderer::load(const RenderInput& input, const std::vector<DecodedImage>&
     s.bounds = animation_bounds(input);
     s.loaded = true;
     return {};
-  } catch (const std::exception& e) {
-    return internal_error(std::string("internal error: ") + e.what());
-  }
+  });
 }
 
 Result<FrameImage> Renderer::render(int frame, const Camera& camera) {
@@ -560,11 +557,7 @@ Result<FrameImage> Renderer::render(int frame, const Camera& camera) {
 }
 
 Status Renderer::render_into(int frame, const Camera& camera, FrameImage& image) {
-  try {
-    return state_->render(frame, camera, image);
-  } catch (const std::exception& e) {
-    return internal_error(std::string("internal error: ") + e.what());
-  }
+  return guard("", "rendering frame " + std::to_string(frame), [&] { return state_->render(frame, camera, image); });
 }
 
 const std::vector<std::string>& Renderer::warnings() const { return state_->scene->warnings(); }

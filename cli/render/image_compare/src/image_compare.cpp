@@ -2,6 +2,7 @@
 // channel is a strided view into its interleaved array, so colour, depth and normals
 // share one loop.
 #include "shardkit/render/image_compare.h"
+#include "shardkit/guard.h"
 
 #include <algorithm>
 #include <cmath>
@@ -109,11 +110,7 @@ void fill(const ChannelView& v, std::size_t pixels, float* out) {
 }  // namespace
 
 Result<std::vector<ChannelDiff>> compare_images(const FrameImage& a, const FrameImage& b) {
-  try {
-    return compare(a, b);
-  } catch (const std::exception& e) {
-    return internal_error(std::string("comparing images: ") + e.what());
-  }
+  return guard("", "comparing images", [&] { return compare(a, b); });
 }
 
 FrameImage difference_image(const FrameImage& a, const FrameImage& b) {

@@ -13,10 +13,12 @@
 
 namespace shardkit {
 
-// The first line of an exception's text: third-party libraries put newlines in
-// theirs, and our errors are one line.
-[[nodiscard]] inline std::string first_line(std::string_view text) {
-  return std::string(text.substr(0, text.find('\n')));
+// An exception's text on one line: third-party libraries (OpenEXR, tinyobjloader)
+// put newlines in theirs, and our errors are one line.
+[[nodiscard]] inline std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  return text;
 }
 
 // Runs body (which returns a Result<T> or a Status) and turns what it throws into an
@@ -26,18 +28,15 @@ namespace shardkit {
 template <class Body>
 [[nodiscard]] auto guard(std::string_view name, std::string_view doing, Body&& body,
                          ErrorKind kind = ErrorKind::Internal) -> std::invoke_result_t<Body> {
-  const auto message = [&](std::string_view what) {
-    std::string m = name.empty() ? std::string() : std::string(name) + ": ";
-    return m + std::string(doing) + std::string(what);
-  };
+  const std::string prefix = name.empty() ? std::string() : std::string(name) + ": ";
   try {
     return body();
   } catch (const std::bad_alloc&) {
-    return internal_error(message(" ran out of memory"));
+    return internal_error(prefix + "out of memory while " + std::string(doing));
   } catch (const std::exception& e) {
-    return Error{kind, message(" failed: " + first_line(e.what()))};
+    return Error{kind, prefix + std::string(doing) + " failed: " + one_line(e.what())};
   } catch (...) {
-    return Error{kind, message(" failed")};
+    return Error{kind, prefix + std::string(doing) + " failed"};
   }
 }
 
