@@ -9,7 +9,7 @@ namespace shardkit::cli {
 
 ProgressBar::ProgressBar(std::string label, bool allowed)
     : label_(std::move(label)), enabled_(allowed && ::isatty(STDERR_FILENO)),
-      start_(std::chrono::steady_clock::now()) {}
+      start_(now()) {}
 
 ProgressBar::~ProgressBar() { finish(); }
 
@@ -21,7 +21,7 @@ void ProgressBar::stage(std::string name) {
 
 void ProgressBar::update(double fraction) {
   if (!enabled_) return;
-  if (!drawn_ && std::chrono::steady_clock::now() - start_ < std::chrono::seconds(1)) return;  // quick work stays silent
+  if (!drawn_ && ms_since(start_) < 1000) return;  // quick work stays silent
   int percent = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100);
   if (percent == last_percent_) return;
   last_percent_ = percent;

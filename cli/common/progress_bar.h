@@ -3,8 +3,9 @@
 // stage it measures ("fracture: cutting [####....]  40%"), and each stage starts at 0.
 #pragma once
 
-#include <chrono>
 #include <string>
+
+#include "shardkit/timer.h"
 
 namespace shardkit::cli {
 
@@ -21,7 +22,7 @@ class ProgressBar {
   bool enabled_;
   bool drawn_ = false;
   int last_percent_ = -1;
-  std::chrono::steady_clock::time_point start_;
+  SteadyTime start_;
 };
 
 }  // namespace shardkit::cli

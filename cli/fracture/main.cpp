@@ -83,7 +83,8 @@ int run(const cli::FractureCommand& cmd) {
   scene.provenance = provenance(cmd, *bytes);
   start = now();
   bar.stage("writing");
-  if (Status s = io::write_parts_scene(scene, cmd.common.output); !s) return cli::fail(s.error());
+  const Progress writing = [&](std::size_t done, std::size_t total) { bar.update(double(done) / double(total)); };
+  if (Status s = io::write_parts_scene(scene, cmd.common.output, writing); !s) return cli::fail(s.error());
   bar.finish();
   out->timings_ms.push_back({"write", ms_since(start)});
 

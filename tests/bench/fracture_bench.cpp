@@ -3,7 +3,6 @@
 // Without MESH it builds a 262,144-triangle torus. Prints the median of N runs of
 // the whole library call (weld, cut, cap, components, mass properties) and its phases.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -14,6 +13,7 @@
 #include "bench_shapes.h"
 #include "shardkit/fracture/fracture.h"
 #include "shardkit/io/read_model.h"
+#include "shardkit/timer.h"
 
 namespace {
 
@@ -50,9 +50,9 @@ int main(int argc, char** argv) {
   std::size_t parts = 0;
   double volume_error = 0;
   for (int r = 0; r < runs; ++r) {
-    auto start = std::chrono::steady_clock::now();
+    const SteadyTime start = now();
     Result<fracture::FractureOutput> out = fracture::fracture_model(model, settings);
-    totals.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    totals.push_back(ms_since(start));
     if (!out) {
       std::fprintf(stderr, "fracture_bench: %s\n", out.error().message.c_str());
       return 1;

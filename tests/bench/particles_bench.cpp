@@ -4,7 +4,6 @@
 //
 //   particles_bench [--particles N] [--steps S] [--threads T]   (T = 0: 1 and 2)
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -13,6 +12,7 @@
 
 #include "rng.h"
 #include "simulation.h"
+#include "shardkit/timer.h"
 
 using namespace shardkit;
 using namespace shardkit::sim;
@@ -80,9 +80,9 @@ int run(std::size_t n, int steps, unsigned threads) {
   for (int k = 0; k < 5; ++k) sim->step();  // warm caches and the pool
   std::vector<double> ms;
   for (int k = 0; k < steps; ++k) {
-    auto t0 = std::chrono::steady_clock::now();
+    const SteadyTime t0 = now();
     sim->step();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(ms_since(t0));
   }
   // A checksum keeps the work observable and shows both thread counts agree.
   double sum = 0;

@@ -10,7 +10,6 @@
 // also writes each scene as DIR/NAME.glb and its camera as DIR/NAME.camera (eye,
 // target, up, yfov, znear, zfar, one line) for the pyrender peer (pyrender_frame.py).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -23,6 +22,7 @@
 #include "shardkit/io/write_gltf.h"
 #include "shardkit/render/camera.h"
 #include "shardkit/render/renderer.h"
+#include "shardkit/timer.h"
 
 namespace {
 
@@ -79,9 +79,6 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 struct Options {
   int runs = 15, width = 1920, height = 1080, samples = 4;
@@ -119,7 +116,7 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
   const std::string exr = (o.write_dir.empty() ? std::string("/tmp") : o.write_dir) + "/render_bench_" + name + ".exr";
   FrameImage image;  // reused, as render's jobs do
   for (int r = 0; r < o.runs + 1; ++r) {  // the first frame warms caches and shader variants up
-    auto start = std::chrono::steady_clock::now();
+    const SteadyTime start = now();
     if (Status s = (*renderer)->render_into(0, camera, image); !s) return s;
     const double frame = ms_since(start);
     if (Status s = io::write_exr(image, exr); !s) return s;

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "shardkit/io/write_gltf.h"
+#include "shardkit/progress.h"
 #include "shardkit/model.h"
 #include "shardkit/result.h"
 
@@ -64,16 +65,14 @@ struct Accessors {
 using DocumentExtension = std::function<Status(Json& gltf, BinaryBuffer&, Accessors&)>;
 
 // Checks the scene, builds the document (generator "shardkit TOOL VERSION"), lets
-// `extend` add to it (may be empty) and serialises it. Throws only what the JSON
-// library or the allocator throws; callers wrap it with guard_encode.
+// `extend` add to it (may be empty) and serialises it; `progress` hears of each part.
+// Throws only what the JSON library or the allocator throws; callers wrap it in
+// shardkit::guard.
 Result<std::vector<std::uint8_t>> encode_document(const PartsScene& scene,
                                                   GltfContainer container,
                                                   const std::string& tool,
-                                                  const DocumentExtension& extend);
-
-// Runs an encoder, turning any exception into an internal error.
-Result<std::vector<std::uint8_t>> guard_encode(
-    const std::function<Result<std::vector<std::uint8_t>>()>& encode);
+                                                  const DocumentExtension& extend,
+                                                  const Progress& progress = {});
 
 // .gltf (any case) gives the text container; anything else, and "-", GLB.
 GltfContainer container_for_path(const std::string& path);

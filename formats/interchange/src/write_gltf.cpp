@@ -22,7 +22,9 @@
 #include <vector>
 
 #include "gltf_writer_core.h"
+#include "shardkit/guard.h"
 #include "shardkit/io/atomic_file.h"
+#include "shardkit/text.h"
 
 namespace shardkit::io {
 namespace detail {
@@ -437,11 +439,13 @@ Json asset_json(const PartsScene& scene, const std::string& tool) {
 
 // Node 0 is the root; node 1 + i is part i. A part without triangles gets no mesh
 // (a glTF mesh needs at least one primitive) but keeps its node and extras.
-void add_nodes(const PartsScene& scene, BinaryBuffer& buffer, Accessors& accessors, Json& gltf) {
+void add_nodes(const PartsScene& scene, BinaryBuffer& buffer, Accessors& accessors, Json& gltf,
+               const Progress& progress) {
   Json root{{"name", scene.root_name}};
   Json nodes = Json::array(), meshes = Json::array(), children = Json::array();
   nodes.push_back(Json());  // the root, filled in below
   for (const Part& part : scene.parts) {
+    if (progress) progress(children.size(), scene.parts.size());
     Json node{{"name", part.name}};
     if (!part.mesh.triangles.empty()) {
       meshes.push_back(mesh_json(part, scene, buffer, accessors));
@@ -511,13 +515,13 @@ Result<std::vector<std::uint8_t>> glb(const std::string& json,
 }
 
 Result<Json> build_document(const PartsScene& scene, const std::string& tool,
-                            const DocumentExtension& extend, BinaryBuffer& buffer) {
+                            const DocumentExtension& extend, BinaryBuffer& buffer, const Progress& progress) {
   Json gltf = Json::object();
   gltf["asset"] = asset_json(scene, tool);
   gltf["scene"] = 0;
   gltf["scenes"] = Json::array({Json{{"nodes", Json::array({0})}}});
   Accessors accessors;
-  add_nodes(scene, buffer, accessors, gltf);
+  add_nodes(scene, buffer, accessors, gltf, progress);
   if (!scene.materials.empty()) {
     Json materials = Json::array();
     for (const Material& m : scene.materials) materials.push_back(material_json(m));
@@ -539,25 +543,16 @@ std::string dump(const Json& json, int indent) {
   return json.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
-bool ends_with_gltf(const std::string& path) {
-  constexpr std::string_view kExt = ".gltf";
-  if (path.size() < kExt.size()) return false;
-  for (std::size_t i = 0; i < kExt.size(); ++i) {
-    const char c = path[path.size() - kExt.size() + i];
-    if (std::tolower(static_cast<unsigned char>(c)) != kExt[i]) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 Result<std::vector<std::uint8_t>> encode_document(const PartsScene& scene,
                                                   GltfContainer container,
                                                   const std::string& tool,
-                                                  const DocumentExtension& extend) {
+                                                  const DocumentExtension& extend,
+                                                  const Progress& progress) {
   if (Status s = check_scene(scene); !s) return s.error();
   BinaryBuffer buffer;
-  Result<Json> built = build_document(scene, tool, extend, buffer);
+  Result<Json> built = build_document(scene, tool, extend, buffer, progress);
   if (!built) return built.error();
   Json& gltf = *built;
   if (container == GltfContainer::Glb) {
@@ -575,21 +570,8 @@ Result<std::vector<std::uint8_t>> encode_document(const PartsScene& scene,
   return std::vector<std::uint8_t>(text.begin(), text.end());
 }
 
-Result<std::vector<std::uint8_t>> guard_encode(
-    const std::function<Result<std::vector<std::uint8_t>>()>& encode) {
-  try {
-    return encode();
-  } catch (const std::bad_alloc&) {
-    return internal_error("out of memory while encoding glTF");
-  } catch (const std::exception& e) {
-    return internal_error(std::string("cannot encode glTF: ") + e.what());
-  } catch (...) {
-    return internal_error("cannot encode glTF: unknown exception");
-  }
-}
-
 GltfContainer container_for_path(const std::string& path) {
-  return path != "-" && ends_with_gltf(path) ? GltfContainer::Gltf : GltfContainer::Glb;
+  return path != "-" && ends_with_ignoring_case(path, ".gltf") ? GltfContainer::Gltf : GltfContainer::Glb;
 }
 
 Status write_encoded(const std::string& path, const Result<std::vector<std::uint8_t>>& bytes) {
@@ -602,21 +584,16 @@ Status write_encoded(const std::string& path, const Result<std::vector<std::uint
 
 }  // namespace detail
 
-Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene,
-                                                     GltfContainer container) {
-  return detail::guard_encode(
-      [&] { return detail::encode_document(scene, container, "fracture", nullptr); });
+Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene, GltfContainer container,
+                                                     const Progress& progress) {
+  return guard("", "encoding glTF",
+               [&] { return detail::encode_document(scene, container, "fracture", nullptr, progress); });
 }
 
-Status write_parts_scene(const PartsScene& scene, const std::string& path) {
-  try {
-    return detail::write_encoded(
-        path, encode_parts_scene(scene, detail::container_for_path(path)));
-  } catch (const std::exception& e) {
-    return internal_error(path + ": cannot write: " + e.what());
-  } catch (...) {
-    return internal_error(path + ": cannot write: unknown exception");
-  }
+Status write_parts_scene(const PartsScene& scene, const std::string& path, const Progress& progress) {
+  return guard(path, "writing", [&] {
+    return detail::write_encoded(path, encode_parts_scene(scene, detail::container_for_path(path), progress));
+  });
 }
 
 }  // namespace shardkit::io

@@ -7,16 +7,19 @@
 #include <vector>
 
 #include "shardkit/model.h"
+#include "shardkit/progress.h"
 #include "shardkit/result.h"
 
 namespace shardkit::io {
 
 enum class GltfContainer { Glb, Gltf };
 
-// Serialises to memory; byte-identical output for identical scenes.
-Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene, GltfContainer container);
+// Serialises to memory; byte-identical output for identical scenes. `progress` hears
+// of each part as it is encoded (a many-part file takes seconds).
+Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene, GltfContainer container,
+                                                     const Progress& progress = {});
 
 // Writes whole or not at all (temp file + rename). "-" writes GLB to standard output.
-Status write_parts_scene(const PartsScene& scene, const std::string& path);
+Status write_parts_scene(const PartsScene& scene, const std::string& path, const Progress& progress = {});
 
 }  // namespace shardkit::io
