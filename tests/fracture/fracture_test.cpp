@@ -398,24 +398,31 @@ TEST(PlaneFracture, Determinism) {
   }
 }
 
-TEST(PlaneFracture, SameBitsForOneAndTwoThreads) {
-  // Large enough that both sides of a cut are split on their own threads.
+TEST(PlaneFracture, SameBitsForAnyThreadCount) {
+  // Large enough that both sides of a cut are split as jobs of their own, and cut into
+  // enough parts that a plane's parts are cut in parallel.
   Mesh sphere = uv_sphere_mesh({0.1, 0.2, 0.3}, 1.0, 120, 160);
-  std::vector<Plane> planes{{1, 2, 3, -0.4}, {-3, 1, 0.5, 0.2}, {0, 1, 0, 0.1}};
-  FractureSettings one, two;
-  one.threads = 1;
-  two.threads = 2;
-  FractureOutput a = cut(sphere, planes, one), b = cut(sphere, planes, two);
+  std::vector<Plane> planes{{1, 2, 3, -0.4}, {-3, 1, 0.5, 0.2}, {0, 1, 0, 0.1}, {1, -1, 0.2, 0.3}};
   ASSERT_GT(sphere.triangles.size(), 20000u);
-  ASSERT_EQ(a.scene.parts.size(), b.scene.parts.size());
-  for (std::size_t i = 0; i < a.scene.parts.size(); ++i) {
-    const Part &p = a.scene.parts[i], &q = b.scene.parts[i];
-    EXPECT_EQ(p.centre_of_mass, q.centre_of_mass);
-    EXPECT_EQ(p.mesh.positions, q.mesh.positions);
-    EXPECT_EQ(p.mesh.triangles, q.mesh.triangles);
-    EXPECT_EQ(p.mesh.corner_normals, q.mesh.corner_normals);
-    EXPECT_EQ(p.mesh.corner_uvs, q.mesh.corner_uvs);
-    EXPECT_EQ(p.inertia, q.inertia);
+  FractureSettings one;
+  one.threads = 1;
+  const FractureOutput a = cut(sphere, planes, one);
+  ASSERT_GE(a.scene.parts.size(), 8u);
+  for (unsigned threads : {2u, 3u, 8u}) {
+    FractureSettings many;
+    many.threads = threads;
+    const FractureOutput b = cut(sphere, planes, many);
+    ASSERT_EQ(a.scene.parts.size(), b.scene.parts.size()) << threads << " threads";
+    for (std::size_t i = 0; i < a.scene.parts.size(); ++i) {
+      const Part &p = a.scene.parts[i], &q = b.scene.parts[i];
+      EXPECT_EQ(p.centre_of_mass, q.centre_of_mass) << threads << " threads";
+      EXPECT_EQ(p.mesh.positions, q.mesh.positions);
+      EXPECT_EQ(p.mesh.triangles, q.mesh.triangles);
+      EXPECT_EQ(p.mesh.corner_normals, q.mesh.corner_normals);
+      EXPECT_EQ(p.mesh.corner_uvs, q.mesh.corner_uvs);
+      EXPECT_EQ(p.inertia, q.inertia);
+    }
+    EXPECT_EQ(a.warnings, b.warnings);
   }
 }
 

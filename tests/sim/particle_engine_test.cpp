@@ -183,12 +183,15 @@ Track run(const Script& s, unsigned threads, std::uint64_t seed, int steps) {
   return t;
 }
 
-TEST(ParticleEngine, SameBitsForOneAndTwoThreads) {
+TEST(ParticleEngine, SameBitsForAnyThreadCount) {
   Script s = busy_script();
-  Track one = run(s, 1, 42, 300), two = run(s, 2, 42, 300);
+  Track one = run(s, 1, 42, 300);
   ASSERT_GT(one.groups[0].frames.back().id.size(), 5000u);  // enough particles for several chunks
   ASSERT_EQ(one.groups[1].frames.back().id.size(), 300u);
-  expect_same_bits(one, two);
+  for (unsigned threads : {2u, 3u, 8u}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    expect_same_bits(one, run(s, threads, 42, 300));
+  }
 }
 
 TEST(ParticleEngine, SeedChangesTheResult) {
