@@ -11,11 +11,6 @@
 
 namespace shardkit {
 
-struct Quat {
-  double x = 0, y = 0, z = 0, w = 1;  // glTF's order
-  friend bool operator==(const Quat&, const Quat&) = default;
-};
-
 // One piece (a part node) over all frames: world translation of its centre of mass
 // and its rotation, frame i at time i / fps.
 struct PieceTrack {

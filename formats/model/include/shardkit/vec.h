@@ -46,7 +46,17 @@ inline bool is_finite(Vec3 a) {
 inline Vec3 lerp(Vec3 a, Vec3 b, double t) { return a + (b - a) * t; }
 inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + (b - a) * t; }
 
-// Column-major 4x4 affine transform, the layout glTF uses.
+// A rotation as a unit quaternion, in glTF's component order. Its arithmetic is in
+// rotation.h.
+struct Quat {
+  double x = 0, y = 0, z = 0, w = 1;
+  friend bool operator==(const Quat&, const Quat&) = default;
+};
+
+// Row-major 3x3 matrix: m[3 * row + col].
+using Mat3 = std::array<double, 9>;
+
+// Column-major 4x4 affine transform, the layout glTF uses: m[4 * col + row].
 using Mat4 = std::array<double, 16>;
 constexpr Mat4 identity_mat4() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
 
