@@ -2,24 +2,6 @@
 
 namespace shardkit::io::detail {
 
-Mat4 mul(const Mat4& a, const Mat4& b) {
-  Mat4 r{};
-  for (int col = 0; col < 4; ++col) {
-    for (int row = 0; row < 4; ++row) {
-      double sum = 0;
-      for (int k = 0; k < 4; ++k) sum += a[k * 4 + row] * b[col * 4 + k];
-      r[col * 4 + row] = sum;
-    }
-  }
-  return r;
-}
-
-Vec3 transform_point(const Mat4& m, Vec3 p) {
-  return {m[0] * p.x + m[4] * p.y + m[8] * p.z + m[12],
-          m[1] * p.x + m[5] * p.y + m[9] * p.z + m[13],
-          m[2] * p.x + m[6] * p.y + m[10] * p.z + m[14]};
-}
-
 // a(row, col) of the upper 3x3.
 static double at(const Mat4& m, int row, int col) { return m[col * 4 + row]; }
 
@@ -42,24 +24,14 @@ NormalMatrix::NormalMatrix(const Mat4& m) {
   }
 }
 
-Vec3 NormalMatrix::apply(Vec3 n) const {
-  return {c[0] * n.x + c[1] * n.y + c[2] * n.z, c[3] * n.x + c[4] * n.y + c[5] * n.z,
-          c[6] * n.x + c[7] * n.y + c[8] * n.z};
-}
+Vec3 NormalMatrix::apply(Vec3 n) const { return multiply(c, n); }
 
 Mat4 trs_matrix(Vec3 t, std::array<double, 4> q, Vec3 s) {
-  double x = q[0], y = q[1], z = q[2], w = q[3];
-  // Rotation matrix columns of the unit quaternion, each scaled by s.
+  // The rotation matrix's columns, each scaled by s.
+  const Mat3 r = rotation_matrix(Quat{q[0], q[1], q[2], q[3]});
   Mat4 m{};
-  m[0] = (1 - 2 * (y * y + z * z)) * s.x;
-  m[1] = (2 * (x * y + z * w)) * s.x;
-  m[2] = (2 * (x * z - y * w)) * s.x;
-  m[4] = (2 * (x * y - z * w)) * s.y;
-  m[5] = (1 - 2 * (x * x + z * z)) * s.y;
-  m[6] = (2 * (y * z + x * w)) * s.y;
-  m[8] = (2 * (x * z + y * w)) * s.z;
-  m[9] = (2 * (y * z - x * w)) * s.z;
-  m[10] = (1 - 2 * (x * x + y * y)) * s.z;
+  for (int col = 0; col < 3; ++col)
+    for (int row = 0; row < 3; ++row) m[col * 4 + row] = r[row * 3 + col] * s[col];
   m[12] = t.x;
   m[13] = t.y;
   m[14] = t.z;

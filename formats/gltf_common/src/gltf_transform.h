@@ -1,15 +1,15 @@
-// Column-major 4x4 affine transforms as glTF nodes use them.
+// Column-major 4x4 affine transforms as glTF nodes use them. The products and point
+// transforms are shardkit/rotation.h's.
 #pragma once
 
 #include <array>
 #include <vector>
 
+#include "shardkit/rotation.h"
 #include "shardkit/vec.h"
 
 namespace shardkit::io::detail {
 
-Mat4 mul(const Mat4& a, const Mat4& b);
-Vec3 transform_point(const Mat4& m, Vec3 p);
 double det3(const Mat4& m);  // of the upper-left 3x3: negative for a mirroring transform
 
 // Transforms normals by the inverse transpose of m's 3x3 part; the result still has
@@ -17,7 +17,7 @@ double det3(const Mat4& m);  // of the upper-left 3x3: negative for a mirroring 
 struct NormalMatrix {
   explicit NormalMatrix(const Mat4& m);
   Vec3 apply(Vec3 n) const;
-  std::array<double, 9> c;  // row-major
+  Mat3 c;
 };
 
 // translation * rotation (unit quaternion x, y, z, w) * scale.

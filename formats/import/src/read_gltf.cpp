@@ -150,12 +150,12 @@ class GltfReader {
       return fail("more than " + std::to_string(kMaxNodeVisits) + " node instances");
     }
     const tinygltf::Node& node = gltf_.nodes[index];
-    Mat4 world = mul(parent, local_matrix(node.matrix, node.translation, node.rotation, node.scale));
+    Mat4 world = multiply(parent, local_matrix(node.matrix, node.translation, node.rotation, node.scale));
     if (node.mesh >= 0) {
       std::vector<Mat4> instances;
       if (!instance_matrices(node, instances)) return false;
       for (const Mat4& instance : instances) {
-        if (!emit_mesh(node.mesh, mul(world, instance))) return false;
+        if (!emit_mesh(node.mesh, multiply(world, instance))) return false;
       }
     }
     on_path_[index] = true;

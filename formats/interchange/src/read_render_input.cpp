@@ -21,6 +21,7 @@
 #include "gltf_transform.h"
 #include "read_parts_document.h"
 #include "shardkit/io/read_file.h"
+#include "shardkit/rotation.h"
 
 namespace shardkit::io {
 namespace {
@@ -81,31 +82,6 @@ bool parts_root(const GltfDocument& doc, std::optional<int>& root, Failure& fail
 // ---------------------------------------------------------------------------------------
 // World transforms of cameras and lights.
 
-Quat rotation_of(const Mat4& m) {
-  // Columns without scale, then the standard matrix-to-quaternion conversion.
-  Vec3 c[3];
-  for (int k = 0; k < 3; ++k) c[k] = normalized(Vec3{m[4 * k], m[4 * k + 1], m[4 * k + 2]});
-  const double r00 = c[0].x, r11 = c[1].y, r22 = c[2].z;  // r[row][col] = c[col][row]
-  const double trace = r00 + r11 + r22;
-  Quat q;
-  if (trace > 0) {
-    const double s = 2 * std::sqrt(1 + trace);
-    q = {(c[1].z - c[2].y) / s, (c[2].x - c[0].z) / s, (c[0].y - c[1].x) / s, s / 4};
-  } else if (r00 >= r11 && r00 >= r22) {
-    const double s = 2 * std::sqrt(std::max(1e-300, 1 + r00 - r11 - r22));
-    q = {s / 4, (c[1].x + c[0].y) / s, (c[2].x + c[0].z) / s, (c[1].z - c[2].y) / s};
-  } else if (r11 >= r22) {
-    const double s = 2 * std::sqrt(std::max(1e-300, 1 + r11 - r00 - r22));
-    q = {(c[1].x + c[0].y) / s, s / 4, (c[2].y + c[1].z) / s, (c[2].x - c[0].z) / s};
-  } else {
-    const double s = 2 * std::sqrt(std::max(1e-300, 1 + r22 - r00 - r11));
-    q = {(c[2].x + c[0].z) / s, (c[2].y + c[1].z) / s, s / 4, (c[0].y - c[1].x) / s};
-  }
-  // Unit length, w >= 0: one of the two quaternions of the rotation, always the same one.
-  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w) * (q.w < 0 ? -1 : 1);
-  return n != 0 ? Quat{q.x / n, q.y / n, q.z / n, q.w / n} : Quat{};
-}
-
 class RigReader {
  public:
   RigReader(const GltfDocument& doc, RenderInput& out, Failure& failure)
@@ -130,7 +106,7 @@ class RigReader {
     if (node < 0 || std::size_t(node) >= world_.size() || seen[node]) return;
     seen[node] = true;
     const tinygltf::Node& n = doc_.gltf.nodes[node];
-    world_[node] = detail::mul(parent, detail::local_matrix(n.matrix, n.translation, n.rotation, n.scale));
+    world_[node] = multiply(parent, detail::local_matrix(n.matrix, n.translation, n.rotation, n.scale));
     for (int child : n.children) walk(child, *world_[node], seen);
   }
 
@@ -330,28 +306,6 @@ Quat quat_at(const Channel& c, std::size_t k) {
   return {c.values[4 * k], c.values[4 * k + 1], c.values[4 * k + 2], c.values[4 * k + 3]};
 }
 
-double qdot(const Quat& a, const Quat& b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
-
-// glTF's LINEAR for rotations: the shorter arc; nearly equal keys interpolate
-// componentwise (sin theta -> 0). s == 0 gives a back unchanged, so keys stay exact.
-Quat slerp(const Quat& a, Quat b, double s) {
-  if (s == 0) return a;
-  double d = qdot(a, b);
-  if (d < 0) {
-    b = {-b.x, -b.y, -b.z, -b.w};
-    d = -d;
-  }
-  double wa = 1 - s, wb = s;
-  const double theta = std::acos(std::min(1.0, d));
-  if (std::sin(theta) > 1e-9) {
-    wa = std::sin((1 - s) * theta) / std::sin(theta);
-    wb = std::sin(s * theta) / std::sin(theta);
-  }
-  Quat r{wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z, wa * a.w + wb * b.w};
-  const double n = std::sqrt(qdot(r, r));
-  return n > 0 ? Quat{r.x / n, r.y / n, r.z / n, r.w / n} : a;
-}
-
 PieceTrack resample(const PieceChannels& p, const Part& part, int frames) {
   PieceTrack out{part.name, {}, {}};
   for (long i = 0; i < frames; ++i) {
@@ -366,7 +320,7 @@ PieceTrack resample(const PieceChannels& p, const Part& part, int frames) {
     }
     if (p.rotation) {
       locate(*p.rotation, i, a, b, s);
-      out.rotation.push_back(slerp(quat_at(*p.rotation, a), quat_at(*p.rotation, b), s));
+      out.rotation.push_back(slerp_acos(quat_at(*p.rotation, a), quat_at(*p.rotation, b), s));
     } else {
       out.rotation.push_back(Quat{});
     }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gltf_writer_core.h"
+#include "shardkit/rotation.h"
 #include "track_check.h"
 
 namespace shardkit::io {
@@ -29,36 +30,7 @@ using detail::kUnsignedInt;
 constexpr const char* kParticlesExtension = "SHARDKIT_particles";
 
 // ---------------------------------------------------------------------------------------
-// Quaternions, in double precision.
-
-double dot(const Quat& a, const Quat& b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
-Quat scale(const Quat& q, double s) { return {q.x * s, q.y * s, q.z * s, q.w * s}; }
-Quat add(const Quat& a, const Quat& b) { return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
-double norm(const Quat& q) { return std::sqrt(dot(q, q)); }
-
-// The angle between two unit quaternions seen as 4D vectors, accurate near 0 too
-// (acos of a dot product near 1 loses half the digits).
-double vector_angle(const Quat& a, const Quat& b) {
-  return 2 * std::atan2(norm(add(a, scale(b, -1))), norm(add(a, b)));
-}
-
-// The rotation angle between two unit quaternions: 4 * atan2(|a - b|, |a + b|) with b
-// on a's side of the 4D sphere, since q and -q are the same rotation.
-double rotation_angle(const Quat& a, Quat b) {
-  if (dot(a, b) < 0) b = scale(b, -1);
-  return 2 * vector_angle(a, b);
-}
-
-// glTF's LINEAR rotation interpolation: slerp along the shorter arc.
-Quat slerp(const Quat& a, Quat b, double s) {
-  if (dot(a, b) < 0) b = scale(b, -1);
-  const double theta = vector_angle(a, b);
-  const double sin_theta = std::sin(theta);
-  Quat r = sin_theta < 1e-9 ? add(scale(a, 1 - s), scale(b, s))
-                            : add(scale(a, std::sin((1 - s) * theta) / sin_theta),
-                                  scale(b, std::sin(s * theta) / sin_theta));
-  return scale(r, 1 / norm(r));
-}
+// Rotations (the quaternion math is shardkit/rotation.h's).
 
 // Unit length, and each on the same side as the one before (dot >= 0), so that a
 // player that interpolates componentwise or without the shortest-arc rule still
@@ -71,8 +43,8 @@ Result<std::vector<Quat>> prepared_rotations(const PieceTrack& piece) {
     if (!(n > 0) || !std::isfinite(n)) {
       return internal_error("track piece '" + piece.node + "' has a zero rotation quaternion");
     }
-    Quat u = scale(q, 1 / n);
-    if (!out.empty() && dot(out.back(), u) < 0) u = scale(u, -1);
+    Quat u = q * (1 / n);
+    if (!out.empty() && dot(out.back(), u) < 0) u = -u;
     out.push_back(u);
   }
   return out;
@@ -126,19 +98,11 @@ std::vector<std::uint32_t> translation_keys(const std::vector<Vec3>& t, double t
   });
 }
 
-// Componentwise interpolation, then normalised: what players that do not slerp
-// (Blender's importer keys quaternion components as linear F-curves) show.
-Quat nlerp(const Quat& a, Quat b, double s) {
-  if (dot(a, b) < 0) b = scale(b, -1);
-  const Quat r = add(scale(a, 1 - s), scale(b, s));
-  return scale(r, 1 / norm(r));
-}
-
 // A key may go only if both slerp (the glTF rule) and nlerp give it back within the
 // tolerance, so the animation looks the same in every player.
 std::vector<std::uint32_t> rotation_keys(const std::vector<Quat>& q, double tolerance) {
   return reduce_keys(q.size(), tolerance, [&](std::size_t a, std::size_t b, std::size_t i, double s) {
-    return std::max(rotation_angle(slerp(q[a], q[b], s), q[i]), rotation_angle(nlerp(q[a], q[b], s), q[i]));
+    return std::max(rotation_angle(slerp_atan2(q[a], q[b], s), q[i]), rotation_angle(nlerp(q[a], q[b], s), q[i]));
   });
 }
 
