@@ -97,7 +97,7 @@ void PartsBackend::sink(ParticleGroup& g, const SinkParams& p, const StepContext
     bool all = !body.shape.hull.empty();
     Draws draws(ctx.key(), g.id[i]);
     for (const Vec3& h : body.shape.hull) {
-      const Vec3 x = s.position + rotate(s.orientation, h);
+      const Vec3 x = s.position + rotate_by_matrix(s.orientation, h);
       if (domain.contains(x, draws) != p.kill_inside) {
         all = false;
         break;
@@ -151,7 +151,7 @@ bool PartsBackend::surface_generate(double min_speed, Draws& draws, Vec3& out) c
     target -= area;
   }
   const Vec3 local = surface_point(chosen->shape, draws.uniform(), draws.uniform(), draws.uniform());
-  out = chosen->state.position + rotate(chosen->state.orientation, local);
+  out = chosen->state.position + rotate_by_matrix(chosen->state.orientation, local);
   return true;
 }
 

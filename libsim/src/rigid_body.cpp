@@ -16,11 +16,6 @@ Mat3 multiply(const Mat3& a, const Mat3& b) {
   return r;
 }
 
-Vec3 multiply(const Mat3& m, Vec3 v) {
-  return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z,
-          m[6] * v.x + m[7] * v.y + m[8] * v.z};
-}
-
 Mat3 inverse(const Mat3& m) {
   const double c00 = m[4] * m[8] - m[5] * m[7], c01 = m[5] * m[6] - m[3] * m[8], c02 = m[3] * m[7] - m[4] * m[6];
   const double det = m[0] * c00 + m[1] * c01 + m[2] * c02;
@@ -37,20 +32,6 @@ Mat3 inverse(const Mat3& m) {
           (m[0] * m[4] - m[1] * m[3]) * k};
 }
 
-Quat normalized(const Quat& q) {
-  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-  return n > 0 ? Quat{q.x / n, q.y / n, q.z / n, q.w / n} : Quat{};
-}
-
-Mat3 rotation_matrix(const Quat& q) {
-  const double x = q.x, y = q.y, z = q.z, w = q.w;
-  return {1 - 2 * (y * y + z * z), 2 * (x * y - z * w),     2 * (x * z + y * w),
-          2 * (x * y + z * w),     1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
-          2 * (x * z - y * w),     2 * (y * z + x * w),     1 - 2 * (x * x + y * y)};
-}
-
-Vec3 rotate(const Quat& q, Vec3 v) { return multiply(rotation_matrix(q), v); }
-
 Quat integrate(const Quat& q, Vec3 w, double dt) {
   const double speed = length(w);
   if (speed == 0 || dt == 0) return q;
@@ -58,9 +39,7 @@ Quat integrate(const Quat& q, Vec3 w, double dt) {
   const Vec3 axis = w / speed;
   const double s = std::sin(half);
   const Quat r{axis.x * s, axis.y * s, axis.z * s, std::cos(half)};
-  // r * q (Hamilton product): rotate by r after q.
-  return normalized({r.w * q.x + r.x * q.w + r.y * q.z - r.z * q.y, r.w * q.y - r.x * q.z + r.y * q.w + r.z * q.x,
-                     r.w * q.z + r.x * q.y - r.y * q.x + r.z * q.w, r.w * q.w - r.x * q.x - r.y * q.y - r.z * q.z});
+  return normalized(r * q);  // rotate by r after q
 }
 
 Mat3 world_inverse_inertia(const RigidShape& shape, const Quat& orientation) {

@@ -5,20 +5,18 @@
 #include <array>
 #include <vector>
 
+#include "shardkit/rotation.h"
 #include "shardkit/track.h"
 #include "shardkit/vec.h"
 
 namespace shardkit::sim::detail {
 
-using Mat3 = std::array<double, 9>;  // row-major
-
+// Mat3 (row-major), multiply(Mat3, Vec3), rotation_matrix and rotate_by_matrix are
+// shardkit/rotation.h's; these are the rest a rigid body needs.
+using shardkit::multiply;
 Mat3 transpose(const Mat3& m);
 Mat3 multiply(const Mat3& a, const Mat3& b);
-Vec3 multiply(const Mat3& m, Vec3 v);
 Mat3 inverse(const Mat3& m);  // zero matrix for a singular one
-Mat3 rotation_matrix(const Quat& q);
-Vec3 rotate(const Quat& q, Vec3 v);
-Quat normalized(const Quat& q);
 // q advanced by angular velocity w (world frame, radians per second) over dt: the
 // exact rotation by |w| dt about w, applied on the left.
 Quat integrate(const Quat& q, Vec3 w, double dt);

@@ -37,7 +37,7 @@ Track run(const std::string& text, const PartsScene& parts) {
 double lowest_corner(const Track& t, const Part& part, std::size_t i, int f) {
   double lowest = 1e9;
   for (const Vec3& h : part.mesh.positions)
-    lowest = std::min(lowest, (t.pieces[i].translation[f] + detail::rotate(t.pieces[i].rotation[f], h)).y);
+    lowest = std::min(lowest, (t.pieces[i].translation[f] + rotate_by_matrix(t.pieces[i].rotation[f], h)).y);
   return lowest;
 }
 

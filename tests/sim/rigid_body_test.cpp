@@ -38,7 +38,7 @@ TEST(ConvexHull, KeepsOnlyTheCorners) {
 
 TEST(RigidBody, IntegrateRotatesByAngleTimesTime) {
   Quat q = integrate(Quat{}, {0, 0, std::numbers::pi}, 0.5);  // a quarter turn about z
-  Vec3 x = rotate(q, {1, 0, 0});
+  Vec3 x = rotate_by_matrix(q, {1, 0, 0});
   EXPECT_NEAR(x.x, 0, 1e-15);
   EXPECT_NEAR(x.y, 1, 1e-15);
 }
