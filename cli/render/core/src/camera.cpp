@@ -58,7 +58,7 @@ void add_part_spheres(const Part& part, const Track& track, SphereSet& set) {
   }
   for (std::size_t f = 0; f < piece->translation.size(); ++f) {
     const Quat q = f < piece->rotation.size() ? piece->rotation[f] : Quat{};
-    set.add({piece->translation[f] + rotate(q, local.centre), local.radius});
+    set.add({piece->translation[f] + rotate_by_sandwich(q, local.centre), local.radius});
   }
 }
 
@@ -70,17 +70,6 @@ void add_particle_spheres(const Track& track, SphereSet& set) {
 }
 
 }  // namespace
-
-Vec3 rotate(const Quat& q, Vec3 v) {
-  const Vec3 u{q.x, q.y, q.z};
-  const Vec3 t = cross(u, v) * 2.0;
-  return v + t * q.w + cross(u, t);
-}
-
-Mat4 rigid_transform(Vec3 translation, const Quat& rotation) {
-  const Vec3 x = rotate(rotation, {1, 0, 0}), y = rotate(rotation, {0, 1, 0}), z = rotate(rotation, {0, 0, 1});
-  return {x.x, x.y, x.z, 0, y.x, y.y, y.z, 0, z.x, z.y, z.z, 0, translation.x, translation.y, translation.z, 1};
-}
 
 Sphere animation_bounds(const RenderInput& input) {
   SphereSet set;
@@ -108,8 +97,8 @@ Camera auto_camera(const RenderInput& input, double aspect, double yfov) {
 Camera scene_camera(const SceneCamera& scene) {
   Camera camera;
   camera.eye = scene.position;
-  camera.target = scene.position + rotate(scene.rotation, {0, 0, -1});
-  camera.up = rotate(scene.rotation, {0, 1, 0});
+  camera.target = scene.position + rotate_by_sandwich(scene.rotation, {0, 0, -1});
+  camera.up = rotate_by_sandwich(scene.rotation, {0, 1, 0});
   camera.yfov = scene.yfov;
   camera.znear = scene.znear;
   camera.zfar = scene.zfar;
@@ -175,17 +164,6 @@ Mat4 orthographic(double l, double r, double b, double t, double n, double f) {
   m[13] = -(t + b) / (t - b);
   m[14] = -(f + n) / (f - n);
   m[15] = 1;
-  return m;
-}
-
-Mat4 multiply(const Mat4& a, const Mat4& b) {
-  Mat4 m{};
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) {
-      double sum = 0;
-      for (int k = 0; k < 4; ++k) sum += a[k * 4 + r] * b[c * 4 + k];
-      m[c * 4 + r] = sum;
-    }
   return m;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shardkit/rotation.h"
+
 namespace shardkit::render {
 namespace {
 
@@ -16,13 +18,12 @@ struct Projected {
 std::vector<std::array<float, 16>> part_transforms(const std::vector<std::array<float, 16>>& models,
                                                    const Mat4& view_projection) {
   std::vector<std::array<float, 16>> out(models.size());
-  for (std::size_t p = 0; p < models.size(); ++p)
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) {
-        double sum = 0;
-        for (int k = 0; k < 4; ++k) sum += view_projection[k * 4 + r] * models[p][c * 4 + k];
-        out[p][c * 4 + r] = float(sum);
-      }
+  for (std::size_t p = 0; p < models.size(); ++p) {
+    Mat4 model;  // float to double is exact, as the promotion in the product was
+    std::copy(models[p].begin(), models[p].end(), model.begin());
+    const Mat4 mvp = multiply(view_projection, model);
+    std::transform(mvp.begin(), mvp.end(), out[p].begin(), [](double v) { return float(v); });
+  }
   return out;
 }
 

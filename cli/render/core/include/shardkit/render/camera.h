@@ -3,6 +3,7 @@
 #pragma once
 
 #include "shardkit/render_input.h"
+#include "shardkit/rotation.h"  // multiply, rotate_by_sandwich, rigid_transform
 #include "shardkit/vec.h"
 
 namespace shardkit::render {
@@ -37,15 +38,10 @@ Mat4 projection_matrix(const Camera& camera, double aspect);
 // infinity). depth_to_view gives {x, y}, so that view_depth = y / (d - x).
 Mat4 reversed_depth_projection(const Camera& camera, double aspect);
 std::array<double, 2> depth_to_view(const Camera& camera);
-Mat4 multiply(const Mat4& a, const Mat4& b);
 Mat4 orthographic(double left, double right, double bottom, double top, double znear, double zfar);
 Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up);
 std::array<double, 16> row_major(const Mat4& m);
 
-Vec3 rotate(const Quat& q, Vec3 v);
-// The rigid transform of a part node: translation then rotation about the origin
-// of the part's local frame (its centre of mass).
-Mat4 rigid_transform(Vec3 translation, const Quat& rotation);
 // Any vector not parallel to `forward`, preferring `up`.
 Vec3 safe_up(Vec3 forward, Vec3 up);
 
