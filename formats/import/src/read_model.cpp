@@ -71,10 +71,9 @@ Result<Model> read_model(const std::string& path, const ReadOptions& options) {
   if (!options.format.empty() && !is_format(options.format)) {
     return input_error(path + ": unknown mesh format '" + options.format + "' " + kExpected);
   }
-  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
-  if (!bytes) return bytes.error();
-  const InputLocation where = input_location(path);
-  return read_model_bytes(*bytes, where.name, where.base_dir, options.format);
+  return read_path_with(path, [&](const auto& bytes, const std::string& name, const std::string& dir) {
+    return read_model_bytes(bytes, name, dir, options.format);
+  });
 }
 
 }  // namespace shardkit::io

@@ -465,10 +465,9 @@ Result<PartsScene> read_parts_scene_bytes(const std::vector<std::uint8_t>& bytes
 }
 
 Result<PartsScene> read_parts_scene(const std::string& path) {
-  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
-  if (!bytes) return bytes.error();
-  const InputLocation where = input_location(path);
-  return read_parts_scene_bytes(*bytes, where.name, where.base_dir);
+  return read_path_with(path, [](const auto& bytes, const std::string& name, const std::string& dir) {
+    return read_parts_scene_bytes(bytes, name, dir);
+  });
 }
 
 }  // namespace shardkit::io

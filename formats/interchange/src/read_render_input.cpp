@@ -505,10 +505,9 @@ Result<RenderInput> read_render_input_bytes(const std::vector<std::uint8_t>& byt
 }
 
 Result<RenderInput> read_render_input(const std::string& path) {
-  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(path);
-  if (!bytes) return bytes.error();
-  const InputLocation where = input_location(path);
-  return read_render_input_bytes(*bytes, where.name, where.base_dir);
+  return read_path_with(path, [](const auto& bytes, const std::string& name, const std::string& dir) {
+    return read_render_input_bytes(bytes, name, dir);
+  });
 }
 
 }  // namespace shardkit::io
