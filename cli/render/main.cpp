@@ -128,9 +128,11 @@ int run_render(const cli::RenderCommand& cmd) {
   if (!cmd.common.quiet())
     for (const std::string& w : report->warnings) cli::warn(cmd.scene + ": " + w);
   if (cmd.common.verbose()) {
-    std::fprintf(stderr, "render: %s: %zu frames at %dx%d, %d samples, %u jobs x %u rasteriser threads on %s -> %s\n",
-                 cmd.scene.c_str(), total, cmd.width, cmd.height, report->samples, work->jobs, work->raster_threads,
-                 report->renderer.c_str(), cmd.common.output.c_str());
+    auto plural = [](unsigned n) { return n == 1 ? "" : "s"; };
+    std::fprintf(stderr, "render: %s: %zu frames at %dx%d, %d samples, %u job%s x %u rasteriser thread%s on %s -> %s\n",
+                 cmd.scene.c_str(), total, cmd.width, cmd.height, report->samples, work->jobs, plural(work->jobs),
+                 work->raster_threads, plural(work->raster_threads), report->renderer.c_str(),
+                 cmd.common.output.c_str());
     std::fprintf(stderr, "  read %.1f ms, render %.1f ms, write %.1f ms (per-frame sums), wall %.1f ms\n", read_ms,
                  report->render_ms, report->write_ms, ms_since(start));
   }

@@ -105,6 +105,26 @@ TEST(RenderCli, StaticFileIsFrameZeroAndNeedsNoFrameField) {
   EXPECT_GT(std::count_if(image->id.begin(), image->id.end(), [](std::uint32_t id) { return id != 0; }), 20);
 }
 
+// --threads is the whole budget: one job for every two threads unless --jobs says,
+// never more jobs than frames, and the rest of the budget to llvmpipe's rasteriser.
+TEST(RenderCli, ThreadBudgetIsSharedBetweenJobsAndRasteriser) {
+  const std::string dir = test_output_dir("RenderCli.ThreadBudget");
+  auto plan_of = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{ring_blast(), "-o", dir + "/%04d.exr", "--size", "32x18", "--samples", "1", "-v"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    CliRun run = run_render(args);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    const std::size_t at = run.err.find(" rasteriser thread");
+    if (at == std::string::npos) return std::string("no plan in: ") + run.err;
+    const std::size_t from = run.err.rfind(", ", at) + 2;
+    return run.err.substr(from, at - from);
+  };
+  EXPECT_EQ(plan_of({"--threads", "4", "--frames", "0-9"}), "2 jobs x 2");
+  EXPECT_EQ(plan_of({"--threads", "4", "--frames", "5"}), "1 job x 4");
+  EXPECT_EQ(plan_of({"--threads", "3", "--jobs", "3", "--frames", "0-5"}), "3 jobs x 1");
+  EXPECT_EQ(plan_of({"--threads", "1", "--frames", "0-3"}), "1 job x 1");
+}
+
 TEST(RenderCli, ChunkedRunsGiveByteIdenticalFiles) {
   const std::string whole = test_output_dir("RenderCli.Whole"), chunks = test_output_dir("RenderCli.Chunks");
   ASSERT_EQ(run_render(tiny({ring_blast(), "-o", whole + "/%04d.exr", "--frames", "30-35"})).exit_code, 0);
