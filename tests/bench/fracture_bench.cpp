@@ -25,9 +25,11 @@ int main(int argc, char** argv) {
   std::string path;
   fracture::Plane plane{0.05, 0.02, 1, -0.013};
   int runs = 7;
+  unsigned threads = 0;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
+    else if (a == "--threads" && i + 1 < argc) threads = static_cast<unsigned>(std::stoul(argv[++i]));
     else if (a == "--plane" && i + 1 < argc)
       std::sscanf(argv[++i], "%lf,%lf,%lf,%lf", &plane.a, &plane.b, &plane.c, &plane.d);
     else path = a;
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
   }
   fracture::FractureSettings settings;
   settings.planes = {plane};
+  settings.threads = threads;  // 0: every hardware thread
   std::vector<double> totals;
   std::map<std::string, std::vector<double>> phases;
   std::size_t parts = 0;

@@ -1,6 +1,9 @@
 #include "shardkit/parallel.h"
 
 #include <algorithm>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 
 #include <tbb/blocked_range.h>
@@ -11,11 +14,13 @@
 
 namespace shardkit {
 
-// An arena of its own per Parallel, so a tool's --threads bounds this work without
-// touching TBB's process-wide settings (a library may be called from several places).
-// Asking for more threads than the machine has (tests run --threads 8 on two cores)
-// needs TBB's worker limit raised for as long as the arena lives; otherwise TBB warns
-// and runs with fewer.
+// An arena per thread count, so a tool's --threads bounds this work without touching
+// TBB's process-wide settings (a library may be called from several places). Arenas
+// live as long as the process: with one made per call, fracture's one-plane benchmark
+// ran about 5 ms slower than with the hand-written pool it replaced; with shared ones
+// it runs as fast. Asking for more
+// threads than the machine has (tests run --threads 8 on two cores) needs TBB's worker
+// limit raised while the arena lives; otherwise TBB warns and runs with fewer.
 struct Parallel::Arena {
   explicit Arena(unsigned threads) {
     if (threads > hardware_threads()) allow_more.emplace(tbb::global_control::max_allowed_parallelism, threads);
@@ -25,16 +30,27 @@ struct Parallel::Arena {
   tbb::task_arena arena;  // made lazily, so initialize() can size it
 };
 
+namespace {
+
+Parallel::Arena& arena_for(unsigned threads) {
+  static std::mutex mutex;
+  static std::map<unsigned, std::unique_ptr<Parallel::Arena>> arenas;
+  std::lock_guard lock(mutex);
+  std::unique_ptr<Parallel::Arena>& slot = arenas[threads];
+  if (!slot) slot = std::make_unique<Parallel::Arena>(threads);
+  return *slot;
+}
+
+}  // namespace
+
 unsigned hardware_threads() {
   // TBB's count honours the process's CPU affinity mask (taskset, cgroups, Slurm).
   return static_cast<unsigned>(std::max(1, tbb::info::default_concurrency()));
 }
 
 Parallel::Parallel(unsigned threads) : threads_(threads == 0 ? hardware_threads() : threads) {
-  if (threads_ > 1) arena_ = std::make_unique<Arena>(threads_);
+  if (threads_ > 1) arena_ = &arena_for(threads_);
 }
-
-Parallel::~Parallel() = default;
 
 void Parallel::for_each(std::size_t count, const std::function<void(std::size_t)>& job) const {
   if (!arena_ || count < 2) {

@@ -9,7 +9,6 @@
 
 #include <cstddef>
 #include <functional>
-#include <memory>
 
 namespace shardkit {
 
@@ -20,9 +19,6 @@ class Parallel {
  public:
   // threads: 0 = every hardware thread, 1 = the calling thread only.
   explicit Parallel(unsigned threads = 0);
-  ~Parallel();
-  Parallel(const Parallel&) = delete;
-  Parallel& operator=(const Parallel&) = delete;
 
   [[nodiscard]] unsigned threads() const { return threads_; }
 
@@ -35,10 +31,11 @@ class Parallel {
   void for_blocks(std::size_t count, std::size_t block,
                   const std::function<void(std::size_t begin, std::size_t end)>& job) const;
 
+  struct Arena;  // TBB's arena, defined in parallel.cpp
+
  private:
-  struct Arena;
   unsigned threads_;
-  std::unique_ptr<Arena> arena_;  // null when threads_ == 1: no pool at all
+  Arena* arena_ = nullptr;  // the process's arena of threads_ threads; null for 1
 };
 
 }  // namespace shardkit
