@@ -28,6 +28,21 @@ bool is_domain_item(const Item& item) {
 }
 bool is_bare_number(const Arg& arg) { return !arg.named() && arg.value.kind == ItemKind::Number; }
 
+// The largest magnitude a script's number may have. Particles are float32 and the
+// engine squares distances and multiplies by dt: beyond 1e18 a finite value can still
+// overflow to inf on the way to the output, which would then be blamed on the output
+// file. No sane scene is larger (1e18 m is about 100 light years).
+constexpr double kMaxMagnitude = 1e18;
+
+// Fails at `offset` when a finite value is too large to simulate.
+void check_magnitude(std::size_t offset, const std::string& what, double value) {
+  if (std::isfinite(value) && std::fabs(value) > kMaxMagnitude)
+    fail_at(offset, what + " must be within -1e18 to 1e18, got " + number_text(value));
+}
+void check_magnitude(std::size_t offset, const std::string& what, Vec3 v) {
+  for (int k = 0; k < 3; ++k) check_magnitude(offset, what, v[k]);
+}
+
 bool default_is_infinite(const ParamSpec& param) {
   const double* d = std::get_if<double>(&param.default_value);
   return param.has_default && d && std::isinf(*d);
@@ -90,6 +105,7 @@ Value Binder::convert(std::string_view owner, const ParamSpec& param, const Item
       // inf only means "no limit", so only limits that default to none may be inf.
       if (!std::isfinite(value) && !default_is_infinite(param))
         fail_at(item.begin, prefix(owner) + param.name + " must be finite, got " + number_text(value));
+      check_magnitude(item.begin, prefix(owner) + param.name, value);
       return value;
     }
     case ParamType::Vector:
@@ -98,6 +114,7 @@ Value Binder::convert(std::string_view owner, const ParamSpec& param, const Item
                        ? "; a named vector needs parentheses: " + std::string(param.name) + "=(x, y, z)"
                        : "");
       if (!is_finite(item.vector)) fail_at(item.begin, prefix(owner) + param.name + " must be finite, got " + shortened(text(item)));
+      check_magnitude(item.begin, prefix(owner) + param.name, item.vector);
       return item.vector;
     case ParamType::Flag:
       if (is_flag_word(item)) return item.word == "true";
@@ -107,6 +124,7 @@ Value Binder::convert(std::string_view owner, const ParamSpec& param, const Item
     case ParamType::Domain:
       if (point_ok && item.kind == ItemKind::Vector) {
         if (!is_finite(item.vector)) fail_at(item.begin, prefix(owner) + param.name + " must be finite");
+        check_magnitude(item.begin, prefix(owner) + param.name, item.vector);
         DomainSpec point{DomainKind::Point, {item.vector}, {}, location(item.begin)};
         return std::vector<DomainSpec>{point};
       }
@@ -134,6 +152,7 @@ Bound Binder::bind(std::string_view owner, const std::vector<ParamSpec>& params,
         convert(owner, params[p], item, false, pieces_ok);  // reports the type error
       Vec3 v{item.number, args[i + 1].value.number, args[i + 2].value.number};
       if (!is_finite(v)) fail_at(item.begin, prefix(owner) + params[p].name + " must be finite");
+      check_magnitude(item.begin, prefix(owner) + params[p].name, v);
       values[p] = v;
       i += 3;
     } else {

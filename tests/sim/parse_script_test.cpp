@@ -470,6 +470,20 @@ TEST(ParseScriptErrors, MissingFramesOrDuration) {
             "^");
 }
 
+// A finite number can still overflow float or a square on its way to the output,
+// which then blamed the output file with exit 1: it is refused here, with exit 2.
+TEST(ParseScriptErrors, NumbersBeyondTheLargestMagnitude) {
+  EXPECT_EQ(error_of(in_group("Source 10 Blob((0, -1e308, 0), 1)")),
+            "s.txt:3:16: Blob: center must be within -1e18 to 1e18, got -1e+308\n"
+            "Source 10 Blob((0, -1e308, 0), 1)\n"
+            "               ^");
+  EXPECT_EQ(error_of(in_group("KillOld 2e18")),
+            "s.txt:3:9: KillOld: age_limit must be within -1e18 to 1e18, got 2e+18\n"
+            "KillOld 2e18\n"
+            "        ^");
+  EXPECT_TRUE(parse_script("frames 2\nseed 18446744073709551615\ngroup g\n  KillOld 1e18\nend\n", "s.txt").ok());
+}
+
 TEST(ParseScriptErrors, BadNumbers) {
   EXPECT_EQ(error_of(in_group("KillOld 1.2.3")),
             "s.txt:3:9: bad number '1.2.3'\n"
