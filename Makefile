@@ -4,10 +4,11 @@
 BUILD_DIR ?= build
 CMAKE_FLAGS ?=
 # The one list of Debian packages the project needs to build, test, run its demo and
-# its benchmarks (python3-venv holds the peers: trimesh, numpy, pyrender).
+# its benchmarks (python3-venv holds the peers: trimesh, numpy, pyrender; openexr has
+# exrheader, which a test reads our EXR headers back with).
 DEBIAN_PACKAGES := build-essential cmake ninja-build pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
-  libdraco-dev libtinyobjloader-dev libopenexr-dev libtbb-dev libgtest-dev libgmock-dev \
+  libdraco-dev libtinyobjloader-dev libopenexr-dev openexr libtbb-dev libgtest-dev libgmock-dev \
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri \
   blender python3-numpy python3-venv
 # Node runs the glTF-Validator. Debian's nodejs and npm are installed only when no
@@ -17,7 +18,7 @@ NODE_PACKAGES := $(if $(shell command -v node),,nodejs) $(if $(shell command -v 
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench sanitize clean
 
 all: build
 
@@ -44,9 +45,18 @@ test: build
 demo: build
 	examples/demo.sh $(BUILD_DIR)
 
+# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a build
+# folder of its own (docs/robustness.md).
+SANITIZE_DIR ?= build-sanitize
+sanitize: deps
+	@[ -f $(SANITIZE_DIR)/build.ninja ] || cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHARDKIT_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake --build $(SANITIZE_DIR)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j2
+
 bench: configure
 	cmake --build $(BUILD_DIR) --target fracture_bench particles_bench render_bench
 	tests/bench/run_benchmarks.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)
