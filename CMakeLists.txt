@@ -19,6 +19,13 @@ set(SHARDKIT_DETERMINISM_FLAGS "-ffp-contract=off -fno-tree-slp-vectorize")
 add_compile_options(-ffp-contract=off -fno-tree-slp-vectorize -Wall -Wextra)
 
 option(SHARDKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
+# `make sanitize`: AddressSanitizer and UndefinedBehaviorSanitizer on every target, the
+# tests included; UB stops the run instead of printing and going on.
+option(SHARDKIT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(SHARDKIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Dependencies: names and pitfalls are in ../shared/notes/dependencies.md.
 find_package(PkgConfig REQUIRED)
