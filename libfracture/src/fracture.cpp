@@ -10,6 +10,7 @@
 #include "shardkit/guard.h"
 #include "shardkit/parallel.h"
 #include "shardkit/timer.h"
+#include "shardkit/value_range.h"
 
 #include "components.h"
 #include "exact_predicates.h"
@@ -69,8 +70,10 @@ Status validate(const Model& model, const FractureSettings& settings) {
       if (v >= mesh.positions.size())
         return input_error("triangle " + std::to_string(t) + " uses vertex " + std::to_string(v) + " of " +
                            std::to_string(mesh.positions.size()));
-      if (!is_finite(mesh.positions[v]))
-        return input_error("vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or Inf)");
+      // The readers check this too; a library caller may not have used them, and a
+      // NaN or a huge coordinate must never reach CGAL's predicates (value_range.h).
+      if (const char* problem = position_problem(mesh.positions[v]))
+        return input_error("vertex " + std::to_string(v) + " " + problem);
     }
     if (t < mesh.triangle_material.size() && mesh.triangle_material[t] >= materials)
       return input_error("triangle " + std::to_string(t) + " uses material " +
@@ -79,11 +82,17 @@ Status validate(const Model& model, const FractureSettings& settings) {
   if ((mesh.has_normals() && mesh.corner_normals.size() != 3 * mesh.triangles.size()) ||
       (mesh.has_uvs() && mesh.corner_uvs.size() != 3 * mesh.triangles.size()))
     return internal_error("corner attributes do not match the triangle count");
+  for (std::size_t c = 0; c < mesh.corner_uvs.size(); ++c)
+    if (!in_range(mesh.corner_uvs[c], kFloatRange))
+      return input_error("triangle " + std::to_string(c / 3) + " corner " + std::to_string(c % 3) +
+                         ": texture coordinate " + kFloatRange.says);
   for (std::size_t i = 0; i < settings.planes.size(); ++i) {
     const Plane& p = settings.planes[i];
     std::string name = "plane " + std::to_string(i + 1) + " (" + format_plane(p) + ")";
     if (!std::isfinite(p.a) || !std::isfinite(p.b) || !std::isfinite(p.c) || !std::isfinite(p.d))
       return input_error(name + " has a non-finite coefficient");
+    const double abcd[4] = {p.a, p.b, p.c, p.d};
+    if (!in_range(abcd, 4, kCoordinateRange)) return input_error(name + " has a coefficient beyond 1e18");
     if (p.a == 0 && p.b == 0 && p.c == 0) return input_error(name + ": A, B and C are all zero");
   }
   if (!(settings.density > 0) || !std::isfinite(settings.density))

@@ -4,6 +4,7 @@
 
 #include "parts_backend.h"
 #include "shardkit/guard.h"
+#include "shardkit/value_range.h"
 #include "simulation.h"
 
 namespace shardkit::sim {
@@ -17,7 +18,29 @@ int pieces_group(const Simulation& sim) {
   return -1;
 }
 
+// The parts' values against the ranges the rigid bodies need (value_range.h). The
+// parts reader checks them already; this keeps a library caller's NaN or 3.4e38 from
+// CGAL's convex hull, whose exact fallback (GMP's mpq_set_d) traps on non-finite
+// numbers, and from mass properties that would overflow.
+Status check_parts(const PartsScene& parts) {
+  for (const Part& part : parts.parts) {
+    const std::string name = "part '" + part.name + "'";
+    for (std::size_t v = 0; v < part.mesh.positions.size(); ++v) {
+      if (const char* problem = position_problem(part.mesh.positions[v]))
+        return input_error(name + ": vertex " + std::to_string(v) + " " + problem);
+    }
+    const double derived[] = {part.mass, part.volume, part.area};
+    if (!in_range(derived, 3, kDerivedRange) || !in_range(part.inertia.data(), 9, kDerivedRange))
+      return input_error(name + ": mass, volume, area or inertia " + kDerivedRange.says);
+    if (!in_range(part.centre_of_mass, kCoordinateRange))
+      return input_error(name + ": centre of mass " + kCoordinateRange.says);
+  }
+  return {};
+}
+
 Result<Track> run(const Script& script, const PartsScene* parts, const SimulateSettings& settings) {
+  if (parts)
+    if (Status s = check_parts(*parts); !s) return s.error();
   const PartsScene empty;
   PartsBackend backend(parts ? *parts : empty);
   SimulationOptions options;

@@ -77,13 +77,19 @@ TEST(ReadModel, StandardInputIsSniffed) {
   EXPECT_EQ(model->mesh.triangles.size(), 1u);
 }
 
-TEST(ReadModel, NonFiniteCoordinatesPassThrough) {
+// Non-finite and huge coordinates are the input's fault, named by the reader (they
+// used to pass through to libfracture).
+TEST(ReadModel, NonFiniteAndHugeCoordinatesAreInputErrors) {
   std::string dir = test::test_output_dir("ReadModel.NaN");
-  Result<Model> model = io::read_model(
-      write_file(dir, "nan.off", "OFF\n3 1 0\nnan 0 0\n1 inf 0\n0 1 -inf\n3 0 1 2\n"));
-  ASSERT_TRUE(model.ok()) << model.error().message;
-  EXPECT_TRUE(std::isnan(model->mesh.positions[0].x));
-  EXPECT_TRUE(std::isinf(model->mesh.positions[1].y));
+  std::string path = write_file(dir, "nan.off", "OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 -inf\n3 0 1 2\n");
+  Result<Model> model = io::read_model(path);
+  ASSERT_FALSE(model.ok());
+  EXPECT_EQ(model.error().kind, ErrorKind::Input);
+  EXPECT_EQ(model.error().message, path + ": vertex 1 has a non-finite coordinate (NaN or Inf)");
+  path = write_file(dir, "huge.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 2e18\n3 0 1 2\n");
+  model = io::read_model(path);
+  ASSERT_FALSE(model.ok());
+  EXPECT_EQ(model.error().message, path + ": vertex 2 has a coordinate beyond 1e18");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // hand to a written GLB, and the error lines.
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -334,6 +335,61 @@ TEST(ReadRenderInput, ErrorsNameTheFileAndTheProblem) {
   Result<RenderInput> missing = read_render_input(dir + "/absent.glb");
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().message.rfind(dir + "/absent.glb: ", 0), 0u);
+}
+
+
+// Values as the renderer needs them (docs/robustness.md, "Readers"): each bad one is
+// an input error naming the file and the element, not something render trips on.
+TEST(ReadRenderInput, BadTransformsAndValuesAreInputErrors) {
+  const std::string dir = test_output_dir("render_input_bad_values");
+  const Glb g = with_rigs(parse_glb(read_file(write(dir, "a.glb", make_track(4, 10, true), 0))));
+  const int cam = int(g.json["scenes"][0]["nodes"][1]), rig = cam + 1, spot = cam + 2;
+  Glb huge = g;
+  huge.json["nodes"][cam]["translation"] = {1, 1e300, 3};
+  EXPECT_EQ(error_of(dir + "/huge.glb", huge.json, huge.bin),
+            "node " + std::to_string(cam) + " (cam): translation has a non-finite or huge entry");
+  Glb flat = g;
+  flat.json["nodes"][rig]["scale"] = {2, 0, 2};
+  EXPECT_EQ(error_of(dir + "/flat.glb", flat.json, flat.bin),
+            "node " + std::to_string(spot) + " (spot): world transform is degenerate (determinant 0) or has a huge entry");
+  Glb overflow = g;
+  overflow.json["nodes"][rig]["scale"] = {1e10, 1e10, 1e10};
+  overflow.json["nodes"][spot]["scale"] = {1e10, 1e10, 1e10};
+  EXPECT_EQ(error_of(dir + "/overflow.glb", overflow.json, overflow.bin),
+            "node " + std::to_string(spot) + " (spot): world transform is degenerate (determinant 0) or has a huge entry");
+  Glb fov = g;
+  fov.json["cameras"][0]["perspective"]["yfov"] = 1e300;
+  EXPECT_EQ(error_of(dir + "/fov.glb", fov.json, fov.bin),
+            "camera 0: yfov, znear or zfar is NaN, infinite or beyond the float range");
+}
+
+// A NaN in the binary chunk of an animation or of the particles.
+TEST(ReadRenderInput, NonFiniteAnimationAndParticleValuesAreInputErrors) {
+  const std::string dir = test_output_dir("render_input_bad_floats");
+  const Glb g = parse_glb(read_file(write(dir, "a.glb", make_track(4, 10, true), 0)));
+  auto patched = [&](int accessor, std::size_t element) {
+    Glb out = g;
+    const nlohmann::json& a = out.json["accessors"][accessor];
+    const nlohmann::json& view = out.json["bufferViews"][a["bufferView"].get<int>()];
+    const int components = a["type"] == "VEC3" ? 3 : (a["type"] == "VEC4" ? 4 : 1);
+    const std::size_t at = view.value("byteOffset", std::size_t(0)) + a.value("byteOffset", std::size_t(0)) +
+                           4 * components * element;
+    const float nan = std::nanf("");
+    std::memcpy(out.bin.data() + at, &nan, 4);
+    return out;
+  };
+  const nlohmann::json& channel = g.json["animations"][0]["channels"][0];
+  const int sampler = channel["sampler"];
+  const int output = g.json["animations"][0]["samplers"][sampler]["output"];
+  const std::string path = channel["target"]["path"];
+  const Glb key = patched(output, 1);
+  EXPECT_EQ(error_of(dir + "/key.glb", key.json, key.bin),
+            "animation 'simulate' channel 0: " + path + " 1 " +
+                (path == "translation" ? "is NaN, infinite or beyond 1e18" : "is NaN, infinite or beyond the float range"));
+  const int position = g.json["extensions"]["SHARDKIT_particles"]["groups"][0]["attributes"]["position"];
+  const Glb particle = patched(position, 1);
+  EXPECT_EQ(error_of(dir + "/particle.glb", particle.json, particle.bin),
+            "SHARDKIT_particles group 'dust' attributes.position 1 is NaN, infinite or beyond 1e18");
 }
 
 }  // namespace

@@ -51,11 +51,20 @@ std::map<std::string, long> expected_differences() {
   };
 }
 
+// Files the readers refuse, on purpose, with the message (after "PATH: ").
+std::map<std::string, std::string> expected_errors() {
+  return {
+      // Positions must be finite (docs/robustness.md, "Readers").
+      {"draco/inf_nan.obj", "vertex 0 has a non-finite coordinate (NaN or Inf)"},
+  };
+}
+
 TEST(ReadSharedMeshes, EveryFileReadsWithManifestCounts) {
   std::string dir = test::shared_meshes_dir();
   if (dir.empty()) GTEST_SKIP() << "no shared meshes beside the checkout";
   auto manifest = manifest_triangles(dir);
   auto differences = expected_differences();
+  const auto refusals = expected_errors();
   std::vector<std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (entry.is_regular_file() && is_mesh_file(entry.path())) {
@@ -73,6 +82,13 @@ TEST(ReadSharedMeshes, EveryFileReadsWithManifestCounts) {
     // The big ones (270k-triangle binary PLY, 4 MB OBJs) must stay well under a second.
     EXPECT_LT(ms, 1000.0) << file;
 #endif
+    if (auto refused = refusals.find(file); refused != refusals.end()) {
+      EXPECT_FALSE(model.ok()) << file;
+      if (!model) {
+        EXPECT_EQ(model.error().message, dir + "/" + file + ": " + refused->second);
+      }
+      continue;
+    }
     if (!model) {
       std::cout << file << "\tERROR\t" << model.error().message << "\n";
       ADD_FAILURE() << file << ": " << model.error().message;

@@ -440,6 +440,16 @@ TEST(PlaneFractureErrors, RejectsBadInput) {
   Model nan = cube;
   nan.mesh.positions[3].y = std::nan("");
   EXPECT_EQ(error_of(nan, {}), "vertex 3 has a non-finite coordinate (NaN or Inf)");
+  // Finite but huge: products in CGAL's predicates and the mass properties would
+  // overflow (the tester's SIGSEGV in triangulate_cap came from 9e18).
+  Model huge = cube;
+  huge.mesh.positions[2].z = 9e18;
+  EXPECT_EQ(error_of(huge, {{0, 0, 1, -0.5}}), "vertex 2 has a coordinate beyond 1e18");
+  EXPECT_EQ(error_of(cube, {{0, 0, 1, -1e300}}), "plane 1 (0,0,1,-1.0000000000000001e+300) has a coefficient beyond 1e18");
+  Model uv = cube;
+  uv.mesh.corner_uvs.assign(3 * uv.mesh.triangles.size(), Vec2{});
+  uv.mesh.corner_uvs[4].y = INFINITY;
+  EXPECT_EQ(error_of(uv, {}), "triangle 1 corner 1: texture coordinate is NaN, infinite or beyond the float range");
   Model degenerate = as_model(Mesh{{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, {{0, 1, 2}}, {0}, {}, {}});
   EXPECT_EQ(error_of(degenerate, {}), "the mesh has no faces left after dropping degenerate triangles");
 }

@@ -92,5 +92,37 @@ TEST(PiecesSimulate, SunkPiecesKeepTheirLastTransform) {
   EXPECT_EQ(t.pieces[0].translation[19], t.pieces[0].translation[15]);
 }
 
+// Defence in depth: simulate() itself refuses what its readers refuse, so a library
+// caller's NaN or 3.4e38 never reaches CGAL's convex hull (GMP's mpq_set_d traps on
+// non-finite numbers: the tester's SIGFPE) or the rigid bodies.
+TEST(PiecesSimulate, NonFiniteOrHugePartValuesAreInputErrors) {
+  Result<Script> script = parse_script(kFloorScript, "test.txt");
+  ASSERT_TRUE(script.ok());
+  auto error_of = [&](const Part& part) {
+    PartsScene parts;
+    parts.parts.push_back(part);
+    Result<Track> track = simulate(*script, &parts, {});
+    EXPECT_FALSE(track.ok());
+    if (track.ok()) return std::string();
+    EXPECT_EQ(track.error().kind, ErrorKind::Input);
+    return track.error().message;
+  };
+  const Part good = box_part("part_000", {0, 1.5, 0}, 0.5, 0.2, 0.4, 3);
+  for (double bad : {std::nan(""), double(INFINITY)}) {
+    Part p = good;
+    p.mesh.positions[3].y = bad;
+    EXPECT_EQ(error_of(p), "part 'part_000': vertex 3 has a non-finite coordinate (NaN or Inf)");
+  }
+  Part huge = good;
+  huge.mesh.positions[5].z = 3.4e38;
+  EXPECT_EQ(error_of(huge), "part 'part_000': vertex 5 has a coordinate beyond 1e18");
+  Part mass = good;
+  mass.mass = INFINITY;
+  EXPECT_EQ(error_of(mass), "part 'part_000': mass, volume, area or inertia is NaN or infinite");
+  Part centre = good;
+  centre.centre_of_mass.x = 1e300;
+  EXPECT_EQ(error_of(centre), "part 'part_000': centre of mass is NaN, infinite or beyond 1e18");
+}
+
 }  // namespace
 }  // namespace shardkit::sim

@@ -31,7 +31,9 @@ double component(const unsigned char* p, int type, bool normalized) {
   return 0;
 }
 
-// Where `count` elements of `element_size` bytes start in a buffer view, checked.
+// Where `count` elements of `element_size` bytes start in a buffer view, checked
+// against the view's bytes before anyone allocates for them: a count is only as
+// good as the bytes behind it. The arithmetic cannot overflow.
 bool locate(const tinygltf::Model& model, int view_index, std::size_t offset, std::size_t count,
             std::size_t element_size, std::size_t stride, const unsigned char*& data,
             std::size_t& step, std::string& error) {
@@ -46,14 +48,32 @@ bool locate(const tinygltf::Model& model, int view_index, std::size_t offset, st
   }
   const std::vector<unsigned char>& buffer = model.buffers[view.buffer].data;
   step = stride ? stride : element_size;
-  std::size_t need = count == 0 ? 0 : offset + step * (count - 1) + element_size;
   if (step < element_size || view.byteLength > buffer.size() ||
-      view.byteOffset > buffer.size() - view.byteLength || need > view.byteLength) {
-    error = "accessor data runs past the end of bufferView " + std::to_string(view_index);
+      view.byteOffset > buffer.size() - view.byteLength) {
+    error = "bufferView " + std::to_string(view_index) + " runs past the end of its buffer";
+    return false;
+  }
+  const std::size_t room = view.byteLength;
+  const bool fits = count == 0 || (offset <= room && element_size <= room - offset &&
+                                   count - 1 <= (room - offset - element_size) / step);
+  if (!fits) {
+    error = "claims " + std::to_string(count) + " elements, more than bufferView " +
+            std::to_string(view_index) + "'s " + std::to_string(room) + " bytes hold";
     return false;
   }
   data = buffer.data() + view.byteOffset + offset;
   return true;
+}
+
+// An accessor without a bufferView is zeros (then sparse values): no bytes back its
+// count, so it may claim no more elements than the file's buffers hold bytes.
+bool zero_count_fits(const tinygltf::Model& model, std::size_t count, std::string& error) {
+  std::size_t bytes = 0;
+  for (const tinygltf::Buffer& b : model.buffers) bytes += b.data.size();
+  if (count <= bytes) return true;
+  error = "claims " + std::to_string(count) + " elements without a bufferView, more than the " +
+          std::to_string(bytes) + " buffer bytes";
+  return false;
 }
 
 bool apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a, int components,
@@ -99,10 +119,9 @@ bool read_accessor(const tinygltf::Model& model, int index, int components,
     error = "accessor " + std::to_string(index) + " has the wrong type";
     return false;
   }
-  out.assign(a.count * components, 0.0);
+  const unsigned char* data = nullptr;
+  std::size_t step = 0;
   if (a.bufferView >= 0) {
-    const unsigned char* data = nullptr;
-    std::size_t step = 0;
     std::size_t stride = std::size_t(a.bufferView) < model.bufferViews.size()
                              ? std::size_t(model.bufferViews[a.bufferView].byteStride)
                              : 0;
@@ -111,10 +130,14 @@ bool read_accessor(const tinygltf::Model& model, int index, int components,
       error = "accessor " + std::to_string(index) + ": " + error;
       return false;
     }
-    for (std::size_t i = 0; i < a.count; ++i) {
-      for (int c = 0; c < components; ++c) {
-        out[i * components + c] = component(data + i * step + c * size, a.componentType, a.normalized);
-      }
+  } else if (!zero_count_fits(model, a.count, error)) {
+    error = "accessor " + std::to_string(index) + ": " + error;
+    return false;
+  }
+  out.assign(a.count * components, 0.0);  // only now: the count is backed
+  for (std::size_t i = 0; data && i < a.count; ++i) {
+    for (int c = 0; c < components; ++c) {
+      out[i * components + c] = component(data + i * step + c * size, a.componentType, a.normalized);
     }
   }
   if (a.sparse.isSparse && !apply_sparse(model, a, components, std::size_t(size), out, error)) {

@@ -1,5 +1,7 @@
 #include "gltf_transform.h"
 
+#include "shardkit/value_range.h"
+
 namespace shardkit::io::detail {
 
 // a(row, col) of the upper 3x3.
@@ -51,6 +53,27 @@ Mat4 local_matrix(const std::vector<double>& matrix, const std::vector<double>& 
                                           : std::array<double, 4>{0, 0, 0, 1};
   Vec3 sv = s.size() == 3 ? Vec3{s[0], s[1], s[2]} : Vec3{1, 1, 1};
   return trs_matrix(tv, q, sv);
+}
+
+const char* bad_local_transform(const std::vector<double>& matrix, const std::vector<double>& t,
+                                const std::vector<double>& r, const std::vector<double>& s) {
+  auto bad = [](const std::vector<double>& v) {
+    return !in_range(v.data(), v.size(), kCoordinateRange);
+  };
+  if (bad(matrix)) return "matrix";
+  if (bad(t)) return "translation";
+  if (bad(r)) return "rotation";
+  if (bad(s)) return "scale";
+  return nullptr;
+}
+
+bool usable_world(const Mat4& m) {
+  const double det = det3(m);
+  return in_range(m.data(), m.size(), kCoordinateRange) && det != 0 && std::isfinite(det);
+}
+
+std::string node_label(int index, const std::string& name) {
+  return "node " + std::to_string(index) + (name.empty() ? "" : " (" + name + ")");
 }
 
 }  // namespace shardkit::io::detail

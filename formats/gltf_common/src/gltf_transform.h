@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "shardkit/rotation.h"
@@ -26,5 +27,18 @@ Mat4 trs_matrix(Vec3 t, std::array<double, 4> q, Vec3 s);
 // A node's local matrix from `matrix` (16 numbers) or its T, R, S vectors.
 Mat4 local_matrix(const std::vector<double>& matrix, const std::vector<double>& t,
                   const std::vector<double>& r, const std::vector<double>& s);
+
+// Which of a node's matrix, translation, rotation or scale has an entry outside
+// kCoordinateRange (value_range.h); null when none has.
+const char* bad_local_transform(const std::vector<double>& matrix, const std::vector<double>& t,
+                                const std::vector<double>& r, const std::vector<double>& s);
+
+// Whether a composed transform can be used: every entry within kCoordinateRange (the
+// product of in-range nodes can still overflow) and an invertible 3x3 part, so normals
+// and windings stay defined.
+bool usable_world(const Mat4& m);
+
+// "node 3 (Cube)", or "node 3" when it has no name: how messages name a node.
+std::string node_label(int index, const std::string& name);
 
 }  // namespace shardkit::io::detail

@@ -1,5 +1,6 @@
 #include "ply_format.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -102,6 +103,34 @@ int PlyElement::find(const std::string& property) const {
   return -1;
 }
 
+// The fewest bytes one element can take: its scalars and list counts in binary (a
+// list may be empty), a digit and a separator per property in ASCII. At least 1, so
+// an element without properties cannot claim a count that loops for ever.
+std::uint64_t min_element_bytes(const PlyElement& e, PlyEncoding encoding) {
+  std::uint64_t bytes = 0;
+  for (const PlyProperty& p : e.properties) {
+    bytes += encoding == PlyEncoding::Ascii ? 2 : type_size(p.is_list ? p.count_type : p.type);
+  }
+  return std::max<std::uint64_t>(bytes, 1);
+}
+
+// Every element count against the bytes after the header, before the reader reserves
+// anything: a header that claims more than the body can hold is refused whole.
+bool check_counts(const PlyHeader& header, std::size_t body_bytes, std::string& error) {
+  // The last ASCII value may end the file without a separator.
+  std::uint64_t left = body_bytes + (header.encoding == PlyEncoding::Ascii ? 1 : 0);
+  for (const PlyElement& e : header.elements) {
+    const std::uint64_t each = min_element_bytes(e, header.encoding);
+    if (e.count > left / each) {
+      error = "element " + e.name + " claims " + std::to_string(e.count) + " elements, more than the " +
+              std::to_string(body_bytes) + " bytes after the header hold";
+      return false;
+    }
+    left -= e.count * each;
+  }
+  return true;
+}
+
 bool parse_ply_header(const std::vector<std::uint8_t>& bytes, PlyHeader& header,
                       std::string& error) {
   const char* begin = reinterpret_cast<const char*>(bytes.data());
@@ -114,7 +143,7 @@ bool parse_ply_header(const std::vector<std::uint8_t>& bytes, PlyHeader& header,
     std::string_view line = cursor.line();
     if (line == "end_header" || line.substr(0, 11) == "end_header ") {
       header.body_offset = static_cast<std::size_t>(cursor.position() - begin);
-      return true;
+      return check_counts(header, bytes.size() - header.body_offset, error);
     }
     if (!parse_line(line, header, error)) return false;
   }

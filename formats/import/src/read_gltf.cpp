@@ -20,6 +20,7 @@
 #include "gltf_transform.h"
 #include "mesh_builder.h"
 #include "readers.h"
+#include "shardkit/value_range.h"
 
 namespace shardkit::io::detail {
 namespace {
@@ -55,6 +56,7 @@ bool is_triangle_mode(int mode) {
 
 constexpr std::size_t kMaxVertices = std::size_t(1) << 31;
 constexpr std::size_t kMaxNodeVisits = 10'000'000;
+constexpr const char* kBadWorld = "world transform is degenerate (determinant 0) or has a huge entry";
 
 class GltfReader {
  public:
@@ -150,12 +152,22 @@ class GltfReader {
       return fail("more than " + std::to_string(kMaxNodeVisits) + " node instances");
     }
     const tinygltf::Node& node = gltf_.nodes[index];
+    const std::string label = node_label(index, node.name);
+    if (const char* bad = bad_local_transform(node.matrix, node.translation, node.rotation, node.scale)) {
+      return fail(label + ": " + bad + " has a non-finite or huge entry");
+    }
     Mat4 world = multiply(parent, local_matrix(node.matrix, node.translation, node.rotation, node.scale));
     if (node.mesh >= 0) {
+      // Checked where a mesh uses it: an empty helper node may be scaled to zero.
+      if (!usable_world(world)) return fail(label + ": " + kBadWorld);
       std::vector<Mat4> instances;
       if (!instance_matrices(node, instances)) return false;
-      for (const Mat4& instance : instances) {
-        if (!emit_mesh(node.mesh, multiply(world, instance))) return false;
+      for (std::size_t i = 0; i < instances.size(); ++i) {
+        const Mat4 placed = multiply(world, instances[i]);
+        if (!usable_world(placed)) {
+          return fail(label + ": EXT_mesh_gpu_instancing instance " + std::to_string(i) + ": " + kBadWorld);
+        }
+        if (!emit_mesh(node.mesh, placed, label)) return false;
       }
     }
     on_path_[index] = true;
@@ -183,6 +195,10 @@ class GltfReader {
       if (!read_accessor(gltf_, attributes.Get(name).GetNumberAsInt(), components, *values, error_))
         return fail("EXT_mesh_gpu_instancing " + std::string(name) + ": " + error_);
       std::size_t n = values->size() / components;
+      if (std::size_t bad = first_out_of_range(*values, components, kCoordinateRange); bad < n) {
+        return fail("EXT_mesh_gpu_instancing " + std::string(name) + " " + std::to_string(bad) +
+                    " has a non-finite or huge entry");
+      }
       if (count != 0 && n != count) return fail("EXT_mesh_gpu_instancing attribute counts differ");
       count = n;
     }
@@ -197,7 +213,7 @@ class GltfReader {
     return true;
   }
 
-  bool emit_mesh(int mesh, const Mat4& world) {
+  bool emit_mesh(int mesh, const Mat4& world, const std::string& node) {
     if (std::size_t(mesh) >= gltf_.meshes.size()) {
       return fail("mesh " + std::to_string(mesh) + " does not exist");
     }
@@ -209,7 +225,9 @@ class GltfReader {
       }
       const Primitive* data = decoded(mesh, static_cast<int>(p));
       if (!data) return false;
-      if (!emit(*data, world)) return false;
+      if (!emit(*data, world)) {
+        return fail(node + ": mesh " + std::to_string(mesh) + " primitive " + std::to_string(p) + ": " + error_);
+      }
     }
     return true;
   }
@@ -223,7 +241,13 @@ class GltfReader {
     std::size_t nv = data.positions.size() / 3;
     for (std::size_t i = 0; i < nv; ++i) {
       const double* p = &data.positions[3 * i];
-      builder_.add_position(transform_point(world, {p[0], p[1], p[2]}));
+      const Vec3 placed = transform_point(world, {p[0], p[1], p[2]});
+      // In range locally and still out of it: the node transform made it so.
+      if (!in_range(placed, kCoordinateRange)) {
+        return fail("POSITION " + std::to_string(i) + std::string(" ") + kCoordinateRange.says +
+                    " after the node transform");
+      }
+      builder_.add_position(placed);
     }
     NormalMatrix normal_matrix(world);
     bool mirror = det3(world) < 0;
@@ -272,7 +296,7 @@ class GltfReader {
       data.normals = std::move(decoded.normals);
       data.uvs = std::move(decoded.uvs);
       data.triangles = std::move(decoded.triangles);
-      return true;
+      return check_values(data, "TEXCOORD_" + std::to_string(uv_set));
     }
     auto attribute = [&](const std::string& name) {
       auto it = prim.attributes.find(name);
@@ -286,7 +310,19 @@ class GltfReader {
     if (normal >= 0 && !read_vertex_attribute(normal, 3, nv, data.normals)) return false;
     int uv = attribute("TEXCOORD_" + std::to_string(uv_set));
     if (uv >= 0 && !read_vertex_attribute(uv, 2, nv, data.uvs)) return false;
-    return read_triangles(prim, nv, data.triangles);
+    return check_values(data, "TEXCOORD_" + std::to_string(uv_set)) &&
+           read_triangles(prim, nv, data.triangles);
+  }
+
+  // Positions and texture coordinates as the next stages need them (value_range.h).
+  bool check_values(const Primitive& data, const std::string& uv_name) {
+    if (std::size_t bad = first_out_of_range(data.positions, 3, kCoordinateRange); bad < data.positions.size() / 3) {
+      return fail("POSITION " + std::to_string(bad) + " " + kCoordinateRange.says);
+    }
+    if (std::size_t bad = first_out_of_range(data.uvs, 2, kFloatRange); bad < data.uvs.size() / 2) {
+      return fail(uv_name + " " + std::to_string(bad) + " " + kFloatRange.says);
+    }
+    return true;
   }
 
   bool read_vertex_attribute(int accessor, int components, std::size_t nv, std::vector<double>& out) {

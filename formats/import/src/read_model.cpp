@@ -7,6 +7,7 @@
 #include <new>
 
 #include "shardkit/guard.h"
+#include "shardkit/value_range.h"
 #include "readers.h"
 #include "sniff.h"
 
@@ -36,6 +37,24 @@ Result<Model> dispatch(const detail::Source& source, const std::string& format) 
   return detail::read_drc(source);
 }
 
+// Every reader's values against the ranges fracture needs (value_range.h), once for
+// all formats: a bad one is the input's fault and is named as such here, before
+// libfracture (and CGAL) sees it. glTF checks more, per node and accessor.
+Status check_values(const Mesh& mesh, const std::string& name) {
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    if (const char* problem = position_problem(mesh.positions[v])) {
+      return input_error(name + ": vertex " + std::to_string(v) + " " + problem);
+    }
+  }
+  for (std::size_t c = 0; c < mesh.corner_uvs.size(); ++c) {
+    if (!in_range(mesh.corner_uvs[c], kFloatRange)) {
+      return input_error(name + ": triangle " + std::to_string(c / 3) + " corner " +
+                         std::to_string(c % 3) + ": texture coordinate " + kFloatRange.says);
+    }
+  }
+  return {};
+}
+
 Result<Model> read_checked(const std::vector<std::uint8_t>& bytes, const std::string& name,
                            const std::string& base_dir, std::string format) {
   if (format.empty()) format = format_from_extension(name);
@@ -43,7 +62,9 @@ Result<Model> read_checked(const std::vector<std::uint8_t>& bytes, const std::st
   if (!is_format(format)) return input_error(name + ": unknown mesh format " + kExpected);
   detail::Source source{bytes, name, base_dir};
   Result<Model> model = dispatch(source, format);
-  if (model.ok()) model->name = model_name(name);
+  if (!model.ok()) return model;
+  if (Status s = check_values(model->mesh, name); !s) return s.error();
+  model->name = model_name(name);
   return model;
 }
 

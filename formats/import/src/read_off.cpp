@@ -73,7 +73,20 @@ class OffReader {
       return fail("line " + std::to_string(line_number_) +
                   ": expected the vertex and face counts");
     }
-    return true;
+    return counts_fit();
+  }
+
+  // Every vertex and face takes at least one byte after the counts: a header that
+  // claims more is refused before anything is reserved. A merely short file is
+  // reported where it ends ("unexpected end of file in the vertices").
+  bool counts_fit() {
+    const auto left = static_cast<std::uint64_t>(source_.bytes.data() + source_.bytes.size() -
+                                                 reinterpret_cast<const std::uint8_t*>(cursor_.position()));
+    const auto claimed = static_cast<std::uint64_t>(header_.vertices) + static_cast<std::uint64_t>(header_.faces);
+    if (claimed <= left) return true;
+    return fail("the header claims " + std::to_string(header_.vertices) + " vertices and " +
+                std::to_string(header_.faces) + " faces, more than the " + std::to_string(left) +
+                " bytes after it hold");
   }
 
   bool read_vertices() {

@@ -22,6 +22,7 @@
 #include "shardkit/guard.h"
 #include "read_parts_document.h"
 #include "shardkit/io/read_file.h"
+#include "shardkit/value_range.h"
 
 namespace shardkit::io {
 namespace {
@@ -118,6 +119,32 @@ class NodeExtras {
   Failure& failure_;
 };
 
+// The extras against the ranges simulate and render need (value_range.h): lengths
+// are coordinates, volume, area, mass and inertia derived quantities.
+bool check_extras_ranges(const Part& part, Failure& failure) {
+  const std::string where = "node '" + part.name + "': extras.";
+  const std::pair<const char*, double> derived[] = {
+      {"volume", part.volume}, {"area", part.area}, {"mass", part.mass}};
+  for (const auto& [key, value] : derived) {
+    if (!in_range(value, kDerivedRange)) return failure.fail(where + key + " " + kDerivedRange.says);
+  }
+  if (!in_range(part.inertia.data(), 9, kDerivedRange)) {
+    return failure.fail(where + "inertia " + kDerivedRange.says);
+  }
+  const std::pair<const char*, Vec3> points[] = {{"centre_of_mass", part.centre_of_mass},
+                                                 {"bbox_min", part.bbox_min},
+                                                 {"bbox_max", part.bbox_max}};
+  for (const auto& [key, value] : points) {
+    if (!in_range(value, kCoordinateRange)) return failure.fail(where + key + " " + kCoordinateRange.says);
+  }
+  for (std::size_t i = 0; i < part.planes.size(); ++i) {
+    if (!in_range(part.planes[i].data(), 4, kCoordinateRange)) {
+      return failure.fail(where + "planes[" + std::to_string(i) + "] " + kCoordinateRange.says);
+    }
+  }
+  return true;
+}
+
 bool read_part_extras(const Json& node, Part& part, Failure& failure) {
   const Json* extras = member(node, "extras");
   if (!extras || !extras->is_object()) {
@@ -128,7 +155,8 @@ bool read_part_extras(const Json& node, Part& part, Failure& failure) {
          e.number("mass", part.mass) && e.vec3("centre_of_mass", part.centre_of_mass) &&
          e.array9("inertia", part.inertia) && e.vec3("bbox_min", part.bbox_min) &&
          e.vec3("bbox_max", part.bbox_max) && e.planes("planes", part.planes) &&
-         e.boolean("closed", part.closed) && e.integer("cap_count", part.cap_count);
+         e.boolean("closed", part.closed) && e.integer("cap_count", part.cap_count) &&
+         check_extras_ranges(part, failure);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -159,7 +187,8 @@ class MeshAssembler {
     const std::size_t n = pos.size() / 3;
     if (!attribute(p, "NORMAL", 3, nrm, where, false) || !same_count(nrm, 3, n, where, "NORMAL") ||
         !attribute(p, "TEXCOORD_0", 2, uv, where, false) ||
-        !same_count(uv, 2, n, where, "TEXCOORD_0") || !read_triangle_indices(p, n, indices, where)) {
+        !same_count(uv, 2, n, where, "TEXCOORD_0") || !in_range_values(pos, 3, kCoordinateRange, where, "POSITION") ||
+        !in_range_values(uv, 2, kFloatRange, where, "TEXCOORD_0") || !read_triangle_indices(p, n, indices, where)) {
       return false;
     }
     append(pos, nrm, uv, indices, static_cast<std::uint32_t>(p.material));
@@ -190,6 +219,15 @@ class MeshAssembler {
                   const std::string& where, const char* name) {
     if (values.empty() || values.size() == components * n) return true;
     return failure_.fail(where + ": " + name + " count differs from POSITION's");
+  }
+
+  // NaN, infinities and huge floats stop here, named as the input's, before simulate's
+  // mass properties and convex hulls (CGAL, GMP) or render see them.
+  bool in_range_values(const std::vector<double>& values, std::size_t components, const ValueRange& range,
+                       const std::string& where, const char* name) {
+    const std::size_t bad = first_out_of_range(values, components, range);
+    if (bad == values.size() / components) return true;
+    return failure_.fail(where + " " + name + " " + std::to_string(bad) + " " + range.says);
   }
 
   bool read_triangle_indices(const tinygltf::Primitive& p, std::size_t vertices,

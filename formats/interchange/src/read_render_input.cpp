@@ -22,6 +22,7 @@
 #include "read_parts_document.h"
 #include "shardkit/io/read_file.h"
 #include "shardkit/rotation.h"
+#include "shardkit/value_range.h"
 
 namespace shardkit::io {
 namespace {
@@ -106,11 +107,32 @@ class RigReader {
     if (node < 0 || std::size_t(node) >= world_.size() || seen[node]) return;
     seen[node] = true;
     const tinygltf::Node& n = doc_.gltf.nodes[node];
+    if (const char* bad = detail::bad_local_transform(n.matrix, n.translation, n.rotation, n.scale)) {
+      bad_local_[node] = bad;
+    }
     world_[node] = multiply(parent, detail::local_matrix(n.matrix, n.translation, n.rotation, n.scale));
     for (int child : n.children) walk(child, *world_[node], seen);
   }
 
   static Vec3 position(const Mat4& m) { return {m[12], m[13], m[14]}; }
+
+  // A camera's or light's node transform as the renderer needs it (value_range.h):
+  // local entries finite and in range, the world transform invertible and in range.
+  bool usable_transform(int node) {
+    const std::string label = detail::node_label(node, doc_.gltf.nodes[node].name);
+    if (bad_local_[node]) return failure_.fail(label + ": " + bad_local_[node] + " has a non-finite or huge entry");
+    if (!detail::usable_world(*world_[node])) {
+      return failure_.fail(label + ": world transform is degenerate (determinant 0) or has a huge entry");
+    }
+    return true;
+  }
+
+  bool float_values(const std::string& what, std::initializer_list<double> values) {
+    for (double v : values) {
+      if (!in_range(v, kFloatRange)) return failure_.fail(what + " " + kFloatRange.says);
+    }
+    return true;
+  }
 
   bool camera(int node) {
     const tinygltf::Node& n = doc_.gltf.nodes[node];
@@ -119,6 +141,11 @@ class RigReader {
       return failure_.fail("node '" + n.name + "': camera " + std::to_string(n.camera) + " does not exist");
     }
     const tinygltf::Camera& c = doc_.gltf.cameras[n.camera];
+    if (!usable_transform(node) ||
+        !float_values("camera " + std::to_string(n.camera) + ": yfov, znear or zfar",
+                      {c.perspective.yfov, c.perspective.znear, c.perspective.zfar})) {
+      return false;
+    }
     if (c.type != "perspective") {
       return failure_.fail("node '" + n.name + "': camera type '" + c.type +
                            "' is not supported (only perspective)");
@@ -142,6 +169,13 @@ class RigReader {
       return failure_.fail("node '" + n.name + "': light " + std::to_string(index) + " does not exist");
     }
     const tinygltf::Light& l = doc_.gltf.lights[index];
+    const std::vector<double> colour = l.color.size() == 3 ? l.color : std::vector<double>{0, 0, 0};
+    if (!usable_transform(node) ||
+        !float_values("light " + std::to_string(index) + ": colour, intensity, range or cone angle",
+                      {colour[0], colour[1], colour[2], l.intensity, l.range, l.spot.innerConeAngle,
+                       l.spot.outerConeAngle})) {
+      return false;
+    }
     SceneLight out;
     if (l.type == "directional") out.kind = SceneLight::Kind::Directional;
     else if (l.type == "point") out.kind = SceneLight::Kind::Point;
@@ -164,6 +198,7 @@ class RigReader {
   RenderInput& out_;
   Failure& failure_;
   std::vector<std::optional<Mat4>> world_;  // empty for nodes outside the scene
+  std::vector<const char*> bad_local_ = std::vector<const char*>(world_.size(), nullptr);
 };
 
 // ---------------------------------------------------------------------------------------
@@ -226,11 +261,23 @@ class AnimationReader {
     if (c.times.empty() || c.values.size() != c.times.size() * (is_t ? 3 : 4)) {
       return failure_.fail(where + ": key times and values differ in count");
     }
+    if (!in_range_values(c.times, 1, kFloatRange, where + ": key time") ||
+        !in_range_values(c.values, is_t ? 3 : 4, is_t ? kCoordinateRange : kFloatRange,
+                         where + ": " + ch.target_path)) {
+      return false;
+    }
     PieceChannels& piece = piece_for(ch.target_node, out);
     std::optional<Channel>& slot = is_t ? piece.translation : piece.rotation;
     if (slot) return failure_.fail(where + " animates " + ch.target_path + " of that node a second time");
     slot = std::move(c);
     return true;
+  }
+
+  bool in_range_values(const std::vector<double>& values, std::size_t components, const ValueRange& range,
+                       const std::string& what) {
+    const std::size_t bad = first_out_of_range(values, components, range);
+    if (bad == values.size() / components) return true;
+    return failure_.fail(what + " " + std::to_string(bad) + " " + range.says);
   }
 
   // Part i is the parts root's child i.
@@ -400,6 +447,12 @@ class ParticleReader {
     if (out.size() != count * std::size_t(components)) {
       return failure_.fail(where_ + " attributes." + key + " has " + std::to_string(out.size() / components) +
                            " elements, frame_counts add up to " + std::to_string(count));
+    }
+    // Positions are coordinates, the rest floats as written (value_range.h).
+    const ValueRange& range = std::string_view(key) == "position" ? kCoordinateRange : kFloatRange;
+    const std::size_t bad = first_out_of_range(out, std::size_t(components), range);
+    if (bad < count) {
+      return failure_.fail(where_ + " attributes." + key + " " + std::to_string(bad) + " " + range.says);
     }
     return true;
   }

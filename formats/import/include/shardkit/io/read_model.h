@@ -4,7 +4,11 @@
 // names the file: "FILE: what is wrong".
 // UVs follow glTF's convention (v down, origin at the image's top left): glTF UVs are
 // kept as they are, OBJ / PLY / OFF / Draco UVs (v up) become (u, 1 - v).
-// Positions are kept as given: nothing is welded, dropped or checked for NaN here.
+// Positions are kept as given: nothing is welded or dropped here. Values are checked
+// against the ranges in shardkit/value_range.h (positions finite and within 1e18,
+// texture coordinates finite floats, glTF node transforms finite and invertible), and
+// every count in a file against the bytes that back it before anything is allocated;
+// a failure is an input error naming the file and the element.
 #pragma once
 
 #include <cstdint>
