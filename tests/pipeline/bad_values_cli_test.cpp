@@ -100,6 +100,18 @@ TEST(BadValuesCli, AccessorCountsBeyondTheirBytes) {
   }
 }
 
+// An accessor without a bufferView is zeros: nothing backs its count but the file.
+TEST(BadValuesCli, AccessorWithoutBytesClaimsTooMuch) {
+  const std::string dir = test_output_dir("BadValuesCli.NoView");
+  Glb glb = cube_glb();
+  glb.json["accessors"][1].erase("bufferView");
+  glb.json["accessors"][1]["count"] = std::uint64_t(1) << 40;
+  expect_input_error(fracture_glb(dir, "in.glb", glb),
+                     "fracture: " + dir + "/in.glb: mesh 0 primitive 0: accessor 1: claims 1099511627776 elements "
+                                          "without a bufferView, more than the 232 buffer bytes\n",
+                     dir);
+}
+
 TEST(BadValuesCli, NonFiniteOrHugeGltfPositions) {
   const std::string dir = test_output_dir("BadValuesCli.Positions");
   for (float bad : {std::nanf(""), std::numeric_limits<float>::infinity(), 3.4e38f}) {
