@@ -202,12 +202,11 @@ Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>
   glCreateBuffers(1, &vertices_);
   glCreateBuffers(1, &indices_);
   glCreateBuffers(1, &models_);
-  // Empty buffers still need storage so that binding them is valid.
-  glNamedBufferStorage(vertices_, std::max<GLsizeiptr>(GLsizeiptr(g.vertices.size() * sizeof(Vertex)), 64),
-                       g.vertices.empty() ? nullptr : g.vertices.data(), 0);
-  glNamedBufferStorage(indices_, std::max<GLsizeiptr>(GLsizeiptr(all.size() * 4), 64),
-                       all.empty() ? nullptr : all.data(), 0);
-  glNamedBufferStorage(models_, std::max<GLsizeiptr>(GLsizeiptr(part_count_ * 64), 64), nullptr,
+  const BufferData vertex_data = buffer_data(g.vertices), index_data = buffer_data(all);
+  glNamedBufferStorage(vertices_, vertex_data.bytes, vertex_data.data, 0);
+  glNamedBufferStorage(indices_, index_data.bytes, index_data.data, 0);
+  // No data is copied here, so a padded size reads nothing: empty buffers still need storage.
+  glNamedBufferStorage(models_, std::max<GLsizeiptr>(GLsizeiptr(part_count_ * 64), kEmptyBufferBytes), nullptr,
                        GL_DYNAMIC_STORAGE_BIT);
   glVertexArrayVertexBuffer(vao_, 0, vertices_, 0, sizeof(Vertex));
   glVertexArrayElementBuffer(vao_, indices_);

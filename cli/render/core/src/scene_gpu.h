@@ -4,6 +4,7 @@
 // buffer (binding 0), the only thing that changes from frame to frame.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,6 +15,22 @@
 #include "shardkit/result.h"
 
 namespace shardkit::render {
+
+// What glNamedBufferStorage gets for a vector: exactly its bytes, or, for an empty
+// vector, a little uninitialised storage (binding a buffer needs some). Never more
+// bytes than the vector holds: GL copies `bytes` from `data`, and a size padded past
+// a tiny mesh's vector made it read beyond the end (ASan: heap-buffer-overflow).
+struct BufferData {
+  std::ptrdiff_t bytes = 0;
+  const void* data = nullptr;
+};
+inline constexpr std::ptrdiff_t kEmptyBufferBytes = 64;
+
+template <class T>
+BufferData buffer_data(const std::vector<T>& v) {
+  if (v.empty()) return {kEmptyBufferBytes, nullptr};
+  return {static_cast<std::ptrdiff_t>(v.size() * sizeof(T)), v.data()};
+}
 
 struct GpuMaterial {
   std::array<float, 4> base_color{1, 1, 1, 1};
