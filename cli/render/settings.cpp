@@ -28,6 +28,12 @@ Result<std::array<int, 2>> parse_size(const std::string& text) {
   return std::array<int, 2>{int(*w), int(*h)};
 }
 
+// llvmpipe (Mesa 22.3, the software device) multisamples at 4 only: 2 is rounded up
+// to 4, and GL_MAX_SAMPLES (colour, depth and the R32UI id target alike) is 4. So 8
+// and 16 are offered only with --device gpu, where the renderer checks the device's
+// own limit.
+constexpr int kSoftwareMaxSamples = 4;
+
 Result<int> parse_samples(const std::string& text) {
   Result<unsigned> n = parse_unsigned<unsigned>(text, "--samples");
   if (!n) return n.error();
@@ -179,6 +185,9 @@ Status check_render(Parsed& p) {
   if (p.device != "software" && p.device != "gpu")
     return input_error("--device: '" + p.device + "' is not software or gpu");
   cmd.gpu = p.device == "gpu";
+  if (!cmd.gpu && cmd.samples > kSoftwareMaxSamples)
+    return input_error("--samples " + std::to_string(cmd.samples) + ": the software device (llvmpipe) has at most " +
+                       std::to_string(kSoftwareMaxSamples) + " samples; 8 and 16 need --device gpu");
   if (cmd.eye.has_value() != cmd.target.has_value()) return input_error("--eye and --target go together");
   if (!cmd.camera.empty() && (cmd.eye || p.seen.count("--fov")))
     return input_error("--camera takes the glTF camera's own position and fov: leave out --eye, --target and --fov");
@@ -214,7 +223,8 @@ Options:
                           (#### = %04d, %% = %); no field only for a single frame
   --frames A-B[:STEP]     the animation frames to render (default: all; 0 when static)
   --size WxH              image size (default 1280x720)
-  --samples N             MSAA samples per pixel: 1, 2, 4, 8 or 16 (default 4)
+  --samples N             MSAA samples per pixel: 1, 2 or 4 (default 4; llvmpipe makes
+                          2 into 4); 8 or 16 with --device gpu, up to the device's limit
   --background R,G,B[,A]  linear, 0..1 (default 0,0,0,0)
   --camera NAME           a camera node of SCENE.glb
   --eye X,Y,Z --target X,Y,Z

@@ -195,6 +195,19 @@ TEST(RenderCli, EyeAndTarget) {
   EXPECT_NE(image->id[9 * 32 + 12], 0u);
 }
 
+// Every sample count --help offers for the software device renders (the tester saw
+// 8 and 16 offered, then refused by llvmpipe); -v says what the driver gave.
+TEST(RenderCli, EverySoftwareSampleCountTheHelpOffersRenders) {
+  const std::string dir = test_output_dir("RenderCli.Samples");
+  EXPECT_NE(run_render({"--help"}).out.find("--samples N             MSAA samples per pixel: 1, 2 or 4"),
+            std::string::npos);
+  for (const char* n : {"1", "2", "4"}) {
+    CliRun run = run_render({ring_parts(), "-o", dir + "/s" + n + ".exr", "--size", "32x18", "--samples", n, "-v"});
+    EXPECT_EQ(run.exit_code, 0) << n << ": " << run.err;
+    EXPECT_NE(run.err.find(std::string(n == std::string("1") ? "1" : "4") + " samples"), std::string::npos) << run.err;
+  }
+}
+
 // Every request error: one line, exit 2, and no file at all.
 struct BadRequest {
   std::vector<std::string> args;  // after the scene; -o goes to the test's folder
@@ -211,6 +224,8 @@ TEST(RenderCli, BadRequestsAreOneLineExitTwoAndWriteNothing) {
       {{"--size", "0x90"}, "--size: 0x90: width and height must be 1 to 16384\n"},
       {{"--size", "160"}, "--size: '160' is not WxH (e.g. 1280x720)\n"},
       {{"--samples", "3"}, "--samples: must be 1, 2, 4, 8 or 16, got 3\n"},
+      {{"--samples", "8"}, "--samples 8: the software device (llvmpipe) has at most 4 samples; 8 and 16 need --device gpu\n"},
+      {{"--samples", "16"}, "--samples 16: the software device (llvmpipe) has at most 4 samples; 8 and 16 need --device gpu\n"},
       {{"--aov", "rgba,alpha"}, "--aov: unknown channel group 'alpha' (choose from rgba,z,n,id)\n"},
       {{"--eye", "0,0,6"}, "--eye and --target go together\n"},
       {{"--device", "tpu"}, "--device: 'tpu' is not software or gpu\n"},

@@ -371,6 +371,21 @@ TEST(Renderer, DefaultKeyLightCastsAShadowFromClosedAndOpenParts) {
   EXPECT_GT(pixels_in_its_shadow(make_part(quad, {}, "part_001")), 200) << "open quad";
 }
 
+// render's parser offers the software device 1, 2 and 4 samples and refuses 8 and
+// 16 (cli/render/settings.cpp): this is the limit of llvmpipe it relies on.
+TEST(Renderer, LlvmpipeMultisamplesAtFourOnly) {
+  for (int samples : {2, 4}) {
+    auto renderer = make_renderer(square(16, samples));
+    ASSERT_TRUE(renderer) << samples;
+    EXPECT_EQ(renderer->samples(), 4) << samples;
+  }
+  for (int samples : {8, 16}) {
+    Result<std::unique_ptr<Renderer>> refused = Renderer::create(square(16, samples));
+    ASSERT_FALSE(refused) << samples;
+    EXPECT_EQ(refused.error().message, std::to_string(samples) + " samples not supported (at most 4)");
+  }
+}
+
 TEST(Renderer, ErrorsAreResults) {
   RenderSettings bad = square(0, 1);
   EXPECT_EQ(Renderer::create(bad).error().kind, ErrorKind::Input);
