@@ -1,7 +1,7 @@
 # What every tool shares: the progress bar, argument parsing.
 add_library(shardkit_cli_common STATIC common/progress_bar.cpp common/arguments.cpp common/tool.cpp)
 target_include_directories(shardkit_cli_common PUBLIC common)
-target_link_libraries(shardkit_cli_common PUBLIC shardkit_model)
+target_link_libraries(shardkit_cli_common PUBLIC shardkit_model PRIVATE shardkit_files)
 
 add_executable(fracture fracture/main.cpp fracture/settings.cpp fracture/report.cpp)
 target_include_directories(fracture PRIVATE fracture)
@@ -19,7 +19,8 @@ add_executable(render render/main.cpp render/settings.cpp render/frame_pattern.c
                       render/compare.cpp)
 target_include_directories(render PRIVATE render)
 target_link_libraries(render PRIVATE shardkit_render_core shardkit_image_compare shardkit_interchange
-                                     shardkit_frames shardkit_cli_common shardkit_parallel Threads::Threads)
+                                     shardkit_frames shardkit_files shardkit_cli_common shardkit_parallel
+                                     Threads::Threads)
 
 # Frame against frame, channel by channel: computation for render --compare and the
 # golden-image tests, not a file format.

@@ -1,5 +1,7 @@
 #include "tool.h"
 
+#include "shardkit/io/output_set.h"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -17,6 +19,8 @@ std::string& name_slot() {
 namespace detail {
 
 void set_tool_name(const char* name) { name_slot() = name; }
+
+void handle_signals(const char* name) { io::remove_temporary_files_on_signals(name); }
 
 int internal_failure(const char* what) {
   std::fprintf(stderr, "%s: internal error: %s\n", name_slot().c_str(), what);

@@ -64,6 +64,9 @@ struct ToolSpec {
 
 namespace detail {
 void set_tool_name(const char* name);
+// SIGINT and SIGTERM remove the temporary files of the outputs being written and
+// exit with 130 and 143 (shardkit/io/output_set.h).
+void handle_signals(const char* name);
 int internal_failure(const char* what);
 }  // namespace detail
 
@@ -72,6 +75,7 @@ int internal_failure(const char* what);
 template <class Command>
 int run_tool(const ToolSpec<Command>& tool, int argc, char** argv) {
   detail::set_tool_name(tool.name);
+  detail::handle_signals(tool.name);
   try {
     Result<Command> cmd = tool.parse({argv + 1, argv + argc});
     if (!cmd) return fail(cmd.error());

@@ -11,6 +11,8 @@
 #include "shardkit/fracture/fracture.h"
 #include "shardkit/io/atomic_file.h"
 #include "shardkit/io/content_hash.h"
+#include "shardkit/io/output_paths.h"
+#include "shardkit/io/output_set.h"
 #include "shardkit/io/read_model.h"
 #include "shardkit/io/write_gltf.h"
 #include "shardkit/timer.h"
@@ -59,8 +61,8 @@ void print_summary(const cli::FractureCommand& cmd, const fracture::FractureOutp
 }
 
 int run(const cli::FractureCommand& cmd) {
-  for (const std::string* out : {&cmd.common.output, &cmd.report})
-    if (Status s = io::check_output_path(*out); !s) return cli::fail(s.error());
+  if (Status s = io::check_outputs({{"-o", cmd.common.output}, {"--report", cmd.report}}, {{"INPUT", cmd.input}}); !s)
+    return cli::fail(s.error());
   if (Status s = cli::check_binary_stdout(cmd.common.output, "a binary GLB"); !s) return cli::fail(s.error());
   SteadyTime start = now();
   Result<std::vector<std::uint8_t>> bytes = io::read_file_bytes(cmd.input);
@@ -84,7 +86,9 @@ int run(const cli::FractureCommand& cmd) {
   start = now();
   bar.stage("writing");
   const Progress writing = [&](std::size_t done, std::size_t total) { bar.update(double(done) / double(total)); };
-  if (Status s = io::write_parts_scene(scene, cmd.common.output, writing); !s) return cli::fail(s.error());
+  // The GLB and the report are one set: both are replaced, or neither.
+  io::OutputSet outputs;
+  if (Status s = io::write_parts_scene(scene, cmd.common.output, outputs, writing); !s) return cli::fail(s.error());
   bar.finish();
   out->timings_ms.push_back({"write", ms_since(start)});
 
@@ -92,8 +96,8 @@ int run(const cli::FractureCommand& cmd) {
     for (const std::string& w : out->warnings) cli::warn(w);
   if (cmd.common.verbose()) print_summary(cmd, *out, name);
   if (!cmd.report.empty())
-    if (Status s = io::write_file_atomically(cmd.report, cli::fracture_report_json(cmd, *out)); !s)
-      return cli::fail(s.error());
+    if (Status s = outputs.stage(cmd.report, cli::fracture_report_json(cmd, *out)); !s) return cli::fail(s.error());
+  if (Status s = outputs.commit(); !s) return cli::fail(s.error());
   return 0;
 }
 

@@ -48,6 +48,9 @@ Options:
   --version                   version and the build flags that affect determinism
 
 Exit codes: 0 success, 1 internal error, 2 usage or input error.
+130 (SIGINT) and 143 (SIGTERM): stopped, with the GLB and the report both as they
+were and no temporary file left. An output that names another output or the input
+is an input error.
 )";
 }
 

@@ -2,6 +2,7 @@
 
 #include "compare.h"
 #include "shardkit/io/exr.h"
+#include "shardkit/io/output_paths.h"
 #include "shardkit/render/image_compare.h"
 #include "tool.h"
 #include <cmath>
@@ -55,6 +56,8 @@ std::string verdict(const FrameImage& diff, const std::string& channel, const Ch
 }  // namespace
 
 int run_compare(const CompareCommand& cmp) {
+  if (Status s = io::check_distinct_files({{"--diff", cmp.diff}}, {{"A", cmp.first}, {"B", cmp.second}}); !s)
+    return fail(s.error());
   Result<FrameImage> a = io::read_exr(cmp.first);
   if (!a) return fail(a.error());
   Result<FrameImage> b = io::read_exr(cmp.second);

@@ -14,6 +14,7 @@
 #include "settings.h"
 #include "shardkit/build_info.h"
 #include "shardkit/io/decode_image.h"
+#include "shardkit/io/output_paths.h"
 #include "shardkit/io/read_render_input.h"
 #include "shardkit/parallel.h"
 #include "shardkit/render/camera.h"
@@ -78,6 +79,18 @@ render::RenderSettings renderer_settings(const cli::RenderCommand& cmd) {
   return s;
 }
 
+// The frames and their previews must not overwrite the scene they are drawn from.
+Status check_frames_spare_the_scene(const cli::RenderCommand& cmd, const cli::FramePattern& pattern,
+                                    const std::vector<int>& frames) {
+  std::vector<io::NamedPath> outputs;
+  for (int frame : frames) {
+    const std::string exr = pattern.format(frame);
+    outputs.push_back({"-o", exr});
+    if (cmd.png) outputs.push_back({"--png", cli::png_path_for(exr)});
+  }
+  return io::check_distinct_files(outputs, {{"SCENE", cmd.scene}});
+}
+
 // Everything that can be wrong with the request is checked before the first frame
 // is drawn, so a bad request leaves no files at all.
 Result<cli::FrameJobs> plan(const cli::RenderCommand& cmd, const RenderInput& input,
@@ -90,6 +103,7 @@ Result<cli::FrameJobs> plan(const cli::RenderCommand& cmd, const RenderInput& in
   if (!pattern->has_field && frames->size() > 1)
     return input_error("-o " + cmd.common.output + ": " + std::to_string(frames->size()) +
                        " frames but no frame field in the name (add %04d or ####, or pick one frame with --frames)");
+  if (Status s = check_frames_spare_the_scene(cmd, *pattern, *frames); !s) return s.error();
   Result<render::Camera> camera = pick_camera(input, cmd);
   if (!camera) return camera.error();
   work.input = &input;

@@ -10,6 +10,8 @@
 #include "shardkit/build_info.h"
 #include "shardkit/io/atomic_file.h"
 #include "shardkit/io/content_hash.h"
+#include "shardkit/io/output_paths.h"
+#include "shardkit/io/output_set.h"
 #include "shardkit/io/read_file.h"
 #include "shardkit/io/read_parts.h"
 #include "shardkit/io/write_animation.h"
@@ -55,15 +57,17 @@ Result<PartsScene> read_parts(const cli::SimulateCommand& cmd, Provenance& made)
   return io::read_parts_scene_bytes(in->bytes, in->name, io::input_location(cmd.parts).base_dir);
 }
 
+// The GLB and the tracks are one set: all are replaced, or none.
 Status write_outputs(const cli::SimulateCommand& cmd, const PartsScene& parts, const Track& track) {
   io::AnimationOptions animation;
   animation.key_tolerance = cmd.key_tolerance;
-  if (Status s = io::write_animated_scene(parts, track, animation, cmd.common.output); !s) return s;
+  io::OutputSet outputs;
+  if (Status s = io::write_animated_scene(parts, track, animation, cmd.common.output, outputs); !s) return s;
   if (!cmd.track.empty())
-    if (Status s = io::write_piece_track(track, cmd.track); !s) return s;
+    if (Status s = io::write_piece_track(track, cmd.track, outputs); !s) return s;
   if (!cmd.particle_track.empty())
-    if (Status s = io::write_particle_track(track, cmd.particle_track); !s) return s;
-  return {};
+    if (Status s = io::write_particle_track(track, cmd.particle_track, outputs); !s) return s;
+  return outputs.commit();
 }
 
 void print_summary(const cli::SimulateCommand& cmd, const Track& track, const std::string& script_name) {
@@ -76,8 +80,10 @@ void print_summary(const cli::SimulateCommand& cmd, const Track& track, const st
 }
 
 int run(const cli::SimulateCommand& cmd) {
-  for (const std::string* out : {&cmd.common.output, &cmd.track, &cmd.particle_track})
-    if (Status s = io::check_output_path(*out); !s) return cli::fail(s.error());
+  const std::vector<io::NamedPath> outputs{
+      {"-o", cmd.common.output}, {"--track", cmd.track}, {"--particle-track", cmd.particle_track}};
+  if (Status s = io::check_outputs(outputs, {{"PARTS", cmd.parts}, {"SCRIPT", cmd.script}}); !s)
+    return cli::fail(s.error());
   if (Status s = cli::check_binary_stdout(cmd.common.output, "a binary GLB"); !s) return cli::fail(s.error());
   Provenance made{kVersion, cmd.recorded, {}};
   Result<PartsScene> parts = read_parts(cmd, made);

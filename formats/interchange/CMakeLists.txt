@@ -11,5 +11,5 @@ add_library(shardkit_interchange STATIC
   src/read_render_input.cpp)
 target_include_directories(shardkit_interchange PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_interchange
-  PUBLIC shardkit_model
-  PRIVATE shardkit_files shardkit_gltf_io nlohmann_json::nlohmann_json)
+  PUBLIC shardkit_model shardkit_files  # the writers stage into an io::OutputSet
+  PRIVATE shardkit_gltf_io nlohmann_json::nlohmann_json)

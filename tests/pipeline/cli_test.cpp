@@ -41,6 +41,7 @@ TEST(FractureCli, HelpAndVersion) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("Usage: fracture INPUT -o OUTPUT.glb --plane A,B,C,D"), std::string::npos);
   EXPECT_NE(help.out.find("Exit codes: 0 success, 1 internal error, 2 usage or input error."), std::string::npos);
+  EXPECT_NE(help.out.find("130 (SIGINT) and 143 (SIGTERM): stopped"), std::string::npos);
   CliRun version = run_fracture({"--version"});
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_EQ(version.out.rfind("fracture (shardkit) ", 0), 0u);
@@ -179,6 +180,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "fracture: {IN}.d/sub/out.glb: cannot write: directory {IN}.d/sub does not exist"},
         BadInput{"BadReportDirectory", {"{IN}", "-o", "{OUT}", "--report", "{IN}.d/r.json"}, kCubeObj, "",
                  "fracture: {IN}.d/r.json: cannot write: directory {IN}.d does not exist"},
+        BadInput{"ReportIsTheOutput", {"{IN}", "-o", "{OUT}", "--report", "{OUT}", "--plane", "1,0,0,-0.5"}, kCubeObj,
+                 "", "fracture: --report {OUT}: the same file as -o {OUT}"},
+        BadInput{"OutputIsTheInput", {"{IN}", "-o", "{IN}", "--plane", "1,0,0,-0.5"}, "not read", "in.glb",
+                 "fracture: -o {IN}: the same file as INPUT {IN}"},
         BadInput{"NegativeDensity", {"{IN}", "-o", "{OUT}", "--density", "-1"}, kCubeObj, "",
                  "fracture: --density: must be greater than 0, got -1"}),
     [](const auto& info) { return info.param.name; });

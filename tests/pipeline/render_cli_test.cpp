@@ -3,6 +3,7 @@
 // previews, every error message, compare mode, and the committed golden images.
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -62,6 +63,7 @@ TEST(RenderCli, HelpAndVersion) {
   EXPECT_NE(help.out.find("Usage: render SCENE.glb -o 'frames/%04d.exr' [options]"), std::string::npos);
   EXPECT_NE(help.out.find("render --compare A.exr B.exr"), std::string::npos);
   EXPECT_NE(help.out.find("Exit codes: 0 success"), std::string::npos);
+  EXPECT_NE(help.out.find("130 (SIGINT) and 143 (SIGTERM): stopped"), std::string::npos);
   CliRun version = run_render({"--version"});
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_EQ(version.out.rfind("render (shardkit) ", 0), 0u);
@@ -206,6 +208,27 @@ TEST(RenderCli, EverySoftwareSampleCountTheHelpOffersRenders) {
     EXPECT_EQ(run.exit_code, 0) << n << ": " << run.err;
     EXPECT_NE(run.err.find(std::string(n == std::string("1") ? "1" : "4") + " samples"), std::string::npos) << run.err;
   }
+}
+
+// A frame (here through a symlink) may not overwrite the scene, nor --diff an image
+// it compares.
+TEST(RenderCli, FramesAndDiffNeverOverwriteTheirInputs) {
+  const std::string dir = test_output_dir("RenderCli.SameFile");
+  const std::string scene = dir + "/scene.glb", parts = read_text(ring_parts());
+  write_text(scene, parts);
+  std::filesystem::create_directories(dir + "/f");
+  std::filesystem::create_symlink(scene, dir + "/f/0000.exr");
+  CliRun frames = run_render(tiny({scene, "-o", dir + "/f/%04d.exr"}));
+  EXPECT_EQ(frames.exit_code, 2);
+  EXPECT_EQ(frames.err, "render: -o " + dir + "/f/0000.exr: the same file as SCENE " + scene + "\n");
+  EXPECT_EQ(read_text(scene), parts);
+
+  ASSERT_EQ(run_render(tiny({scene, "-o", dir + "/a.exr"})).exit_code, 0);
+  const std::string a = read_text(dir + "/a.exr");
+  CliRun diff = run_render({"--compare", dir + "/a.exr", dir + "/a.exr", "--diff", dir + "/./a.exr"});
+  EXPECT_EQ(diff.exit_code, 2);
+  EXPECT_EQ(diff.err, "render: --diff " + dir + "/./a.exr: the same file as A " + dir + "/a.exr\n");
+  EXPECT_EQ(read_text(dir + "/a.exr"), a);
 }
 
 // Every request error: one line, exit 2, and no file at all.

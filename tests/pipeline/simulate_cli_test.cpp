@@ -1,6 +1,14 @@
 // simulate end to end: fracture's parts in, an animated GLB and tracks out, checked
 // by the glTF-Validator and by Blender.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -23,6 +31,7 @@ TEST(SimulateCli, HelpAndVersion) {
   CliRun help = run_simulate({"--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("Usage: simulate [PARTS.glb] SCRIPT -o OUT.glb"), std::string::npos);
+  EXPECT_NE(help.out.find("130 (SIGINT) and 143 (SIGTERM): stopped"), std::string::npos);
   CliRun version = run_simulate({"--version"});
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_NE(version.out.find("-ffp-contract=off"), std::string::npos);
@@ -99,6 +108,119 @@ TEST(SimulateCli, ABadTrackPathLeavesNoGlbBehind) {
   EXPECT_EQ(run.err, "simulate: " + dir + "/missing/track.csv: cannot write: directory " + dir +
                          "/missing does not exist\n");
   EXPECT_FALSE(file_exists(dir + "/out.glb"));
+}
+
+// simulate started in the background, as a shell's `&` would, with `env` (NAME=VALUE,
+// or "") added and stderr going to `err_file`.
+pid_t start_simulate(const std::vector<std::string>& args, const std::string& env, const std::string& err_file) {
+  std::vector<std::string> argv_text{SHARDKIT_SIMULATE_EXE};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::string env_text = env;
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  // Only calls that are safe between fork and exec in a threaded process.
+  if (!env_text.empty()) ::putenv(env_text.data());
+  const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), null = ::open("/dev/null", O_WRONLY);
+  if (err < 0 || null < 0 || ::dup2(err, STDERR_FILENO) < 0 || ::dup2(null, STDOUT_FILENO) < 0) ::_exit(127);
+  ::execv(argv[0], argv.data());
+  ::_exit(127);
+}
+
+// The exit code once the process ends (-1 when a signal ended it). A run that
+// overstays `seconds` is killed, so a broken test cannot leave it running.
+int wait_for_exit(pid_t pid, int seconds) {
+  int status = 0;
+  for (int waited = 0; ::waitpid(pid, &status, WNOHANG) == 0; ++waited) {
+    if (waited == seconds * 20) ::kill(pid, SIGKILL);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::size_t temporary_files_in(const std::string& dir) {
+  std::size_t n = 0;
+  for (const std::string& name : list_dir(dir)) n += name.find(".tmp-") != std::string::npos;
+  return n;
+}
+
+// Polls for up to `seconds` until `dir` holds `count` temporary files.
+bool wait_for_temporary_files(const std::string& dir, std::size_t count, int seconds) {
+  for (int i = 0; i < seconds * 20; ++i, std::this_thread::sleep_for(std::chrono::milliseconds(50)))
+    if (temporary_files_in(dir) >= count) return true;
+  return false;
+}
+
+// Outputs from an earlier run, which a killed run must leave as they were.
+void put_old_outputs(const std::string& dir) {
+  for (const char* name : {"out.glb", "track.csv", "particles.csv"}) write_text(dir + "/" + name, "old\n");
+}
+
+void expect_old_outputs(const std::string& dir) {
+  EXPECT_EQ(list_dir(dir), (std::vector<std::string>{"err.txt", "out.glb", "particles.csv", "track.csv"}));
+  for (const char* name : {"out.glb", "track.csv", "particles.csv"}) EXPECT_EQ(read_text(dir + "/" + name), "old\n");
+}
+
+// SIGTERM while the three new files are written (a test hook holds the commit until
+// they all exist): the temporary files go, the old set stays, exit 143.
+TEST(SimulateCli, TerminatedWhileWritingLeavesTheOldOutputsAndNoTemporaryFile) {
+  const std::string dir = test_output_dir("SimulateCli.TerminatedWhileWriting");
+  put_old_outputs(dir);
+  const pid_t pid = start_simulate({ring_parts(), kExamples + "/scripts/smoke_trails.txt", "-o", dir + "/out.glb",
+                                    "--track", dir + "/track.csv", "--particle-track", dir + "/particles.csv", "-q"},
+                                   "SHARDKIT_TEST_HOLD_COMMIT_MS=60000", dir + "/err.txt");
+  const bool staged = wait_for_temporary_files(dir, 3, 60);
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(wait_for_exit(pid, 30), 143);
+  ASSERT_TRUE(staged) << "the three temporary files never appeared";
+  expect_old_outputs(dir);
+  EXPECT_EQ(read_text(dir + "/err.txt"), "simulate: terminated\n");
+}
+
+// SIGINT in the middle of a long run, before any file is written: exit 130 and the
+// old set stays.
+TEST(SimulateCli, InterruptedMidRunLeavesTheOldOutputs) {
+  const std::string dir = test_output_dir("SimulateCli.InterruptedMidRun");
+  put_old_outputs(dir);
+  const std::string script = process_output_dir("SimulateCli.Long") + "/long.txt";
+  write_text(script, "fps 30\nframes 1000000\ngroup spray capacity=10\n  source velocity=Sphere((0,4,0), 1)\n"
+                     "  Source 10 Point((0,0,0))\n  Gravity (0,-9.81,0)\n  KillOld 0.25\n  Move\nend\n");
+  const pid_t pid = start_simulate({script, "-o", dir + "/out.glb", "--track", dir + "/track.csv",
+                                    "--particle-track", dir + "/particles.csv", "-q"},
+                                   "", dir + "/err.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(wait_for_exit(pid, 30), 130);
+  expect_old_outputs(dir);
+  EXPECT_EQ(read_text(dir + "/err.txt"), "simulate: interrupted\n");
+}
+
+// No output may be another output or an input, under any spelling.
+TEST(SimulateCli, AnOutputThatIsAnInputIsRefusedBeforeAnyWork) {
+  const std::string dir = test_output_dir("SimulateCli.SameFile");
+  const std::string script = dir + "/pile.txt";
+  write_text(script, read_text(kExamples + "/scripts/falling_pile.txt"));
+  const std::string parts_before = read_text(ring_parts());
+  struct Case {
+    std::vector<std::string> outputs;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {{"-o", dir + "/out.glb", "--track", dir + "/./out.glb"}, "--track " + dir + "/./out.glb: the same file as -o " + dir + "/out.glb"},
+      {{"-o", dir + "/out.glb", "--particle-track", script}, "--particle-track " + script + ": the same file as SCRIPT " + script},
+      {{"-o", ring_parts()}, "-o " + ring_parts() + ": the same file as PARTS " + ring_parts()},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args{ring_parts(), script};
+    args.insert(args.end(), c.outputs.begin(), c.outputs.end());
+    CliRun run = run_simulate(args);
+    EXPECT_EQ(run.exit_code, 2) << c.message;
+    EXPECT_EQ(run.err, "simulate: " + c.message + "\n");
+  }
+  EXPECT_EQ(list_dir(dir), std::vector<std::string>{"pile.txt"});
+  EXPECT_EQ(read_text(ring_parts()), parts_before);
 }
 
 TEST(SimulateCli, PiecesGroupNeedsParts) {

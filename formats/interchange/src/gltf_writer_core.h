@@ -77,7 +77,7 @@ Result<std::vector<std::uint8_t>> encode_document(const PartsScene& scene,
 // .gltf (any case) gives the text container; anything else, and "-", GLB.
 GltfContainer container_for_path(const std::string& path);
 
-// Writes encoded bytes atomically; an encoding error is prefixed with the path.
-Status write_encoded(const std::string& path, const Result<std::vector<std::uint8_t>>& bytes);
+// Stages encoded bytes into `outputs`; an encoding error is prefixed with the path.
+Status write_encoded(const std::string& path, const Result<std::vector<std::uint8_t>>& bytes, OutputSet& outputs);
 
 }  // namespace shardkit::io::detail

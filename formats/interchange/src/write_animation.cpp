@@ -322,11 +322,17 @@ Result<std::vector<std::uint8_t>> encode_animated_scene(const PartsScene& scene,
   return guard("", "encoding glTF", [&] { return encode(scene, track, options, container); });
 }
 
+Status write_animated_scene(const PartsScene& scene, const Track& track, const AnimationOptions& options,
+                            const std::string& path, OutputSet& outputs) {
+  return guard(path, "writing", [&] {
+    return detail::write_encoded(path, encode_animated_scene(scene, track, options, detail::container_for_path(path)),
+                                 outputs);
+  });
+}
+
 Status write_animated_scene(const PartsScene& scene, const Track& track,
                             const AnimationOptions& options, const std::string& path) {
-  return guard(path, "writing", [&] {
-    return detail::write_encoded(path, encode_animated_scene(scene, track, options, detail::container_for_path(path)));
-  });
+  return write_alone([&](OutputSet& outputs) { return write_animated_scene(scene, track, options, path, outputs); });
 }
 
 }  // namespace shardkit::io

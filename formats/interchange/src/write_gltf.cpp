@@ -574,12 +574,12 @@ GltfContainer container_for_path(const std::string& path) {
   return path != "-" && ends_with_ignoring_case(path, ".gltf") ? GltfContainer::Gltf : GltfContainer::Glb;
 }
 
-Status write_encoded(const std::string& path, const Result<std::vector<std::uint8_t>>& bytes) {
+Status write_encoded(const std::string& path, const Result<std::vector<std::uint8_t>>& bytes, OutputSet& outputs) {
   if (!bytes) {
     const std::string name = path == "-" ? "<stdout>" : path;
     return Error{bytes.error().kind, name + ": " + bytes.error().message};
   }
-  return write_file_atomically(path, bytes.value());
+  return outputs.stage(path, bytes.value());
 }
 
 }  // namespace detail
@@ -590,10 +590,15 @@ Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene, Gl
                [&] { return detail::encode_document(scene, container, "fracture", nullptr, progress); });
 }
 
-Status write_parts_scene(const PartsScene& scene, const std::string& path, const Progress& progress) {
+Status write_parts_scene(const PartsScene& scene, const std::string& path, OutputSet& outputs,
+                         const Progress& progress) {
   return guard(path, "writing", [&] {
-    return detail::write_encoded(path, encode_parts_scene(scene, detail::container_for_path(path), progress));
+    return detail::write_encoded(path, encode_parts_scene(scene, detail::container_for_path(path), progress), outputs);
   });
+}
+
+Status write_parts_scene(const PartsScene& scene, const std::string& path, const Progress& progress) {
+  return write_alone([&](OutputSet& outputs) { return write_parts_scene(scene, path, outputs, progress); });
 }
 
 }  // namespace shardkit::io

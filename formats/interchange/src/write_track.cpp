@@ -176,12 +176,12 @@ TrackFormat format_for_path(const std::string& path) {
   return ends_with_ignoring_case(path, ".jsonl") ? TrackFormat::JsonLines : TrackFormat::Csv;
 }
 
-Status write_text(const std::string& path, const Result<std::string>& text) {
+Status write_text(const std::string& path, const Result<std::string>& text, OutputSet& outputs) {
   if (!text) {
     const std::string name = path == "-" ? "<stdout>" : path;
     return Error{text.error().kind, name + ": " + text.error().message};
   }
-  return write_file_atomically(path, std::string_view(text.value()));
+  return outputs.stage(path, std::string_view(text.value()));
 }
 
 }  // namespace
@@ -194,12 +194,22 @@ Result<std::string> format_particle_track(const Track& track, TrackFormat format
   return checked(track, [&] { return particle_text(track, format); });
 }
 
+Status write_piece_track(const Track& track, const std::string& path, OutputSet& outputs) {
+  return guard(path, "writing",
+               [&] { return write_text(path, format_piece_track(track, format_for_path(path)), outputs); });
+}
+
+Status write_particle_track(const Track& track, const std::string& path, OutputSet& outputs) {
+  return guard(path, "writing",
+               [&] { return write_text(path, format_particle_track(track, format_for_path(path)), outputs); });
+}
+
 Status write_piece_track(const Track& track, const std::string& path) {
-  return guard(path, "writing", [&] { return write_text(path, format_piece_track(track, format_for_path(path))); });
+  return write_alone([&](OutputSet& outputs) { return write_piece_track(track, path, outputs); });
 }
 
 Status write_particle_track(const Track& track, const std::string& path) {
-  return guard(path, "writing", [&] { return write_text(path, format_particle_track(track, format_for_path(path))); });
+  return write_alone([&](OutputSet& outputs) { return write_particle_track(track, path, outputs); });
 }
 
 }  // namespace shardkit::io

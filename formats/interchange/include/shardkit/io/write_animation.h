@@ -34,5 +34,8 @@ Result<std::vector<std::uint8_t>> encode_animated_scene(const PartsScene& scene,
 // else GLB; "-" writes GLB to standard output.
 Status write_animated_scene(const PartsScene& scene, const Track& track,
                             const AnimationOptions& options, const std::string& path);
+// The same as one file of a set: nothing reaches `path` before outputs.commit().
+Status write_animated_scene(const PartsScene& scene, const Track& track, const AnimationOptions& options,
+                            const std::string& path, OutputSet& outputs);
 
 }  // namespace shardkit::io

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "shardkit/io/output_set.h"
 #include "shardkit/model.h"
 #include "shardkit/progress.h"
 #include "shardkit/result.h"
@@ -21,5 +22,8 @@ Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene, Gl
 
 // Writes whole or not at all (temp file + rename). "-" writes GLB to standard output.
 Status write_parts_scene(const PartsScene& scene, const std::string& path, const Progress& progress = {});
+// The same as one file of a set: nothing reaches `path` before outputs.commit().
+Status write_parts_scene(const PartsScene& scene, const std::string& path, OutputSet& outputs,
+                         const Progress& progress = {});
 
 }  // namespace shardkit::io

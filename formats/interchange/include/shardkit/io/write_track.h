@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "shardkit/io/output_set.h"
 #include "shardkit/result.h"
 #include "shardkit/track.h"
 
@@ -20,6 +21,10 @@ Status write_piece_track(const Track& track, const std::string& path);
 // CSV header: frame,time,group,id,px,py,pz,vx,vy,vz,age
 // JSON lines: {"frame":0,"time":0,"group":"dust","id":7,"px":...,"age":0.5}
 Status write_particle_track(const Track& track, const std::string& path);
+
+// The same as files of a set: nothing reaches `path` before outputs.commit().
+Status write_piece_track(const Track& track, const std::string& path, OutputSet& outputs);
+Status write_particle_track(const Track& track, const std::string& path, OutputSet& outputs);
 
 // The text the writers above produce, for callers that want it in memory.
 enum class TrackFormat { Csv, JsonLines };
