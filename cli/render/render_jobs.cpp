@@ -45,8 +45,9 @@ Status make_parent(const std::string& path) {
 }
 
 // The AOVs the user left out are dropped before writing, so the EXR lacks them.
-// The EXR goes first: a failure then never leaves a preview without its frame. The
-// colour is only set aside, since the preview needs it even when the EXR does not.
+// The EXR and its preview are one set, so a frame is never left with a preview of
+// another run. The colour is only set aside, since the preview needs it even when
+// the EXR does not.
 Status write_frame(const FrameJobs& work, FrameImage& image, const std::string& path) {
   std::vector<float> colour;
   if (!work.aovs.rgba) colour.swap(image.rgba);
@@ -54,10 +55,13 @@ Status write_frame(const FrameJobs& work, FrameImage& image, const std::string& 
   if (!work.aovs.n) image.normal.clear();
   if (!work.aovs.id) image.id.clear();
   if (Status s = make_parent(path); !s) return s;
-  if (Status s = io::write_exr(image, path); !s) return s;
-  if (!work.png) return {};
-  if (!work.aovs.rgba) image.rgba.swap(colour);
-  return io::write_png_preview(image, png_path_for(path));
+  io::OutputSet files;
+  if (Status s = io::write_exr(image, path, files); !s) return s;
+  if (work.png) {
+    if (!work.aovs.rgba) image.rgba.swap(colour);
+    if (Status s = io::write_png_preview(image, png_path_for(path), files); !s) return s;
+  }
+  return files.commit();
 }
 
 // A job's renderer with the scene loaded; the first job also reports on it.

@@ -7,5 +7,5 @@ add_library(shardkit_frames STATIC
   src/decode_image.cpp)
 target_include_directories(shardkit_frames PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_frames
-  PUBLIC shardkit_model
-  PRIVATE shardkit_files OpenEXR::OpenEXR PkgConfig::STB)
+  PUBLIC shardkit_model shardkit_files  # the writers stage into an io::OutputSet
+  PRIVATE OpenEXR::OpenEXR PkgConfig::STB)

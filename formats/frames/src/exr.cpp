@@ -1,9 +1,9 @@
 // OpenEXR frames (layout in shardkit/io/exr.h). OpenEXR reports every failure by
 // throwing, so each entry point runs its body inside guard(), which turns any
 // exception into a one-line error naming the file. Files are built in memory
-// (StdOSStream) and written with write_file_atomically, so a failed write never
-// leaves a partial file; reading parses the bytes from memory too, which keeps
-// OpenEXR's own file-name messages out of ours.
+// (StdOSStream) and staged into an OutputSet (a temporary file, then a rename), so a
+// failed write never leaves a partial file; reading parses the bytes from memory
+// too, which keeps OpenEXR's own file-name messages out of ours.
 #include "shardkit/io/exr.h"
 #include "shardkit/guard.h"
 
@@ -29,7 +29,7 @@
 #include <ImfStringAttribute.h>
 #include <ImfThreading.h>
 
-#include "shardkit/io/atomic_file.h"
+#include "shardkit/io/output_set.h"
 #include "shardkit/io/read_file.h"
 
 namespace shardkit::io {
@@ -242,10 +242,14 @@ Result<std::vector<std::uint8_t>> encode_exr(const FrameImage& image) {
   });
 }
 
-Status write_exr(const FrameImage& image, const std::string& path) {
+Status write_exr(const FrameImage& image, const std::string& path, OutputSet& outputs) {
   Result<std::vector<std::uint8_t>> bytes = encode_exr(image);
   if (!bytes) return Error{bytes.error().kind, path + ": " + bytes.error().message};
-  return guard(path, "writing", [&] { return write_file_atomically(path, *bytes); });
+  return guard(path, "writing", [&] { return outputs.stage(path, *bytes); });
+}
+
+Status write_exr(const FrameImage& image, const std::string& path) {
+  return write_alone([&](OutputSet& outputs) { return write_exr(image, path, outputs); });
 }
 
 Result<FrameImage> decode_exr(const std::vector<std::uint8_t>& bytes, const std::string& display_name) {

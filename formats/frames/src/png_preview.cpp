@@ -16,7 +16,7 @@
 #define STB_IMAGE_WRITE_STATIC
 #include <stb_image_write.h>
 
-#include "shardkit/io/atomic_file.h"
+#include "shardkit/io/output_set.h"
 
 namespace shardkit::io {
 namespace {
@@ -76,10 +76,14 @@ Result<std::vector<std::uint8_t>> encode_png_preview(const FrameImage& image) {
   return guard("PNG preview", "encoding", [&] { return encode(image); });
 }
 
-Status write_png_preview(const FrameImage& image, const std::string& path) {
+Status write_png_preview(const FrameImage& image, const std::string& path, OutputSet& outputs) {
   Result<std::vector<std::uint8_t>> png = encode_png_preview(image);
   if (!png) return Error{png.error().kind, path + ": " + png.error().message};
-  return guard(path, "writing", [&] { return write_file_atomically(path, *png); });
+  return guard(path, "writing", [&] { return outputs.stage(path, *png); });
+}
+
+Status write_png_preview(const FrameImage& image, const std::string& path) {
+  return write_alone([&](OutputSet& outputs) { return write_png_preview(image, path, outputs); });
 }
 
 }  // namespace shardkit::io

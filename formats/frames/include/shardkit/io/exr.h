@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "shardkit/image.h"
+#include "shardkit/io/output_set.h"
 #include "shardkit/result.h"
 
 namespace shardkit::io {
@@ -34,6 +35,8 @@ Result<std::vector<std::uint8_t>> encode_exr(const FrameImage& image);
 
 // Writes whole or not at all (a temporary file renamed over `path`).
 Status write_exr(const FrameImage& image, const std::string& path);
+// The same as one file of a set: nothing reaches `path` before outputs.commit().
+Status write_exr(const FrameImage& image, const std::string& path, OutputSet& outputs);
 
 // Reads the channels above back; a channel group missing from the file leaves its
 // array empty (a partial group is filled: R, G, B with 0, A with 1, N.* with 0). A

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "shardkit/image.h"
+#include "shardkit/io/output_set.h"
 #include "shardkit/result.h"
 
 namespace shardkit::io {
@@ -21,6 +22,8 @@ Result<std::vector<std::uint8_t>> encode_png_preview(const FrameImage& image);
 
 // Writes whole or not at all.
 Status write_png_preview(const FrameImage& image, const std::string& path);
+// The same as one file of a set: nothing reaches `path` before outputs.commit().
+Status write_png_preview(const FrameImage& image, const std::string& path, OutputSet& outputs);
 
 // The 8-bit sRGB value of a linear value in [0, 1] (exposed for tests).
 std::uint8_t linear_to_srgb8(double linear);
