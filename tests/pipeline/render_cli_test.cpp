@@ -3,6 +3,7 @@
 // previews, every error message, compare mode, and the committed golden images.
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -62,6 +63,7 @@ TEST(RenderCli, HelpAndVersion) {
   EXPECT_NE(help.out.find("Usage: render SCENE.glb -o 'frames/%04d.exr' [options]"), std::string::npos);
   EXPECT_NE(help.out.find("render --compare A.exr B.exr"), std::string::npos);
   EXPECT_NE(help.out.find("Exit codes: 0 success"), std::string::npos);
+  EXPECT_NE(help.out.find("130 (SIGINT) and 143 (SIGTERM): stopped"), std::string::npos);
   CliRun version = run_render({"--version"});
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_EQ(version.out.rfind("render (shardkit) ", 0), 0u);
@@ -195,6 +197,40 @@ TEST(RenderCli, EyeAndTarget) {
   EXPECT_NE(image->id[9 * 32 + 12], 0u);
 }
 
+// Every sample count --help offers for the software device renders (the tester saw
+// 8 and 16 offered, then refused by llvmpipe); -v says what the driver gave.
+TEST(RenderCli, EverySoftwareSampleCountTheHelpOffersRenders) {
+  const std::string dir = test_output_dir("RenderCli.Samples");
+  EXPECT_NE(run_render({"--help"}).out.find("--samples N             MSAA samples per pixel: 1, 2 or 4"),
+            std::string::npos);
+  for (const char* n : {"1", "2", "4"}) {
+    CliRun run = run_render({ring_parts(), "-o", dir + "/s" + n + ".exr", "--size", "32x18", "--samples", n, "-v"});
+    EXPECT_EQ(run.exit_code, 0) << n << ": " << run.err;
+    EXPECT_NE(run.err.find(std::string(n == std::string("1") ? "1" : "4") + " samples"), std::string::npos) << run.err;
+  }
+}
+
+// A frame (here through a symlink) may not overwrite the scene, nor --diff an image
+// it compares.
+TEST(RenderCli, FramesAndDiffNeverOverwriteTheirInputs) {
+  const std::string dir = test_output_dir("RenderCli.SameFile");
+  const std::string scene = dir + "/scene.glb", parts = read_text(ring_parts());
+  write_text(scene, parts);
+  std::filesystem::create_directories(dir + "/f");
+  std::filesystem::create_symlink(scene, dir + "/f/0000.exr");
+  CliRun frames = run_render(tiny({scene, "-o", dir + "/f/%04d.exr"}));
+  EXPECT_EQ(frames.exit_code, 2);
+  EXPECT_EQ(frames.err, "render: -o " + dir + "/f/0000.exr: the same file as SCENE " + scene + "\n");
+  EXPECT_EQ(read_text(scene), parts);
+
+  ASSERT_EQ(run_render(tiny({scene, "-o", dir + "/a.exr"})).exit_code, 0);
+  const std::string a = read_text(dir + "/a.exr");
+  CliRun diff = run_render({"--compare", dir + "/a.exr", dir + "/a.exr", "--diff", dir + "/./a.exr"});
+  EXPECT_EQ(diff.exit_code, 2);
+  EXPECT_EQ(diff.err, "render: --diff " + dir + "/./a.exr: the same file as A " + dir + "/a.exr\n");
+  EXPECT_EQ(read_text(dir + "/a.exr"), a);
+}
+
 // Every request error: one line, exit 2, and no file at all.
 struct BadRequest {
   std::vector<std::string> args;  // after the scene; -o goes to the test's folder
@@ -211,6 +247,8 @@ TEST(RenderCli, BadRequestsAreOneLineExitTwoAndWriteNothing) {
       {{"--size", "0x90"}, "--size: 0x90: width and height must be 1 to 16384\n"},
       {{"--size", "160"}, "--size: '160' is not WxH (e.g. 1280x720)\n"},
       {{"--samples", "3"}, "--samples: must be 1, 2, 4, 8 or 16, got 3\n"},
+      {{"--samples", "8"}, "--samples 8: the software device (llvmpipe) has at most 4 samples; 8 and 16 need --device gpu\n"},
+      {{"--samples", "16"}, "--samples 16: the software device (llvmpipe) has at most 4 samples; 8 and 16 need --device gpu\n"},
       {{"--aov", "rgba,alpha"}, "--aov: unknown channel group 'alpha' (choose from rgba,z,n,id)\n"},
       {{"--eye", "0,0,6"}, "--eye and --target go together\n"},
       {{"--device", "tpu"}, "--device: 'tpu' is not software or gpu\n"},
