@@ -55,7 +55,14 @@ Error unknown_option(const std::string& tool, const std::string& option) {
   return input_error("unknown option " + option + " (see " + tool + " --help)");
 }
 
-int exit_code(const Error& e) { return e.kind == ErrorKind::Input ? 2 : 1; }
+int exit_code(const Error& e) {
+  switch (e.kind) {
+    case ErrorKind::Input: return 2;
+    case ErrorKind::Resource: return 3;
+    case ErrorKind::Internal: break;
+  }
+  return 1;
+}
 
 int fail(const Error& e) {
   std::fprintf(stderr, "%s: %s\n", tool_name().c_str(), e.message.c_str());

@@ -37,7 +37,9 @@ bool take_common_option(ArgumentCursor& cursor, CommonOptions& common, Status& s
 // "unknown option -x (see TOOL --help)".
 [[nodiscard]] Error unknown_option(const std::string& tool, const std::string& option);
 
-// Exit codes, the same for every tool: 0 success, 1 a bug in our code, 2 bad usage or input.
+// Exit codes, the same for every tool: 0 success, 1 a bug in our code, 2 bad usage or
+// input, 3 out of memory (or another resource) for a request the input's size bounds;
+// 130 and 143 after SIGINT and SIGTERM.
 [[nodiscard]] int exit_code(const Error& e);
 
 // Prints "TOOL: message" on stderr and returns the error's exit code. The tool's name

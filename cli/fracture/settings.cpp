@@ -47,7 +47,7 @@ Options:
   -h, --help                  this text
   --version                   version and the build flags that affect determinism
 
-Exit codes: 0 success, 1 internal error, 2 usage or input error.
+Exit codes: 0 success, 1 internal error, 2 usage or input error, 3 out of memory.
 130 (SIGINT) and 143 (SIGTERM): stopped, with the GLB and the report both as they
 were and no temporary file left. An output that names another output or the input
 is an input error.

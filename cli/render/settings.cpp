@@ -253,7 +253,8 @@ N%) differ by more than --max-diff, and the rmse of the others is at most --max-
 Each takes [CHANNEL=]VALUE, CHANNEL an EXR channel (R, Z, N.X, id, ...) or a group
 (rgba, z, n); every default is 0, an exact match. --diff OUT.exr writes |A - B|.
 Exit 1 when a channel is beyond its tolerance.
-Exit codes: 0 success, 1 internal error (or images beyond tolerance), 2 usage or input error.
+Exit codes: 0 success, 1 internal error (or images beyond tolerance), 2 usage or input
+error, 3 out of memory.
 130 (SIGINT) and 143 (SIGTERM): stopped; the frames already written stay, the ones
 being written are left as they were, and no temporary file is left. A frame that is
 the scene, or a --diff that is A or B, is an input error.

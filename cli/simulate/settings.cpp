@@ -32,7 +32,7 @@ Options:
 
 SCRIPT may be '-' for standard input. Script errors are FILE:LINE:COL: message,
 the line and a caret.
-Exit codes: 0 success, 1 internal error, 2 usage or input error.
+Exit codes: 0 success, 1 internal error, 2 usage or input error, 3 out of memory.
 130 (SIGINT) and 143 (SIGTERM): stopped, with the GLB and the tracks all as they
 were and no temporary file left. An output that names another output, PARTS or
 SCRIPT is an input error.

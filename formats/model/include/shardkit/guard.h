@@ -32,7 +32,9 @@ template <class Body>
   try {
     return body();
   } catch (const std::bad_alloc&) {
-    return internal_error(prefix + "out of memory while " + std::string(doing));
+    // Every count was checked against its bytes before allocating (docs/robustness.md),
+    // so running out is the machine's limit, not a bug: a resource error.
+    return resource_error(prefix + "out of memory while " + std::string(doing));
   } catch (const std::exception& e) {
     return Error{kind, prefix + std::string(doing) + " failed: " + one_line(e.what())};
   } catch (...) {

@@ -11,7 +11,8 @@ namespace shardkit {
 
 enum class ErrorKind {
   Input,     // the user's file or arguments are wrong: exit code 2
-  Internal,  // a bug or an environment failure: exit code 1
+  Internal,  // a bug in our code: exit code 1
+  Resource,  // the machine ran out of something (memory) for a sane request: exit code 3
 };
 
 struct Error {
@@ -23,6 +24,7 @@ inline Error input_error(std::string message) { return {ErrorKind::Input, std::m
 inline Error internal_error(std::string message) {
   return {ErrorKind::Internal, std::move(message)};
 }
+inline Error resource_error(std::string message) { return {ErrorKind::Resource, std::move(message)}; }
 
 template <class T>
 class [[nodiscard]] Result {
