@@ -88,6 +88,8 @@ bool is_gltf_path(const std::string& path) {
   return path == "-" || ends_with_ignoring_case(path, ".glb") || ends_with_ignoring_case(path, ".gltf");
 }
 
+std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
 std::string file_name_only(const std::string& path) {
   if (path == "-") return path;
   return std::filesystem::path(path).filename().string();

@@ -77,5 +77,7 @@ bool is_gltf_path(const std::string& path);
 
 // A file's name without its folders ("-" stays "-"): what provenance records.
 std::string file_name_only(const std::string& path);
+// An input as messages name it: the path as given, standard input as <stdin>.
+std::string display_name(const std::string& path);
 
 }  // namespace shardkit::cli

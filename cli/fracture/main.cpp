@@ -28,15 +28,12 @@ std::string side_file_folder(const cli::FractureCommand& cmd, const io::InputLoc
   return cmd.side_files.empty() ? where.base_dir : cmd.side_files;
 }
 
-// The input as messages name it: the path as given, standard input once as <stdin>.
-std::string display_name(const std::string& input) { return input == "-" ? "<stdin>" : input; }
-
 Result<Model> read_input(const cli::FractureCommand& cmd, const std::vector<std::uint8_t>& bytes) {
   const io::InputLocation where = io::input_location(cmd.input);
   std::string format = cmd.input_format;
   if (format.empty() && cmd.input != "-") format = io::format_from_extension(cmd.input);
   if (format.empty()) format = io::sniff_format(bytes);
-  Result<Model> model = io::read_model_bytes(bytes, display_name(cmd.input), side_file_folder(cmd, where), format);
+  Result<Model> model = io::read_model_bytes(bytes, cli::display_name(cmd.input), side_file_folder(cmd, where), format);
   if (model && cmd.input == "-") model->name = "stdin";
   return model;
 }
@@ -69,7 +66,7 @@ int run(const cli::FractureCommand& cmd) {
   if (!bytes) return cli::fail(bytes.error());
   Result<Model> model = read_input(cmd, *bytes);
   if (!model) return cli::fail(model.error());
-  const std::string name = display_name(cmd.input);
+  const std::string name = cli::display_name(cmd.input);
   const double read_ms = ms_since(start);
 
   cli::ProgressBar bar("fracture", !cmd.common.quiet());

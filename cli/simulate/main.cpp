@@ -34,7 +34,7 @@ struct InputFile {
 Result<InputFile> read_input(const std::string& path, const char* role) {
   Result<std::vector<std::uint8_t>> bytes = io::read_file_bytes(path);
   if (!bytes) return bytes.error();
-  InputFile in{std::move(*bytes), path == "-" ? "<stdin>" : path, {role, cli::file_name_only(path), ""}};
+  InputFile in{std::move(*bytes), cli::display_name(path), {role, cli::file_name_only(path), ""}};
   in.record.hash = io::content_hash(in.bytes);
   return in;
 }
