@@ -26,6 +26,18 @@ if(SHARDKIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# `make fuzz`: clang's libFuzzer targets (tests/fuzz) over libraries built with coverage
+# and ASan + UBSan; the suite itself is not built in this configuration.
+option(SHARDKIT_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(SHARDKIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SHARDKIT_FUZZ needs clang (CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  set(SHARDKIT_BUILD_TESTS OFF)
+endif()
 
 # Dependencies: names and pitfalls are in ../shared/notes/dependencies.md.
 find_package(PkgConfig REQUIRED)
@@ -49,7 +61,9 @@ add_subdirectory(libfracture)
 add_subdirectory(libsim)
 add_subdirectory(cli)
 
-if(SHARDKIT_BUILD_TESTS)
+if(SHARDKIT_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(SHARDKIT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -18,7 +18,7 @@ NODE_PACKAGES := $(if $(shell command -v node),,nodejs) $(if $(shell command -v 
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps configure build test demo bench sanitize clean
+.PHONY: all deps configure build test demo bench sanitize fuzz clean
 
 all: build
 
@@ -54,9 +54,28 @@ sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j2
 
+# libFuzzer targets for every parser (tests/fuzz, docs/robustness.md): clang builds
+# them in a folder of their own; each runs FUZZ_SECONDS on FUZZ_JOBS processes over a
+# corpus kept in FUZZ_OUT between runs. Needs the release build for its seed outputs.
+FUZZ_DIR ?= build-fuzz
+FUZZ_OUT ?= out/fuzz
+FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
+fuzz: build
+	@missing=$$(for p in $(FUZZ_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing Debian packages:" $$missing; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+	@[ -f $(FUZZ_DIR)/build.ninja ] || CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_DIR) -G Ninja \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHARDKIT_FUZZ=ON $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_DIR) --target fuzzers
+	tests/fuzz/run_fuzzers.sh $(FUZZ_DIR) $(BUILD_DIR) $(FUZZ_OUT) $(FUZZ_TARGETS)
+
 bench: configure
 	cmake --build $(BUILD_DIR) --target fracture_bench particles_bench render_bench
 	tests/bench/run_benchmarks.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)

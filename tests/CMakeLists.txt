@@ -69,3 +69,6 @@ endif()
 add_executable(render_bench EXCLUDE_FROM_ALL bench/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE shardkit_render_core shardkit_fracture shardkit_interchange
                                            shardkit_frames)
+
+# The fuzz targets' replay over their seeds and past findings (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

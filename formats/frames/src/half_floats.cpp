@@ -2,7 +2,8 @@
 
 #include <Imath/half.h>
 
-#if defined(__x86_64__) || defined(__i386__)
+// GCC only: clang 14 (the fuzz build) has no "f16c" for __builtin_cpu_supports.
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(__clang__)
 #include <immintrin.h>
 #define SHARDKIT_HAVE_F16C_PATH 1
 #endif

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 
 namespace shardkit::io::detail {
@@ -199,15 +201,24 @@ bool PlyValues::read(PlyType type, double& out) {
   return false;
 }
 
+bool PlyValues::read_list_length(const PlyProperty& property, std::uint64_t& length) {
+  double value = 0;
+  if (!read(property.count_type, value)) return false;
+  if (!(value >= 0 && value <= 4294967295.0 && value == std::floor(value))) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    failure_ = std::string("list ") + property.name + " has length " + text + ", not a whole number from 0 to 2^32-1";
+    return false;
+  }
+  length = static_cast<std::uint64_t>(value);
+  return true;
+}
+
 bool PlyValues::skip(const PlyProperty& property) {
   double value = 0;
   if (!property.is_list) return read(property.type, value);
-  if (!read(property.count_type, value)) return false;
-  if (value < 0) {
-    failure_ = "negative list length";
-    return false;
-  }
-  std::uint64_t n = static_cast<std::uint64_t>(value);
+  std::uint64_t n = 0;
+  if (!read_list_length(property, n)) return false;
   if (encoding_ != PlyEncoding::Ascii) {
     std::uint64_t bytes = n * type_size(property.type);
     if (static_cast<std::uint64_t>(end_ - p_) < bytes) {

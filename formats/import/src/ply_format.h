@@ -44,6 +44,10 @@ class PlyValues {
  public:
   PlyValues(const std::vector<std::uint8_t>& bytes, const PlyHeader& header);
   bool read(PlyType type, double& out);
+  // A list property's length: a whole number from 0 to 2^32-1 (an ASCII file or a float
+  // count type can say -5, 2.5 or NaN). The entries are read from the bytes after it,
+  // so a large length runs into the end of the data instead of allocating.
+  bool read_list_length(const PlyProperty& property, std::uint64_t& length);
   // Skips one property (a list's count and items too).
   bool skip(const PlyProperty& property);
   // Why the last read failed: the end of the data, or (ASCII) a token that is no number.

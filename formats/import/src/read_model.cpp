@@ -46,11 +46,16 @@ Status check_values(const Mesh& mesh, const std::string& name) {
       return input_error(name + ": vertex " + std::to_string(v) + " " + problem);
     }
   }
+  auto corner = [&](std::size_t c) {
+    return name + ": triangle " + std::to_string(c / 3) + " corner " + std::to_string(c % 3);
+  };
   for (std::size_t c = 0; c < mesh.corner_uvs.size(); ++c) {
-    if (!in_range(mesh.corner_uvs[c], kFloatRange)) {
-      return input_error(name + ": triangle " + std::to_string(c / 3) + " corner " +
-                         std::to_string(c % 3) + ": texture coordinate " + kFloatRange.says);
-    }
+    if (!in_range(mesh.corner_uvs[c], kFloatRange)) return input_error(corner(c) + ": texture coordinate " + kFloatRange.says);
+  }
+  // Normals are written as floats too (a NaN one used to reach the writer's checks,
+  // which blamed the output).
+  for (std::size_t c = 0; c < mesh.corner_normals.size(); ++c) {
+    if (!in_range(mesh.corner_normals[c], kFloatRange)) return input_error(corner(c) + ": normal " + kFloatRange.says);
   }
   return {};
 }

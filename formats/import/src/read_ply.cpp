@@ -5,6 +5,8 @@
 // PLY files hold. Elements may come in any order, so the mesh is assembled last.
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,14 @@
 
 namespace shardkit::io::detail {
 namespace {
+
+// A value read as double, for a message: %.17g (a cast to an integer type is undefined
+// for NaN and values beyond it).
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
 
 // Indices are 32-bit.
 constexpr std::uint64_t kMaxVertices = std::uint64_t(1) << 32;
@@ -124,9 +134,9 @@ class PlyReader {
   // A list of vertex indices; in strips, -1 ends one strip and starts the next.
   bool read_indices(const PlyElement& e, const PlyProperty& p, std::vector<std::uint32_t>& out,
                     bool strips) {
-    double count = 0;
-    if (!values_.read(p.count_type, count)) return fail(e);
-    for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(count); ++k) {
+    std::uint64_t count = 0;
+    if (!values_.read_list_length(p, count)) return fail(e);
+    for (std::uint64_t k = 0; k < count; ++k) {
       double index = 0;
       if (!values_.read(p.type, index)) return fail(e);
       if (strips && index == -1) {
@@ -135,7 +145,7 @@ class PlyReader {
         continue;
       }
       if (!(index >= 0 && index < static_cast<double>(vertex_count_))) {
-        error_ = "vertex index " + std::to_string(static_cast<long long>(index)) +
+        error_ = "vertex index " + number_text(index) +
                  " out of range (" + std::to_string(vertex_count_) + " vertices) in element " +
                  e.name;
         return false;
@@ -150,9 +160,8 @@ class PlyReader {
   }
 
   bool read_corner_uvs(const PlyElement& e, const PlyProperty& p, std::vector<Vec2>& out) {
-    double count = 0;
-    if (!values_.read(p.count_type, count)) return fail(e);
-    std::uint64_t n = static_cast<std::uint64_t>(count);
+    std::uint64_t n = 0;
+    if (!values_.read_list_length(p, n)) return fail(e);
     double s = 0;
     for (std::uint64_t k = 0; k < n; ++k) {
       double value = 0;

@@ -188,7 +188,8 @@ class MeshAssembler {
     if (!attribute(p, "NORMAL", 3, nrm, where, false) || !same_count(nrm, 3, n, where, "NORMAL") ||
         !attribute(p, "TEXCOORD_0", 2, uv, where, false) ||
         !same_count(uv, 2, n, where, "TEXCOORD_0") || !in_range_values(pos, 3, kCoordinateRange, where, "POSITION") ||
-        !in_range_values(uv, 2, kFloatRange, where, "TEXCOORD_0") || !read_triangle_indices(p, n, indices, where)) {
+        !in_range_values(uv, 2, kFloatRange, where, "TEXCOORD_0") ||
+        !in_range_values(nrm, 3, kFloatRange, where, "NORMAL") || !read_triangle_indices(p, n, indices, where)) {
       return false;
     }
     append(pos, nrm, uv, indices, static_cast<std::uint32_t>(p.material));
