@@ -29,6 +29,10 @@ std::string fracture_report_json(const FractureCommand& cmd, const fracture::Fra
       {"reoriented_shells", in.reoriented_shells},
       {"area", in.area},
   };
+  report["input_bbox"] = {{"min", {in.bbox_min.x, in.bbox_min.y, in.bbox_min.z}},
+                          {"max", {in.bbox_max.x, in.bbox_max.y, in.bbox_max.z}}};
+  report["input_centre_of_mass"] =
+      in.has_centre_of_mass ? json{in.centre_of_mass.x, in.centre_of_mass.y, in.centre_of_mass.z} : json(nullptr);
   report["open_cut_chains"] = out.open_cut_chains;
   json parts = json::array();
   for (const Part& p : out.scene.parts) {

@@ -221,6 +221,16 @@ void describe_input(const Model& model, const WeldStats& weld, const Solids& sol
   d.closed = solids.edges.closed();
   d.reoriented_shells = solids.flipped;
   d.volume = solids.volume;
+  d.bbox_min = d.bbox_max = Vec3{};
+  bool first = true;
+  for (const auto& t : model.mesh.triangles) {
+    for (std::uint32_t v : t) {
+      const Vec3 p = model.mesh.positions[v];
+      d.bbox_min = first ? p : Vec3{std::min(d.bbox_min.x, p.x), std::min(d.bbox_min.y, p.y), std::min(d.bbox_min.z, p.z)};
+      d.bbox_max = first ? p : Vec3{std::max(d.bbox_max.x, p.x), std::max(d.bbox_max.y, p.y), std::max(d.bbox_max.z, p.z)};
+      first = false;
+    }
+  }
   if (weld.degenerate_triangles > 0)
     out.warnings.push_back(std::to_string(weld.degenerate_triangles) +
                            " degenerate triangles (a repeated vertex after welding) were dropped");
@@ -230,6 +240,16 @@ void describe_input(const Model& model, const WeldStats& weld, const Solids& sol
     out.warnings.push_back("the mesh is not closed (" + std::to_string(d.open_boundary_edges) + " open edges, " +
                            std::to_string(d.non_manifold_edges) +
                            " non-manifold edges): it is cut as a surface and capped only where cut loops close");
+}
+
+// The input's centre of mass from its parts: they partition the solid, so the
+// volume-weighted mean of their centres is the whole's (exact up to rounding).
+void set_centre_of_mass(FractureOutput& out) {
+  if (!out.input.closed || out.part_volume_sum <= 0) return;
+  Vec3 weighted{};
+  for (const Part& p : out.scene.parts) weighted = weighted + p.centre_of_mass * p.volume;
+  out.input.centre_of_mass = weighted * (1.0 / out.part_volume_sum);
+  out.input.has_centre_of_mass = true;
 }
 
 PartsScene make_scene(const Model& model, const FractureSettings& settings, std::uint32_t cap_material) {
@@ -362,6 +382,7 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
                            " closed parts have negative volume: slivers where the mesh intersects itself");
   if (out.input.closed && out.input.volume != 0)
     out.volume_error = std::fabs(out.part_volume_sum - out.input.volume) / std::fabs(out.input.volume);
+  set_centre_of_mass(out);
   return out;
 }
 

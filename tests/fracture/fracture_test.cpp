@@ -98,6 +98,19 @@ TEST(PlaneFracture, SphereConservesVolume) {
   EXPECT_NEAR(out.part_volume_sum, signed_volume(sphere), 1e-9 * signed_volume(sphere));
 }
 
+// The report's input summary: a script that still places planes by hand needs the
+// box and the centre of mass without reading the mesh.
+TEST(PlaneFracture, DescribesTheInputsBoxAndCentreOfMass) {
+  Mesh box = cube_mesh({-1, 2, 3}, {3, 4, 5});
+  FractureOutput out = cut(box, {{1, 0, 0, -0.5}, {0, 1, 1, -7.5}});
+  EXPECT_EQ(out.input.bbox_min, (Vec3{-1, 2, 3}));
+  EXPECT_EQ(out.input.bbox_max, (Vec3{3, 4, 5}));
+  ASSERT_TRUE(out.input.has_centre_of_mass);
+  EXPECT_NEAR(out.input.centre_of_mass.x, 1, 1e-12);
+  EXPECT_NEAR(out.input.centre_of_mass.y, 3, 1e-12);
+  EXPECT_NEAR(out.input.centre_of_mass.z, 4, 1e-12);
+}
+
 TEST(PlaneFracture, TorusCutAcrossTheTubeGivesAnnulusCaps) {
   const int n = 48, m = 16;
   const double R = 2, r = 0.5;

@@ -65,6 +65,10 @@ TEST(FractureCli, CutsTheDemoRing) {
     EXPECT_EQ(p["closed"], true) << p["name"];
     EXPECT_GE(p["cap_count"].get<int>(), 1) << p["name"];
   }
+  // The ring (examples/data/make_ring.py) is symmetric about the origin in x and y.
+  ASSERT_TRUE(r["input_bbox"].contains("min") && r["input_bbox"].contains("max"));
+  for (int axis = 0; axis < 2; ++axis)
+    EXPECT_NEAR(r["input_centre_of_mass"][axis].get<double>(), 0, 1e-9) << axis;
   for (const char* phase : {"read", "weld", "cut", "cap", "components", "write"})
     EXPECT_TRUE(r["timings"].contains(phase)) << phase;
   // Measured from the GLB itself: float positions, so float rounding.

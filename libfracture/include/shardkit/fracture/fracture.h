@@ -43,6 +43,12 @@ struct InputDiagnostics {
   bool closed = false;
   double volume = 0;                         // signed volume after reorientation
   double area = 0;
+  Vec3 bbox_min, bbox_max;                   // of the positions triangles use (world units)
+  // The solid's centre of mass (uniform density): the parts' centres weighted by their
+  // volumes, which for a closed input is the input's own. Zero when the input is open
+  // or has no volume (has_centre_of_mass false).
+  Vec3 centre_of_mass;
+  bool has_centre_of_mass = false;
 };
 
 struct FractureOutput {
