@@ -3,6 +3,7 @@
 add_library(shardkit_frames STATIC
   src/half_floats.cpp
   src/exr.cpp
+  src/exr_header.cpp
   src/png_preview.cpp
   src/decode_image.cpp)
 target_include_directories(shardkit_frames PUBLIC include PRIVATE src)

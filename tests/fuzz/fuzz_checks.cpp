@@ -26,7 +26,7 @@ void check_mesh(const Mesh& mesh, std::size_t material_count, const ValueRange& 
 void check_materials(const std::vector<Material>& materials, std::size_t image_count) {
   for (const Material& m : materials) {
     require(m.base_color_image < static_cast<int>(image_count), "a texture index beyond the images");
-    for (double c : m.base_color) require(std::isfinite(c), "a non-finite base colour");
+    require(material_problem(m) == nullptr, "a material with a non-finite factor");
   }
 }
 

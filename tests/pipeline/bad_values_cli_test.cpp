@@ -17,6 +17,7 @@ namespace shardkit::test {
 namespace {
 
 const std::string kExamples = SHARDKIT_EXAMPLES_DIR;
+const std::string kRegressions = std::string(SHARDKIT_GOLDENS_DIR) + "/../fuzz/regressions";  // tests/fuzz
 
 // fracture on `glb` written to dir/name; the run.
 CliRun fracture_glb(const std::string& dir, const std::string& name, const Glb& glb) {
@@ -170,6 +171,74 @@ TEST(BadValuesCli, PlyAndOffCountsBeyondTheirBytes) {
                      dir);
 }
 
+// Found by the fuzzers (tests/fuzz): an ASCII list length of -5 or 2.5 (ASCII values
+// are read as numbers whatever the declared type) was cast to an unsigned integer,
+// which is undefined behaviour.
+TEST(BadValuesCli, PlyListLengthsThatAreNoWholeNumbers) {
+  const std::string dir = test_output_dir("BadValuesCli.PlyLists");
+  for (const char* length : {"-5", "2.5"}) {
+    write_text(dir + "/in.ply", std::string("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n") +
+                                    "property float y\nproperty float z\nelement face 1\nproperty list int int vertex_indices\n" +
+                                    "end_header\n0 0 0\n1 0 0\n0 1 0\n" + length + " 0 1 2\n");
+    expect_input_error(run_fracture({dir + "/in.ply", "-o", dir + "/out.glb", "-q"}),
+                       "fracture: " + dir + "/in.ply: list vertex_indices has length " + length +
+                           ", not a whole number from 0 to 2^32-1 in element face\n",
+                       dir);
+  }
+}
+
+// Found by the fuzzers: NaN normals and an infinite MTL colour reached the writer,
+// whose checks then blamed the output with exit 1.
+TEST(BadValuesCli, NonFiniteNormalsAndMaterialFactors) {
+  const std::string dir = test_output_dir("BadValuesCli.NormalsMaterials");
+  const std::string tet = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  // tinyobjloader reads 1e400 as infinity (and `nan` as 0).
+  write_text(dir + "/normal.obj", tet + "vn 1e400 0 1\nf 1//1 3//1 2//1\nf 1//1 2//1 4//1\nf 1//1 4//1 3//1\nf 2//1 3//1 4//1\n");
+  expect_input_error(run_fracture({dir + "/normal.obj", "-o", dir + "/out.glb", "-q"}),
+                     "fracture: " + dir +
+                         "/normal.obj: triangle 0 corner 0: normal is NaN, infinite or beyond the float range\n",
+                     dir);
+  write_text(dir + "/colour.mtl", "newmtl red\nKd 1e400 0 0\n");
+  write_text(dir + "/colour.obj", "mtllib colour.mtl\nusemtl red\n" + tet + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  expect_input_error(run_fracture({dir + "/colour.obj", "-o", dir + "/out.glb", "-q"}),
+                     "fracture: " + dir +
+                         "/colour.obj: material 'red' has a base colour that is NaN, infinite or beyond the float "
+                         "range\n",
+                     dir);
+}
+
+// Found by the fuzzers: 307 bytes whose connectivity header made Draco reserve 2.4 GB.
+TEST(BadValuesCli, DracoCountsBeyondTheirBytes) {
+  const std::string dir = test_output_dir("BadValuesCli.DracoCounts");
+  const std::string drc = read_text(kRegressions + "/drc/claims_2g_faces_in_307_bytes.drc");
+  ASSERT_EQ(drc.size(), 307u);
+  write_text(dir + "/in.drc", drc);
+  CliRun run = run_fracture({dir + "/in.drc", "-o", dir + "/out.glb", "-q"});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_EQ(run.err.rfind("fracture: " + dir + "/in.drc: the Draco data claims ", 0), 0u) << run.err;
+  EXPECT_NE(run.err.find(" vertices in 307 bytes (at most 64 a byte)\n"), std::string::npos) << run.err;
+}
+
+// Found by the fuzzers: tinygltf 2.7 gave the image callback a bufferView's bytes
+// without checking them against the buffer (ASan: heap-buffer-overflow).
+TEST(BadValuesCli, ImageBytesBeyondTheirBuffer) {
+  const std::string dir = test_output_dir("BadValuesCli.ImageView");
+  write_text(dir + "/in.glb", read_text(kRegressions + "/glb/image_view_beyond_buffer.glb"));
+  expect_input_error(run_fracture({dir + "/in.glb", "-o", dir + "/out.glb", "--plane", "1,0,0,-0.2", "-q"}),
+                     "fracture: " + dir + "/in.glb: image 0: bufferView 2 holds bytes 8 to 1000008, beyond its buffer's 72\n",
+                     dir);
+}
+
+// Found by the fuzzers: an 84-byte EXR made OpenEXR reserve 2.4 GB as it opened it.
+TEST(BadValuesCli, CompareRefusesEXRsItWouldNotBound) {
+  const std::string dir = test_output_dir("BadValuesCli.Exr");
+  write_text(dir + "/a.exr", read_text(kRegressions + "/exr/multipart_flag_huge_window.exr"));
+  const std::string golden = std::string(SHARDKIT_GOLDENS_DIR) + "/ring_parts_160x90.exr";
+  CliRun run = run_render({"--compare", dir + "/a.exr", golden});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_EQ(run.err, "render: " + dir + "/a.exr: a tiled, deep or multi-part EXR; only single-part scanline images are read\n");
+}
+
 // ---------------------------------------------------------------------------------------
 // simulate on fracture's parts with one value patched.
 
@@ -206,6 +275,20 @@ TEST(BadValuesCli, SimulateRefusesNonFiniteOrHugePartPositions) {
                            "infinite or beyond 1e18\n",
                        dir);
   }
+}
+
+// Found by the fuzzers: a NaN normal in the parts was accepted.
+TEST(BadValuesCli, SimulateRefusesANonFiniteNormal) {
+  const std::string dir = test_output_dir("BadValuesCli.SimNormal");
+  PartsFile f = ring_parts_glb();
+  const nlohmann::json& nodes = f.glb.json["nodes"];
+  const int first = nodes[f.glb.json["scenes"][0]["nodes"][0].get<int>()]["children"][0];
+  const int normal = f.glb.json["meshes"][nodes[first]["mesh"].get<int>()]["primitives"][0]["attributes"]["NORMAL"];
+  set_float(f.glb, normal, 1, 2, std::nanf(""));
+  expect_input_error(simulate_text(dir, join_glb(f.glb)),
+                     "simulate: " + dir + "/parts.glb: part '" + f.part +
+                         "': primitive 0 NORMAL 1 is NaN, infinite or beyond the float range\n",
+                     dir);
 }
 
 TEST(BadValuesCli, SimulateRefusesAPositionCountBeyondItsBytes) {

@@ -7,6 +7,7 @@
 #include "shardkit/io/exr.h"
 #include "shardkit/guard.h"
 
+#include "exr_header.h"
 #include "half_floats.h"
 
 #include <cstddef>
@@ -192,6 +193,7 @@ void read_attributes(const Imf::Header& header, FrameImage& im) {
 }
 
 Result<FrameImage> decode_unchecked(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+  if (Status s = detail::check_exr_header(bytes, name); !s) return s.error();
   Imf::StdISStream in;
   in.str(std::string(bytes.begin(), bytes.end()));
   Imf::InputFile file(in);

@@ -23,9 +23,26 @@ namespace shardkit::io::detail {
 namespace {
 
 // Keeps the encoded bytes: writers embed them as they are, and nothing here needs
-// pixels.
-bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                  const unsigned char* bytes, int size, void*) {
+// pixels. tinygltf 2.7 hands over an image's bufferView bytes without checking them
+// against its buffer (a fuzzed GLB read past the end of the heap block), so they are
+// checked here: user_data is the model being loaded, whose buffers and views are
+// parsed before the images.
+bool keep_encoded(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                  const unsigned char* bytes, int size, void* user_data) {
+  const auto* model = static_cast<const tinygltf::Model*>(user_data);
+  if (image->bufferView >= 0) {
+    const tinygltf::BufferView& view = model->bufferViews[std::size_t(image->bufferView)];  // checked by tinygltf
+    const std::size_t buffer_bytes = model->buffers[std::size_t(view.buffer)].data.size();
+    if (view.byteOffset > buffer_bytes || view.byteLength > buffer_bytes - view.byteOffset || size < 0) {
+      if (err) {
+        *err += "image " + std::to_string(index) + ": bufferView " + std::to_string(image->bufferView) +
+                " holds bytes " + std::to_string(view.byteOffset) + " to " +
+                std::to_string(view.byteOffset + view.byteLength) + ", beyond its buffer's " +
+                std::to_string(buffer_bytes) + "\n";
+      }
+      return false;
+    }
+  }
   image->image.assign(bytes, bytes + size);
   image->as_is = true;
   return true;
@@ -67,7 +84,7 @@ std::vector<std::string> lines(const std::string& text) {
 bool load_gltf(const std::vector<std::uint8_t>& bytes, bool binary, const std::string& base_dir,
                tinygltf::Model& model, std::string& error, std::vector<std::string>& warnings) {
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(keep_encoded, nullptr);
+  loader.SetImageLoader(keep_encoded, &model);
   loader.SetFsCallbacks({file_exists, expand_nothing, read_file, refuse_write, nullptr});
   std::vector<std::uint8_t> rewritten;
   const std::vector<std::uint8_t>& input =

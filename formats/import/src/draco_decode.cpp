@@ -35,7 +35,8 @@ bool counts_fit_bytes(const std::uint8_t* data, std::size_t size, std::string& e
   if (!draco::PointCloudDecoder::DecodeHeader(&buffer, &header).ok()) return true;
   const std::uint16_t version = DRACO_BITSTREAM_VERSION(header.version_major, header.version_minor);
   buffer.set_bitstream_version(version);
-  if (header.flags & METADATA_FLAG_MASK) {
+  // As Draco's PointCloudDecoder::Decode: the metadata flag counts from bitstream 1.3.
+  if (version >= DRACO_BITSTREAM_VERSION(1, 3) && (header.flags & METADATA_FLAG_MASK)) {
     draco::MetadataDecoder metadata;
     draco::GeometryMetadata geometry;
     if (!metadata.DecodeGeometryMetadata(&buffer, &geometry)) return true;

@@ -40,7 +40,11 @@ Result<Model> dispatch(const detail::Source& source, const std::string& format) 
 // Every reader's values against the ranges fracture needs (value_range.h), once for
 // all formats: a bad one is the input's fault and is named as such here, before
 // libfracture (and CGAL) sees it. glTF checks more, per node and accessor.
-Status check_values(const Mesh& mesh, const std::string& name) {
+Status check_values(const Model& model, const std::string& name) {
+  const Mesh& mesh = model.mesh;
+  for (const Material& m : model.materials) {
+    if (const char* problem = material_problem(m)) return input_error(name + ": material '" + m.name + "' " + problem);
+  }
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     if (const char* problem = position_problem(mesh.positions[v])) {
       return input_error(name + ": vertex " + std::to_string(v) + " " + problem);
@@ -68,7 +72,7 @@ Result<Model> read_checked(const std::vector<std::uint8_t>& bytes, const std::st
   detail::Source source{bytes, name, base_dir};
   Result<Model> model = dispatch(source, format);
   if (!model.ok()) return model;
-  if (Status s = check_values(model->mesh, name); !s) return s.error();
+  if (Status s = check_values(*model, name); !s) return s.error();
   model->name = model_name(name);
   return model;
 }

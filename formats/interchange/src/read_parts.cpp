@@ -353,6 +353,7 @@ bool read_materials(const tinygltf::Model& gltf, PartsScene& scene, Failure& fai
       }
       out.base_color_image = gltf.textures[texture].source;
     }
+    if (const char* problem = material_problem(out)) return failure.fail("material '" + m.name + "' " + problem);
     scene.materials.push_back(std::move(out));
   }
   return true;

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "shardkit/model.h"
 #include "shardkit/vec.h"
 
 namespace shardkit {
@@ -56,6 +57,16 @@ inline bool in_range(const double* v, std::size_t n, const ValueRange& range) {
 inline const char* position_problem(Vec3 p) {
   if (!is_finite(p)) return "has a non-finite coordinate (NaN or Inf)";
   if (!in_range(p, kCoordinateRange)) return "has a coordinate beyond 1e18";
+  return nullptr;
+}
+
+// What is wrong with a material's factors (they are written as glTF floats, clamped
+// to [0, 1]; a NaN or infinite one cannot be), worded for "material 'NAME' <problem>";
+// null when nothing is. Every reader of materials uses it.
+inline const char* material_problem(const Material& m) {
+  if (!in_range(m.base_color.data(), 4, kFloatRange)) return "has a base colour that is NaN, infinite or beyond the float range";
+  if (!in_range(m.metallic, kFloatRange)) return "has a metallic factor that is NaN, infinite or beyond the float range";
+  if (!in_range(m.roughness, kFloatRange)) return "has a roughness factor that is NaN, infinite or beyond the float range";
   return nullptr;
 }
 

@@ -1,0 +1,116 @@
+#include "exr_header.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string_view>
+
+namespace shardkit::io::detail {
+namespace {
+
+// OpenEXR's file layout (openexr.com, "OpenEXR File Layout"): the magic number, a
+// version word whose high bits flag tiles (0x200), long names (0x400), deep data
+// (0x800) and multiple parts (0x1000), then attributes (name, type name, int32 size,
+// value) up to an empty name.
+constexpr std::uint32_t kMagic = 20000630;
+constexpr std::uint32_t kTiled = 0x200, kDeep = 0x800, kMultipart = 0x1000;
+
+class HeaderCursor {
+ public:
+  explicit HeaderCursor(const std::vector<std::uint8_t>& bytes) : bytes_(bytes) {}
+
+  bool read_u32(std::uint32_t& out) {
+    if (bytes_.size() - at_ < 4) return false;
+    out = std::uint32_t(bytes_[at_]) | std::uint32_t(bytes_[at_ + 1]) << 8 | std::uint32_t(bytes_[at_ + 2]) << 16 |
+          std::uint32_t(bytes_[at_ + 3]) << 24;
+    at_ += 4;
+    return true;
+  }
+  bool read_i32(std::int32_t& out) {
+    std::uint32_t u = 0;
+    if (!read_u32(u)) return false;
+    std::memcpy(&out, &u, 4);
+    return true;
+  }
+  // A null-terminated string of at most 255 characters.
+  bool read_name(std::string_view& out) {
+    const std::size_t limit = std::min<std::size_t>(bytes_.size() - at_, 256);
+    const auto* start = reinterpret_cast<const char*>(bytes_.data() + at_);
+    const void* end = std::memchr(start, 0, limit);
+    if (!end) return false;
+    out = std::string_view(start, static_cast<const char*>(end) - start);
+    at_ += out.size() + 1;
+    return true;
+  }
+  bool skip(std::size_t n) {
+    if (bytes_.size() - at_ < n) return false;
+    at_ += n;
+    return true;
+  }
+  std::size_t at() const { return at_; }
+
+ private:
+  const std::vector<std::uint8_t>& bytes_;
+  std::size_t at_ = 0;
+};
+
+// The chlist value: (name, int32 pixel type, u8 pLinear, 3 reserved, int32 xSampling,
+// int32 ySampling) per channel up to an empty name. UINT and FLOAT take 4 bytes, HALF 2.
+bool channel_bytes(HeaderCursor& value, std::size_t end, std::int64_t& bytes_per_pixel) {
+  bytes_per_pixel = 0;
+  for (;;) {
+    std::string_view channel;
+    if (value.at() >= end || !value.read_name(channel)) return false;
+    if (channel.empty()) return value.at() == end;
+    std::int32_t type = 0, x_sampling = 0, y_sampling = 0;
+    if (!value.read_i32(type) || !value.skip(4) || !value.read_i32(x_sampling) || !value.read_i32(y_sampling))
+      return false;
+    if (type < 0 || type > 2) return false;
+    bytes_per_pixel += type == 1 ? 2 : 4;
+    if (bytes_per_pixel > kMaxExrBytesPerPixel) return true;  // the caller reports it
+  }
+}
+
+}  // namespace
+
+Status check_exr_header(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+  HeaderCursor cursor(bytes);
+  std::uint32_t magic = 0, version = 0;
+  if (!cursor.read_u32(magic) || magic != kMagic) return input_error(name + ": not an OpenEXR file");
+  if (!cursor.read_u32(version)) return input_error(name + ": the EXR header ends early");
+  if (version & (kTiled | kDeep | kMultipart))
+    return input_error(name + ": a tiled, deep or multi-part EXR; only single-part scanline images are read");
+  bool has_window = false, has_channels = false;
+  std::int64_t width = 0, height = 0, bytes_per_pixel = 0;
+  for (;;) {
+    std::string_view attribute, type;
+    if (!cursor.read_name(attribute)) return input_error(name + ": the EXR header is damaged");
+    if (attribute.empty()) break;
+    std::int32_t size = 0;
+    if (!cursor.read_name(type) || !cursor.read_i32(size) || size < 0 || bytes.size() - cursor.at() < std::size_t(size))
+      return input_error(name + ": the EXR header is damaged (attribute " + std::string(attribute) + ")");
+    const std::size_t end = cursor.at() + std::size_t(size);
+    if (attribute == "dataWindow" && type == "box2i" && size == 16) {
+      std::int32_t box[4];
+      for (std::int32_t& v : box)
+        if (!cursor.read_i32(v)) return input_error(name + ": the EXR header is damaged");
+      width = std::int64_t(box[2]) - box[0] + 1;
+      height = std::int64_t(box[3]) - box[1] + 1;
+      has_window = true;
+    } else if (attribute == "channels" && type == "chlist") {
+      if (!channel_bytes(cursor, end, bytes_per_pixel) && bytes_per_pixel <= kMaxExrBytesPerPixel)
+        return input_error(name + ": the EXR channel list is damaged");
+      has_channels = true;
+    }
+    if (cursor.at() > end || !cursor.skip(end - cursor.at())) return input_error(name + ": the EXR header is damaged");
+  }
+  if (!has_window || !has_channels) return input_error(name + ": the EXR header has no data window or channels");
+  if (width < 1 || height < 1 || width > kMaxExrSide || height > kMaxExrSide)
+    return input_error(name + ": EXR data window " + std::to_string(width) + "x" + std::to_string(height) +
+                       " is empty or beyond " + std::to_string(kMaxExrSide) + " pixels a side");
+  if (bytes_per_pixel > kMaxExrBytesPerPixel)
+    return input_error(name + ": EXR channels of more than " + std::to_string(kMaxExrBytesPerPixel) +
+                       " bytes a pixel");
+  return {};
+}
+
+}  // namespace shardkit::io::detail
