@@ -31,6 +31,8 @@ Options:
   -o, --output FILE           output file (required)
   --plane A,B,C,D             a cutting plane; repeat for more, applied in order
   --density RHO               mass per cubic world unit (default 1)
+  --max-parts N               refuse to make more than N parts (default 100000): checked on
+                              the input's solids and after every plane, before more work
   --interior-material NAME    name of the caps' material (default interior)
   --interior-color R,G,B      linear base colour of the caps (default 0.8,0.35,0.25)
   --cap-uv-scale S            cap UVs: 1 UV unit = 1/S world units (default 1)
@@ -64,7 +66,13 @@ namespace {
 // thread counts and folders are not, so they never change the bytes.
 bool shapes_output(const std::string& option) {
   return option != "-o" && option != "--output" && option != "--report" && option != "--side-files" &&
-         option != "--threads" && option != "-q" && option != "--quiet" && option != "-v" && option != "--verbose";
+         option != "--threads" && option != "--max-parts" && option != "-q" && option != "--quiet" && option != "-v" && option != "--verbose";
+}
+
+Result<std::size_t> parse_max_parts(const std::string& text) {
+  Result<std::size_t> n = parse_unsigned<std::size_t>(text, "--max-parts");
+  if (n && *n == 0) return input_error("--max-parts: must be at least 1");
+  return n;
 }
 
 Status parse_fracture_option(ArgumentCursor& cursor, FractureCommand& cmd, std::vector<std::string>& positional) {
@@ -78,6 +86,8 @@ Status parse_fracture_option(ArgumentCursor& cursor, FractureCommand& cmd, std::
     return take([&](const std::string& v) { return store(parse_name(v, arg), cmd.fracture.interior_material_name); });
   if (arg == "--plane")
     return take([&](const std::string& v) { return store(parse_plane(v), cmd.fracture.planes.emplace_back()); });
+  if (arg == "--max-parts")
+    return take([&](const std::string& v) { return store(parse_max_parts(v), cmd.fracture.max_parts); });
   if (arg == "--density")
     return take([&](const std::string& v) { return store(parse_positive(v, arg), cmd.fracture.density); });
   if (arg == "--cap-uv-scale")

@@ -298,6 +298,11 @@ PartCut cut_part(WorkMesh&& part, std::uint32_t plane, std::uint32_t plane_id, s
   return out;
 }
 
+Error too_many_parts(std::size_t parts, const std::string& after, std::size_t limit) {
+  return input_error(after + " makes " + std::to_string(parts) + " parts, more than the limit of " +
+                     std::to_string(limit) + " (--max-parts)");
+}
+
 // Reports progress in planes, interpolated over each plane's parts. Jobs finish in
 // any order, so the count is shared and the callback runs under a lock.
 class CutProgress {
@@ -330,6 +335,8 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
   Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true); });
   describe_input(model, weld, input, out);
   std::vector<WorkMesh> parts = std::move(input.meshes);
+  if (parts.size() > settings.max_parts)
+    return too_many_parts(parts.size(), "the input's separate solids", settings.max_parts);
 
   // Cap triangles of plane i carry material cap_material + i until the parts are final.
   const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
@@ -354,6 +361,8 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
       for (WorkMesh& solid : cut.solids) next.push_back(std::move(solid));
     }
     parts = std::move(next);
+    if (parts.size() > settings.max_parts)
+      return too_many_parts(parts.size(), "plane " + std::to_string(i + 1), settings.max_parts);
   }
   if (out.open_cut_chains > 0)
     out.warnings.push_back(std::to_string(out.open_cut_chains) +

@@ -190,7 +190,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"OutputIsTheInput", {"{IN}", "-o", "{IN}", "--plane", "1,0,0,-0.5"}, "not read", "in.glb",
                  "fracture: -o {IN}: the same file as INPUT {IN}"},
         BadInput{"NegativeDensity", {"{IN}", "-o", "{OUT}", "--density", "-1"}, kCubeObj, "",
-                 "fracture: --density: must be greater than 0, got -1"}),
+                 "fracture: --density: must be greater than 0, got -1"},
+        BadInput{"TooManyParts",
+                 {"{IN}", "-o", "{OUT}", "--plane", "1,0,0,-0.5", "--plane", "0,1,0,-0.5", "--max-parts", "3"},
+                 kCubeObj, "", "fracture: {IN}: plane 2 makes 4 parts, more than the limit of 3 (--max-parts)"},
+        BadInput{"ZeroMaxParts", {"{IN}", "-o", "{OUT}", "--max-parts", "0"}, kCubeObj, "",
+                 "fracture: --max-parts: must be at least 1"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(FractureCli, UnknownFormatIsAnInputError) {

@@ -26,6 +26,9 @@ struct FractureSettings {
   std::string interior_material_name = "interior";
   std::array<double, 3> interior_color{0.8, 0.35, 0.25};  // linear RGB of the caps
   double cap_uv_scale = 1.0;                     // UV units per world unit on caps
+  // More parts than this is an input error, reported as soon as the input's solids or
+  // a plane's cut exceed it, before the work that would follow (docs/robustness.md).
+  std::size_t max_parts = 100000;
   unsigned threads = 0;                          // 0: every hardware thread. Output is the same.
   // Called after each part is cut: (work done, total), for a progress display.
   std::function<void(std::size_t, std::size_t)> on_progress;
