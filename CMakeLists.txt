@@ -26,6 +26,12 @@ if(SHARDKIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# `make tsan`: ThreadSanitizer on every target; the parallel paths' tests run under it.
+option(SHARDKIT_TSAN "Build with -fsanitize=thread" OFF)
+if(SHARDKIT_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 # `make fuzz`: clang's libFuzzer targets (tests/fuzz) over libraries built with coverage
 # and ASan + UBSan; the suite itself is not built in this configuration.
 option(SHARDKIT_FUZZ "Build the libFuzzer targets (clang)" OFF)

@@ -18,7 +18,7 @@ NODE_PACKAGES := $(if $(shell command -v node),,nodejs) $(if $(shell command -v 
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps configure build test demo bench sanitize fuzz clean
+.PHONY: all deps configure build test demo bench sanitize sweep tsan fuzz clean
 
 all: build
 
@@ -54,6 +54,26 @@ sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j2
 
+# The corpus sweep: every mesh in ../shared/data/meshes through the sanitizer build's
+# fracture, simulate and render (tests/sweep/corpus_sweep.py, docs/robustness.md).
+sweep: deps
+	@[ -f $(SANITIZE_DIR)/build.ninja ] || cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHARDKIT_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake --build $(SANITIZE_DIR) --target fracture simulate render
+	tests/sweep/corpus_sweep.py $(SANITIZE_DIR) out/sweep
+
+# ThreadSanitizer over the parallel paths: the parallel layer's tests, fracture's and
+# the particle engine's any-thread-count tests, and fracture's and simulate's
+# determinism tests (every thread count). render is left out: the GL stack under it
+# (glvnd, Mesa, LLVM) is not built with TSan, which reports its internals
+# (docs/robustness.md).
+TSAN_DIR ?= build-tsan
+TSAN_TESTS := ^Parallel\.|SameBitsForAnyThreadCount|^Determinism\.(Fracture|Simulate)
+tsan: deps
+	@[ -f $(TSAN_DIR)/build.ninja ] || cmake -S . -B $(TSAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHARDKIT_TSAN=ON $(CMAKE_FLAGS)
+	cmake --build $(TSAN_DIR) --target formats_tests fracture_tests sim_tests pipeline_tests
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  ctest --test-dir $(TSAN_DIR) -R '$(TSAN_TESTS)' --output-on-failure -j2
+
 # libFuzzer targets for every parser (tests/fuzz, docs/robustness.md): clang builds
 # them in a folder of their own; each runs FUZZ_SECONDS on FUZZ_JOBS processes over a
 # corpus kept in FUZZ_OUT between runs. Needs the release build for its seed outputs.
@@ -78,4 +98,4 @@ bench: configure
 	tests/bench/run_benchmarks.sh $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(TSAN_DIR) $(FUZZ_DIR)

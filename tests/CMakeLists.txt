@@ -25,7 +25,7 @@ endfunction()
 
 # write_gltf_test parses the writer's output with tinygltf itself (shardkit_gltf_io
 # holds its one implementation TU), so no reader bug can hide a writer bug.
-shardkit_test_binary(formats_tests formats shardkit_import shardkit_interchange shardkit_frames
+shardkit_test_binary(formats_tests formats shardkit_import shardkit_interchange shardkit_frames shardkit_parallel
                      shardkit_gltf_io)
 if(TARGET formats_tests)
   target_include_directories(formats_tests PRIVATE ${CMAKE_SOURCE_DIR}/formats/frames/src)  # half_floats.h

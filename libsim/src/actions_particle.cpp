@@ -20,7 +20,9 @@ using K = ActionKind;
 // around a possibly trapping expression it would not). HOT_LOOP adds an AVX2 clone
 // picked at load time; with FMA contraction off, both clones do the same IEEE
 // operations in the same order, so the bits are the same on either.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// Not under ThreadSanitizer: its instrumented ifunc resolvers run before TSan starts
+// and crash the program at load time.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 #define HOT_LOOP __attribute__((target_clones("avx2", "default")))
 #else
 #define HOT_LOOP

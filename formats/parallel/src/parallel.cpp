@@ -6,13 +6,64 @@
 #include <mutex>
 #include <optional>
 
+#ifdef SHARDKIT_PARALLEL_STD_THREADS
+#include <atomic>
+#include <exception>
+#include <thread>
+#include <vector>
+
+#include <sched.h>
+#else
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#endif
 
 namespace shardkit {
+
+#ifdef SHARDKIT_PARALLEL_STD_THREADS
+// The ThreadSanitizer build (make tsan) only. Debian's libtbb is not built with TSan, so
+// TSan cannot see the synchronisation inside it and reports TBB's own task handoff as
+// races. This backend runs the same jobs on plain std::threads, which TSan sees
+// whole, so what it reports is about the jobs: the code that uses this layer. Each
+// call starts threads - 1 threads that take indices from one counter with the caller.
+struct Parallel::Arena {};
+
+unsigned hardware_threads() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(std::max(1, CPU_COUNT(&set)));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+Parallel::Parallel(unsigned threads) : threads_(threads == 0 ? hardware_threads() : threads) {}
+
+void Parallel::for_each(std::size_t count, const std::function<void(std::size_t)>& job) const {
+  if (threads_ < 2 || count < 2) {
+    for (std::size_t i = 0; i < count; ++i) job(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < count;) {
+      try {
+        job(i);
+      } catch (...) {
+        std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (unsigned t = 1; t < std::min<std::size_t>(threads_, count); ++t) helpers.emplace_back(work);
+  work();
+  for (std::thread& helper : helpers) helper.join();
+  if (failure) std::rethrow_exception(failure);
+}
+#else
 
 // An arena per thread count, so a tool's --threads bounds this work without touching
 // TBB's process-wide settings (a library may be called from several places). Arenas
@@ -66,6 +117,8 @@ void Parallel::for_each(std::size_t count, const std::function<void(std::size_t)
                       tbb::simple_partitioner());
   });
 }
+
+#endif
 
 void Parallel::for_blocks(std::size_t count, std::size_t block,
                           const std::function<void(std::size_t, std::size_t)>& job) const {
