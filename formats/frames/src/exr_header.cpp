@@ -70,6 +70,13 @@ bool channel_bytes(HeaderCursor& value, std::size_t end, std::int64_t& bytes_per
   }
 }
 
+// Scanlines a chunk holds for each compression (OpenEXR's Compression enum, in order):
+// NONE, RLE, ZIPS, ZIP, PIZ, PXR24, B44, B44A, DWAA, DWAB.
+int lines_per_chunk(int compression) {
+  static constexpr int kLines[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
+  return compression >= 0 && compression < 10 ? kLines[compression] : 0;
+}
+
 }  // namespace
 
 Status check_exr_header(const std::vector<std::uint8_t>& bytes, const std::string& name) {
@@ -81,6 +88,7 @@ Status check_exr_header(const std::vector<std::uint8_t>& bytes, const std::strin
     return input_error(name + ": a tiled, deep or multi-part EXR; only single-part scanline images are read");
   bool has_window = false, has_channels = false;
   std::int64_t width = 0, height = 0, bytes_per_pixel = 0;
+  int compression = -1;
   for (;;) {
     std::string_view attribute, type;
     if (!cursor.read_name(attribute)) return input_error(name + ": the EXR header is damaged");
@@ -96,6 +104,8 @@ Status check_exr_header(const std::vector<std::uint8_t>& bytes, const std::strin
       width = std::int64_t(box[2]) - box[0] + 1;
       height = std::int64_t(box[3]) - box[1] + 1;
       has_window = true;
+    } else if (attribute == "compression" && type == "compression" && size == 1) {
+      compression = bytes[cursor.at()];
     } else if (attribute == "channels" && type == "chlist") {
       if (!channel_bytes(cursor, end, bytes_per_pixel) && bytes_per_pixel <= kMaxExrBytesPerPixel)
         return input_error(name + ": the EXR channel list is damaged");
@@ -103,13 +113,28 @@ Status check_exr_header(const std::vector<std::uint8_t>& bytes, const std::strin
     }
     if (cursor.at() > end || !cursor.skip(end - cursor.at())) return input_error(name + ": the EXR header is damaged");
   }
-  if (!has_window || !has_channels) return input_error(name + ": the EXR header has no data window or channels");
+  if (!has_window || !has_channels || compression < 0)
+    return input_error(name + ": the EXR header has no data window, channels or compression");
+  const int lines = lines_per_chunk(compression);
+  if (lines == 0) return input_error(name + ": unknown EXR compression " + std::to_string(compression));
   if (width < 1 || height < 1 || width > kMaxExrSide || height > kMaxExrSide)
     return input_error(name + ": EXR data window " + std::to_string(width) + "x" + std::to_string(height) +
                        " is empty or beyond " + std::to_string(kMaxExrSide) + " pixels a side");
   if (bytes_per_pixel > kMaxExrBytesPerPixel)
     return input_error(name + ": EXR channels of more than " + std::to_string(kMaxExrBytesPerPixel) +
                        " bytes a pixel");
+  // Counts against bytes: every chunk of `lines` scanlines has an 8-byte entry in the
+  // offset table and at least an 8-byte chunk header (y, size) after it.
+  const std::int64_t chunks = (height + lines - 1) / lines;
+  const auto after_header = static_cast<std::int64_t>(bytes.size() - cursor.at());
+  if (16 * chunks > after_header)
+    return input_error(name + ": the EXR header claims " + std::to_string(height) + " scanlines, more than the " +
+                       std::to_string(after_header) + " bytes after it hold");
+  // The line buffer OpenEXR reserves for one chunk.
+  if (width * bytes_per_pixel * lines > kMaxExrChunkBytes)
+    return input_error(name + ": EXR chunks of " + std::to_string(width * bytes_per_pixel * lines) +
+                       " bytes (width x bytes a pixel x scanlines a chunk), more than " +
+                       std::to_string(kMaxExrChunkBytes));
   return {};
 }
 
