@@ -12,7 +12,7 @@ namespace {
 // (0x800) and multiple parts (0x1000), then attributes (name, type name, int32 size,
 // value) up to an empty name.
 constexpr std::uint32_t kMagic = 20000630;
-constexpr std::uint32_t kTiled = 0x200, kDeep = 0x800, kMultipart = 0x1000;
+constexpr std::uint32_t kTiled = 0x200, kLongNames = 0x400, kDeep = 0x800, kMultipart = 0x1000;
 
 class HeaderCursor {
  public:
@@ -31,9 +31,12 @@ class HeaderCursor {
     std::memcpy(&out, &u, 4);
     return true;
   }
-  // A null-terminated string of at most 255 characters.
+  // A null-terminated name of at most max_length characters. OpenEXR reads at most
+  // 31 (255 with the long-names flag) and takes what follows as the next field, so a
+  // longer one would be parsed differently here and there: refused.
+  void set_long_names(bool long_names) { max_length_ = long_names ? 255 : 31; }
   bool read_name(std::string_view& out) {
-    const std::size_t limit = std::min<std::size_t>(bytes_.size() - at_, 256);
+    const std::size_t limit = std::min<std::size_t>(bytes_.size() - at_, max_length_ + 1);
     const auto* start = reinterpret_cast<const char*>(bytes_.data() + at_);
     const void* end = std::memchr(start, 0, limit);
     if (!end) return false;
@@ -51,6 +54,7 @@ class HeaderCursor {
  private:
   const std::vector<std::uint8_t>& bytes_;
   std::size_t at_ = 0;
+  std::size_t max_length_ = 31;
 };
 
 // The chlist value: (name, int32 pixel type, u8 pLinear, 3 reserved, int32 xSampling,
@@ -70,6 +74,25 @@ bool channel_bytes(HeaderCursor& value, std::size_t end, std::int64_t& bytes_per
   }
 }
 
+// OpenEXR 3.1 reads a value of these types at its fixed size whatever size the file
+// declares, so a file whose declared size differs is read one way by OpenEXR and
+// another here (a fuzzed `v2f` of size 0 made OpenEXR take the next bytes as a 2 GB
+// string): such a header is refused. -1: the declared size is used.
+std::int32_t fixed_size(std::string_view type) {
+  struct Known {
+    std::string_view type;
+    std::int32_t size;
+  };
+  static constexpr Known kKnown[] = {
+      {"box2i", 16}, {"box2f", 16}, {"v2i", 8}, {"v2f", 8}, {"v2d", 16}, {"v3i", 12}, {"v3f", 12}, {"v3d", 24},
+      {"m33f", 36}, {"m33d", 72}, {"m44f", 64}, {"m44d", 128}, {"int", 4}, {"float", 4}, {"double", 8},
+      {"compression", 1}, {"lineOrder", 1}, {"envmap", 1}, {"deepImageState", 1}, {"chromaticities", 32},
+      {"keycode", 28}, {"timecode", 8}, {"rational", 8}, {"tiledesc", 9}};
+  for (const Known& k : kKnown)
+    if (k.type == type) return k.size;
+  return -1;
+}
+
 // Scanlines a chunk holds for each compression (OpenEXR's Compression enum, in order):
 // NONE, RLE, ZIPS, ZIP, PIZ, PXR24, B44, B44A, DWAA, DWAB.
 int lines_per_chunk(int compression) {
@@ -86,6 +109,7 @@ Status check_exr_header(const std::vector<std::uint8_t>& bytes, const std::strin
   if (!cursor.read_u32(version)) return input_error(name + ": the EXR header ends early");
   if (version & (kTiled | kDeep | kMultipart))
     return input_error(name + ": a tiled, deep or multi-part EXR; only single-part scanline images are read");
+  cursor.set_long_names(version & kLongNames);
   bool has_window = false, has_channels = false;
   std::int64_t width = 0, height = 0, bytes_per_pixel = 0;
   int compression = -1;
@@ -97,6 +121,17 @@ Status check_exr_header(const std::vector<std::uint8_t>& bytes, const std::strin
     if (!cursor.read_name(type) || !cursor.read_i32(size) || size < 0 || bytes.size() - cursor.at() < std::size_t(size))
       return input_error(name + ": the EXR header is damaged (attribute " + std::string(attribute) + ")");
     const std::size_t end = cursor.at() + std::size_t(size);
+    const std::int32_t expected = fixed_size(type);
+    if (expected >= 0 && size != expected)
+      return input_error(name + ": the EXR header is damaged (attribute " + std::string(attribute) + " of type " +
+                         std::string(type) + " has size " + std::to_string(size) + ")");
+    if (type == "preview") {
+      // Read as width, height and width x height RGBA bytes, whatever the size says.
+      std::uint32_t w = 0, h = 0;
+      HeaderCursor preview = cursor;
+      if (!preview.read_u32(w) || !preview.read_u32(h) || 8 + 4 * std::uint64_t(w) * h != std::uint64_t(size))
+        return input_error(name + ": the EXR header is damaged (preview image)");
+    }
     if (attribute == "dataWindow" && type == "box2i" && size == 16) {
       std::int32_t box[4];
       for (std::int32_t& v : box)
@@ -130,6 +165,13 @@ Status check_exr_header(const std::vector<std::uint8_t>& bytes, const std::strin
   if (16 * chunks > after_header)
     return input_error(name + ": the EXR header claims " + std::to_string(height) + " scanlines, more than the " +
                        std::to_string(after_header) + " bytes after it hold");
+  // What the reader's arrays take (kDecodedBytesPerPixel), against the file: no
+  // compression OpenEXR has packs more than about a thousand to one on real images.
+  const std::int64_t decoded = width * height * kDecodedBytesPerPixel;
+  if (decoded > kDecodedBytesPerFileByte * static_cast<std::int64_t>(bytes.size()) + kDecodedAllowance)
+    return input_error(name + ": EXR data window " + std::to_string(width) + "x" + std::to_string(height) +
+                       " in " + std::to_string(bytes.size()) + " bytes: more than " +
+                       std::to_string(kDecodedBytesPerFileByte) + " bytes decoded for every byte of the file");
   // The line buffer OpenEXR reserves for one chunk.
   if (width * bytes_per_pixel * lines > kMaxExrChunkBytes)
     return input_error(name + ": EXR chunks of " + std::to_string(width * bytes_per_pixel * lines) +
