@@ -38,7 +38,7 @@ def run(args, name):
         return True, "ok", err
     lines = [line for line in err.splitlines() if line]
     if done.returncode == 2 and len(lines) >= 1 and name in lines[0]:
-        return True, "exit 2: " + lines[0].split(": ", 1)[-1][:90], err
+        return True, "exit 2: " + lines[0].split(": ", 2)[-1], err  # "TOOL: INPUT: what" -> what
     return False, f"exit {done.returncode}", err
 
 
