@@ -237,6 +237,12 @@ TEST(BadValuesCli, CompareRefusesEXRsItWouldNotBound) {
   CliRun run = run_render({"--compare", dir + "/a.exr", golden});
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_EQ(run.err, "render: " + dir + "/a.exr: a tiled, deep or multi-part EXR; only single-part scanline images are read\n");
+  // OpenEXR reads a v2f at 8 bytes whatever size is declared; this one said 0, and
+  // OpenEXR took the bytes after it as a 2 GB string.
+  write_text(dir + "/b.exr", read_text(kRegressions + "/exr/v2f_of_declared_size_0.exr"));
+  run = run_render({"--compare", dir + "/b.exr", golden});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_EQ(run.err, "render: " + dir + "/b.exr: the EXR header is damaged (attribute enter of type v2f has size 0)\n");
 }
 
 // ---------------------------------------------------------------------------------------

@@ -70,7 +70,6 @@ bool channel_bytes(HeaderCursor& value, std::size_t end, std::int64_t& bytes_per
       return false;
     if (type < 0 || type > 2) return false;
     bytes_per_pixel += type == 1 ? 2 : 4;
-    if (bytes_per_pixel > kMaxExrBytesPerPixel) return true;  // the caller reports it
   }
 }
 
@@ -142,8 +141,7 @@ Status check_exr_header(const std::vector<std::uint8_t>& bytes, const std::strin
     } else if (attribute == "compression" && type == "compression" && size == 1) {
       compression = bytes[cursor.at()];
     } else if (attribute == "channels" && type == "chlist") {
-      if (!channel_bytes(cursor, end, bytes_per_pixel) && bytes_per_pixel <= kMaxExrBytesPerPixel)
-        return input_error(name + ": the EXR channel list is damaged");
+      if (!channel_bytes(cursor, end, bytes_per_pixel)) return input_error(name + ": the EXR channel list is damaged");
       has_channels = true;
     }
     if (cursor.at() > end || !cursor.skip(end - cursor.at())) return input_error(name + ": the EXR header is damaged");

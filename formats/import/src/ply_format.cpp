@@ -201,13 +201,17 @@ bool PlyValues::read(PlyType type, double& out) {
   return false;
 }
 
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
 bool PlyValues::read_list_length(const PlyProperty& property, std::uint64_t& length) {
   double value = 0;
   if (!read(property.count_type, value)) return false;
   if (!(value >= 0 && value <= 4294967295.0 && value == std::floor(value))) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", value);
-    failure_ = std::string("list ") + property.name + " has length " + text + ", not a whole number from 0 to 2^32-1";
+    failure_ = "list " + property.name + " has length " + number_text(value) + ", not a whole number from 0 to 2^32-1";
     return false;
   }
   length = static_cast<std::uint64_t>(value);

@@ -40,6 +40,10 @@ bool parse_ply_header(const std::vector<std::uint8_t>& bytes, PlyHeader& header,
 
 // Reads the body value by value, every type as a double (exact for all PLY integer
 // types). Fails on the end of the data or, in ASCII, on a token that is no number.
+// A value read as double, for a message: %.17g (a cast to an integer type is undefined
+// for NaN and values beyond it).
+std::string number_text(double value);
+
 class PlyValues {
  public:
   PlyValues(const std::vector<std::uint8_t>& bytes, const PlyHeader& header);

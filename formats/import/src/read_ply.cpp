@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -16,14 +15,6 @@
 
 namespace shardkit::io::detail {
 namespace {
-
-// A value read as double, for a message: %.17g (a cast to an integer type is undefined
-// for NaN and values beyond it).
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
 
 // Indices are 32-bit.
 constexpr std::uint64_t kMaxVertices = std::uint64_t(1) << 32;

@@ -29,8 +29,6 @@ namespace shardkit {
 // races. This backend runs the same jobs on plain std::threads, which TSan sees
 // whole, so what it reports is about the jobs: the code that uses this layer. Each
 // call starts threads - 1 threads that take indices from one counter with the caller.
-struct Parallel::Arena {};
-
 unsigned hardware_threads() {
   cpu_set_t set;
   if (sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(std::max(1, CPU_COUNT(&set)));
