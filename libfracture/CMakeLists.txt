@@ -1,5 +1,6 @@
-# Cutting, caps, components, mass properties. CGAL lives in exactly two translation
-# units (exact_predicates.cpp, cap_triangulation.cpp): it is the build's biggest cost.
+# Cutting, caps, Voronoi cells, components, mass properties. CGAL lives only in the
+# translation units that need it (exact_predicates, cap_triangulation and cells/*):
+# it is the build's biggest cost.
 add_library(shardkit_fracture STATIC
   src/exact_predicates.cpp
   src/cap_triangulation.cpp
@@ -12,6 +13,14 @@ add_library(shardkit_fracture STATIC
   src/normals.cpp
   src/cap_attributes.cpp
   src/cap_simplify.cpp
+  src/adjacency.cpp
+  src/slice_planes.cpp
+  src/cells/voronoi_complex.cpp
+  src/cells/cell_clip.cpp
+  src/cells/cell_points.cpp
+  src/cells/cell_caps.cpp
+  src/cells/voronoi_cut.cpp
+  src/cells/seed_sampling.cpp
   src/fracture.cpp)
 target_include_directories(shardkit_fracture PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_fracture PUBLIC shardkit_model PRIVATE shardkit_parallel CGAL::CGAL)

@@ -30,7 +30,11 @@ shardkit_test_binary(formats_tests formats shardkit_import shardkit_interchange 
 if(TARGET formats_tests)
   target_include_directories(formats_tests PRIVATE ${CMAKE_SOURCE_DIR}/formats/frames/src)  # half_floats.h
 endif()
-shardkit_test_binary(fracture_tests fracture shardkit_fracture)
+shardkit_test_binary(fracture_tests fracture shardkit_fracture shardkit_parallel)
+if(TARGET fracture_tests)
+  # The cell tests check exact cap vertices before parts move to their pivots.
+  target_include_directories(fracture_tests PRIVATE ${CMAKE_SOURCE_DIR}/libfracture/src)
+endif()
 shardkit_test_binary(sim_tests sim shardkit_sim shardkit_parallel)  # its private headers use the parallel layer
 if(TARGET sim_tests)
   # The engine's tests reach its private headers (particles.h, simulation.h, ...).

@@ -14,6 +14,7 @@
 #include "shardkit/io/output_paths.h"
 #include "shardkit/io/output_set.h"
 #include "shardkit/io/read_model.h"
+#include "shardkit/io/read_points.h"
 #include "shardkit/io/write_gltf.h"
 #include "shardkit/timer.h"
 #include "tool.h"
@@ -46,14 +47,29 @@ void name_warnings(fracture::FractureOutput& out, const Model& model, const std:
   out.warnings = std::move(named);
 }
 
-Provenance provenance(const cli::FractureCommand& cmd, const std::vector<std::uint8_t>& input) {
-  return {kVersion, cmd.recorded, {{"mesh", cli::file_name_only(cmd.input), io::content_hash(input)}}};
+Provenance provenance(const cli::FractureCommand& cmd, const std::vector<std::uint8_t>& input,
+                      const std::vector<std::uint8_t>& points) {
+  Provenance p{kVersion, cmd.recorded, {{"mesh", cli::file_name_only(cmd.input), io::content_hash(input)}}};
+  if (!cmd.points_file.empty()) p.inputs.push_back({"points", cli::file_name_only(cmd.points_file), io::content_hash(points)});
+  return p;
+}
+
+// --points FILE: read here, so settings parsing never touches files.
+Status read_points(const cli::FractureCommand& cmd, std::vector<std::uint8_t>& bytes, fracture::FractureSettings& settings) {
+  if (cmd.points_file.empty()) return {};
+  Result<std::vector<std::uint8_t>> read = io::read_file_bytes(cmd.points_file);
+  if (!read) return read.error();
+  bytes = std::move(*read);
+  Result<std::vector<Vec3>> points = io::read_seed_points(bytes, cli::display_name(cmd.points_file));
+  if (!points) return points.error();
+  settings.seed_points = std::move(*points);
+  return {};
 }
 
 void print_summary(const cli::FractureCommand& cmd, const fracture::FractureOutput& out, const std::string& name) {
-  std::fprintf(stderr, "fracture: %s: %zu triangles, %zu planes -> %zu parts, volume error %.3g -> %s\n", name.c_str(),
-               out.input.input_triangles, cmd.fracture.planes.size(), out.scene.parts.size(), out.volume_error,
-               cmd.common.output.c_str());
+  std::fprintf(stderr, "fracture: %s: %zu triangles, %zu planes, %zu seeds -> %zu parts, volume error %.3g -> %s\n",
+               name.c_str(), out.input.input_triangles, out.planes_used.size(), out.seeds, out.scene.parts.size(),
+               out.volume_error, cmd.common.output.c_str());
   for (const auto& [phase, ms] : out.timings_ms) std::fprintf(stderr, "  %-10s %9.2f ms\n", phase.c_str(), ms);
 }
 
@@ -62,6 +78,9 @@ int run(const cli::FractureCommand& cmd) {
     return cli::fail(s.error());
   if (Status s = cli::check_binary_stdout(cmd.common.output, "a binary GLB"); !s) return cli::fail(s.error());
   SteadyTime start = now();
+  fracture::FractureSettings settings = cmd.fracture;
+  std::vector<std::uint8_t> points;
+  if (Status s = read_points(cmd, points, settings); !s) return cli::fail(s.error());
   Result<std::vector<std::uint8_t>> bytes = io::read_file_bytes(cmd.input);
   if (!bytes) return cli::fail(bytes.error());
   Result<Model> model = read_input(cmd, *bytes);
@@ -71,7 +90,6 @@ int run(const cli::FractureCommand& cmd) {
 
   cli::ProgressBar bar("fracture", !cmd.common.quiet());
   bar.stage("cutting");
-  fracture::FractureSettings settings = cmd.fracture;
   settings.on_progress = [&](std::size_t done, std::size_t total) { bar.update(double(done) / double(total)); };
   Result<fracture::FractureOutput> out = fracture::fracture_model(*model, settings);
   if (!out) return cli::fail({out.error().kind, name + ": " + out.error().message});
@@ -79,7 +97,7 @@ int run(const cli::FractureCommand& cmd) {
   name_warnings(*out, *model, name);
 
   PartsScene& scene = out->scene;
-  scene.provenance = provenance(cmd, *bytes);
+  scene.provenance = provenance(cmd, *bytes, points);
   start = now();
   bar.stage("writing");
   const Progress writing = [&](std::size_t done, std::size_t total) { bar.update(double(done) / double(total)); };

@@ -6,6 +6,16 @@
 
 namespace shardkit::cli {
 
+namespace {
+
+nlohmann::ordered_json neighbours_json(const Part& p) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const Part::Neighbour& n : p.neighbours) list.push_back({{"part", n.part}, {"area", n.area}});
+  return list;
+}
+
+}  // namespace
+
 std::string fracture_report_json(const FractureCommand& cmd, const fracture::FractureOutput& out) {
   using json = nlohmann::ordered_json;
   const fracture::InputDiagnostics& in = out.input;
@@ -34,6 +44,10 @@ std::string fracture_report_json(const FractureCommand& cmd, const fracture::Fra
   report["input_centre_of_mass"] =
       in.has_centre_of_mass ? json{in.centre_of_mass.x, in.centre_of_mass.y, in.centre_of_mass.z} : json(nullptr);
   report["open_cut_chains"] = out.open_cut_chains;
+  report["seeds"] = {{"used", out.seeds}, {"outside_mesh", out.seeds_outside}, {"duplicates_dropped", out.duplicate_seeds}};
+  json planes = json::array();
+  for (const fracture::Plane& p : out.planes_used) planes.push_back({p.a, p.b, p.c, p.d});
+  report["planes"] = planes;
   json parts = json::array();
   for (const Part& p : out.scene.parts) {
     parts.push_back({
@@ -45,6 +59,7 @@ std::string fracture_report_json(const FractureCommand& cmd, const fracture::Fra
         {"cap_count", p.cap_count},
         {"triangles", p.mesh.triangles.size()},
         {"centre_of_mass", {p.centre_of_mass.x, p.centre_of_mass.y, p.centre_of_mass.z}},
+        {"neighbours", neighbours_json(p)},
     });
   }
   report["parts"] = parts;

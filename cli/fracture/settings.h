@@ -16,6 +16,8 @@ struct FractureCommand {
   std::string input_format;   // --format, empty = from extension / content
   std::string report;         // --report, "" = none, "-" = stdout
   std::string side_files;     // --side-files: where .mtl, textures, .bin are read; "" = beside the input
+  std::string points_file;    // --points: read by main (parsing never touches files)
+  bool has_impact = false, has_radius = false;  // each needs the other
   fracture::FractureSettings fracture;
   std::vector<std::string> recorded;  // the options that shape the output, for its provenance
 };

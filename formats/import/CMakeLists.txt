@@ -12,7 +12,8 @@ add_library(shardkit_import STATIC
   src/read_draco.cpp
   src/gltf_draco.cpp
   src/gltf_materials.cpp
-  src/read_gltf.cpp)
+  src/read_gltf.cpp
+  src/read_points.cpp)
 target_include_directories(shardkit_import PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_import
   PUBLIC shardkit_model shardkit_files  # read_model.h offers read_file.h's helpers

@@ -12,6 +12,9 @@
 #include "shardkit/timer.h"
 #include "shardkit/value_range.h"
 
+#include "adjacency.h"
+#include "cells/seed_sampling.h"
+#include "cells/voronoi_cut.h"
 #include "components.h"
 #include "exact_predicates.h"
 #include "mass_properties.h"
@@ -19,6 +22,7 @@
 #include "cap_attributes.h"
 #include "cap_simplify.h"
 #include "plane_cut.h"
+#include "slice_planes.h"
 #include "weld.h"
 
 namespace shardkit::fracture {
@@ -61,6 +65,39 @@ std::string format_plane(const Plane& p) {
   return text;
 }
 
+bool uses_cells(const FractureSettings& s) { return s.voronoi_count > 0 || !s.seed_points.empty(); }
+
+Status validate_pattern(const FractureSettings& s) {
+  const int modes = (s.voronoi_count > 0) + !s.seed_points.empty() + s.slices.has_value() + !s.planes.empty();
+  if (modes > 1) return input_error("give one pattern: planes, Voronoi cells, seed points or slices");
+  if (s.impact && s.voronoi_count == 0) return input_error("an impact needs a Voronoi seed count");
+  if (s.impact && (!(s.impact->radius > 0) || !in_range(s.impact->radius, kCoordinateRange)))
+    return input_error("the impact radius must be a positive number up to 1e18");
+  if (s.impact && !in_range(s.impact->centre, kCoordinateRange)) return input_error("the impact point " + std::string(kCoordinateRange.says));
+  for (std::size_t i = 0; i < s.seed_points.size(); ++i)
+    if (const char* problem = position_problem(s.seed_points[i]))
+      return input_error("seed point " + std::to_string(i + 1) + " " + problem);
+  const std::size_t seeds = std::max(s.voronoi_count, s.seed_points.size());
+  if (seeds > s.max_parts)
+    return input_error(std::to_string(seeds) + " seeds make at least as many parts, more than the limit of " +
+                       std::to_string(s.max_parts) + " (--max-parts)");
+  if (s.slices) {
+    const SliceGrid& g = *s.slices;
+    double pieces = 1;
+    for (unsigned n : g.counts) {
+      if (n == 0) return input_error("slice counts must be at least 1");
+      pieces *= n;
+    }
+    if (pieces > static_cast<double>(s.max_parts))
+      return input_error("slices of " + std::to_string(g.counts[0]) + "x" + std::to_string(g.counts[1]) + "x" +
+                         std::to_string(g.counts[2]) + " make more parts than the limit of " +
+                         std::to_string(s.max_parts) + " (--max-parts)");
+    if (!(g.jitter_degrees >= 0 && g.jitter_degrees < 90)) return input_error("the jitter angle must be in [0, 90) degrees");
+    if (!(g.jitter_offset >= 0 && g.jitter_offset <= 0.5)) return input_error("the jitter offset must be in [0, 0.5] of the spacing");
+  }
+  return {};
+}
+
 Status validate(const Model& model, const FractureSettings& settings) {
   const Mesh& mesh = model.mesh;
   if (mesh.triangles.empty()) return input_error("the mesh has no faces");
@@ -95,6 +132,7 @@ Status validate(const Model& model, const FractureSettings& settings) {
     if (!in_range(abcd, 4, kCoordinateRange)) return input_error(name + " has a coefficient beyond 1e18");
     if (p.a == 0 && p.b == 0 && p.c == 0) return input_error(name + ": A, B and C are all zero");
   }
+  if (Status s = validate_pattern(settings); !s) return s;
   if (!(settings.density > 0) || !std::isfinite(settings.density))
     return input_error("density must be a positive number");
   if (!(settings.cap_uv_scale > 0) || !std::isfinite(settings.cap_uv_scale))
@@ -137,7 +175,8 @@ std::size_t count_caps_and_unify(WorkMesh& m, std::uint32_t cap_base) {
   return count;
 }
 
-Part make_part(WorkMesh&& m, const FractureSettings& settings, std::uint32_t cap_material) {
+Part make_part(WorkMesh&& m, const FractureSettings& settings, const std::vector<Plane>& planes,
+               std::uint32_t cap_material) {
   Part part;
   part.closed = m.closed;
   MassProperties mp = mass_properties(m.positions, m.triangles);
@@ -159,10 +198,7 @@ Part make_part(WorkMesh&& m, const FractureSettings& settings, std::uint32_t cap
     // An open surface encloses no volume: no mass, pivot at the bounding-box centre.
     part.centre_of_mass = (part.bbox_min + part.bbox_max) * 0.5;
   }
-  for (std::uint32_t i : m.cut_by) {
-    const Plane& p = settings.planes[i];
-    part.planes.push_back({p.a, p.b, p.c, p.d});
-  }
+  for (const Plane& p : planes) part.planes.push_back({p.a, p.b, p.c, p.d});
   part.cap_count = static_cast<int>(count_caps_and_unify(m, cap_material));
   part.mesh.positions.reserve(m.positions.size());
   for (const Vec3& p : m.positions) part.mesh.positions.push_back(p - part.centre_of_mass);
@@ -175,14 +211,28 @@ Part make_part(WorkMesh&& m, const FractureSettings& settings, std::uint32_t cap
 
 // Parts in a documented, input-independent order: by centre of mass (x, then y,
 // then z), then by volume; ties keep the order in which cutting produced them.
+// Neighbour indices follow the parts to their new places.
 void order_parts(std::vector<Part>& parts) {
-  std::stable_sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) {
+  std::vector<std::uint32_t> order(parts.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
+    const Part &a = parts[i], &b = parts[j];
     const Vec3 &p = a.centre_of_mass, &q = b.centre_of_mass;
     if (p.x != q.x) return p.x < q.x;
     if (p.y != q.y) return p.y < q.y;
     if (p.z != q.z) return p.z < q.z;
     return a.volume < b.volume;
   });
+  std::vector<int> place(parts.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) place[order[k]] = static_cast<int>(k);
+  std::vector<Part> sorted;
+  sorted.reserve(parts.size());
+  for (std::uint32_t i : order) sorted.push_back(std::move(parts[i]));
+  parts = std::move(sorted);
+  for (Part& p : parts) {
+    for (Part::Neighbour& n : p.neighbours) n.part = place[n.part];
+    std::sort(p.neighbours.begin(), p.neighbours.end(), [](const auto& a, const auto& b) { return a.part < b.part; });
+  }
   for (std::size_t i = 0; i < parts.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "part_%03zu", i);
@@ -322,24 +372,58 @@ class CutProgress {
   std::mutex mutex_;
 };
 
-Result<FractureOutput> run(const Model& model, const FractureSettings& settings) {
-  if (Status s = validate(model, settings); !s) return s.error();
-  FractureOutput out;
-  PhaseTimer timer(out.timings_ms);
-  const Parallel parallel(settings.threads);
+// The planes a part's extras list: those that cut it (plane mode), or those its caps
+// lie on (cell mode, where nothing is recorded in cut_by).
+std::vector<Plane> planes_listed(const WorkMesh& part, const std::vector<Plane>& cap_planes,
+                                 const std::vector<Plane>& planes, std::uint32_t cap_material) {
+  std::vector<Plane> listed;
+  for (std::uint32_t i : part.cut_by) listed.push_back(planes[i]);
+  if (!part.cut_by.empty()) return listed;
+  std::vector<std::uint8_t> used(cap_planes.size(), 0);
+  for (std::uint32_t m : part.materials)
+    if (m >= cap_material && m - cap_material < used.size()) used[m - cap_material] = 1;
+  for (std::size_t k = 0; k < cap_planes.size(); ++k)
+    if (used[k]) listed.push_back(cap_planes[k]);
+  return listed;
+}
 
-  WeldStats weld;
-  WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld, parallel); });
-  if (mesh.triangles.empty()) return input_error("the mesh has no faces left after dropping degenerate triangles");
-  out.input.area = surface_area(mesh);
-  Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true); });
-  describe_input(model, weld, input, out);
-  std::vector<WorkMesh> parts = std::move(input.meshes);
-  if (parts.size() > settings.max_parts)
-    return too_many_parts(parts.size(), "the input's separate solids", settings.max_parts);
+// The parts with their neighbours, attributes and mass properties, ordered and
+// summed into the output.
+void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Plane>>& part_planes,
+                  const CapGroups& groups, const FractureSettings& settings, std::uint32_t cap_material,
+                  const Parallel& parallel, PhaseTimer& timer, FractureOutput& out) {
+  timer.time("attributes", [&] {
+    parallel.for_each(parts.size(), [&](std::size_t i) {
+      complete_attributes(parts[i], cap_material, part_planes[i], settings.cap_uv_scale);
+    });
+  });
+  const auto shared = timer.time("neighbours", [&] { return shared_cap_areas(parts, cap_material, groups); });
+  timer.time("mass", [&] {
+    out.scene.parts.resize(parts.size());
+    parallel.for_each(parts.size(), [&](std::size_t i) {
+      const std::vector<Plane> cut_by = planes_listed(parts[i], part_planes[i], settings.planes, cap_material);
+      out.scene.parts[i] = make_part(std::move(parts[i]), settings, cut_by, cap_material);
+      for (const auto& [other, area] : shared[i]) out.scene.parts[i].neighbours.push_back({static_cast<int>(other), area});
+    });
+    order_parts(out.scene.parts);
+  });
+  std::size_t inverted = 0;
+  for (const Part& p : out.scene.parts) {
+    out.part_volume_sum += p.volume;
+    inverted += p.closed && p.volume < 0;
+  }
+  if (inverted > 0)
+    out.warnings.push_back(std::to_string(inverted) +
+                           " closed parts have negative volume: slivers where the mesh intersects itself");
+  if (out.input.closed && out.input.volume != 0)
+    out.volume_error = std::fabs(out.part_volume_sum - out.input.volume) / std::fabs(out.input.volume);
+  set_centre_of_mass(out);
+}
 
-  // Cap triangles of plane i carry material cap_material + i until the parts are final.
-  const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
+// Cuts the parts by the planes in order; the parts end with cap materials
+// cap_material + plane index.
+Status cut_by_planes(std::vector<WorkMesh>& parts, const FractureSettings& settings, std::uint32_t cap_material,
+                     const Parallel& parallel, PhaseTimer& timer, FractureOutput& out) {
   const std::vector<std::uint32_t> plane_ids = canonical_plane_ids(settings.planes);
   CutProgress progress(settings, settings.planes.size());
   for (std::uint32_t i = 0; i < settings.planes.size(); ++i) {
@@ -367,31 +451,143 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& settings)
   if (out.open_cut_chains > 0)
     out.warnings.push_back(std::to_string(out.open_cut_chains) +
                            " cut chains end on an open boundary of the mesh and were left uncapped");
+  return {};
+}
 
-  out.scene = make_scene(model, settings, cap_material);
-  timer.time("attributes", [&] {
-    parallel.for_each(parts.size(), [&](std::size_t i) {
-      complete_attributes(parts[i], cap_material, settings.planes, settings.cap_uv_scale);
-    });
-  });
-  timer.time("mass", [&] {
-    out.scene.parts.resize(parts.size());
-    parallel.for_each(parts.size(), [&](std::size_t i) {
-      out.scene.parts[i] = make_part(std::move(parts[i]), settings, cap_material);
-    });
-    order_parts(out.scene.parts);
-  });
-  std::size_t inverted = 0;
-  for (const Part& p : out.scene.parts) {
-    out.part_volume_sum += p.volume;
-    inverted += p.closed && p.volume < 0;
+// Plane mode's cap groups: a part's cap material k is plane k, grouped with every
+// identical plane.
+CapGroups plane_groups(const std::vector<WorkMesh>& parts, const std::vector<Plane>& planes) {
+  CapGroups groups;
+  const std::vector<std::uint32_t> ids = canonical_plane_ids(planes);
+  groups.group_planes = planes;
+  groups.group_of_material.assign(parts.size(), ids);
+  return groups;
+}
+
+// In plane mode cap material k is plane k in every part.
+std::vector<std::vector<Plane>> planes_of_parts(const std::vector<WorkMesh>& parts, const std::vector<Plane>& planes) {
+  return std::vector<std::vector<Plane>>(parts.size(), planes);
+}
+
+WorkMesh join_meshes(std::vector<WorkMesh>&& meshes) {
+  WorkMesh all;
+  if (meshes.empty()) return all;
+  all.has_normals = meshes[0].has_normals;
+  all.has_uvs = meshes[0].has_uvs;
+  for (WorkMesh& m : meshes) {
+    const auto base = static_cast<std::uint32_t>(all.positions.size());
+    all.positions.insert(all.positions.end(), m.positions.begin(), m.positions.end());
+    all.on_planes.insert(all.on_planes.end(), m.on_planes.begin(), m.on_planes.end());
+    for (Triangle t : m.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    all.materials.insert(all.materials.end(), m.materials.begin(), m.materials.end());
+    all.corner_normals.insert(all.corner_normals.end(), m.corner_normals.begin(), m.corner_normals.end());
+    all.corner_uvs.insert(all.corner_uvs.end(), m.corner_uvs.begin(), m.corner_uvs.end());
   }
-  if (inverted > 0)
-    out.warnings.push_back(std::to_string(inverted) +
-                           " closed parts have negative volume: slivers where the mesh intersects itself");
-  if (out.input.closed && out.input.volume != 0)
-    out.volume_error = std::fabs(out.part_volume_sum - out.input.volume) / std::fabs(out.input.volume);
-  set_centre_of_mass(out);
+  return all;
+}
+
+// The seeds of a cell pattern: given ones with repeats dropped (the first kept), or
+// sampled in the volume.
+Result<std::vector<Vec3>> cell_seeds(const WorkMesh& mesh, const FractureSettings& settings, FractureOutput& out) {
+  if (settings.seed_points.empty()) {
+    SeedSample sample = sample_seeds(mesh, out.input.closed, settings.voronoi_count, settings.seed,
+                                     settings.impact ? std::optional<ImpactCluster>({settings.impact->centre, settings.impact->radius})
+                                                     : std::nullopt);
+    if (!sample.error.empty()) return input_error(sample.error);
+    if (!out.input.closed)
+      out.warnings.push_back("the mesh is not closed, so the seeds are spread over its bounding box");
+    return std::move(sample.seeds);
+  }
+  std::vector<std::uint32_t> order(settings.seed_points.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto key = [&](std::uint32_t i) { const Vec3& p = settings.seed_points[i]; return std::tie(p.x, p.y, p.z); };
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  std::vector<std::uint8_t> keep(order.size(), 1);
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (key(order[k]) == key(order[k - 1])) keep[order[k]] = 0, ++out.duplicate_seeds;
+  std::vector<Vec3> seeds;
+  for (std::uint32_t i = 0; i < keep.size(); ++i)
+    if (keep[i]) seeds.push_back(settings.seed_points[i]);
+  if (out.duplicate_seeds > 0)
+    out.warnings.push_back(std::to_string(out.duplicate_seeds) + " repeated seed points were dropped");
+  if (out.input.closed)
+    for (std::uint8_t inside : points_inside(mesh, seeds)) out.seeds_outside += !inside;
+  return seeds;
+}
+
+// Cell mode: the mesh cut into the Voronoi cells of the seeds, each cell split into
+// its solids.
+Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector<Plane>>& part_planes,
+                           CapGroups& groups, const FractureSettings& settings, std::uint32_t cap_material,
+                           const Parallel& parallel, PhaseTimer& timer, FractureOutput& out) {
+  WorkMesh mesh = join_meshes(std::move(parts));
+  parts.clear();
+  Result<std::vector<Vec3>> seeds = timer.time("seeds", [&] { return cell_seeds(mesh, settings, out); });
+  if (!seeds) return seeds.error();
+  out.seeds = seeds->size();
+  if (out.seeds_outside > 0)
+    out.warnings.push_back(std::to_string(out.seeds_outside) + " seed points lie outside the mesh");
+  CellMeshes cells = cut_into_cells(mesh, *seeds, out.input.closed, cap_material, parallel);
+  for (const auto& [phase, ms] : cells.timings_ms) timer.add(phase, ms);
+  if (!out.input.closed)
+    out.warnings.push_back("the mesh is not closed: the cells cut it as a surface, without caps");
+  if (cells.parity_conflicts > 0 || cells.cap_defects > 0)
+    out.warnings.push_back(std::to_string(cells.parity_conflicts + cells.cap_defects) +
+                           " cap inconsistencies where the mesh intersects itself or touches a cell corner");
+  for (const auto& [i, j] : cells.face_seeds) {
+    const Vec3 n = (*seeds)[j] - (*seeds)[i], mid = ((*seeds)[i] + (*seeds)[j]) * 0.5;
+    groups.group_planes.push_back({n.x, n.y, n.z, -dot(n, mid)});
+  }
+  const std::vector<Solids> solids = timer.time("components", [&] {
+    std::vector<Solids> s(cells.cells.size());
+    parallel.for_each(s.size(), [&](std::size_t c) { s[c] = split_into_solids(std::move(cells.cells[c])); });
+    return s;
+  });
+  for (std::size_t c = 0; c < solids.size(); ++c)
+    for (const WorkMesh& solid : solids[c].meshes) {
+      parts.push_back(solid);
+      part_planes.push_back(cells.cap_planes[c]);
+      groups.group_of_material.push_back(cells.cap_faces[c]);
+    }
+  if (parts.size() > settings.max_parts)
+    return too_many_parts(parts.size(), "the cells", settings.max_parts);
+  return {};
+}
+
+Result<FractureOutput> run(const Model& model, const FractureSettings& given) {
+  if (Status s = validate(model, given); !s) return s.error();
+  FractureOutput out;
+  PhaseTimer timer(out.timings_ms);
+  const Parallel parallel(given.threads);
+
+  WeldStats weld;
+  WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld, parallel); });
+  if (mesh.triangles.empty()) return input_error("the mesh has no faces left after dropping degenerate triangles");
+  out.input.area = surface_area(mesh);
+  Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true); });
+  describe_input(model, weld, input, out);
+  std::vector<WorkMesh> parts = std::move(input.meshes);
+  if (parts.size() > given.max_parts)
+    return too_many_parts(parts.size(), "the input's separate solids", given.max_parts);
+
+  FractureSettings settings = given;
+  if (settings.slices) settings.planes = slice_planes(*settings.slices, out.input.bbox_min, out.input.bbox_max, settings.seed);
+  out.planes_used = settings.planes;
+  // Cap triangles carry material cap_material + k until the parts are final: plane k
+  // in plane mode, the part's own cap plane k in cell mode.
+  const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
+  std::vector<std::vector<Plane>> part_planes;
+  CapGroups groups;
+  if (uses_cells(settings)) {
+    if (Status s = cut_into_cell_parts(parts, part_planes, groups, settings, cap_material, parallel, timer, out); !s)
+      return s.error();
+  } else {
+    if (Status s = cut_by_planes(parts, settings, cap_material, parallel, timer, out); !s) return s.error();
+    groups = plane_groups(parts, settings.planes);
+    part_planes = planes_of_parts(parts, settings.planes);
+  }
+  out.scene = make_scene(model, settings, cap_material);
+  finish_parts(parts, part_planes, groups, settings, cap_material, parallel, timer, out);
   return out;
 }
 

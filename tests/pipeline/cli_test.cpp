@@ -39,7 +39,7 @@ double glb_volume(const std::string& path) {
 TEST(FractureCli, HelpAndVersion) {
   CliRun help = run_fracture({"--help"});
   EXPECT_EQ(help.exit_code, 0);
-  EXPECT_NE(help.out.find("Usage: fracture INPUT -o OUTPUT.glb --plane A,B,C,D"), std::string::npos);
+  EXPECT_NE(help.out.find("Usage: fracture INPUT -o OUTPUT.glb PATTERN [options]"), std::string::npos);
   EXPECT_NE(help.out.find("Exit codes: 0 success, 1 internal error, 2 usage or input error, 3 out of memory."),
             std::string::npos);
   EXPECT_NE(help.out.find("130 (SIGINT) and 143 (SIGTERM): stopped"), std::string::npos);

@@ -85,6 +85,24 @@ class NodeExtras {
     return true;
   }
 
+  // Optional (files from before neighbours were written have none); each entry
+  // {"part": k, "area": A} names another part of the same scene.
+  bool neighbours(const char* key, std::size_t parts, std::vector<Part::Neighbour>& out) {
+    const Json* list = member(extras_, key);
+    if (!list) return true;
+    const std::string expected = "an array of {\"part\": index, \"area\": number} below " + std::to_string(parts);
+    if (!list->is_array()) return wrong(key, expected);
+    for (const Json& entry : *list) {
+      const Json* part = entry.is_object() ? member(entry, "part") : nullptr;
+      const Json* area = entry.is_object() ? member(entry, "area") : nullptr;
+      if (!part || !area || !part->is_number_integer() || !area->is_number() || part->get<std::int64_t>() < 0 ||
+          part->get<std::int64_t>() >= static_cast<std::int64_t>(parts) || !in_range(area->get<double>(), kDerivedRange))
+        return wrong(key, expected);
+      out.push_back({part->get<int>(), area->get<double>()});
+    }
+    return true;
+  }
+
   bool boolean(const char* key, bool& out) {
     const Json* v = present(key);
     if (!v) return false;
@@ -145,7 +163,7 @@ bool check_extras_ranges(const Part& part, Failure& failure) {
   return true;
 }
 
-bool read_part_extras(const Json& node, Part& part, Failure& failure) {
+bool read_part_extras(const Json& node, std::size_t parts, Part& part, Failure& failure) {
   const Json* extras = member(node, "extras");
   if (!extras || !extras->is_object()) {
     return failure.fail(not_ours("node '" + part.name + "' has no extras"));
@@ -156,7 +174,7 @@ bool read_part_extras(const Json& node, Part& part, Failure& failure) {
          e.array9("inertia", part.inertia) && e.vec3("bbox_min", part.bbox_min) &&
          e.vec3("bbox_max", part.bbox_max) && e.planes("planes", part.planes) &&
          e.boolean("closed", part.closed) && e.integer("cap_count", part.cap_count) &&
-         check_extras_ranges(part, failure);
+         e.neighbours("neighbours", parts, part.neighbours) && check_extras_ranges(part, failure);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -453,7 +471,7 @@ bool root_node(const tinygltf::Model& gltf, std::optional<int> chosen, int& root
   return true;
 }
 
-bool read_part(const detail::GltfDocument& doc, int index, Part& part, Failure& failure) {
+bool read_part(const detail::GltfDocument& doc, int index, std::size_t parts, Part& part, Failure& failure) {
   const Json* nodes = member(doc.json, "nodes");
   if (index < 0 || std::size_t(index) >= doc.gltf.nodes.size() || !nodes ||
       !nodes->is_array() || std::size_t(index) >= nodes->size()) {
@@ -461,7 +479,7 @@ bool read_part(const detail::GltfDocument& doc, int index, Part& part, Failure& 
   }
   const tinygltf::Node& node = doc.gltf.nodes[index];
   part.name = node.name;
-  return read_part_extras((*nodes)[index], part, failure) &&
+  return read_part_extras((*nodes)[index], parts, part, failure) &&
          read_part_mesh(doc.gltf, node, part, failure);
 }
 
@@ -475,7 +493,7 @@ bool read_scene(const detail::GltfDocument& doc, std::optional<int> chosen_root,
   scene.root_name = doc.gltf.nodes[root].name;
   for (int child : doc.gltf.nodes[root].children) {
     Part part;
-    if (!read_part(doc, child, part, failure)) return false;
+    if (!read_part(doc, child, doc.gltf.nodes[root].children.size(), part, failure)) return false;
     scene.parts.push_back(std::move(part));
   }
   return true;

@@ -378,6 +378,8 @@ Json part_extras(const Part& part) {
   }
   Json inertia = Json::array();
   for (double v : part.inertia) inertia.push_back(v);
+  Json neighbours = Json::array();
+  for (const Part::Neighbour& n : part.neighbours) neighbours.push_back(Json{{"part", n.part}, {"area", n.area}});
   return Json{{"volume", part.volume},
               {"area", part.area},
               {"mass", part.mass},
@@ -387,7 +389,8 @@ Json part_extras(const Part& part) {
               {"bbox_max", vec3_json(part.bbox_max)},
               {"planes", std::move(planes)},
               {"closed", part.closed},
-              {"cap_count", part.cap_count}};
+              {"cap_count", part.cap_count},
+              {"neighbours", std::move(neighbours)}};
 }
 
 // A material value outside [0, 1] is a validation error; clamping is the least surprise.

@@ -70,6 +70,13 @@ struct Part {
   std::vector<std::array<double, 4>> planes;  // A,B,C,D of the planes that cut this part
   bool closed = false;    // every edge shared by exactly two opposite triangles
   int cap_count = 0;      // edge-connected groups of cap triangles
+  // Parts this one shares cap area with (the faces of a crack), by index into the
+  // scene's parts, ascending; symmetric, with the same area on both sides.
+  struct Neighbour {
+    int part = 0;
+    double area = 0;
+  };
+  std::vector<Neighbour> neighbours;
 };
 
 // One file that shaped an output: by its name without folders and the hash of its

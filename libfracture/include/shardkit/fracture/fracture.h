@@ -1,11 +1,12 @@
-// Plane fracture: cut a Model by planes in general form, close every cut with a
-// triangulated cap, split each side into its connected solids and compute the
-// mass properties of every part.
+// Fracture: cut a Model by planes in general form, into Voronoi cells, or by a
+// jittered grid of slices; close every cut with a triangulated cap, split each
+// piece into its connected solids and compute the mass properties of every part.
 #pragma once
 
 #include <array>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,29 @@ struct Plane {
   double a = 0, b = 0, c = 0, d = 0;
 };
 
+// Voronoi seeds clustered around an impact: small pieces near it, large ones far away.
+struct Impact {
+  Vec3 centre;
+  double radius = 0;  // world units; a share of the seeds falls inside this sphere
+};
+
+// A grid of slices through the input's bounding box, each plane tilted and shifted
+// at random (bricks, planks, tiles).
+struct SliceGrid {
+  std::array<unsigned, 3> counts{1, 1, 1};  // pieces along x, y, z (1 = no cut on that axis)
+  double jitter_degrees = 0;                // largest tilt of a plane
+  double jitter_offset = 0;                 // largest shift, as a fraction of the slice spacing
+};
+
 struct FractureSettings {
+  // The pattern: planes (the default), Voronoi cells from voronoi_count random seeds
+  // or from seed_points, or slices. Only one of voronoi_count, seed_points, slices.
   std::vector<Plane> planes;                     // applied in order, each to every part it crosses
+  std::size_t voronoi_count = 0;                 // seeds uniform in the volume
+  std::vector<Vec3> seed_points;                 // seeds given (outside ones are kept)
+  std::optional<Impact> impact;                  // with voronoi_count
+  std::optional<SliceGrid> slices;
+  std::uint64_t seed = 0;                        // for random seeds and jitter
   double density = 1.0;                          // mass per world unit^3
   std::string interior_material_name = "interior";
   std::array<double, 3> interior_color{0.8, 0.35, 0.25};  // linear RGB of the caps
@@ -60,6 +82,9 @@ struct FractureOutput {
   double part_volume_sum = 0;
   double volume_error = 0;                   // |sum - input| / |input| (0 for zero volume)
   std::size_t open_cut_chains = 0;           // cut chains that did not close (open inputs): not capped
+  // Cells: the seeds used, how many lay outside the mesh, how many repeats were dropped.
+  std::size_t seeds = 0, seeds_outside = 0, duplicate_seeds = 0;
+  std::vector<Plane> planes_used;            // the planes cut by (plane and slice modes)
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> timings_ms;  // phase -> milliseconds, in phase order
 };

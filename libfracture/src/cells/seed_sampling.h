@@ -1,0 +1,35 @@
+// Seeds for Voronoi cells: uniform in the solid's volume, or clustered around an
+// impact point (as Chaos's radial and Blast's clustered fracture), from a
+// counter-based generator so the seeds depend on (seed, index) only.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shardkit/vec.h"
+#include "../work_mesh.h"
+
+namespace shardkit::fracture::detail {
+
+struct ImpactCluster {
+  Vec3 centre;
+  double radius = 0;
+};
+
+struct SeedSample {
+  std::vector<Vec3> seeds;
+  std::string error;  // non-empty: the volume (or the impact sphere's part of it) was not found
+};
+
+// mesh: closed and outward (then "inside" is a point-in-solid test); an open mesh is
+// sampled in its bounding box. A share of the seeds (kImpactShare) falls in the
+// impact sphere, the rest anywhere in the volume.
+SeedSample sample_seeds(const WorkMesh& mesh, bool closed, std::size_t count, std::uint64_t seed,
+                        const std::optional<ImpactCluster>& impact);
+
+// Which of the points lie inside the closed mesh.
+std::vector<std::uint8_t> points_inside(const WorkMesh& mesh, const std::vector<Vec3>& points);
+
+}  // namespace shardkit::fracture::detail

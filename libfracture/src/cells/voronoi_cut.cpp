@@ -1,0 +1,246 @@
+#include "voronoi_cut.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "shardkit/timer.h"
+
+#include "cell_caps.h"
+#include "cell_clip.h"
+#include "cell_points.h"
+#include "voronoi_complex.h"
+
+namespace shardkit::fracture::detail {
+namespace {
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+
+void box_of(const std::vector<Vec3>& a, const std::vector<Vec3>& b, Vec3& lo, Vec3& hi) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  lo = {inf, inf, inf};
+  hi = {-inf, -inf, -inf};
+  for (const auto* points : {&a, &b})
+    for (const Vec3& p : *points)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+}
+
+// Triangles whose three corners are strictly inside one cell lie wholly in it (cells
+// are convex); the rest are clipped, each in its own slot so the result does not
+// depend on the thread count.
+struct Clipped {
+  std::vector<std::uint32_t> whole;  // per triangle: its cell, or kNone
+  std::vector<ClipPiece> pieces;     // sorted by (cell, triangle)
+  std::vector<std::size_t> cell_begin;
+};
+
+Clipped clip_triangles(const VoronoiComplex& vc, const WorkMesh& mesh, const NearestSeeds& nearest, const Parallel& parallel) {
+  Clipped out;
+  const std::size_t n = mesh.triangles.size();
+  out.whole.assign(n, kNone);
+  std::vector<std::uint32_t> crossing;
+  for (std::uint32_t t = 0; t < n; ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    const std::uint32_t c = nearest.seed[tri[0]];
+    const bool one_cell = nearest.seed[tri[1]] == c && nearest.seed[tri[2]] == c && !nearest.tie[tri[0]] &&
+                          !nearest.tie[tri[1]] && !nearest.tie[tri[2]];
+    if (one_cell) out.whole[t] = c;
+    else crossing.push_back(t);
+  }
+  std::vector<std::vector<ClipPiece>> slots(crossing.size());
+  parallel.for_blocks(crossing.size(), 256, [&](std::size_t begin, std::size_t end) {
+    TriangleClipper clipper(vc, mesh);
+    for (std::size_t q = begin; q < end; ++q) {
+      const Triangle& tri = mesh.triangles[crossing[q]];
+      clipper.clip(crossing[q], {nearest.seed[tri[0]], nearest.seed[tri[1]], nearest.seed[tri[2]]}, slots[q]);
+    }
+  });
+  for (auto& slot : slots)
+    for (ClipPiece& p : slot) out.pieces.push_back(std::move(p));
+  std::stable_sort(out.pieces.begin(), out.pieces.end(),
+                   [](const ClipPiece& a, const ClipPiece& b) { return std::pair{a.cell, a.triangle} < std::pair{b.cell, b.triangle}; });
+  out.cell_begin.assign(vc.real_seeds + 1, 0);
+  for (const ClipPiece& p : out.pieces) ++out.cell_begin[p.cell + 1];
+  for (std::size_t i = 0; i < vc.real_seeds; ++i) out.cell_begin[i + 1] += out.cell_begin[i];
+  return out;
+}
+
+std::vector<PointKey> triangle_point_keys(const std::vector<ClipPiece>& pieces) {
+  std::vector<PointKey> keys;
+  for (const ClipPiece& p : pieces)
+    for (const PointKey& k : p.points)
+      if (k.kind() == PointKind::triangle_point) keys.push_back(k);
+  return keys;
+}
+
+// Barycentric coordinates of p in triangle abc (p in its plane, up to rounding).
+std::array<double, 3> barycentric(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p) {
+  const Vec3 n = cross(b - a, c - a);
+  const double nn = dot(n, n);
+  if (!(nn > 0)) return {1.0 / 3, 1.0 / 3, 1.0 / 3};
+  const double u = dot(cross(c - b, p - b), n) / nn, v = dot(cross(a - c, p - c), n) / nn;
+  return {u, v, 1 - u - v};
+}
+
+// Builds one cell's mesh from its whole triangles, clipped pieces and caps.
+class CellBuilder {
+ public:
+  CellBuilder(const WorkMesh& mesh, const PointPositions& positions) : mesh_(mesh), positions_(positions) {
+    out_.has_normals = mesh.has_normals;
+    out_.has_uvs = mesh.has_uvs;
+  }
+
+  void add_whole(std::uint32_t t) {
+    const Triangle& tri = mesh_.triangles[t];
+    add_surface(t, {PointKey::original(tri[0]), PointKey::original(tri[1]), PointKey::original(tri[2])});
+  }
+
+  void add_piece(const ClipPiece& piece) {
+    for (std::size_t q = 1; q + 1 < piece.points.size(); ++q)
+      add_surface(piece.triangle, {piece.points[0], piece.points[q], piece.points[q + 1]});
+  }
+
+  void add_cap(const std::array<PointKey, 3>& keys, std::uint32_t material) {
+    corners_.insert(corners_.end(), keys.begin(), keys.end());
+    out_.materials.push_back(material);
+    if (out_.has_normals) out_.corner_normals.insert(out_.corner_normals.end(), 3, Vec3{});
+    if (out_.has_uvs) out_.corner_uvs.insert(out_.corner_uvs.end(), 3, Vec2{});
+  }
+
+  // Numbers the points; points at the same position become one vertex.
+  WorkMesh finish() {
+    std::vector<PointKey> keys = corners_;
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    std::vector<Vec3> at(keys.size());
+    for (std::size_t k = 0; k < keys.size(); ++k) at[k] = positions_.position(keys[k]);
+    std::vector<std::uint32_t> by_position(keys.size());
+    for (std::uint32_t k = 0; k < keys.size(); ++k) by_position[k] = k;
+    auto less = [&](std::uint32_t a, std::uint32_t b) {
+      return std::tie(at[a].x, at[a].y, at[a].z, a) < std::tie(at[b].x, at[b].y, at[b].z, b);
+    };
+    std::sort(by_position.begin(), by_position.end(), less);
+    std::vector<std::uint32_t> vertex(keys.size());
+    for (std::size_t q = 0; q < by_position.size(); ++q) {
+      const std::uint32_t k = by_position[q];
+      if (q > 0 && at[k] == at[by_position[q - 1]]) {
+        vertex[k] = vertex[by_position[q - 1]];
+        continue;
+      }
+      vertex[k] = static_cast<std::uint32_t>(out_.positions.size());
+      out_.positions.push_back(at[k]);
+    }
+    out_.on_planes.assign(out_.positions.size(), OnPlanes{});
+    WorkMesh kept;
+    kept.has_normals = out_.has_normals;
+    kept.has_uvs = out_.has_uvs;
+    for (std::size_t t = 0; t < out_.materials.size(); ++t) {
+      Triangle tri;
+      for (int c = 0; c < 3; ++c)
+        tri[c] = vertex[std::lower_bound(keys.begin(), keys.end(), corners_[3 * t + c]) - keys.begin()];
+      if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) continue;  // collapsed by the merge
+      kept.triangles.push_back(tri);
+      kept.materials.push_back(out_.materials[t]);
+      if (kept.has_normals)
+        kept.corner_normals.insert(kept.corner_normals.end(), out_.corner_normals.begin() + 3 * t,
+                                   out_.corner_normals.begin() + 3 * t + 3);
+      if (kept.has_uvs)
+        kept.corner_uvs.insert(kept.corner_uvs.end(), out_.corner_uvs.begin() + 3 * t, out_.corner_uvs.begin() + 3 * t + 3);
+    }
+    kept.positions = std::move(out_.positions);
+    kept.on_planes = std::move(out_.on_planes);
+    return kept;
+  }
+
+ private:
+  void add_surface(std::uint32_t t, const std::array<PointKey, 3>& keys) {
+    corners_.insert(corners_.end(), keys.begin(), keys.end());
+    out_.materials.push_back(mesh_.materials[t]);
+    if (!out_.has_normals && !out_.has_uvs) return;
+    const Triangle& tri = mesh_.triangles[t];
+    for (const PointKey& k : keys) {
+      std::array<double, 3> w{0, 0, 0};
+      int corner = -1;
+      if (k.kind() == PointKind::original)
+        for (int c = 0; c < 3; ++c)
+          if (tri[c] == k.v[1]) corner = c;
+      if (corner >= 0) w[corner] = 1;
+      else w = barycentric(mesh_.positions[tri[0]], mesh_.positions[tri[1]], mesh_.positions[tri[2]], positions_.position(k));
+      if (out_.has_normals) {
+        const Vec3* n = &mesh_.corner_normals[3 * t];
+        out_.corner_normals.push_back(corner >= 0 ? n[corner] : normalized(n[0] * w[0] + n[1] * w[1] + n[2] * w[2]));
+      }
+      if (out_.has_uvs) {
+        const Vec2* uv = &mesh_.corner_uvs[3 * t];
+        out_.corner_uvs.push_back(uv[0] * w[0] + uv[1] * w[1] + uv[2] * w[2]);
+      }
+    }
+  }
+
+  const WorkMesh& mesh_;
+  const PointPositions& positions_;
+  std::vector<PointKey> corners_;  // 3 per triangle
+  WorkMesh out_;
+};
+
+}  // namespace
+
+CellMeshes cut_into_cells(const WorkMesh& mesh, const std::vector<Vec3>& seeds, bool capped, std::uint32_t cap_base,
+                          const Parallel& parallel) {
+  CellMeshes out;
+  SteadyTime start = now();
+  Vec3 lo, hi;
+  box_of(mesh.positions, seeds, lo, hi);
+  NearestSeeds nearest;
+  const VoronoiComplex vc = build_voronoi(seeds, lo, hi, mesh.positions, nearest, parallel);
+  out.timings_ms.push_back({"voronoi", ms_since(start)});
+
+  start = now();
+  Clipped clipped = clip_triangles(vc, mesh, nearest, parallel);
+  PointPositions positions(vc, mesh, triangle_point_keys(clipped.pieces), parallel);
+  out.timings_ms.push_back({"cut", ms_since(start)});
+
+  start = now();
+  CellCaps caps;
+  if (capped) caps = build_cell_caps(vc, clipped.pieces, clipped.cell_begin, positions, parallel);
+  else caps.faces.resize(vc.faces.size());
+  out.parity_conflicts = caps.parity_conflicts;
+  out.cap_defects = caps.defects;
+  out.timings_ms.push_back({"cap", ms_since(start)});
+
+  start = now();
+  std::vector<std::vector<std::uint32_t>> whole(vc.real_seeds);
+  for (std::uint32_t t = 0; t < clipped.whole.size(); ++t)
+    if (clipped.whole[t] != kNone) whole[clipped.whole[t]].push_back(t);
+  for (const auto& f : vc.faces) out.face_seeds.push_back({f.i, f.j});
+  out.cells.resize(vc.real_seeds);
+  out.cap_planes.resize(vc.real_seeds);
+  out.cap_faces.resize(vc.real_seeds);
+  parallel.for_each(vc.real_seeds, [&](std::size_t i) {
+    CellBuilder builder(mesh, positions);
+    for (std::uint32_t t : whole[i]) builder.add_whole(t);
+    for (std::size_t p = clipped.cell_begin[i]; p < clipped.cell_begin[i + 1]; ++p) builder.add_piece(clipped.pieces[p]);
+    for (std::uint32_t f : vc.cell_faces[i]) {
+      const FaceCap& cap = caps.faces[f];
+      if (cap.triangles.empty()) continue;
+      const auto& face = vc.faces[f];
+      const bool first = face.i == i;
+      // One plane per face for both cells, so a point gets the same cap UV on both
+      // sides (cap normals follow each triangle's winding).
+      const Vec3 n = vc.seeds[face.j] - vc.seeds[face.i];
+      const Vec3 mid = (vc.seeds[face.i] + vc.seeds[face.j]) * 0.5;
+      const std::uint32_t material = cap_base + static_cast<std::uint32_t>(out.cap_planes[i].size());
+      out.cap_planes[i].push_back({n.x, n.y, n.z, -dot(n, mid)});
+      out.cap_faces[i].push_back(f);
+      for (const auto& t : cap.triangles) builder.add_cap(first ? t : std::array{t[0], t[2], t[1]}, material);
+    }
+    out.cells[i] = builder.finish();
+  });
+  out.timings_ms.push_back({"assemble", ms_since(start)});
+  return out;
+}
+
+}  // namespace shardkit::fracture::detail
