@@ -469,28 +469,12 @@ std::vector<std::vector<Plane>> planes_of_parts(const std::vector<WorkMesh>& par
   return std::vector<std::vector<Plane>>(parts.size(), planes);
 }
 
-WorkMesh join_meshes(std::vector<WorkMesh>&& meshes) {
-  WorkMesh all;
-  if (meshes.empty()) return all;
-  all.has_normals = meshes[0].has_normals;
-  all.has_uvs = meshes[0].has_uvs;
-  for (WorkMesh& m : meshes) {
-    const auto base = static_cast<std::uint32_t>(all.positions.size());
-    all.positions.insert(all.positions.end(), m.positions.begin(), m.positions.end());
-    all.on_planes.insert(all.on_planes.end(), m.on_planes.begin(), m.on_planes.end());
-    for (Triangle t : m.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-    all.materials.insert(all.materials.end(), m.materials.begin(), m.materials.end());
-    all.corner_normals.insert(all.corner_normals.end(), m.corner_normals.begin(), m.corner_normals.end());
-    all.corner_uvs.insert(all.corner_uvs.end(), m.corner_uvs.begin(), m.corner_uvs.end());
-  }
-  return all;
-}
-
 // The seeds of a cell pattern: given ones with repeats dropped (the first kept), or
 // sampled in the volume.
-Result<std::vector<Vec3>> cell_seeds(const WorkMesh& mesh, const FractureSettings& settings, FractureOutput& out) {
+Result<std::vector<Vec3>> cell_seeds(const std::vector<WorkMesh>& solids, const FractureSettings& settings,
+                                     FractureOutput& out) {
   if (settings.seed_points.empty()) {
-    SeedSample sample = sample_seeds(mesh, out.input.closed, settings.voronoi_count, settings.seed,
+    SeedSample sample = sample_seeds(solids, out.input.closed, settings.voronoi_count, settings.seed,
                                      settings.impact ? std::optional<ImpactCluster>({settings.impact->centre, settings.impact->radius})
                                                      : std::nullopt);
     if (!sample.error.empty()) return input_error(sample.error);
@@ -511,41 +495,41 @@ Result<std::vector<Vec3>> cell_seeds(const WorkMesh& mesh, const FractureSetting
   if (out.duplicate_seeds > 0)
     out.warnings.push_back(std::to_string(out.duplicate_seeds) + " repeated seed points were dropped");
   if (out.input.closed)
-    for (std::uint8_t inside : points_inside(mesh, seeds)) out.seeds_outside += !inside;
+    for (std::uint8_t inside : points_inside(solids, seeds)) out.seeds_outside += !inside;
   return seeds;
 }
 
-// Cell mode: the mesh cut into the Voronoi cells of the seeds, each cell split into
-// its solids.
+// Cell mode: each input solid cut into the Voronoi cells of the seeds, each piece
+// split into its connected parts.
 Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector<Plane>>& part_planes,
                            CapGroups& groups, const FractureSettings& settings, std::uint32_t cap_material,
                            const Parallel& parallel, PhaseTimer& timer, FractureOutput& out) {
-  WorkMesh mesh = join_meshes(std::move(parts));
+  const std::vector<WorkMesh> solids = std::move(parts);
   parts.clear();
-  Result<std::vector<Vec3>> seeds = timer.time("seeds", [&] { return cell_seeds(mesh, settings, out); });
+  Result<std::vector<Vec3>> seeds = timer.time("seeds", [&] { return cell_seeds(solids, settings, out); });
   if (!seeds) return seeds.error();
   out.seeds = seeds->size();
   if (out.seeds_outside > 0)
     out.warnings.push_back(std::to_string(out.seeds_outside) + " seed points lie outside the mesh");
-  CellMeshes cells = cut_into_cells(mesh, *seeds, out.input.closed, cap_material, parallel);
+  CellMeshes cells = cut_into_cells(solids, *seeds, cap_material, parallel);
   for (const auto& [phase, ms] : cells.timings_ms) timer.add(phase, ms);
   if (!out.input.closed)
-    out.warnings.push_back("the mesh is not closed: the cells cut it as a surface, without caps");
-  if (cells.parity_conflicts > 0 || cells.cap_defects > 0)
-    out.warnings.push_back(std::to_string(cells.parity_conflicts + cells.cap_defects) +
+    out.warnings.push_back("the mesh is not closed: the cells cut its open surfaces without caps");
+  if (cells.winding_conflicts > 0 || cells.cap_defects > 0)
+    out.warnings.push_back(std::to_string(cells.winding_conflicts + cells.cap_defects) +
                            " cap inconsistencies where the mesh intersects itself or touches a cell corner");
   for (const auto& [i, j] : cells.face_seeds) {
     const Vec3 n = (*seeds)[j] - (*seeds)[i], mid = ((*seeds)[i] + (*seeds)[j]) * 0.5;
     groups.group_planes.push_back({n.x, n.y, n.z, -dot(n, mid)});
   }
-  const std::vector<Solids> solids = timer.time("components", [&] {
+  std::vector<Solids> pieces = timer.time("components", [&] {
     std::vector<Solids> s(cells.cells.size());
     parallel.for_each(s.size(), [&](std::size_t c) { s[c] = split_into_solids(std::move(cells.cells[c])); });
     return s;
   });
-  for (std::size_t c = 0; c < solids.size(); ++c)
-    for (const WorkMesh& solid : solids[c].meshes) {
-      parts.push_back(solid);
+  for (std::size_t c = 0; c < pieces.size(); ++c)
+    for (WorkMesh& solid : pieces[c].meshes) {
+      parts.push_back(std::move(solid));
       part_planes.push_back(cells.cap_planes[c]);
       groups.group_of_material.push_back(cells.cap_faces[c]);
     }

@@ -137,7 +137,8 @@ TEST(CellFracture, NeighbouringCapsShareIdenticalVertices) {
   WorkMesh mesh = weld_exact(sphere, stats, Parallel(1));
   const std::vector<Vec3> seeds = scattered(20, -1.2, 1.2);
   const std::uint32_t cap_base = 1;
-  CellMeshes cells = cut_into_cells(mesh, seeds, true, cap_base, Parallel(2));
+  mesh.closed = true;
+  CellMeshes cells = cut_into_cells({mesh}, seeds, cap_base, Parallel(2));
   using Corners = std::array<Vec3, 3>;
   auto key = [](Corners c) {  // rotated to start at the smallest corner
     auto less = [](const Vec3& a, const Vec3& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
@@ -152,7 +153,7 @@ TEST(CellFracture, NeighbouringCapsShareIdenticalVertices) {
       if (m.materials[t] < cap_base) continue;
       const std::uint32_t face = cells.cap_faces[c][m.materials[t] - cap_base];
       Corners corners{m.positions[m.triangles[t][0]], m.positions[m.triangles[t][1]], m.positions[m.triangles[t][2]]};
-      const bool first = cells.face_seeds[face][0] == c;
+      const bool first = cells.face_seeds[face][0] == cells.cell_seeds[c];
       if (!first) std::swap(corners[1], corners[2]);  // the other cell's triangle, reversed
       faces[{face, key(corners)}] += first ? 1 : 2;
       ++caps;
@@ -169,6 +170,27 @@ TEST(CellFracture, HollowSphereKeepsItsVoid) {
   FractureOutput out = run(hollow, settings);
   expect_closed_parts_conserving_volume(out);
   EXPECT_NEAR(out.part_volume_sum, out.input.volume, 1e-12);
+}
+
+// Each input solid is cut on its own (as plane mode does), so solids inside one
+// another stay separate, closed parts.
+TEST(CellFracture, NestedSolidsStaySeparateParts) {
+  const Mesh outer = uv_sphere_mesh({0, 0, 0}, 1.0, 12, 24);
+  FractureSettings settings;
+  settings.voronoi_count = 10;
+  FractureOutput out = run(merged(outer, transformed(outer, 0.3, {0, 0, 0})), settings);
+  expect_closed_parts_conserving_volume(out);
+  EXPECT_GT(out.scene.parts.size(), 10u);
+}
+
+// Seeds pick a solid by volume before they are placed, so solids that fill a tiny
+// share of their bounding box are sampled as readily as one big one.
+TEST(CellFracture, SparseSolidsAreSampledByVolume) {
+  FractureSettings settings;
+  settings.voronoi_count = 8;
+  FractureOutput out = run(voxel_mesh({{0, 0, 0}, {60, 60, 60}}, 1.0), settings);
+  expect_closed_parts_conserving_volume(out);
+  EXPECT_GE(out.scene.parts.size(), 8u);
 }
 
 TEST(CellFracture, MaxPartsRefusesBeforeWorking) {
@@ -215,19 +237,22 @@ TEST(CellFracture, DuplicateSeedsAreDroppedWithOneWarning) {
   EXPECT_EQ(std::count(out.warnings.begin(), out.warnings.end(), "1 seed points lie outside the mesh"), 1);
 }
 
-TEST(CellFracture, OpenInputIsCutAsASurfaceWithoutCaps) {
+TEST(CellFracture, OpenInputIsCutAsASurfaceWithoutCapsButItsClosedSolidsAreCapped) {
   Mesh box = cube_mesh({0, 0, 0}, {1, 1, 1});
   box.triangles.resize(box.triangles.size() - 2);  // one face fewer
+  const Mesh both = merged(box, cube_mesh({0, 0, 2}, {1, 1, 3}));
   FractureSettings settings;
   settings.seed_points = {{0.25, 0.5, 0.5}, {0.75, 0.5, 0.5}};
-  FractureOutput out = run(box, settings);
-  ASSERT_EQ(out.scene.parts.size(), 2u);
+  FractureOutput out = run(both, settings);
+  ASSERT_EQ(out.scene.parts.size(), 4u);
   for (const Part& p : out.scene.parts) {
-    EXPECT_FALSE(p.closed);
-    EXPECT_EQ(p.cap_count, 0);
+    const bool closed_cube = p.centre_of_mass.z > 2;
+    EXPECT_EQ(p.closed, closed_cube) << p.name;
+    EXPECT_EQ(p.cap_count, closed_cube ? 1 : 0) << p.name;
+    if (closed_cube) EXPECT_NEAR(p.volume, 0.5, 1e-15);
   }
   EXPECT_EQ(std::count(out.warnings.begin(), out.warnings.end(),
-                       "the mesh is not closed: the cells cut it as a surface, without caps"), 1);
+                       "the mesh is not closed: the cells cut its open surfaces without caps"), 1);
 }
 
 TEST(CellFracture, SameBitsForAnyThreadCount) {

@@ -1,6 +1,7 @@
 #include "cell_caps.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <deque>
 
 #include "../cap_loops.h"
@@ -12,35 +13,57 @@ namespace {
 constexpr std::uint32_t kNone = 0xffffffffu;
 using Segment = std::array<PointKey, 2>;
 
-// The triangle points on each Voronoi edge, ordered from its `from` vertex to `to`.
-std::vector<std::vector<PointKey>> points_on_edges(const VoronoiComplex& vc, const PointPositions& positions) {
-  std::vector<std::vector<PointKey>> on(vc.edges.size());
+// A mesh triangle crossing a Voronoi edge, and how the winding number of the mesh
+// changes there walking from the edge's `from` vertex to its `to`: -1 leaving (the
+// triangle faces that way), +1 entering.
+struct Crossing {
+  PointKey key;
+  int delta;
+};
+
+// The crossings on each Voronoi edge, ordered from its `from` vertex to `to`.
+std::vector<std::vector<Crossing>> crossings_on_edges(const VoronoiComplex& vc, const WorkMesh& mesh,
+                                                      const PointPositions& positions) {
+  std::vector<std::vector<std::pair<double, Crossing>>> on(vc.edges.size());
   for (const auto& [key, p] : positions.triangle_points()) {
     const std::uint32_t e = vc.find_edge(key.v[2], key.v[3], key.v[4]);
-    if (e != kNone) on[e].push_back(key);
-  }
-  for (std::size_t e = 0; e < on.size(); ++e) {
-    if (on[e].size() < 2) continue;
+    if (e == kNone) continue;
     const Vec3 a = vc.vertex_positions[vc.edges[e].from], d = vc.vertex_positions[vc.edges[e].to] - a;
-    std::vector<std::pair<double, PointKey>> ordered;
-    for (const PointKey& k : on[e]) ordered.push_back({dot(positions.position(k) - a, d), k});
-    std::sort(ordered.begin(), ordered.end());
-    for (std::size_t q = 0; q < ordered.size(); ++q) on[e][q] = ordered[q].second;
+    const Triangle& t = mesh.triangles[key.v[1]];
+    const Vec3 n = cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
+    const double along = dot(n, d);
+    if (along == 0) continue;  // the edge lies in the triangle's plane: it crosses nothing
+    on[e].push_back({dot(p - a, d), {key, along > 0 ? -1 : 1}});
   }
-  return on;
+  std::vector<std::vector<Crossing>> ordered(vc.edges.size());
+  for (std::size_t e = 0; e < on.size(); ++e) {
+    std::sort(on[e].begin(), on[e].end(), [](const auto& x, const auto& y) {
+      return x.first != y.first ? x.first < y.first : x.second.key < y.second.key;
+    });
+    for (const auto& [t, c] : on[e]) ordered[e].push_back(c);
+  }
+  return ordered;
 }
 
-// Inside (1) or outside (0) for every Voronoi vertex, by breadth-first parity from
-// the guarded ones.
-std::vector<std::uint8_t> vertex_inside(const VoronoiComplex& vc, const std::vector<std::vector<PointKey>>& on_edges,
-                                        std::size_t& conflicts) {
+int net_change(const std::vector<Crossing>& crossings) {
+  int sum = 0;
+  for (const Crossing& c : crossings) sum += c.delta;
+  return sum;
+}
+
+// The mesh's winding number at every Voronoi vertex, breadth first from the guarded
+// ones (0: outside). Where the mesh is not a proper solid, a vertex can be reached
+// with two numbers: counted as a conflict, the first kept.
+std::vector<int> vertex_winding(const VoronoiComplex& vc, const std::vector<std::vector<Crossing>>& on_edges,
+                                std::size_t& conflicts) {
   const std::size_t n = vc.vertex_positions.size();
   std::vector<std::vector<std::uint32_t>> around(n);
   for (std::uint32_t e = 0; e < vc.edges.size(); ++e) {
     around[vc.edges[e].from].push_back(e);
     around[vc.edges[e].to].push_back(e);
   }
-  std::vector<std::uint8_t> inside(n, 0), known(n, 0);
+  std::vector<int> winding(n, 0);
+  std::vector<std::uint8_t> known(n, 0);
   std::deque<std::uint32_t> queue;
   for (std::uint32_t v = 0; v < n; ++v)
     if (vc.vertex_guarded[v]) known[v] = 1, queue.push_back(v);
@@ -48,51 +71,56 @@ std::vector<std::uint8_t> vertex_inside(const VoronoiComplex& vc, const std::vec
     const std::uint32_t v = queue.front();
     queue.pop_front();
     for (std::uint32_t e : around[v]) {
-      const std::uint32_t w = vc.edges[e].from == v ? vc.edges[e].to : vc.edges[e].from;
-      const std::uint8_t status = inside[v] ^ static_cast<std::uint8_t>(on_edges[e].size() & 1);
+      const bool forward = vc.edges[e].from == v;
+      const std::uint32_t w = forward ? vc.edges[e].to : vc.edges[e].from;
+      const int change = net_change(on_edges[e]);
+      const int number = winding[v] + (forward ? change : -change);
       if (known[w]) {
-        conflicts += inside[w] != status;
+        conflicts += winding[w] != number;
         continue;
       }
       known[w] = 1;
-      inside[w] = status;
+      winding[w] = number;
       queue.push_back(w);
     }
   }
-  return inside;
+  return winding;
 }
 
-// The loops bounding face f's cap, directed counter-clockwise about its normal.
-std::vector<Segment> cap_loops(const VoronoiComplex& vc, std::uint32_t f, const std::vector<std::vector<PointKey>>& on_edges,
-                               const std::vector<std::uint8_t>& inside, const std::vector<ClipPiece>& pieces,
+// The loops bounding face f's cap, directed counter-clockwise about its normal; a
+// stretch where the mesh winds w times around is there w times (reversed for w < 0),
+// as the plane cutter's caps are (cap_triangulation.h).
+std::vector<Segment> cap_loops(const VoronoiComplex& vc, std::uint32_t f, const std::vector<std::vector<Crossing>>& on_edges,
+                               const std::vector<int>& winding, const std::vector<ClipPiece>& pieces,
                                const std::vector<std::size_t>& cell_begin) {
   const VoronoiComplex::Face& face = vc.faces[f];
   std::vector<Segment> segments;
-  auto add = [&](const PointKey& a, const PointKey& b) {
-    if (a != b) segments.push_back({a, b});
+  auto add = [&](const PointKey& a, const PointKey& b, int times) {
+    if (a == b) return;
+    for (int k = 0; k < std::abs(times); ++k) segments.push_back(times > 0 ? Segment{a, b} : Segment{b, a});
   };
   const std::size_t m = face.vertices.size();
   for (std::size_t k = 0; k < m; ++k) {
     const std::uint32_t from = face.vertices[k], to = face.vertices[(k + 1) % m], e = face.edges[k];
     if (e == kNone) continue;
-    const std::vector<PointKey>& crossings = on_edges[e];
+    const std::vector<Crossing>& crossings = on_edges[e];
     const bool forward = vc.edges[e].from == from;
-    bool in = inside[from];
+    int w = winding[from];
     PointKey at = PointKey::voronoi_vertex(from);
     for (std::size_t q = 0; q < crossings.size(); ++q) {
-      const PointKey& x = crossings[forward ? q : crossings.size() - 1 - q];
-      if (in) add(at, x);
-      in = !in;
-      at = x;
+      const Crossing& x = crossings[forward ? q : crossings.size() - 1 - q];
+      add(at, x.key, w);
+      w += forward ? x.delta : -x.delta;
+      at = x.key;
     }
-    if (in) add(at, PointKey::voronoi_vertex(to));
+    add(at, PointKey::voronoi_vertex(to), w);
   }
   // The cell's surface edges on this face; the cap runs each one backwards.
   for (std::size_t p = cell_begin[face.i]; p < cell_begin[face.i + 1]; ++p) {
     const ClipPiece& piece = pieces[p];
     const std::size_t n = piece.points.size();
     for (std::size_t q = 0; q < n; ++q)
-      if (piece.support[q] == static_cast<std::int32_t>(face.j)) add(piece.points[(q + 1) % n], piece.points[q]);
+      if (piece.support[q] == static_cast<std::int32_t>(face.j)) add(piece.points[(q + 1) % n], piece.points[q], 1);
   }
   return segments;
 }
@@ -139,15 +167,15 @@ FaceResult triangulate_face(const VoronoiComplex& vc, std::uint32_t f, const std
 
 }  // namespace
 
-CellCaps build_cell_caps(const VoronoiComplex& vc, const std::vector<ClipPiece>& pieces,
+CellCaps build_cell_caps(const VoronoiComplex& vc, const WorkMesh& mesh, const std::vector<ClipPiece>& pieces,
                          const std::vector<std::size_t>& cell_begin, PointPositions& positions, const Parallel& parallel) {
   CellCaps caps;
-  const std::vector<std::vector<PointKey>> on_edges = points_on_edges(vc, positions);
-  const std::vector<std::uint8_t> inside = vertex_inside(vc, on_edges, caps.parity_conflicts);
+  const std::vector<std::vector<Crossing>> on_edges = crossings_on_edges(vc, mesh, positions);
+  const std::vector<int> winding = vertex_winding(vc, on_edges, caps.winding_conflicts);
   std::vector<FaceResult> results(vc.faces.size());
   parallel.for_blocks(vc.faces.size(), 16, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
-      const auto segments = cap_loops(vc, static_cast<std::uint32_t>(f), on_edges, inside, pieces, cell_begin);
+      const auto segments = cap_loops(vc, static_cast<std::uint32_t>(f), on_edges, winding, pieces, cell_begin);
       results[f] = triangulate_face(vc, static_cast<std::uint32_t>(f), segments, positions);
     }
   });

@@ -2,9 +2,10 @@
 // polygon inside the solid, triangulated once and used by both cells (reversed for
 // the second), so the two parts meet with the same points and no gap or overlap.
 //
-// Which stretches of the face polygons' edges are inside comes from parity: every
-// Voronoi vertex with a guard seed is outside the mesh, and walking along a Voronoi
-// edge the inside flips at each point where a mesh triangle crosses it.
+// Which stretches of the face polygons' edges are inside comes from the mesh's
+// winding number: every Voronoi vertex with a guard seed is outside (0), and walking
+// along a Voronoi edge it steps by one at each mesh triangle crossing it. Overlapping
+// solids wind twice and get their caps twice, as in plane mode, so volume is kept.
 #pragma once
 
 #include <array>
@@ -22,12 +23,12 @@ struct FaceCap {
 
 struct CellCaps {
   std::vector<FaceCap> faces;      // per face of the complex
-  std::size_t parity_conflicts = 0;  // Voronoi vertices reached as both inside and outside
+  std::size_t winding_conflicts = 0;  // Voronoi vertices reached with two winding numbers
   std::size_t defects = 0;           // points the triangulations merged or added
 };
 
 // pieces: sorted by cell, cell_begin[i] the first of cell i (size cells + 1).
-CellCaps build_cell_caps(const VoronoiComplex& complex, const std::vector<ClipPiece>& pieces,
+CellCaps build_cell_caps(const VoronoiComplex& complex, const WorkMesh& mesh, const std::vector<ClipPiece>& pieces,
                          const std::vector<std::size_t>& cell_begin, PointPositions& positions, const Parallel& parallel);
 
 }  // namespace shardkit::fracture::detail

@@ -23,13 +23,14 @@ struct SeedSample {
   std::string error;  // non-empty: the volume (or the impact sphere's part of it) was not found
 };
 
-// mesh: closed and outward (then "inside" is a point-in-solid test); an open mesh is
-// sampled in its bounding box. A share of the seeds (kImpactShare) falls in the
-// impact sphere, the rest anywhere in the volume.
-SeedSample sample_seeds(const WorkMesh& mesh, bool closed, std::size_t count, std::uint64_t seed,
+// solids: closed and outward (then "inside" is a point-in-solid test, and each seed
+// picks a solid by volume first, so a sparse scene of small solids is sampled as
+// well as one big one); open ones are sampled in their bounding box. A share of the
+// seeds (kImpactShare) falls in the impact sphere, the rest anywhere in the volume.
+SeedSample sample_seeds(const std::vector<WorkMesh>& solids, bool closed, std::size_t count, std::uint64_t seed,
                         const std::optional<ImpactCluster>& impact);
 
-// Which of the points lie inside the closed mesh.
-std::vector<std::uint8_t> points_inside(const WorkMesh& mesh, const std::vector<Vec3>& points);
+// Which of the points lie inside any of the closed solids.
+std::vector<std::uint8_t> points_inside(const std::vector<WorkMesh>& solids, const std::vector<Vec3>& points);
 
 }  // namespace shardkit::fracture::detail

@@ -110,6 +110,8 @@ class CellBuilder {
     if (out_.has_uvs) out_.corner_uvs.insert(out_.corner_uvs.end(), 3, Vec2{});
   }
 
+  bool empty() const { return corners_.empty(); }
+
   // Numbers the points; points at the same position become one vertex.
   WorkMesh finish() {
     std::vector<PointKey> keys = corners_;
@@ -188,37 +190,40 @@ class CellBuilder {
 
 }  // namespace
 
-CellMeshes cut_into_cells(const WorkMesh& mesh, const std::vector<Vec3>& seeds, bool capped, std::uint32_t cap_base,
-                          const Parallel& parallel) {
-  CellMeshes out;
-  SteadyTime start = now();
-  Vec3 lo, hi;
-  box_of(mesh.positions, seeds, lo, hi);
-  NearestSeeds nearest;
-  const VoronoiComplex vc = build_voronoi(seeds, lo, hi, mesh.positions, nearest, parallel);
-  out.timings_ms.push_back({"voronoi", ms_since(start)});
+namespace {
 
-  start = now();
+void add_time(std::vector<std::pair<std::string, double>>& timings, const std::string& phase, double ms) {
+  for (auto& [name, total] : timings)
+    if (name == phase) {
+      total += ms;
+      return;
+    }
+  timings.push_back({phase, ms});
+}
+
+// One solid through the cells: its piece in every cell it reaches.
+void cut_solid(const VoronoiComplex& vc, const WorkMesh& mesh, const NearestSeeds& nearest, bool capped,
+               std::uint32_t cap_base, const Parallel& parallel, CellMeshes& out) {
+  SteadyTime start = now();
   Clipped clipped = clip_triangles(vc, mesh, nearest, parallel);
   PointPositions positions(vc, mesh, triangle_point_keys(clipped.pieces), parallel);
-  out.timings_ms.push_back({"cut", ms_since(start)});
+  add_time(out.timings_ms, "cut", ms_since(start));
 
   start = now();
   CellCaps caps;
-  if (capped) caps = build_cell_caps(vc, clipped.pieces, clipped.cell_begin, positions, parallel);
+  if (capped) caps = build_cell_caps(vc, mesh, clipped.pieces, clipped.cell_begin, positions, parallel);
   else caps.faces.resize(vc.faces.size());
-  out.parity_conflicts = caps.parity_conflicts;
-  out.cap_defects = caps.defects;
-  out.timings_ms.push_back({"cap", ms_since(start)});
+  out.winding_conflicts += caps.winding_conflicts;
+  out.cap_defects += caps.defects;
+  add_time(out.timings_ms, "cap", ms_since(start));
 
   start = now();
   std::vector<std::vector<std::uint32_t>> whole(vc.real_seeds);
   for (std::uint32_t t = 0; t < clipped.whole.size(); ++t)
     if (clipped.whole[t] != kNone) whole[clipped.whole[t]].push_back(t);
-  for (const auto& f : vc.faces) out.face_seeds.push_back({f.i, f.j});
-  out.cells.resize(vc.real_seeds);
-  out.cap_planes.resize(vc.real_seeds);
-  out.cap_faces.resize(vc.real_seeds);
+  std::vector<WorkMesh> cells(vc.real_seeds);
+  std::vector<std::vector<Plane>> planes(vc.real_seeds);
+  std::vector<std::vector<std::uint32_t>> faces(vc.real_seeds);
   parallel.for_each(vc.real_seeds, [&](std::size_t i) {
     CellBuilder builder(mesh, positions);
     for (std::uint32_t t : whole[i]) builder.add_whole(t);
@@ -232,14 +237,45 @@ CellMeshes cut_into_cells(const WorkMesh& mesh, const std::vector<Vec3>& seeds, 
       // sides (cap normals follow each triangle's winding).
       const Vec3 n = vc.seeds[face.j] - vc.seeds[face.i];
       const Vec3 mid = (vc.seeds[face.i] + vc.seeds[face.j]) * 0.5;
-      const std::uint32_t material = cap_base + static_cast<std::uint32_t>(out.cap_planes[i].size());
-      out.cap_planes[i].push_back({n.x, n.y, n.z, -dot(n, mid)});
-      out.cap_faces[i].push_back(f);
+      const std::uint32_t material = cap_base + static_cast<std::uint32_t>(planes[i].size());
+      planes[i].push_back({n.x, n.y, n.z, -dot(n, mid)});
+      faces[i].push_back(f);
       for (const auto& t : cap.triangles) builder.add_cap(first ? t : std::array{t[0], t[2], t[1]}, material);
     }
-    out.cells[i] = builder.finish();
+    if (!builder.empty()) cells[i] = builder.finish();
   });
-  out.timings_ms.push_back({"assemble", ms_since(start)});
+  for (std::uint32_t i = 0; i < vc.real_seeds; ++i) {
+    if (cells[i].triangles.empty()) continue;
+    out.cells.push_back(std::move(cells[i]));
+    out.cell_seeds.push_back(i);
+    out.cap_planes.push_back(std::move(planes[i]));
+    out.cap_faces.push_back(std::move(faces[i]));
+  }
+  add_time(out.timings_ms, "assemble", ms_since(start));
+}
+
+}  // namespace
+
+CellMeshes cut_into_cells(const std::vector<WorkMesh>& solids, const std::vector<Vec3>& seeds, std::uint32_t cap_base,
+                          const Parallel& parallel) {
+  CellMeshes out;
+  SteadyTime start = now();
+  std::vector<Vec3> all;
+  for (const WorkMesh& m : solids) all.insert(all.end(), m.positions.begin(), m.positions.end());
+  Vec3 lo, hi;
+  box_of(all, seeds, lo, hi);
+  NearestSeeds nearest;
+  const VoronoiComplex vc = build_voronoi(seeds, lo, hi, all, nearest, parallel);
+  for (const auto& f : vc.faces) out.face_seeds.push_back({f.i, f.j});
+  out.timings_ms.push_back({"voronoi", ms_since(start)});
+  std::size_t offset = 0;
+  for (const WorkMesh& m : solids) {
+    NearestSeeds mine;
+    mine.seed.assign(nearest.seed.begin() + offset, nearest.seed.begin() + offset + m.positions.size());
+    mine.tie.assign(nearest.tie.begin() + offset, nearest.tie.begin() + offset + m.positions.size());
+    offset += m.positions.size();
+    cut_solid(vc, m, mine, m.closed, cap_base, parallel, out);
+  }
   return out;
 }
 
