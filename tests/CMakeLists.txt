@@ -40,7 +40,7 @@ if(TARGET sim_tests)
   # The engine's tests reach its private headers (particles.h, simulation.h, ...).
   target_include_directories(sim_tests PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
 endif()
-shardkit_test_binary(pipeline_tests pipeline shardkit_import shardkit_frames nlohmann_json::nlohmann_json)
+shardkit_test_binary(pipeline_tests pipeline shardkit_import shardkit_interchange shardkit_frames nlohmann_json::nlohmann_json)
 if(TARGET pipeline_tests)
   # Pipeline tests run the real command line.
   target_compile_definitions(pipeline_tests PRIVATE
@@ -49,6 +49,7 @@ if(TARGET pipeline_tests)
     SHARDKIT_RENDER_EXE="$<TARGET_FILE:render>"
     SHARDKIT_GOLDENS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
     SHARDKIT_BLENDER_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_check.py"
+    SHARDKIT_BLENDER_HIERARCHY="${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_hierarchy.py"
     SHARDKIT_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
   add_dependencies(pipeline_tests fracture simulate render)
 endif()

@@ -38,6 +38,20 @@ Status parse_jitter(const std::string& text, fracture::SliceGrid& grid) {
   return {};
 }
 
+Result<std::vector<std::size_t>> parse_counts(const std::string& text) {
+  std::vector<std::size_t> counts;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    Result<std::size_t> n = parse_unsigned<std::size_t>(text.substr(start, comma - start), "--level-counts");
+    if (!n) return n.error();
+    if (*n == 0) return input_error("--level-counts " + text + ": every count must be at least 1");
+    counts.push_back(*n);
+    start = comma + 1;
+  }
+  return counts;
+}
+
 Result<std::size_t> parse_seed_count(const std::string& text) {
   Result<std::size_t> n = parse_unsigned<std::size_t>(text, "--voronoi");
   if (n && *n == 0) return input_error("--voronoi: must be at least 1");
@@ -77,6 +91,10 @@ Options:
   --impact X,Y,Z              with --voronoi: cluster 3/4 of the seeds in a sphere here
   --radius R                  the impact sphere's radius (world units)
   --slices NX,NY,NZ           a grid of slices; --jitter DEGREES,OFFSET tilts and shifts them
+  --levels L                  break every piece again, L levels deep: with
+  --level-counts N2,..,NL     the Voronoi cell count of each level after the first (or
+                              N1,N2,..,NL, N1 then being --voronoi). The GLB nests each
+                              piece's node under its parent's; only leaves have meshes
   --density RHO               mass per cubic world unit (default 1)
   --max-parts N               refuse to make more than N parts (default 100000): checked on
                               the input's solids and after every plane, before more work
@@ -173,6 +191,10 @@ Status parse_fracture_option(ArgumentCursor& cursor, FractureCommand& cmd, std::
       cmd.fracture.slices = grid;
       return Status();
     });
+  if (arg == "--levels")
+    return take([&](const std::string& v) { return store(parse_unsigned<std::size_t>(v, arg), cmd.levels); });
+  if (arg == "--level-counts")
+    return take([&](const std::string& v) { return store(parse_counts(v), cmd.level_counts); });
   if (arg == "--max-parts")
     return take([&](const std::string& v) { return store(parse_max_parts(v), cmd.fracture.max_parts); });
   if (arg == "--density")
@@ -189,6 +211,27 @@ Status parse_fracture_option(ArgumentCursor& cursor, FractureCommand& cmd, std::
 }  // namespace
 
 namespace {
+
+// --levels L --level-counts: L - 1 counts for levels 2..L after the pattern, or L
+// counts where the first is level 1's --voronoi.
+Status apply_levels(FractureCommand& cmd) {
+  if (cmd.levels == 0 && cmd.level_counts.empty()) return {};
+  if (cmd.levels < 2) return input_error("--levels must be at least 2 (level 1 is the pattern itself)");
+  if (cmd.level_counts.empty()) return input_error("--levels needs --level-counts");
+  std::vector<std::size_t> counts = cmd.level_counts;
+  if (counts.size() == cmd.levels) {
+    if (cmd.fracture.voronoi_count > 0 && cmd.fracture.voronoi_count != counts[0])
+      return input_error("--level-counts starts with " + std::to_string(counts[0]) + " but --voronoi says " +
+                         std::to_string(cmd.fracture.voronoi_count));
+    cmd.fracture.voronoi_count = counts[0];
+    counts.erase(counts.begin());
+  }
+  if (counts.size() + 1 != cmd.levels)
+    return input_error("--levels " + std::to_string(cmd.levels) + " needs " + std::to_string(cmd.levels - 1) + " or " +
+                       std::to_string(cmd.levels) + " --level-counts, not " + std::to_string(cmd.level_counts.size()));
+  cmd.fracture.level_counts = std::move(counts);
+  return {};
+}
 
 // One pattern, and each option with the one it belongs to.
 Status check_pattern(const FractureCommand& cmd, bool jitter_given, bool slices_given) {
@@ -217,6 +260,7 @@ Result<FractureCommand> parse_fracture_command(const std::vector<std::string>& a
   if (cmd.common.show_help || cmd.common.show_version) return cmd;
   cmd.fracture.threads = cmd.common.threads;
   cmd.fracture.seed = cmd.common.seed.value_or(0);
+  if (Status s = apply_levels(cmd); !s) return s.error();
   if (Status s = check_pattern(cmd, jitter_given, slices_given); !s) return s.error();
   const std::string& output = cmd.common.output;
   if (positional.empty()) return input_error("no input file given (see fracture --help)");

@@ -18,6 +18,8 @@ struct FractureCommand {
   std::string side_files;     // --side-files: where .mtl, textures, .bin are read; "" = beside the input
   std::string points_file;    // --points: read by main (parsing never touches files)
   bool has_impact = false, has_radius = false;  // each needs the other
+  std::size_t levels = 0;                        // --levels (0: not given)
+  std::vector<std::size_t> level_counts;         // --level-counts as given
   fracture::FractureSettings fracture;
   std::vector<std::string> recorded;  // the options that shape the output, for its provenance
 };

@@ -18,6 +18,7 @@
 #include "shardkit/io/write_track.h"
 #include "shardkit/sim/script.h"
 #include "shardkit/sim/simulate.h"
+#include "shardkit/part_tree.h"
 #include "tool.h"
 
 namespace {
@@ -54,7 +55,9 @@ Result<PartsScene> read_parts(const cli::SimulateCommand& cmd, Provenance& made)
   Result<InputFile> in = read_input(cmd.parts, "parts");
   if (!in) return in.error();
   made.inputs.push_back(in->record);
-  return io::read_parts_scene_bytes(in->bytes, in->name, io::input_location(cmd.parts).base_dir);
+  Result<PartsScene> scene = io::read_parts_scene_bytes(in->bytes, in->name, io::input_location(cmd.parts).base_dir);
+  if (!scene) return scene.error();
+  return leaf_parts(std::move(*scene));  // a fracture hierarchy moves as its leaves
 }
 
 // The GLB and the tracks are one set: all are replaced, or none.

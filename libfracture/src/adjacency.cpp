@@ -63,9 +63,10 @@ class TriangleGrid {
 }  // namespace
 
 std::vector<std::map<std::uint32_t, double>> shared_cap_areas(const std::vector<WorkMesh>& parts, std::uint32_t cap_base,
-                                                              const CapGroups& groups) {
+                                                              const CapGroups& groups, const std::vector<char>& include) {
   std::vector<CapTriangle> caps;
   for (std::uint32_t p = 0; p < parts.size(); ++p) {
+    if (!include[p]) continue;
     const WorkMesh& m = parts[p];
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       if (m.materials[t] < cap_base) continue;

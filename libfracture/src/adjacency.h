@@ -19,8 +19,8 @@ struct CapGroups {
   std::vector<Plane> group_planes;
 };
 
-// Per part: neighbour part -> shared area.
+// Per part: neighbour part -> shared area. Only parts with include[p] take part.
 std::vector<std::map<std::uint32_t, double>> shared_cap_areas(const std::vector<WorkMesh>& parts, std::uint32_t cap_base,
-                                                              const CapGroups& groups);
+                                                              const CapGroups& groups, const std::vector<char>& include);
 
 }  // namespace shardkit::fracture::detail

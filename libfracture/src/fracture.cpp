@@ -65,6 +65,12 @@ std::string format_plane(const Plane& p) {
   return text;
 }
 
+std::string format_count(double n) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f", n);
+  return text;
+}
+
 bool uses_cells(const FractureSettings& s) { return s.voronoi_count > 0 || !s.seed_points.empty(); }
 
 Status validate_pattern(const FractureSettings& s) {
@@ -81,6 +87,15 @@ Status validate_pattern(const FractureSettings& s) {
   if (seeds > s.max_parts)
     return input_error(std::to_string(seeds) + " seeds make at least as many parts, more than the limit of " +
                        std::to_string(s.max_parts) + " (--max-parts)");
+  double pieces = static_cast<double>(std::max<std::size_t>(seeds, 1));
+  for (std::size_t n : s.level_counts) {
+    if (n == 0) return input_error("every level count must be at least 1");
+    pieces *= static_cast<double>(n);
+  }
+  if (!s.level_counts.empty() && seeds > 0 && pieces > static_cast<double>(s.max_parts))
+    return input_error(std::to_string(s.level_counts.size() + 1) + " levels make at least " +
+                       format_count(pieces) + " parts, more than the limit of " + std::to_string(s.max_parts) +
+                       " (--max-parts)");
   if (s.slices) {
     const SliceGrid& g = *s.slices;
     double pieces = 1;
@@ -209,8 +224,8 @@ Part make_part(WorkMesh&& m, const FractureSettings& settings, const std::vector
   return part;
 }
 
-// Parts in a documented, input-independent order: by centre of mass (x, then y,
-// then z), then by volume; ties keep the order in which cutting produced them.
+// Parts in a documented, input-independent order: by level, then centre of mass (x,
+// then y, then z), then volume; ties keep the order in which cutting produced them.
 // Neighbour indices follow the parts to their new places.
 void order_parts(std::vector<Part>& parts) {
   std::vector<std::uint32_t> order(parts.size());
@@ -218,6 +233,7 @@ void order_parts(std::vector<Part>& parts) {
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
     const Part &a = parts[i], &b = parts[j];
     const Vec3 &p = a.centre_of_mass, &q = b.centre_of_mass;
+    if (a.level != b.level) return a.level < b.level;  // parents before their pieces
     if (p.x != q.x) return p.x < q.x;
     if (p.y != q.y) return p.y < q.y;
     if (p.z != q.z) return p.z < q.z;
@@ -230,6 +246,7 @@ void order_parts(std::vector<Part>& parts) {
   for (std::uint32_t i : order) sorted.push_back(std::move(parts[i]));
   parts = std::move(sorted);
   for (Part& p : parts) {
+    if (p.parent >= 0) p.parent = place[p.parent];
     for (Part::Neighbour& n : p.neighbours) n.part = place[n.part];
     std::sort(p.neighbours.begin(), p.neighbours.end(), [](const auto& a, const auto& b) { return a.part < b.part; });
   }
@@ -294,10 +311,11 @@ void describe_input(const Model& model, const WeldStats& weld, const Solids& sol
 
 // The input's centre of mass from its parts: they partition the solid, so the
 // volume-weighted mean of their centres is the whole's (exact up to rounding).
-void set_centre_of_mass(FractureOutput& out) {
+void set_centre_of_mass(FractureOutput& out, const std::vector<char>& leaf) {
   if (!out.input.closed || out.part_volume_sum <= 0) return;
   Vec3 weighted{};
-  for (const Part& p : out.scene.parts) weighted = weighted + p.centre_of_mass * p.volume;
+  for (std::size_t i = 0; i < out.scene.parts.size(); ++i)
+    if (leaf[i]) weighted = weighted + out.scene.parts[i].centre_of_mass * out.scene.parts[i].volume;
   out.input.centre_of_mass = weighted * (1.0 / out.part_volume_sum);
   out.input.has_centre_of_mass = true;
 }
@@ -387,28 +405,51 @@ std::vector<Plane> planes_listed(const WorkMesh& part, const std::vector<Plane>&
   return listed;
 }
 
+// Where each part sits in the fracture hierarchy (all level 1, no parent, without
+// --levels).
+struct PartTree {
+  std::vector<int> level, parent;
+  std::vector<char> leaf;
+  void add(int lvl, int par) {
+    level.push_back(lvl);
+    parent.push_back(par);
+    leaf.push_back(1);
+    if (par >= 0) leaf[par] = 0;
+  }
+};
+
 // The parts with their neighbours, attributes and mass properties, ordered and
-// summed into the output.
+// summed into the output. Parts with pieces of their own keep their mass properties
+// but no mesh; neighbours are between leaves.
 void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Plane>>& part_planes,
-                  const CapGroups& groups, const FractureSettings& settings, std::uint32_t cap_material,
-                  const Parallel& parallel, PhaseTimer& timer, FractureOutput& out) {
+                  const CapGroups& groups, const PartTree& tree, const FractureSettings& settings,
+                  std::uint32_t cap_material, const Parallel& parallel, PhaseTimer& timer, FractureOutput& out) {
   timer.time("attributes", [&] {
     parallel.for_each(parts.size(), [&](std::size_t i) {
-      complete_attributes(parts[i], cap_material, part_planes[i], settings.cap_uv_scale);
+      if (tree.leaf[i]) complete_attributes(parts[i], cap_material, part_planes[i], settings.cap_uv_scale);
     });
   });
-  const auto shared = timer.time("neighbours", [&] { return shared_cap_areas(parts, cap_material, groups); });
+  const auto shared = timer.time("neighbours", [&] { return shared_cap_areas(parts, cap_material, groups, tree.leaf); });
   timer.time("mass", [&] {
     out.scene.parts.resize(parts.size());
     parallel.for_each(parts.size(), [&](std::size_t i) {
       const std::vector<Plane> cut_by = planes_listed(parts[i], part_planes[i], settings.planes, cap_material);
-      out.scene.parts[i] = make_part(std::move(parts[i]), settings, cut_by, cap_material);
-      for (const auto& [other, area] : shared[i]) out.scene.parts[i].neighbours.push_back({static_cast<int>(other), area});
+      Part& part = out.scene.parts[i];
+      part = make_part(std::move(parts[i]), settings, cut_by, cap_material);
+      for (const auto& [other, area] : shared[i]) part.neighbours.push_back({static_cast<int>(other), area});
+      part.level = tree.level[i];
+      part.parent = tree.parent[i];
+      if (!tree.leaf[i]) part.mesh = Mesh{};
     });
     order_parts(out.scene.parts);
   });
+  std::vector<char> leaf(out.scene.parts.size(), 1);
+  for (const Part& p : out.scene.parts)
+    if (p.parent >= 0) leaf[p.parent] = 0;
   std::size_t inverted = 0;
-  for (const Part& p : out.scene.parts) {
+  for (std::size_t i = 0; i < out.scene.parts.size(); ++i) {
+    const Part& p = out.scene.parts[i];
+    if (!leaf[i]) continue;
     out.part_volume_sum += p.volume;
     inverted += p.closed && p.volume < 0;
   }
@@ -417,7 +458,97 @@ void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Pl
                            " closed parts have negative volume: slivers where the mesh intersects itself");
   if (out.input.closed && out.input.volume != 0)
     out.volume_error = std::fabs(out.part_volume_sum - out.input.volume) / std::fabs(out.input.volume);
-  set_centre_of_mass(out);
+  set_centre_of_mass(out, leaf);
+}
+
+// SplitMix64's finaliser (Steele, Lea, Flood 2014): the seed of one part's level.
+constexpr std::uint64_t mix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// One part broken into the Voronoi cells of `count` seeds in its volume. Its caps
+// stay caps: they keep their planes (materials cap_material + k) and the new caps
+// follow them, so a leaf lists its parent's planes, then its own.
+struct Refracture {
+  std::vector<WorkMesh> pieces;
+  std::vector<std::vector<Plane>> planes;
+  std::vector<std::vector<std::uint32_t>> groups;  // new faces numbered from 0
+  std::vector<std::array<std::uint32_t, 2>> face_seeds;
+  std::vector<Vec3> seeds;
+  std::string error;
+};
+
+Refracture refracture(const WorkMesh& part, const std::vector<Plane>& planes, const std::vector<std::uint32_t>& groups,
+                      std::size_t count, std::uint64_t seed, std::uint32_t cap_material) {
+  Refracture out;
+  const Parallel one(1);  // parts run in parallel, each on one thread
+  SeedSample sample = sample_seeds({part}, true, count, seed, std::nullopt);
+  if (!sample.error.empty()) {
+    out.error = sample.error;
+    return out;
+  }
+  out.seeds = std::move(sample.seeds);
+  CellMeshes cells = cut_into_cells({part}, out.seeds, cap_material + static_cast<std::uint32_t>(planes.size()), one);
+  out.face_seeds = cells.face_seeds;
+  for (std::size_t c = 0; c < cells.cells.size(); ++c)
+    for (WorkMesh& piece : split_into_solids(std::move(cells.cells[c])).meshes) {
+      out.pieces.push_back(std::move(piece));
+      std::vector<Plane> p = planes;
+      p.insert(p.end(), cells.cap_planes[c].begin(), cells.cap_planes[c].end());
+      out.planes.push_back(std::move(p));
+      std::vector<std::uint32_t> g = groups;
+      for (std::uint32_t f : cells.cap_faces[c]) g.push_back(f | 0x80000000u);  // new: renumbered by the caller
+      out.groups.push_back(std::move(g));
+    }
+  return out;
+}
+
+// Levels 2 and on: every closed leaf of the last level broken again with the next
+// count, each part as its own job with a seed of (seed, level, part).
+Status add_levels(std::vector<WorkMesh>& parts, std::vector<std::vector<Plane>>& part_planes, CapGroups& groups,
+                  PartTree& tree, const FractureSettings& settings, std::uint32_t cap_material, const Parallel& parallel,
+                  PhaseTimer& timer) {
+  std::vector<std::size_t> last(parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) last[i] = i;
+  for (std::size_t l = 0; l < settings.level_counts.size(); ++l) {
+    const int level = static_cast<int>(l) + 2;
+    std::vector<Refracture> results(last.size());
+    timer.time("levels", [&] {
+      parallel.for_each(last.size(), [&](std::size_t k) {
+        const std::size_t i = last[k];
+        if (!parts[i].closed) return;  // an open surface has no volume to seed
+        const std::uint64_t seed = mix64(mix64(mix64(settings.seed) ^ static_cast<std::uint64_t>(level)) ^ i);
+        results[k] = refracture(parts[i], part_planes[i], groups.group_of_material[i], settings.level_counts[l], seed,
+                                cap_material);
+      });
+    });
+    std::vector<std::size_t> next;
+    for (std::size_t k = 0; k < last.size(); ++k) {
+      Refracture& r = results[k];
+      if (!r.error.empty()) return input_error("level " + std::to_string(level) + ": " + r.error);
+      const std::uint32_t face_base = static_cast<std::uint32_t>(groups.group_planes.size());
+      for (const auto& [a, b] : r.face_seeds) {
+        const Vec3 n = r.seeds[b] - r.seeds[a], mid = (r.seeds[a] + r.seeds[b]) * 0.5;
+        groups.group_planes.push_back({n.x, n.y, n.z, -dot(n, mid)});
+      }
+      for (std::size_t p = 0; p < r.pieces.size(); ++p) {
+        for (std::uint32_t& g : r.groups[p])
+          if (g & 0x80000000u) g = face_base + (g & 0x7fffffffu);
+        next.push_back(parts.size());
+        tree.add(level, static_cast<int>(last[k]));
+        parts.push_back(std::move(r.pieces[p]));
+        part_planes.push_back(std::move(r.planes[p]));
+        groups.group_of_material.push_back(std::move(r.groups[p]));
+      }
+      if (parts.size() > settings.max_parts)
+        return too_many_parts(parts.size(), "level " + std::to_string(level), settings.max_parts);
+    }
+    last = std::move(next);
+  }
+  return {};
 }
 
 // Cuts the parts by the planes in order; the parts end with cap materials
@@ -570,8 +701,12 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& given) {
     groups = plane_groups(parts, settings.planes);
     part_planes = planes_of_parts(parts, settings.planes);
   }
+  PartTree tree;
+  for (std::size_t i = 0; i < parts.size(); ++i) tree.add(1, -1);
+  if (Status s = add_levels(parts, part_planes, groups, tree, settings, cap_material, parallel, timer); !s)
+    return s.error();
   out.scene = make_scene(model, settings, cap_material);
-  finish_parts(parts, part_planes, groups, settings, cap_material, parallel, timer, out);
+  finish_parts(parts, part_planes, groups, tree, settings, cap_material, parallel, timer, out);
   return out;
 }
 

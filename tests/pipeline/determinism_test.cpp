@@ -51,6 +51,36 @@ TEST(Determinism, FractureBytesIgnoreThreadsNamesFoldersAndWorkingDirectory) {
   EXPECT_EQ(outputs[0].find(root), std::string::npos) << "a path reached the output";
 }
 
+// Voronoi cells and a second level: random seeds, parallel clipping and capping,
+// per-part jobs, and a points file named by a different path each way.
+TEST(Determinism, FractureCellsIgnoreThreadsNamesFoldersAndWorkingDirectory) {
+  const std::string root = test_output_dir("Determinism.FractureCells");
+  std::vector<std::string> outputs, points_outputs;
+  for (std::size_t k = 0; k < kThreads.size(); ++k) {
+    const std::string dir = way_dir(root, k);
+    const std::string input = copy_into(kExamples + "/data/ring.obj", dir + "/..");
+    const std::string output = "ring_cells_" + std::to_string(k) + ".glb";
+    CliRun run = run_tool_in(dir, SHARDKIT_FRACTURE_EXE,
+                             {input, "-o", output, "--voronoi", "12", "--seed", "5", "--levels", "2", "--level-counts",
+                              "3", "--threads", kThreads[k], "-q"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    outputs.push_back(read_text(dir + "/" + output));
+    write_text(dir + "/../seeds.txt", "# seeds\n0.4 0 0\n-0.4 0.1 0\n0 0.4 0.05\n0 -0.4 0\n");
+    const std::string points_output = "ring_points_" + std::to_string(k) + ".glb";
+    run = run_tool_in(dir, SHARDKIT_FRACTURE_EXE,
+                      {input, "-o", points_output, "--points", dir + "/../seeds.txt", "--threads", kThreads[k], "-q"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    points_outputs.push_back(read_text(dir + "/" + points_output));
+  }
+  ASSERT_GT(outputs[0].size(), 1000u);
+  for (std::size_t k = 1; k < outputs.size(); ++k) {
+    EXPECT_EQ(outputs[k], outputs[0]) << "--threads " << kThreads[k];
+    EXPECT_EQ(points_outputs[k], points_outputs[0]) << "--threads " << kThreads[k];
+  }
+  EXPECT_EQ(outputs[0].find(root), std::string::npos) << "a path reached the output";
+  EXPECT_EQ(points_outputs[0].find(root), std::string::npos) << "a path reached the output";
+}
+
 TEST(Determinism, SimulateBytesIgnoreThreadsNamesFoldersAndWorkingDirectory) {
   const std::string root = test_output_dir("Determinism.Simulate");
   std::vector<std::string> outputs;

@@ -43,6 +43,7 @@ class PointText {
       if (i == end || text_[i] == '#') break;
       if (count == 3) return at(line, i - begin + 1, "more than three numbers on a line");
       const auto [ptr, ec] = std::from_chars(text_ + i, text_ + end, v[count]);
+      if (ec == std::errc::result_out_of_range) return at(line, i - begin + 1, "a number beyond the double range");
       if (ec != std::errc() || (ptr < text_ + end && !is_space(*ptr) && *ptr != '#'))
         return at(line, i - begin + 1, "expected a number");
       i = static_cast<std::size_t>(ptr - text_);

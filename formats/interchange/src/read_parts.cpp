@@ -5,6 +5,7 @@
 // message naming what is missing.
 #include "shardkit/io/read_parts.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <climits>
@@ -483,6 +484,35 @@ bool read_part(const detail::GltfDocument& doc, int index, std::size_t parts, Pa
          read_part_mesh(doc.gltf, node, part, failure);
 }
 
+// The part nodes under the root, in node order (the order our writer numbers parts
+// in, which neighbour indices refer to), each with its parent's node (-1: the root)
+// and its depth. A node reached twice or nested deeper than kMaxLevels is refused.
+constexpr int kMaxLevels = 16;
+
+struct PartNode {
+  int node, parent_node, level;
+};
+
+bool part_nodes(const tinygltf::Model& gltf, int root, std::vector<PartNode>& out, Failure& failure) {
+  std::vector<int> seen(gltf.nodes.size(), 0);
+  seen[root] = 1;
+  std::vector<PartNode> stack;
+  for (int child : gltf.nodes[root].children) stack.push_back({child, -1, 1});
+  while (!stack.empty()) {
+    const PartNode at = stack.back();
+    stack.pop_back();
+    if (at.node < 0 || std::size_t(at.node) >= gltf.nodes.size())
+      return failure.fail("node " + std::to_string(at.node) + " does not exist");
+    if (seen[at.node]++) return failure.fail("node " + std::to_string(at.node) + " appears twice in the scene's tree");
+    if (at.level > kMaxLevels)
+      return failure.fail("node " + std::to_string(at.node) + " is nested deeper than " + std::to_string(kMaxLevels) + " levels");
+    out.push_back(at);
+    for (int child : gltf.nodes[at.node].children) stack.push_back({child, at.node, at.level + 1});
+  }
+  std::sort(out.begin(), out.end(), [](const PartNode& a, const PartNode& b) { return a.node < b.node; });
+  return true;
+}
+
 bool read_scene(const detail::GltfDocument& doc, std::optional<int> chosen_root, PartsScene& scene,
                 Failure& failure) {
   int root = 0;
@@ -491,9 +521,18 @@ bool read_scene(const detail::GltfDocument& doc, std::optional<int> chosen_root,
     return false;
   }
   scene.root_name = doc.gltf.nodes[root].name;
-  for (int child : doc.gltf.nodes[root].children) {
+  std::vector<PartNode> nodes;
+  if (!part_nodes(doc.gltf, root, nodes, failure)) return false;
+  std::vector<int> part_of_node(doc.gltf.nodes.size(), -1);
+  for (const PartNode& n : nodes) {
     Part part;
-    if (!read_part(doc, child, doc.gltf.nodes[root].children.size(), part, failure)) return false;
+    if (!read_part(doc, n.node, nodes.size(), part, failure)) return false;
+    part.level = n.level;
+    if (n.parent_node >= 0) {
+      part.parent = part_of_node[n.parent_node];
+      if (part.parent < 0) return failure.fail("node " + std::to_string(n.node) + " comes before its parent node");
+    }
+    part_of_node[n.node] = static_cast<int>(scene.parts.size());
     scene.parts.push_back(std::move(part));
   }
   return true;

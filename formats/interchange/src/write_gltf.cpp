@@ -390,7 +390,9 @@ Json part_extras(const Part& part) {
               {"planes", std::move(planes)},
               {"closed", part.closed},
               {"cap_count", part.cap_count},
-              {"neighbours", std::move(neighbours)}};
+              {"neighbours", std::move(neighbours)},
+              {"level", part.level},
+              {"parent", part.parent}};
 }
 
 // A material value outside [0, 1] is a validation error; clamping is the least surprise.
@@ -440,25 +442,32 @@ Json asset_json(const PartsScene& scene, const std::string& tool) {
                               {"interior_material", scene.interior_material}}}};
 }
 
-// Node 0 is the root; node 1 + i is part i. A part without triangles gets no mesh
-// (a glTF mesh needs at least one primitive) but keeps its node and extras.
+// Node 0 is the root; node 1 + i is part i, a child of the root or of its parent
+// part's node (translated from the parent's centre of mass, so world positions come
+// out the same). A part without triangles gets no mesh (a glTF mesh needs at least
+// one primitive) but keeps its node and extras.
 void add_nodes(const PartsScene& scene, BinaryBuffer& buffer, Accessors& accessors, Json& gltf,
                const Progress& progress) {
   Json root{{"name", scene.root_name}};
   Json nodes = Json::array(), meshes = Json::array(), children = Json::array();
   nodes.push_back(Json());  // the root, filled in below
-  for (const Part& part : scene.parts) {
-    if (progress) progress(children.size(), scene.parts.size());
+  std::vector<Json> part_children(scene.parts.size(), Json::array());
+  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    const Part& part = scene.parts[i];
+    if (progress) progress(i, scene.parts.size());
     Json node{{"name", part.name}};
     if (!part.mesh.triangles.empty()) {
       meshes.push_back(mesh_json(part, scene, buffer, accessors));
       node["mesh"] = meshes.size() - 1;
     }
-    node["translation"] = vec3_json(part.centre_of_mass);
+    const bool nested = part.parent >= 0 && static_cast<std::size_t>(part.parent) < i;
+    node["translation"] = vec3_json(nested ? part.centre_of_mass - scene.parts[part.parent].centre_of_mass : part.centre_of_mass);
     node["extras"] = part_extras(part);
-    children.push_back(nodes.size());
+    (nested ? part_children[part.parent] : children).push_back(nodes.size());
     nodes.push_back(std::move(node));
   }
+  for (std::size_t i = 0; i < scene.parts.size(); ++i)
+    if (!part_children[i].empty()) nodes[i + 1]["children"] = std::move(part_children[i]);
   if (!children.empty()) root["children"] = std::move(children);
   nodes[0] = std::move(root);
   gltf["nodes"] = std::move(nodes);

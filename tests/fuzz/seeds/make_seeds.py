@@ -48,6 +48,10 @@ write("stl", "tet_binary.stl", b"\0" * 80 + struct.pack("<I", 4) + b"".join(
 write("off", "tet.off", "OFF\n4 4 6\n" + "".join(f"{x} {y} {z}\n" for x, y, z in P) +
       "".join(f"3 {a} {b} {c}\n" for a, b, c in T))
 
+write("points", "tet_corners.txt", "# the tetrahedron's corners\n" + "".join(f"{x} {y} {z}\n" for x, y, z in P))
+write("points", "tet_corners.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n" + "".join(f"{x} {y} {z}\n" for x, y, z in P))
+
 
 def gltf_document(uri):
     positions = b"".join(struct.pack("<3f", *p) for p in P)
@@ -90,6 +94,8 @@ if len(sys.argv) > 1:
                                   "".join(f"f {a+1} {b+1} {c+1}\n" for a, b, c in T))
     subprocess.run([build / "fracture", work / "tet.obj", "-o", here / "parts" / "tet_parts.glb", "-q",
                     "--plane", "1,0,0,-0.2", "--plane", "0,1,0,-0.3"], check=True)
+    subprocess.run([build / "fracture", work / "tet.obj", "-o", here / "parts" / "tet_levels.glb", "-q",
+                    "--levels", "2", "--level-counts", "2,2"], check=True)
     subprocess.run([build / "simulate", here / "parts" / "tet_parts.glb", root / "examples" / "scripts" /
                     "blast.txt", "-o", work / "anim.glb", "-q"], check=True)
     subprocess.run([build / "render", work / "anim.glb", "-o", here / "exr" / "tet_frame.exr", "--frames", "20",

@@ -77,6 +77,11 @@ struct Part {
     double area = 0;
   };
   std::vector<Neighbour> neighbours;
+  // Fracture levels (fracture --levels): a level-k part is the parent of the level-k+1
+  // pieces it was broken into; only leaves carry meshes. Top-level parts: level 1,
+  // parent -1. A parent comes before its children in PartsScene::parts.
+  int level = 1;
+  int parent = -1;        // index into the scene's parts
 };
 
 // One file that shaped an output: by its name without folders and the hash of its

@@ -44,6 +44,9 @@ struct FractureSettings {
   std::optional<Impact> impact;                  // with voronoi_count
   std::optional<SliceGrid> slices;
   std::uint64_t seed = 0;                        // for random seeds and jitter
+  // Levels 2, 3, ...: each closed leaf of the level before is broken into this many
+  // Voronoi cells (seeds in its own volume). The parts form a tree (Part::parent).
+  std::vector<std::size_t> level_counts;
   double density = 1.0;                          // mass per world unit^3
   std::string interior_material_name = "interior";
   std::array<double, 3> interior_color{0.8, 0.35, 0.25};  // linear RGB of the caps
