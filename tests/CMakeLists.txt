@@ -58,8 +58,10 @@ endif()
 shardkit_test_binary(digest_tests digests shardkit_fracture shardkit_sim shardkit_interchange shardkit_render_core)
 
 # Benchmarks: built by `make bench`, never timed in tests.
+add_executable(write_bench EXCLUDE_FROM_ALL bench/write_bench.cpp)
+target_link_libraries(write_bench PRIVATE shardkit_interchange)
 add_executable(fracture_bench EXCLUDE_FROM_ALL bench/fracture_bench.cpp)
-target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_import)
+target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_import shardkit_parallel)
 add_executable(particles_bench EXCLUDE_FROM_ALL bench/particles_bench.cpp)
 target_include_directories(particles_bench PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
 target_link_libraries(particles_bench PRIVATE shardkit_sim shardkit_parallel)

@@ -12,4 +12,4 @@ add_library(shardkit_interchange STATIC
 target_include_directories(shardkit_interchange PUBLIC include PRIVATE src)
 target_link_libraries(shardkit_interchange
   PUBLIC shardkit_model shardkit_files  # the writers stage into an io::OutputSet
-  PRIVATE shardkit_gltf_io nlohmann_json::nlohmann_json)
+  PRIVATE shardkit_gltf_io shardkit_parallel nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cap_loops.h"
 
@@ -21,49 +22,91 @@ bool holds(const std::array<Vec2, 3>& t, const Vec2& p) {
   return (d0 >= 0 && d1 >= 0 && d2 >= 0) || (d0 <= 0 && d1 <= 0 && d2 <= 0);
 }
 
-// A uniform grid over the opposite-facing triangles of one plane, for centroid lookups.
-class TriangleGrid {
+// A bounding-box hierarchy over the opposite-facing caps of one plane, for centroid
+// lookups: split at the median of the longer axis, down to a few triangles a leaf. A
+// uniform grid failed where many planes cross near one point (40 planes through
+// nefertiti put 1,300 caps of 660 parts in one cell of the finest grid its size allowed).
+class TriangleTree {
  public:
-  explicit TriangleGrid(std::vector<std::pair<std::uint32_t, std::array<Vec2, 3>>> triangles)
-      : triangles_(std::move(triangles)) {
-    lo_ = hi_ = triangles_.empty() ? Vec2{} : triangles_[0].second[0];
-    for (const auto& [part, t] : triangles_)
-      for (const Vec2& p : t) lo_ = {std::min(lo_.x, p.x), std::min(lo_.y, p.y)}, hi_ = {std::max(hi_.x, p.x), std::max(hi_.y, p.y)};
-    side_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(triangles_.size()))));
-    cells_.resize(side_ * side_);
-    for (std::uint32_t k = 0; k < triangles_.size(); ++k) {
-      const auto& t = triangles_[k].second;
-      const Vec2 a{std::min({t[0].x, t[1].x, t[2].x}), std::min({t[0].y, t[1].y, t[2].y})};
-      const Vec2 b{std::max({t[0].x, t[1].x, t[2].x}), std::max({t[0].y, t[1].y, t[2].y})};
-      for (std::size_t y = cell(a.y, lo_.y, hi_.y); y <= cell(b.y, lo_.y, hi_.y); ++y)
-        for (std::size_t x = cell(a.x, lo_.x, hi_.x); x <= cell(b.x, lo_.x, hi_.x); ++x) cells_[y * side_ + x].push_back(k);
-    }
+  using Flat = std::array<Vec2, 3>;
+
+  explicit TriangleTree(std::vector<std::pair<std::uint32_t, Flat>> triangles) : triangles_(std::move(triangles)) {
+    if (triangles_.empty()) return;
+    order_.resize(triangles_.size());
+    for (std::uint32_t k = 0; k < order_.size(); ++k) order_[k] = k;
+    nodes_.resize(1);
+    build(0, 0, order_.size());
   }
 
-  // The part of the first triangle (in input order) holding p, other than `not_part`.
+  // The part of the first triangle (in tree order) holding p, other than `not_part`.
   std::int64_t part_at(const Vec2& p, std::uint32_t not_part) const {
-    if (triangles_.empty() || p.x < lo_.x || p.y < lo_.y || p.x > hi_.x || p.y > hi_.y) return -1;
-    for (std::uint32_t k : cells_[cell(p.y, lo_.y, hi_.y) * side_ + cell(p.x, lo_.x, hi_.x)])
-      if (triangles_[k].first != not_part && holds(triangles_[k].second, p)) return triangles_[k].first;
+    if (nodes_.empty()) return -1;
+    std::vector<std::uint32_t> stack{0};
+    while (!stack.empty()) {
+      const Node& n = nodes_[stack.back()];
+      stack.pop_back();
+      if (p.x < n.lo.x || p.y < n.lo.y || p.x > n.hi.x || p.y > n.hi.y) continue;
+      if (n.left == 0) {
+        for (std::size_t k = n.begin; k < n.end; ++k) {
+          const auto& [part, t] = triangles_[order_[k]];
+          if (part != not_part && holds(t, p)) return part;
+        }
+        continue;
+      }
+      stack.push_back(n.left + 1);
+      stack.push_back(n.left);
+    }
     return -1;
   }
 
  private:
-  std::size_t cell(double v, double lo, double hi) const {
-    if (!(hi > lo)) return 0;
-    const double f = (v - lo) / (hi - lo) * static_cast<double>(side_);
-    return std::min(side_ - 1, static_cast<std::size_t>(std::max(0.0, f)));
+  struct Node {
+    Vec2 lo, hi;
+    std::size_t begin, end;
+    std::uint32_t left = 0;  // children at left and left + 1; 0 for a leaf
+  };
+  static constexpr std::size_t kLeaf = 8;
+
+  Vec2 centre(std::uint32_t k) const {
+    const Flat& t = triangles_[k].second;
+    return (t[0] + t[1] + t[2]) * (1.0 / 3.0);
   }
-  std::vector<std::pair<std::uint32_t, std::array<Vec2, 3>>> triangles_;
-  Vec2 lo_, hi_;
-  std::size_t side_ = 1;
-  std::vector<std::vector<std::uint32_t>> cells_;
+
+  // Fills node `at` for order_[begin, end); its children go side by side at the end.
+  void build(std::uint32_t at, std::size_t begin, std::size_t end) {
+    Node n{triangles_[order_[begin]].second[0], triangles_[order_[begin]].second[0], begin, end};
+    for (std::size_t k = begin; k < end; ++k)
+      for (const Vec2& p : triangles_[order_[k]].second) {
+        n.lo = {std::min(n.lo.x, p.x), std::min(n.lo.y, p.y)};
+        n.hi = {std::max(n.hi.x, p.x), std::max(n.hi.y, p.y)};
+      }
+    if (end - begin <= kLeaf) {
+      nodes_[at] = n;
+      return;
+    }
+    const bool along_x = n.hi.x - n.lo.x >= n.hi.y - n.lo.y;
+    const std::size_t mid = begin + (end - begin) / 2;
+    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end, [&](std::uint32_t a, std::uint32_t b) {
+      const Vec2 ca = centre(a), cb = centre(b);
+      return along_x ? std::tie(ca.x, a) < std::tie(cb.x, b) : std::tie(ca.y, a) < std::tie(cb.y, b);
+    });
+    n.left = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.resize(nodes_.size() + 2);
+    nodes_[at] = n;
+    build(n.left, begin, mid);
+    build(n.left + 1, mid, end);
+  }
+
+  std::vector<std::pair<std::uint32_t, Flat>> triangles_;
+  std::vector<std::uint32_t> order_;
+  std::vector<Node> nodes_;
 };
 
 }  // namespace
 
 std::vector<std::map<std::uint32_t, double>> shared_cap_areas(const std::vector<WorkMesh>& parts, std::uint32_t cap_base,
-                                                              const CapGroups& groups, const std::vector<char>& include) {
+                                                              const CapGroups& groups, const std::vector<char>& include,
+                                                              const Parallel& parallel) {
   std::vector<CapTriangle> caps;
   for (std::uint32_t p = 0; p < parts.size(); ++p) {
     if (!include[p]) continue;
@@ -78,10 +121,21 @@ std::vector<std::map<std::uint32_t, double>> shared_cap_areas(const std::vector<
     }
   }
   std::stable_sort(caps.begin(), caps.end(), [](const CapTriangle& a, const CapTriangle& b) { return a.group < b.group; });
-  std::vector<std::map<std::uint32_t, double>> shared(parts.size());
+  // Each plane's matches in its own slot (in cap order), summed in plane order after.
+  std::vector<std::pair<std::size_t, std::size_t>> ranges;
   for (std::size_t i = 0; i < caps.size();) {
     std::size_t j = i;
     while (j < caps.size() && caps[j].group == caps[i].group) ++j;
+    ranges.push_back({i, j});
+    i = j;
+  }
+  struct Match {
+    std::uint32_t part, other;
+    double area;
+  };
+  std::vector<std::vector<Match>> matches(ranges.size());
+  parallel.for_each(ranges.size(), [&](std::size_t r) {
+    const auto [i, j] = ranges[r];
     const int axis = dominant_axis(groups.group_planes[caps[i].group]);
     auto flat = [&](const std::array<Vec3, 3>& c) {
       return std::array<Vec2, 3>{project_to_plane_axes(c[0], axis), project_to_plane_axes(c[1], axis), project_to_plane_axes(c[2], axis)};
@@ -89,19 +143,21 @@ std::vector<std::map<std::uint32_t, double>> shared_cap_areas(const std::vector<
     std::vector<std::pair<std::uint32_t, std::array<Vec2, 3>>> against;
     for (std::size_t k = i; k < j; ++k)
       if (!caps[k].along) against.push_back({caps[k].part, flat(caps[k].corners)});
-    const TriangleGrid grid(std::move(against));
+    const TriangleTree tree(std::move(against));
     for (std::size_t k = i; k < j; ++k) {
       if (!caps[k].along) continue;
       const auto& c = caps[k].corners;
       const Vec3 centroid = (c[0] + c[1] + c[2]) * (1.0 / 3.0);
-      const std::int64_t other = grid.part_at(project_to_plane_axes(centroid, axis), caps[k].part);
-      if (other < 0) continue;
-      const double area = 0.5 * length(cross(c[1] - c[0], c[2] - c[0]));
-      shared[caps[k].part][static_cast<std::uint32_t>(other)] += area;
-      shared[static_cast<std::uint32_t>(other)][caps[k].part] += area;
+      const std::int64_t other = tree.part_at(project_to_plane_axes(centroid, axis), caps[k].part);
+      if (other >= 0) matches[r].push_back({caps[k].part, static_cast<std::uint32_t>(other), 0.5 * length(cross(c[1] - c[0], c[2] - c[0]))});
     }
-    i = j;
-  }
+  });
+  std::vector<std::map<std::uint32_t, double>> shared(parts.size());
+  for (const auto& plane : matches)
+    for (const Match& m : plane) {
+      shared[m.part][m.other] += m.area;
+      shared[m.other][m.part] += m.area;
+    }
   return shared;
 }
 

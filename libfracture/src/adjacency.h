@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shardkit/fracture/fracture.h"
+#include "shardkit/parallel.h"
 #include "work_mesh.h"
 
 namespace shardkit::fracture::detail {
@@ -21,6 +22,7 @@ struct CapGroups {
 
 // Per part: neighbour part -> shared area. Only parts with include[p] take part.
 std::vector<std::map<std::uint32_t, double>> shared_cap_areas(const std::vector<WorkMesh>& parts, std::uint32_t cap_base,
-                                                              const CapGroups& groups, const std::vector<char>& include);
+                                                              const CapGroups& groups, const std::vector<char>& include,
+                                                              const Parallel& parallel);
 
 }  // namespace shardkit::fracture::detail

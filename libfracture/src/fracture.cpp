@@ -429,7 +429,7 @@ void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Pl
       if (tree.leaf[i]) complete_attributes(parts[i], cap_material, part_planes[i], settings.cap_uv_scale);
     });
   });
-  const auto shared = timer.time("neighbours", [&] { return shared_cap_areas(parts, cap_material, groups, tree.leaf); });
+  const auto shared = timer.time("neighbours", [&] { return shared_cap_areas(parts, cap_material, groups, tree.leaf, parallel); });
   timer.time("mass", [&] {
     out.scene.parts.resize(parts.size());
     parallel.for_each(parts.size(), [&](std::size_t i) {

@@ -31,6 +31,42 @@ if [ -f "$shared/libigl/armadillo.obj" ]; then
   "$venv/bin/python" "$here/trimesh_slice.py" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 15
 fi
 
+# Voronoi cells: 200 seeds uniform in the bounding box (numpy default_rng(1), written as
+# a points file) through a 200k+ mesh and a 3-5k one, ours against manifold3d building
+# the same cells and intersecting each with the mesh; then 1000 seeds per core count.
+voronoi() {  # MESH LABEL SEEDS
+  local points="$build/bench-seeds-$2-$3.txt"
+  echo "== $3 seeds (uniform in the bounding box, numpy default_rng(1)) through $2"
+  "$venv/bin/python" "$here/manifold_voronoi.py" "$1" --seeds "$3" --write-points "$points" --runs 3 --cells hull
+  "$venv/bin/python" "$here/manifold_voronoi.py" "$1" --seeds "$3" --runs 3 --cells trim
+  "$bench" "$1" --points "$points" --runs 7
+}
+if [ -f "$shared/common3d/igea.ply" ]; then
+  voronoi "$shared/common3d/igea.ply" igea 200
+fi
+if [ -f "$shared/bunny_npm/bunny.obj" ]; then
+  voronoi "$shared/bunny_npm/bunny.obj" bunny 200
+fi
+if [ -f "$shared/common3d/igea.ply" ]; then
+  echo "== 1000 seeds through igea, by thread count"
+  "$venv/bin/python" "$here/manifold_voronoi.py" "$shared/common3d/igea.ply" --seeds 1000 \
+    --write-points "$build/bench-seeds-igea-1000.txt" --runs 1 --cells trim
+  for t in 1 2; do "$bench" "$shared/common3d/igea.ply" --points "$build/bench-seeds-igea-1000.txt" --runs 5 --threads $t; done
+fi
+
+# Many parts: 40 planes through nefertiti, the whole command (read, cut, write), as a
+# user's wall clock sees it and as the report's timings account for it.
+if [ -f "$shared/common3d/nefertiti.obj" ]; then
+  echo "== 40 planes through nefertiti: the whole fracture command"
+  planes=$(python3 -c "import math; print(' '.join(f'--plane {math.cos(i*0.7):.3f},{math.sin(i*1.3):.3f},{math.cos(i*2.1):.3f},{0.1*math.sin(i*3.7):.3f}' for i in range(1, 41)))")
+  # shellcheck disable=SC2086
+  for run in 1 2 3; do
+    /usr/bin/env time -f "wall %e s" "$build/cli/fracture" "$shared/common3d/nefertiti.obj" -o "$build/bench-nefertiti.glb" \
+      $planes --report "$build/bench-nefertiti.json" -q
+    python3 -c "import json,sys; r=json.load(open(sys.argv[1])); t=r['timings']; print('parts', r['part_count'], ' '.join(f'{k} {v:.0f}' for k, v in t.items()), 'ms')" "$build/bench-nefertiti.json"
+  done
+fi
+
 # simulate's particle engine against numpy (same steps, float32 arrays).
 particles="$build/tests/particles_bench"
 if [ -x "$particles" ]; then

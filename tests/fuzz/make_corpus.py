@@ -83,6 +83,9 @@ def main():
     for ext in ("ply", "stl", "off", "glb", "drc"):
         for path in meshes(ext):
             add(out, ext, path.read_bytes())
+    for path in meshes("ply"):
+        if path.stat().st_size < 262144:
+            add(out, "points", path.read_bytes())  # a mesh's PLY is a point cloud with faces
     for path in meshes("obj"):
         add(out, "obj", obj_with_mtl(path))
     for path in meshes("gltf"):
@@ -96,7 +99,7 @@ def main():
         add(out, "script", script.read_bytes())
     for exr in sorted((root / "tests" / "goldens").glob("*.exr")):
         add(out, "exr", exr.read_bytes())
-    for target in ("obj", "ply", "stl", "off", "gltf", "glb", "drc", "parts", "animation", "script", "exr"):
+    for target in ("obj", "ply", "stl", "off", "gltf", "glb", "drc", "parts", "animation", "script", "exr", "points"):
         seeds = here / "seeds" / target
         if seeds.is_dir():
             for seed in sorted(seeds.iterdir()):

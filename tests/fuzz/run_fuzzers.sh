@@ -14,7 +14,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 seconds=${FUZZ_SECONDS:-300}
 jobs=${FUZZ_JOBS:-2}
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(obj ply stl off gltf glb drc parts animation script exr)
+[ ${#targets[@]} -gt 0 ] || targets=(obj ply stl off gltf glb drc parts animation script exr points)
 mkdir -p "$out"
 [ -d "$out/corpus" ] || python3 "$here/make_corpus.py" "$release_build" "$out/corpus"
 summary="$out/summary.tsv"

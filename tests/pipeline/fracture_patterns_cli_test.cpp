@@ -95,6 +95,10 @@ TEST(FracturePatternsCli, BadPointsFilesNameTheirLineAndColumn) {
   expect_usage_error({kRing, "-o", glb, "--points", points}, points + ":1:5: a number beyond the double range", glb);
   write_text(points, "1 2 1e300\n");
   expect_usage_error({kRing, "-o", glb, "--points", points}, points + ":1:1: the point has a coordinate beyond 1e18", glb);
+  const std::string ply = dir + "/p.ply";
+  write_text(ply, "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\nproperty double z\n"
+                  "end_header\n0 0 0\n1e300 0 0\n");
+  expect_usage_error({kRing, "-o", glb, "--points", ply}, ply + ": vertex 1 has a coordinate beyond 1e18", glb);
   write_text(points, "# nothing\n\n");
   expect_usage_error({kRing, "-o", glb, "--points", points}, points + ": no seed points (want lines of \"x y z\")", glb);
   expect_usage_error({kRing, "-o", glb, "--points", dir + "/missing.txt"},
@@ -171,7 +175,9 @@ TEST(FracturePatternsCli, TwoLevelsNestLeavesUnderTheirParents) {
   }
   EXPECT_GE(leaves, 18u);
   for (std::size_t i = 0; i < scene.parts.size(); ++i)
-    if (scene.parts[i].parent < 0) EXPECT_NEAR(held[i], scene.parts[i].volume, 1e-9 * scene.parts[i].volume);
+    if (scene.parts[i].parent < 0) {
+      EXPECT_NEAR(held[i], scene.parts[i].volume, 1e-9 * scene.parts[i].volume);
+    }
   CliRun blender = run_tool("blender", {"-b", "--factory-startup", "--python", SHARDKIT_BLENDER_HIERARCHY, "--", glb});
   ASSERT_NE(blender.exit_code, 127) << "blender is not installed: run `make test`, which installs it";
   EXPECT_EQ(blender.exit_code, 0) << blender.out << blender.err;

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "readers.h"
+#include "shardkit/guard.h"
 #include "shardkit/value_range.h"
 
 namespace shardkit::io {
@@ -66,14 +67,22 @@ bool is_ply(const std::vector<std::uint8_t>& bytes) {
   return bytes.size() >= 4 && std::memcmp(bytes.data(), "ply", 3) == 0 && (bytes[3] == '\n' || bytes[3] == '\r');
 }
 
-}  // namespace
-
-Result<std::vector<Vec3>> read_seed_points(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+Result<std::vector<Vec3>> read_points(const std::vector<std::uint8_t>& bytes, const std::string& name) {
   if (!is_ply(bytes)) return PointText(bytes, name).read();
   Result<Model> cloud = detail::read_ply({bytes, name, ""});
   if (!cloud) return cloud.error();
   if (cloud->mesh.positions.empty()) return input_error(name + ": no seed points (the PLY has no vertices)");
+  // read_model checks the vertices triangles use; here every vertex is a seed.
+  for (std::size_t v = 0; v < cloud->mesh.positions.size(); ++v)
+    if (const char* problem = position_problem(cloud->mesh.positions[v]))
+      return input_error(name + ": vertex " + std::to_string(v) + " " + problem);
   return std::move(cloud->mesh.positions);
+}
+
+}  // namespace
+
+Result<std::vector<Vec3>> read_seed_points(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+  return guard(name, "reading the seed points", [&] { return read_points(bytes, name); });
 }
 
 }  // namespace shardkit::io

@@ -28,40 +28,44 @@ constexpr int kUnsignedInt = 5125;
 
 // The binary buffer: one bufferView per accessor or image, each starting 4-aligned.
 // One view per accessor because views shared by vertex attributes would need byteStride.
+// The views are kept as JSON text (json_text.h), comma-separated.
 struct BinaryBuffer {
   std::vector<std::uint8_t> bytes;
-  Json views = Json::array();
+  std::string views;
+  std::size_t view_count = 0;
 
   // target 0 writes no "target" (images, animation and extension data).
   int add_view(const void* data, std::size_t size, int target) {
     bytes.resize((bytes.size() + 3) & ~std::size_t{3}, 0);
-    Json view{{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
-    if (target != 0) view["target"] = target;
+    append_view_text(views, view_count, bytes.size(), size, target);
     const auto* p = static_cast<const std::uint8_t*>(data);
     bytes.insert(bytes.end(), p, p + size);
-    views.push_back(std::move(view));
-    return static_cast<int>(views.size()) - 1;
+    return static_cast<int>(view_count++);
   }
 
   template <class T>
   int add_view(const std::vector<T>& values, int target) {
     return add_view(values.data(), values.size() * sizeof(T), target);
   }
+
+  // {"buffer":0,"byteOffset":...} appended to `out`, after a comma unless out is empty.
+  static void append_view_text(std::string& out, std::size_t index, std::size_t offset, std::size_t size, int target);
 };
 
 struct Accessors {
-  Json list = Json::array();
+  std::string list;  // JSON text, comma-separated
+  std::size_t count = 0;
 
-  int add(int view, int component_type, std::size_t count, const char* type) {
-    list.push_back(
-        Json{{"bufferView", view}, {"componentType", component_type}, {"count", count},
-             {"type", type}});
-    return static_cast<int>(list.size()) - 1;
-  }
+  // bounds: min then max, `components` numbers each (POSITION and time accessors).
+  int add(int view, int component_type, std::size_t count, const char* type, const double* bounds = nullptr,
+          int components = 0);
+  static void append_text(std::string& out, std::size_t index, int view, int component_type, std::size_t count,
+                          const char* type, const double* bounds, int components);
 };
 
 // Adds what goes beyond the parts scene (animations, extensions) to the document. It
-// runs after nodes, materials and images, before accessors and bufferViews are placed.
+// runs after nodes, materials and images; what it adds to the buffer and accessors
+// follows the parts' own.
 using DocumentExtension = std::function<Status(Json& gltf, BinaryBuffer&, Accessors&)>;
 
 // Checks the scene, builds the document (generator "shardkit TOOL VERSION"), lets

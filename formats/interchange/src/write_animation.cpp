@@ -218,9 +218,8 @@ class AnimationBuilder {
     if (known != time_accessors_.end()) return known->second;
     std::vector<float> t;
     for (std::uint32_t k : keys) t.push_back(times_[k]);
-    const int a = add_float_accessor(t, t.size(), "SCALAR", buffer_, accessors_);
-    accessors_.list[a]["min"] = Json::array({static_cast<double>(t.front())});
-    accessors_.list[a]["max"] = Json::array({static_cast<double>(t.back())});
+    const double bounds[2] = {static_cast<double>(t.front()), static_cast<double>(t.back())};
+    const int a = accessors_.add(buffer_.add_view(t, 0), kFloat, t.size(), "SCALAR", bounds, 1);
     time_accessors_.emplace(keys, a);
     return a;
   }

@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "gltf_writer_core.h"
+#include "json_text.h"
+#include "shardkit/parallel.h"
 #include "shardkit/guard.h"
 #include "shardkit/io/atomic_file.h"
 #include "shardkit/text.h"
@@ -131,9 +133,11 @@ Status check_scene(const PartsScene& scene) {
                             "', not image/png or image/jpeg");
     }
   }
-  for (const Part& part : scene.parts) {
-    if (Status s = check_part(part, scene.materials.size()); !s) return s;
-  }
+  // Parts are checked in parallel; the first failing part (in order) is reported.
+  std::vector<Status> parts(scene.parts.size());
+  Parallel().for_each(scene.parts.size(), [&](std::size_t i) { parts[i] = check_part(scene.parts[i], scene.materials.size()); });
+  for (Status& s : parts)
+    if (!s) return s;
   return {};
 }
 
@@ -299,101 +303,285 @@ PrimitiveArrays build_primitive(const CornerData& data,
   return out;
 }
 
-// POSITION needs min and max (the spec requires them), taken from the floats written.
-Json float_bounds(const std::vector<float>& xyz, bool want_max) {
-  std::array<float, 3> b{xyz[0], xyz[1], xyz[2]};
-  for (std::size_t i = 3; i < xyz.size(); ++i) {
-    float& e = b[i % 3];
-    e = want_max ? std::max(e, xyz[i]) : std::min(e, xyz[i]);
-  }
-  return Json{static_cast<double>(b[0]), static_cast<double>(b[1]), static_cast<double>(b[2])};
-}
+// ---------------------------------------------------------------------------------------
+// Parts as JSON text and buffer bytes. Each part is built in two parallel passes: its
+// primitives (vertex de-duplication), then, once a sequential prefix sum has placed
+// every part's views and accessors, its bytes, views, accessors, mesh and node text.
+// Every part writes only its own slots, so the bytes do not depend on the thread count.
 
-int add_indices(const PrimitiveArrays& p, BinaryBuffer& buffer, Accessors& accessors) {
-  // Below 65536 vertices no index reaches 65535, UNSIGNED_SHORT's primitive-restart value.
-  if (p.vertex_count < 65536) {
-    std::vector<std::uint16_t> narrow(p.indices.begin(), p.indices.end());
-    return accessors.add(buffer.add_view(narrow, kElementArrayBuffer), kUnsignedShort,
-                         narrow.size(), "SCALAR");
-  }
-  return accessors.add(buffer.add_view(p.indices, kElementArrayBuffer), kUnsignedInt,
-                       p.indices.size(), "SCALAR");
-}
+// One bufferView's worth of a primitive: its bytes and its target.
+struct ViewBlob {
+  const void* data;
+  std::size_t size;
+  int target;
+};
 
-Json primitive_json(const PrimitiveArrays& p, int material, BinaryBuffer& buffer,
-                    Accessors& accessors) {
-  Json attributes = Json::object();
-  const int pos = accessors.add(buffer.add_view(p.positions, kArrayBuffer), kFloat,
-                                p.vertex_count, "VEC3");
-  accessors.list[pos]["min"] = float_bounds(p.positions, false);
-  accessors.list[pos]["max"] = float_bounds(p.positions, true);
-  attributes["POSITION"] = pos;
-  if (!p.normals.empty()) {
-    attributes["NORMAL"] =
-        accessors.add(buffer.add_view(p.normals, kArrayBuffer), kFloat, p.vertex_count, "VEC3");
-  }
-  if (!p.uvs.empty()) {
-    attributes["TEXCOORD_0"] =
-        accessors.add(buffer.add_view(p.uvs, kArrayBuffer), kFloat, p.vertex_count, "VEC2");
-  }
-  const int indices = add_indices(p, buffer, accessors);
-  return Json{{"attributes", std::move(attributes)},
-              {"indices", indices},
-              {"material", material},
-              {"mode", kTriangles}};
-}
+struct PartBuild {
+  std::vector<PrimitiveArrays> primitives;
+  std::vector<int> materials;          // of each primitive
+  std::vector<std::uint16_t> narrow;   // UNSIGNED_SHORT indices of all primitives, in order
+  std::size_t first_view = 0, first_accessor = 0, first_byte = 0;
+  std::string node, mesh, view_text, accessor_text;
+};
+
+std::size_t align4(std::size_t n) { return (n + 3) & ~std::size_t{3}; }
+
+// Below 65536 vertices no index reaches 65535, UNSIGNED_SHORT's primitive-restart value.
+bool narrow_indices(const PrimitiveArrays& p) { return p.vertex_count < 65536; }
 
 // One primitive per material used, in ascending material index: the interior material
 // is the scene's last, so cap primitives come last.
-Json mesh_json(const Part& part, const PartsScene& scene, BinaryBuffer& buffer,
-               Accessors& accessors) {
+void build_primitives(const Part& part, const PartsScene& scene, PartBuild& out) {
   const Mesh& mesh = part.mesh;
   std::vector<std::vector<std::uint32_t>> by_material(scene.materials.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     by_material[mesh.triangle_material[t]].push_back(static_cast<std::uint32_t>(t));
   }
   const auto normals = corner_normals(mesh);
-  Json primitives = Json::array();
   for (std::size_t m = 0; m < by_material.size(); ++m) {
     if (by_material[m].empty()) continue;
     // A texture without TEXCOORD_0 is a validation error, so such a primitive gets
     // (0, 0) texture coordinates when the mesh has none.
     const bool textured = scene.materials[m].base_color_image >= 0;
     const CornerData data{mesh, normals, mesh.has_uvs() || textured};
-    primitives.push_back(primitive_json(build_primitive(data, by_material[m]),
-                                        static_cast<int>(m), buffer, accessors));
+    out.primitives.push_back(build_primitive(data, by_material[m]));
+    out.materials.push_back(static_cast<int>(m));
   }
-  return Json{{"name", part.name}, {"primitives", std::move(primitives)}};
+  for (const PrimitiveArrays& p : out.primitives)
+    if (narrow_indices(p)) out.narrow.insert(out.narrow.end(), p.indices.begin(), p.indices.end());
+}
+
+// The views of a part's primitives in buffer order: POSITION, NORMAL, TEXCOORD_0,
+// indices for each.
+std::vector<ViewBlob> part_views(const PartBuild& b) {
+  std::vector<ViewBlob> views;
+  std::size_t narrow_at = 0;
+  for (const PrimitiveArrays& p : b.primitives) {
+    views.push_back({p.positions.data(), p.positions.size() * sizeof(float), kArrayBuffer});
+    if (!p.normals.empty()) views.push_back({p.normals.data(), p.normals.size() * sizeof(float), kArrayBuffer});
+    if (!p.uvs.empty()) views.push_back({p.uvs.data(), p.uvs.size() * sizeof(float), kArrayBuffer});
+    if (narrow_indices(p)) {
+      views.push_back({b.narrow.data() + narrow_at, p.indices.size() * sizeof(std::uint16_t), kElementArrayBuffer});
+      narrow_at += p.indices.size();
+    } else {
+      views.push_back({p.indices.data(), p.indices.size() * sizeof(std::uint32_t), kElementArrayBuffer});
+    }
+  }
+  return views;
+}
+
+// POSITION needs min and max (the spec requires them), taken from the floats written.
+std::array<double, 6> float_bounds(const std::vector<float>& xyz) {
+  std::array<float, 6> b{xyz[0], xyz[1], xyz[2], xyz[0], xyz[1], xyz[2]};
+  for (std::size_t i = 3; i < xyz.size(); ++i) {
+    b[i % 3] = std::min(b[i % 3], xyz[i]);
+    b[3 + i % 3] = std::max(b[3 + i % 3], xyz[i]);
+  }
+  std::array<double, 6> out;
+  for (int k = 0; k < 6; ++k) out[k] = b[k];
+  return out;
+}
+
+void put_integers(std::string& out, const std::vector<std::size_t>& v) {
+  out += '[';
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (k > 0) out += ',';
+    put_integer(out, static_cast<long long>(v[k]));
+  }
+  out += ']';
+}
+
+void put_extras(std::string& out, const Part& part) {
+  put_key(out, "volume", true);
+  put_number(out, part.volume);
+  put_key(out, "area");
+  put_number(out, part.area);
+  put_key(out, "mass");
+  put_number(out, part.mass);
+  put_key(out, "centre_of_mass");
+  put_vec3(out, part.centre_of_mass);
+  put_key(out, "inertia");
+  put_numbers(out, part.inertia.data(), 9);
+  put_key(out, "bbox_min");
+  put_vec3(out, part.bbox_min);
+  put_key(out, "bbox_max");
+  put_vec3(out, part.bbox_max);
+  put_key(out, "planes");
+  out += '[';
+  for (std::size_t i = 0; i < part.planes.size(); ++i) {
+    if (i > 0) out += ',';
+    put_numbers(out, part.planes[i].data(), 4);
+  }
+  out += ']';
+  put_key(out, "closed");
+  out += part.closed ? "true" : "false";
+  put_key(out, "cap_count");
+  put_integer(out, part.cap_count);
+  put_key(out, "neighbours");
+  out += '[';
+  for (std::size_t i = 0; i < part.neighbours.size(); ++i) {
+    if (i > 0) out += ',';
+    out += "{\"part\":";
+    put_integer(out, part.neighbours[i].part);
+    out += ",\"area\":";
+    put_number(out, part.neighbours[i].area);
+    out += '}';
+  }
+  out += ']';
+  put_key(out, "level");
+  put_integer(out, part.level);
+  put_key(out, "parent");
+  put_integer(out, part.parent);
+}
+
+// Node 1 + i is part i: a child of the root or of its parent part's node, translated
+// from the parent's centre of mass, so world positions come out the same. A part
+// without triangles gets no mesh (a glTF mesh needs at least one primitive) but keeps
+// its node and extras.
+void put_node(std::string& out, const PartsScene& scene, std::size_t i, long long mesh,
+              const std::vector<std::size_t>& children) {
+  const Part& part = scene.parts[i];
+  const bool nested = part.parent >= 0 && static_cast<std::size_t>(part.parent) < i;
+  out += '{';
+  put_key(out, "name", true);
+  put_string(out, part.name);
+  if (mesh >= 0) {
+    put_key(out, "mesh");
+    put_integer(out, mesh);
+  }
+  put_key(out, "translation");
+  put_vec3(out, nested ? part.centre_of_mass - scene.parts[part.parent].centre_of_mass : part.centre_of_mass);
+  put_key(out, "extras");
+  out += '{';
+  put_extras(out, part);
+  out += '}';
+  if (!children.empty()) {
+    put_key(out, "children");
+    put_integers(out, children);
+  }
+  out += '}';
+}
+
+// The part's views (bytes copied into place), accessors and mesh, at the indices the
+// prefix sum gave it.
+void place_part(const Part& part, PartBuild& b, std::vector<std::uint8_t>& bytes) {
+  std::size_t offset = b.first_byte, view = b.first_view;
+  for (const ViewBlob& v : part_views(b)) {
+    offset = align4(offset);
+    BinaryBuffer::append_view_text(b.view_text, view++, offset, v.size, v.target);
+    std::memcpy(bytes.data() + offset, v.data, v.size);
+    offset += v.size;
+  }
+  std::size_t accessor = b.first_accessor;
+  view = b.first_view;
+  auto add = [&](const char* key, int component, std::size_t count, const char* type, const double* bounds) {
+    if (key) {
+      put_string(b.mesh, key);
+      b.mesh += ':';
+    }
+    Accessors::append_text(b.accessor_text, accessor, static_cast<int>(view++), component, count, type, bounds,
+                           bounds ? 3 : 0);
+    put_integer(b.mesh, static_cast<long long>(accessor++));
+  };
+  b.mesh += '{';
+  put_key(b.mesh, "name", true);
+  put_string(b.mesh, part.name);
+  b.mesh += ",\"primitives\":[";
+  for (std::size_t k = 0; k < b.primitives.size(); ++k) {
+    const PrimitiveArrays& p = b.primitives[k];
+    const std::array<double, 6> bounds = float_bounds(p.positions);
+    if (k > 0) b.mesh += ',';
+    b.mesh += "{\"attributes\":{";
+    add("POSITION", kFloat, p.vertex_count, "VEC3", bounds.data());
+    if (!p.normals.empty()) {
+      b.mesh += ',';
+      add("NORMAL", kFloat, p.vertex_count, "VEC3", nullptr);
+    }
+    if (!p.uvs.empty()) {
+      b.mesh += ',';
+      add("TEXCOORD_0", kFloat, p.vertex_count, "VEC2", nullptr);
+    }
+    b.mesh += "},\"indices\":";
+    add(nullptr, narrow_indices(p) ? kUnsignedShort : kUnsignedInt, p.indices.size(), "SCALAR", nullptr);
+    b.mesh += ",\"material\":";
+    put_integer(b.mesh, b.materials[k]);
+    b.mesh += ",\"mode\":";
+    put_integer(b.mesh, kTriangles);
+    b.mesh += '}';
+  }
+  b.mesh += "]}";
+}
+
+std::size_t accessor_count(const PartBuild& b) {
+  std::size_t n = 0;
+  for (const PrimitiveArrays& p : b.primitives) n += 2 + !p.normals.empty() + !p.uvs.empty();
+  return n;
+}
+
+
+// Every part's data placed in the buffer, with its node, mesh, views and accessors as
+// JSON text (kept per part, so the document is copied together only once). Views and
+// accessors added later (images, extensions) follow them in the buffer's and the
+// accessors' own lists.
+struct PartsText {
+  std::string root;               // node 0
+  std::vector<PartBuild> parts;   // node, mesh, view and accessor text of each part
+};
+
+PartsText add_parts(const PartsScene& scene, BinaryBuffer& buffer, Accessors& accessors, const Progress& progress) {
+  const std::size_t n = scene.parts.size();
+  PartsText text;
+  std::vector<PartBuild>& builds = text.parts;
+  builds.resize(n);
+  const Parallel parallel;
+  // Node i's mesh is its number among the parts with triangles, known before their
+  // primitives are: a part has a mesh when it has a triangle.
+  std::vector<std::vector<std::size_t>> children(n + 1);  // [0]: the root's
+  std::vector<long long> mesh_index(n, -1);
+  long long meshes = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int parent = scene.parts[i].parent;
+    const bool nested = parent >= 0 && static_cast<std::size_t>(parent) < i;
+    children[nested ? static_cast<std::size_t>(parent) + 1 : 0].push_back(i + 1);
+    if (!scene.parts[i].mesh.triangles.empty()) mesh_index[i] = meshes++;
+  }
+  parallel.for_each(n, [&](std::size_t i) {
+    build_primitives(scene.parts[i], scene, builds[i]);
+    put_node(builds[i].node, scene, i, mesh_index[i], children[i + 1]);
+  });
+  if (progress) progress(n / 2, n);
+  std::size_t offset = buffer.bytes.size(), view = buffer.view_count, accessor = accessors.count;
+  for (PartBuild& b : builds) {
+    b.first_byte = offset;
+    b.first_view = view;
+    b.first_accessor = accessor;
+    const std::vector<ViewBlob> views = part_views(b);
+    for (const ViewBlob& v : views) offset = align4(offset) + v.size;
+    view += views.size();
+    accessor += accessor_count(b);
+  }
+  buffer.bytes.resize(offset, 0);
+  parallel.for_each(n, [&](std::size_t i) {
+    if (!builds[i].primitives.empty()) place_part(scene.parts[i], builds[i], buffer.bytes);
+    builds[i].primitives = {};  // the bytes are in the buffer now
+    builds[i].narrow = {};
+  });
+  text.root += '{';
+  put_key(text.root, "name", true);
+  put_string(text.root, scene.root_name);
+  if (!children[0].empty()) {
+    put_key(text.root, "children");
+    put_integers(text.root, children[0]);
+  }
+  text.root += '}';
+  buffer.view_count = view;
+  accessors.count = accessor;
+  if (progress) progress(n, n);
+  return text;
 }
 
 // ---------------------------------------------------------------------------------------
-// Nodes, materials, images, asset.
-
-Json vec3_json(const Vec3& v) { return Json{v.x, v.y, v.z}; }
-
-Json part_extras(const Part& part) {
-  Json planes = Json::array();
-  for (const auto& plane : part.planes) {
-    planes.push_back(Json{plane[0], plane[1], plane[2], plane[3]});
-  }
-  Json inertia = Json::array();
-  for (double v : part.inertia) inertia.push_back(v);
-  Json neighbours = Json::array();
-  for (const Part::Neighbour& n : part.neighbours) neighbours.push_back(Json{{"part", n.part}, {"area", n.area}});
-  return Json{{"volume", part.volume},
-              {"area", part.area},
-              {"mass", part.mass},
-              {"centre_of_mass", vec3_json(part.centre_of_mass)},
-              {"inertia", std::move(inertia)},
-              {"bbox_min", vec3_json(part.bbox_min)},
-              {"bbox_max", vec3_json(part.bbox_max)},
-              {"planes", std::move(planes)},
-              {"closed", part.closed},
-              {"cap_count", part.cap_count},
-              {"neighbours", std::move(neighbours)},
-              {"level", part.level},
-              {"parent", part.parent}};
-}
+// Materials, images, asset.
 
 // A material value outside [0, 1] is a validation error; clamping is the least surprise.
 double unit_interval(double v) { return std::clamp(v, 0.0, 1.0); }
@@ -440,38 +628,6 @@ Json asset_json(const PartsScene& scene, const std::string& tool) {
                               {"options", made.options},
                               {"inputs", std::move(inputs)},
                               {"interior_material", scene.interior_material}}}};
-}
-
-// Node 0 is the root; node 1 + i is part i, a child of the root or of its parent
-// part's node (translated from the parent's centre of mass, so world positions come
-// out the same). A part without triangles gets no mesh (a glTF mesh needs at least
-// one primitive) but keeps its node and extras.
-void add_nodes(const PartsScene& scene, BinaryBuffer& buffer, Accessors& accessors, Json& gltf,
-               const Progress& progress) {
-  Json root{{"name", scene.root_name}};
-  Json nodes = Json::array(), meshes = Json::array(), children = Json::array();
-  nodes.push_back(Json());  // the root, filled in below
-  std::vector<Json> part_children(scene.parts.size(), Json::array());
-  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
-    const Part& part = scene.parts[i];
-    if (progress) progress(i, scene.parts.size());
-    Json node{{"name", part.name}};
-    if (!part.mesh.triangles.empty()) {
-      meshes.push_back(mesh_json(part, scene, buffer, accessors));
-      node["mesh"] = meshes.size() - 1;
-    }
-    const bool nested = part.parent >= 0 && static_cast<std::size_t>(part.parent) < i;
-    node["translation"] = vec3_json(nested ? part.centre_of_mass - scene.parts[part.parent].centre_of_mass : part.centre_of_mass);
-    node["extras"] = part_extras(part);
-    (nested ? part_children[part.parent] : children).push_back(nodes.size());
-    nodes.push_back(std::move(node));
-  }
-  for (std::size_t i = 0; i < scene.parts.size(); ++i)
-    if (!part_children[i].empty()) nodes[i + 1]["children"] = std::move(part_children[i]);
-  if (!children.empty()) root["children"] = std::move(children);
-  nodes[0] = std::move(root);
-  gltf["nodes"] = std::move(nodes);
-  if (!meshes.empty()) gltf["meshes"] = std::move(meshes);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -526,14 +682,19 @@ Result<std::vector<std::uint8_t>> glb(const std::string& json,
   return out;
 }
 
-Result<Json> build_document(const PartsScene& scene, const std::string& tool,
-                            const DocumentExtension& extend, BinaryBuffer& buffer, const Progress& progress) {
-  Json gltf = Json::object();
+struct Document {
+  Json skeleton;  PartsText parts;
+};
+
+Result<Document> build_document(const PartsScene& scene, const std::string& tool, const DocumentExtension& extend,
+                                BinaryBuffer& buffer, Accessors& accessors, const Progress& progress) {
+  Document doc;
+  Json& gltf = doc.skeleton;
+  gltf = Json::object();
   gltf["asset"] = asset_json(scene, tool);
   gltf["scene"] = 0;
   gltf["scenes"] = Json::array({Json{{"nodes", Json::array({0})}}});
-  Accessors accessors;
-  add_nodes(scene, buffer, accessors, gltf, progress);
+  doc.parts = add_parts(scene, buffer, accessors, progress);
   if (!scene.materials.empty()) {
     Json materials = Json::array();
     for (const Material& m : scene.materials) materials.push_back(material_json(m));
@@ -545,14 +706,52 @@ Result<Json> build_document(const PartsScene& scene, const std::string& tool,
   }
   // The buffer's length is a multiple of 4, so the GLB chunk carries no extra padding.
   buffer.bytes.resize((buffer.bytes.size() + 3) & ~std::size_t{3}, 0);
-  if (!accessors.list.empty()) gltf["accessors"] = std::move(accessors.list);
-  if (!buffer.views.empty()) gltf["bufferViews"] = std::move(buffer.views);
-  return gltf;
+  return doc;
 }
 
 std::string dump(const Json& json, int indent) {
   // Names come from file names, which need not be UTF-8: replace bad bytes, don't throw.
   return json.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
+
+// The skeleton's text with the big arrays spliced in before its closing brace, each
+// array on one line (in the indented .gltf text too).
+std::string document_text(const Document& doc, const BinaryBuffer& buffer, const Accessors& accessors, int indent) {
+  const std::string skeleton = dump(doc.skeleton, indent);
+  const bool pretty = indent >= 0;
+  std::size_t close = skeleton.rfind('}');
+  if (pretty && close > 0 && skeleton[close - 1] == '\n') --close;
+  const std::vector<PartBuild>& parts = doc.parts.parts;
+  std::size_t size = skeleton.size() + doc.parts.root.size() + buffer.views.size() + accessors.list.size() + 256;
+  for (const PartBuild& b : parts) size += b.node.size() + b.mesh.size() + b.view_text.size() + b.accessor_text.size() + 4;
+  std::string text;
+  text.reserve(size);
+  text.append(skeleton, 0, close);
+  // ,"key":[first, each part's, then the list's]
+  auto array = [&](const char* key, const std::string* first, auto part_text, const std::string& last) {
+    const std::size_t start = text.size();
+    text += pretty ? ",\n  \"" : ",\"";
+    text += key;
+    text += pretty ? "\": [" : "\":[";
+    const std::size_t empty = text.size();
+    auto add = [&](const std::string& items) {
+      if (items.empty()) return;
+      if (text.size() != empty) text += ',';
+      text += items;
+    };
+    if (first) add(*first);
+    for (const PartBuild& b : parts) add(part_text(b));
+    add(last);
+    if (text.size() == empty) text.resize(start);  // an empty array is left out
+    else text += ']';
+  };
+  const std::string none;
+  array("nodes", &doc.parts.root, [](const PartBuild& b) -> const std::string& { return b.node; }, none);
+  array("meshes", nullptr, [](const PartBuild& b) -> const std::string& { return b.mesh; }, none);
+  array("accessors", nullptr, [](const PartBuild& b) -> const std::string& { return b.accessor_text; }, accessors.list);
+  array("bufferViews", nullptr, [](const PartBuild& b) -> const std::string& { return b.view_text; }, buffer.views);
+  text.append(skeleton, close, std::string::npos);
+  return text;
 }
 
 }  // namespace
@@ -564,21 +763,22 @@ Result<std::vector<std::uint8_t>> encode_document(const PartsScene& scene,
                                                   const Progress& progress) {
   if (Status s = check_scene(scene); !s) return s.error();
   BinaryBuffer buffer;
-  Result<Json> built = build_document(scene, tool, extend, buffer, progress);
+  Accessors accessors;
+  Result<Document> built = build_document(scene, tool, extend, buffer, accessors, progress);
   if (!built) return built.error();
-  Json& gltf = *built;
+  Json& gltf = built->skeleton;
   if (container == GltfContainer::Glb) {
     if (!buffer.bytes.empty()) {
       gltf["buffers"] = Json::array({Json{{"byteLength", buffer.bytes.size()}}});
     }
-    return glb(dump(gltf, -1), buffer.bytes);
+    return glb(document_text(*built, buffer, accessors, -1), buffer.bytes);
   }
   if (!buffer.bytes.empty()) {
     gltf["buffers"] = Json::array(
         {Json{{"byteLength", buffer.bytes.size()},
               {"uri", "data:application/octet-stream;base64," + base64(buffer.bytes)}}});
   }
-  const std::string text = dump(gltf, 2) + "\n";
+  const std::string text = document_text(*built, buffer, accessors, 2) + "\n";
   return std::vector<std::uint8_t>(text.begin(), text.end());
 }
 
@@ -614,3 +814,50 @@ Status write_parts_scene(const PartsScene& scene, const std::string& path, const
 }
 
 }  // namespace shardkit::io
+
+namespace shardkit::io::detail {
+
+void BinaryBuffer::append_view_text(std::string& out, std::size_t index, std::size_t offset, std::size_t size,
+                                    int target) {
+  if (!out.empty()) out += ',';
+  (void)index;  // views are numbered by their place in the list
+  out += "{\"buffer\":0,\"byteOffset\":";
+  put_integer(out, static_cast<long long>(offset));
+  out += ",\"byteLength\":";
+  put_integer(out, static_cast<long long>(size));
+  if (target != 0) {
+    out += ",\"target\":";
+    put_integer(out, target);
+  }
+  out += '}';
+}
+
+void Accessors::append_text(std::string& out, std::size_t index, int view, int component_type, std::size_t count,
+                            const char* type, const double* bounds, int components) {
+  if (!out.empty()) out += ',';
+  (void)index;  // accessors are numbered by their place in the list
+  out += "{\"bufferView\":";
+  put_integer(out, view);
+  out += ",\"componentType\":";
+  put_integer(out, component_type);
+  out += ",\"count\":";
+  put_integer(out, static_cast<long long>(count));
+  out += ",\"type\":\"";
+  out += type;
+  out += '"';
+  if (bounds) {
+    out += ",\"min\":";
+    put_numbers(out, bounds, static_cast<std::size_t>(components));
+    out += ",\"max\":";
+    put_numbers(out, bounds + components, static_cast<std::size_t>(components));
+  }
+  out += '}';
+}
+
+int Accessors::add(int view, int component_type, std::size_t n, const char* type, const double* bounds,
+                   int components) {
+  append_text(list, count, view, component_type, n, type, bounds, components);
+  return static_cast<int>(count++);
+}
+
+}  // namespace shardkit::io::detail

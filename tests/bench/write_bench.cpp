@@ -1,0 +1,44 @@
+// Benchmark: encoding a parts scene as GLB, the last phase of every fracture run.
+// Usage: write_bench PARTS.glb [--runs N]
+// Reads the parts file once, then prints the median of N encodes (MB/s of output).
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "shardkit/io/read_parts.h"
+#include "shardkit/io/write_gltf.h"
+#include "shardkit/timer.h"
+
+int main(int argc, char** argv) {
+  using namespace shardkit;
+  std::string path;
+  int runs = 7;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
+    else path = a;
+  }
+  Result<PartsScene> scene = io::read_parts_scene(path);
+  if (!scene) {
+    std::fprintf(stderr, "write_bench: %s\n", scene.error().message.c_str());
+    return 2;
+  }
+  std::vector<double> ms;
+  std::size_t bytes = 0;
+  for (int r = 0; r < runs; ++r) {
+    const SteadyTime start = now();
+    Result<std::vector<std::uint8_t>> glb = io::encode_parts_scene(*scene, io::GltfContainer::Glb);
+    ms.push_back(ms_since(start));
+    if (!glb) {
+      std::fprintf(stderr, "write_bench: %s\n", glb.error().message.c_str());
+      return 1;
+    }
+    bytes = glb->size();
+  }
+  std::sort(ms.begin(), ms.end());
+  const double median = ms[ms.size() / 2];
+  std::printf("%s: %zu parts -> %.1f MB of GLB, median of %d encodes %.1f ms (%.0f MB/s)\n", path.c_str(),
+              scene->parts.size(), bytes / 1e6, runs, median, bytes / 1e3 / median);
+  return 0;
+}
