@@ -1,5 +1,6 @@
 // fracture: a thin front-end. Parse arguments, read, cut, write; errors map to exit
 // codes through cli/common/tool.h (0 ok, 1 internal, 2 usage or input).
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -66,18 +67,30 @@ Status read_points(const cli::FractureCommand& cmd, std::vector<std::uint8_t>& b
   return {};
 }
 
-void print_summary(const cli::FractureCommand& cmd, const fracture::FractureOutput& out, const std::string& name) {
+void print_summary(const cli::FractureCommand& cmd, const fracture::FractureOutput& out, std::size_t parts,
+                   const std::string& name) {
   std::fprintf(stderr, "fracture: %s: %zu triangles, %zu planes, %zu seeds -> %zu parts, volume error %.3g -> %s\n",
-               name.c_str(), out.input.input_triangles, out.planes_used.size(), out.seeds, out.scene.parts.size(),
+               name.c_str(), out.input.input_triangles, out.planes_used.size(), out.seeds, parts,
                out.volume_error, cmd.common.output.c_str());
   for (const auto& [phase, ms] : out.timings_ms) std::fprintf(stderr, "  %-10s %9.2f ms\n", phase.c_str(), ms);
+}
+
+// The phases are wall-clock and follow one another, so what they leave of the run
+// (hashing the input, naming warnings, the library's checks) is "other"; "total" is
+// the run from reading the input to the GLB written.
+void account_for_the_run(std::vector<std::pair<std::string, double>>& timings, double total_ms) {
+  double phases = 0;
+  for (const auto& [phase, ms] : timings) phases += ms;
+  timings.push_back({"other", std::max(0.0, total_ms - phases)});
+  timings.push_back({"total", total_ms});
 }
 
 int run(const cli::FractureCommand& cmd) {
   if (Status s = io::check_outputs({{"-o", cmd.common.output}, {"--report", cmd.report}}, {{"INPUT", cmd.input}}); !s)
     return cli::fail(s.error());
   if (Status s = cli::check_binary_stdout(cmd.common.output, "a binary GLB"); !s) return cli::fail(s.error());
-  SteadyTime start = now();
+  const SteadyTime run_start = now();
+  SteadyTime start = run_start;
   fracture::FractureSettings settings = cmd.fracture;
   std::vector<std::uint8_t> points;
   if (Status s = read_points(cmd, points, settings); !s) return cli::fail(s.error());
@@ -107,11 +120,23 @@ int run(const cli::FractureCommand& cmd) {
   bar.finish();
   out->timings_ms.push_back({"write", ms_since(start)});
 
+  start = now();
+  nlohmann::ordered_json report;
+  if (!cmd.report.empty()) report = cli::fracture_report(cmd, *out);
+  const std::size_t part_count = scene.parts.size();
+  // Freeing ten thousand parts takes a tenth of a second: done here, it is counted.
+  scene.parts = {};
+  *model = Model{};
+  *bytes = {};
+  out->timings_ms.push_back({"report", ms_since(start)});
+  account_for_the_run(out->timings_ms, ms_since(run_start));
+
   if (!cmd.common.quiet())
     for (const std::string& w : out->warnings) cli::warn(w);
-  if (cmd.common.verbose()) print_summary(cmd, *out, name);
+  if (cmd.common.verbose()) print_summary(cmd, *out, part_count, name);
   if (!cmd.report.empty())
-    if (Status s = outputs.stage(cmd.report, cli::fracture_report_json(cmd, *out)); !s) return cli::fail(s.error());
+    if (Status s = outputs.stage(cmd.report, cli::finish_report(std::move(report), out->timings_ms)); !s)
+      return cli::fail(s.error());
   if (Status s = outputs.commit(); !s) return cli::fail(s.error());
   return 0;
 }

@@ -16,7 +16,7 @@ nlohmann::ordered_json neighbours_json(const Part& p) {
 
 }  // namespace
 
-std::string fracture_report_json(const FractureCommand& cmd, const fracture::FractureOutput& out) {
+nlohmann::ordered_json fracture_report(const FractureCommand& cmd, const fracture::FractureOutput& out) {
   using json = nlohmann::ordered_json;
   const fracture::InputDiagnostics& in = out.input;
   json report;
@@ -64,9 +64,13 @@ std::string fracture_report_json(const FractureCommand& cmd, const fracture::Fra
   }
   report["parts"] = parts;
   report["warnings"] = out.warnings;
-  json timings = json::object();
-  for (const auto& [phase, ms] : out.timings_ms) timings[phase] = ms;
-  report["timings"] = timings;
+  return report;
+}
+
+std::string finish_report(nlohmann::ordered_json report, const std::vector<std::pair<std::string, double>>& timings) {
+  nlohmann::ordered_json t = nlohmann::ordered_json::object();
+  for (const auto& [phase, ms] : timings) t[phase] = ms;
+  report["timings"] = std::move(t);
   return report.dump(2) + "\n";
 }
 

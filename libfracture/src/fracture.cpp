@@ -551,6 +551,19 @@ Status add_levels(std::vector<WorkMesh>& parts, std::vector<std::vector<Plane>>&
   return {};
 }
 
+// A plane's parts are cut as parallel jobs, each timing its own cut, cap and
+// components. The report's phases are wall-clock, so they add up to the run: the
+// plane's wall time is shared among the three in the jobs' proportions.
+void add_wall_shares(PhaseTimer& timer, double wall_ms, const std::vector<PartCut>& cuts) {
+  double cut = 0, cap = 0, components = 0;
+  for (const PartCut& c : cuts) cut += c.cut_ms, cap += c.cap_ms, components += c.components_ms;
+  const double busy = cut + cap + components;
+  const double scale = busy > 0 ? wall_ms / busy : 0;
+  timer.add("cut", cut * scale + (busy > 0 ? 0 : wall_ms));
+  timer.add("cap", cap * scale);
+  timer.add("components", components * scale);
+}
+
 // Cuts the parts by the planes in order; the parts end with cap materials
 // cap_material + plane index.
 Status cut_by_planes(std::vector<WorkMesh>& parts, const FractureSettings& settings, std::uint32_t cap_material,
@@ -560,15 +573,14 @@ Status cut_by_planes(std::vector<WorkMesh>& parts, const FractureSettings& setti
   for (std::uint32_t i = 0; i < settings.planes.size(); ++i) {
     std::vector<PartCut> cuts(parts.size());
     progress.next_plane();
+    const SteadyTime start = now();
     parallel.for_each(parts.size(), [&](std::size_t k) {
       cuts[k] = cut_part(std::move(parts[k]), i, plane_ids[i], cap_material, settings, parallel);
       progress.part_done(i, parts.size());
     });
+    add_wall_shares(timer, ms_since(start), cuts);
     std::vector<WorkMesh> next;
     for (PartCut& cut : cuts) {
-      timer.add("cut", cut.cut_ms);
-      timer.add("cap", cut.cap_ms);
-      timer.add("components", cut.components_ms);
       out.open_cut_chains += cut.open_chains;
       if (cut.cap_defects > 0)
         out.warnings.push_back("plane " + std::to_string(i + 1) + ": " + std::to_string(cut.cap_defects) +

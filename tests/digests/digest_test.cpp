@@ -27,8 +27,8 @@ namespace {
 
 // Our build (GCC 12.2, -ffp-contract=off -fno-tree-slp-vectorize, Debian 12's CGAL,
 // tinygltf and nlohmann) and its digests.
-constexpr const char* kFractureDigest = "fnv1a64:903574a668dcc8ff";
-constexpr const char* kSimulateDigest = "fnv1a64:6b6af34afe846e32";
+constexpr const char* kFractureDigest = "fnv1a64:9b3fe23eb3c9b5d5";
+constexpr const char* kSimulateDigest = "fnv1a64:2263c7d8051aa8da";
 constexpr const char* kTrackDigest = "fnv1a64:39217daa942570b3";
 // llvmpipe's pixels depend on Mesa's version and on the vector width LLVM picks for
 // the CPU, so the render digest holds only on the renderer it was taken on.

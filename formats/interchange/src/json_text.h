@@ -15,9 +15,14 @@ namespace shardkit::io::detail {
 
 // Out of line: inlined into long appending functions, GCC 12 warns falsely that the
 // append may overlap (-Wrestrict).
+// A double with no fraction or exponent gets ".0", as nlohmann writes it: "-0" would
+// parse back as the integer 0 and lose the zero's sign.
 [[gnu::noinline]] inline void put_number(std::string& out, double v) {
   char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  char* end = std::to_chars(text, text + sizeof text - 2, v).ptr;
+  bool integral = true;
+  for (const char* c = text; c != end; ++c) integral &= *c == '-' || (*c >= '0' && *c <= '9');
+  if (integral) *end++ = '.', *end++ = '0';
   out.append(text, static_cast<std::size_t>(end - text));
 }
 
