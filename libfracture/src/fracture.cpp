@@ -637,8 +637,6 @@ Result<std::vector<Vec3>> cell_seeds(const std::vector<WorkMesh>& solids, const 
     if (keep[i]) seeds.push_back(settings.seed_points[i]);
   if (out.duplicate_seeds > 0)
     out.warnings.push_back(std::to_string(out.duplicate_seeds) + " repeated seed points were dropped");
-  if (out.input.closed)
-    for (std::uint8_t inside : points_inside(solids, seeds)) out.seeds_outside += !inside;
   return seeds;
 }
 
@@ -652,9 +650,11 @@ Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector
   Result<std::vector<Vec3>> seeds = timer.time("seeds", [&] { return cell_seeds(solids, settings, out); });
   if (!seeds) return seeds.error();
   out.seeds = seeds->size();
+  CellMeshes cells = cut_into_cells(solids, *seeds, cap_material, parallel);
+  if (out.input.closed && !settings.seed_points.empty())
+    for (std::uint8_t inside : cells.seed_inside) out.seeds_outside += !inside;
   if (out.seeds_outside > 0)
     out.warnings.push_back(std::to_string(out.seeds_outside) + " seed points lie outside the mesh");
-  CellMeshes cells = cut_into_cells(solids, *seeds, cap_material, parallel);
   for (const auto& [phase, ms] : cells.timings_ms) timer.add(phase, ms);
   if (!out.input.closed)
     out.warnings.push_back("the mesh is not closed: the cells cut its open surfaces without caps");

@@ -12,7 +12,9 @@ and intersecting it with the mesh (`mesh ^ cell`), after the mesh is loaded. Pri
 the median of R runs, the non-empty pieces and their volume sum against the mesh's.
 """
 import argparse
+import pathlib
 import statistics
+import sys
 import time
 
 import manifold3d
@@ -20,9 +22,16 @@ import numpy as np
 import scipy.spatial
 import trimesh
 
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+from trimesh_slice import load_tristrip_ply  # noqa: E402  (igea stores triangle strips)
+
 
 def load(path):
-    mesh = trimesh.load(path, force="mesh", process=False)
+    if path.endswith(".ply") and b"tristrips" in open(path, "rb").read(400):
+        mesh = load_tristrip_ply(path)
+    else:
+        mesh = trimesh.load(path, force="mesh", process=False)
+    mesh.merge_vertices()
     solid = manifold3d.Manifold(manifold3d.Mesh(vert_properties=np.asarray(mesh.vertices, dtype=np.float32),
                                                 tri_verts=np.asarray(mesh.faces, dtype=np.uint32)))
     if solid.status() != manifold3d.Error.NoError:

@@ -249,7 +249,9 @@ TEST(CellFracture, OpenInputIsCutAsASurfaceWithoutCapsButItsClosedSolidsAreCappe
     const bool closed_cube = p.centre_of_mass.z > 2;
     EXPECT_EQ(p.closed, closed_cube) << p.name;
     EXPECT_EQ(p.cap_count, closed_cube ? 1 : 0) << p.name;
-    if (closed_cube) EXPECT_NEAR(p.volume, 0.5, 1e-15);
+    if (closed_cube) {
+      EXPECT_NEAR(p.volume, 0.5, 1e-15);
+    }
   }
   EXPECT_EQ(std::count(out.warnings.begin(), out.warnings.end(),
                        "the mesh is not closed: the cells cut its open surfaces without caps"), 1);

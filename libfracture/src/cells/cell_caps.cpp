@@ -171,7 +171,8 @@ CellCaps build_cell_caps(const VoronoiComplex& vc, const WorkMesh& mesh, const s
                          const std::vector<std::size_t>& cell_begin, PointPositions& positions, const Parallel& parallel) {
   CellCaps caps;
   const std::vector<std::vector<Crossing>> on_edges = crossings_on_edges(vc, mesh, positions);
-  const std::vector<int> winding = vertex_winding(vc, on_edges, caps.winding_conflicts);
+  caps.winding = vertex_winding(vc, on_edges, caps.winding_conflicts);
+  const std::vector<int>& winding = caps.winding;
   std::vector<FaceResult> results(vc.faces.size());
   parallel.for_blocks(vc.faces.size(), 16, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {

@@ -23,6 +23,7 @@ struct FaceCap {
 
 struct CellCaps {
   std::vector<FaceCap> faces;      // per face of the complex
+  std::vector<int> winding;           // the solid's winding number at each Voronoi vertex
   std::size_t winding_conflicts = 0;  // Voronoi vertices reached with two winding numbers
   std::size_t defects = 0;           // points the triangulations merged or added
 };

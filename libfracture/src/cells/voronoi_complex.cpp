@@ -73,6 +73,43 @@ std::uint32_t third_seed(Delaunay::Cell_handle c, Delaunay::Cell_handle next, st
   return kNone;
 }
 
+// The nearest real seed of p by a greedy walk over the Delaunay graph from `start`:
+// while a neighbour is strictly nearer (exactly: compare_distance_to_point), move to
+// the nearest such. Where p is not in s's cell, one of s's Delaunay neighbours' bisectors
+// separates them, so the walk ends only at the nearest seed. Guards never need a
+// visit: a point of the box is nearer every real seed than any guard.
+std::uint32_t walk_to_nearest(const VoronoiComplex& vc, const IK::Point_3& p, std::uint32_t s) {
+  while (true) {
+    std::uint32_t best = s;
+    for (std::uint32_t k : vc.neighbours[s])
+      if (CGAL::compare_distance_to_point(p, ik(vc.seeds[k]), ik(vc.seeds[best])) == CGAL::SMALLER) best = k;
+    if (best == s) return s;
+    s = best;
+  }
+}
+
+// Nearest seeds of every query, in blocks of consecutive queries (mesh order keeps the
+// walks short), each block from its own start, so the answers do not depend on the
+// thread count; they are exact, so they do not depend on the start either.
+NearestSeeds nearest_seeds(const VoronoiComplex& vc, const std::vector<Vec3>& queries, const Parallel& parallel) {
+  NearestSeeds nearest;
+  nearest.seed.resize(queries.size());
+  nearest.tie.assign(queries.size(), 0);
+  if (vc.real_seeds == 0) return nearest;
+  parallel.for_blocks(queries.size(), 4096, [&](std::size_t begin, std::size_t end) {
+    std::uint32_t s = 0;
+    for (std::size_t q = begin; q < end; ++q) {
+      const IK::Point_3 p = ik(queries[q]);
+      s = walk_to_nearest(vc, p, s);
+      nearest.seed[q] = s;
+      const IK::Point_3 ps = ik(vc.seeds[s]);
+      for (std::uint32_t k : vc.neighbours[s])
+        if (CGAL::compare_distance_to_point(p, ps, ik(vc.seeds[k])) == CGAL::EQUAL) nearest.tie[q] = 1;
+    }
+  });
+  return nearest;
+}
+
 }  // namespace
 
 std::uint32_t VoronoiComplex::find_edge(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
@@ -165,19 +202,7 @@ VoronoiComplex build_voronoi(const std::vector<Vec3>& real_seeds, const Vec3& bo
     std::sort(vc.cell_faces[i].begin(), vc.cell_faces[i].end(),
               [&](std::uint32_t a, std::uint32_t b) { return vc.faces[a].i + vc.faces[a].j - i < vc.faces[b].i + vc.faces[b].j - i; });
 
-  // Nearest seeds: a walk from the previous answer, so mesh order keeps it short.
-  nearest.seed.resize(queries.size());
-  nearest.tie.assign(queries.size(), 0);
-  Delaunay::Vertex_handle hint;
-  for (std::size_t q = 0; q < queries.size(); ++q) {
-    const IK::Point_3 p = ik(queries[q]);
-    hint = dt.nearest_vertex(p, hint == Delaunay::Vertex_handle() ? Delaunay::Cell_handle() : hint->cell());
-    const std::uint32_t s = hint->info();
-    nearest.seed[q] = s;
-    const IK::Point_3 ps = ik(vc.seeds[s]);
-    for (std::uint32_t k : s < vc.real_seeds ? vc.neighbours[s] : std::vector<std::uint32_t>{})
-      if (CGAL::compare_distance_to_point(p, ps, ik(vc.seeds[k])) == CGAL::EQUAL) nearest.tie[q] = 1;
-  }
+  nearest = nearest_seeds(vc, queries, parallel);
   return vc;
 }
 

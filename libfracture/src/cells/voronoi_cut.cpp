@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include <optional>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include "shardkit/timer.h"
 
 #include "cell_caps.h"
@@ -15,6 +19,8 @@ namespace shardkit::fracture::detail {
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
+using IK = CGAL::Exact_predicates_inexact_constructions_kernel;
+IK::Point_3 ik(const Vec3& p) { return {p.x, p.y, p.z}; }
 
 void box_of(const std::vector<Vec3>& a, const std::vector<Vec3>& b, Vec3& lo, Vec3& hi) {
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -114,26 +120,61 @@ class CellBuilder {
 
   // Numbers the points; points at the same position become one vertex.
   WorkMesh finish() {
-    std::vector<PointKey> keys = corners_;
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    std::vector<Vec3> at(keys.size());
-    for (std::size_t k = 0; k < keys.size(); ++k) at[k] = positions_.position(keys[k]);
-    std::vector<std::uint32_t> by_position(keys.size());
-    for (std::uint32_t k = 0; k < keys.size(); ++k) by_position[k] = k;
+    // Each corner's point, numbered in order of first use: mesh vertices through a
+    // per-thread table (most corners are), constructed points by sorting their keys.
+    std::vector<std::uint32_t> point_of(corners_.size());
+    std::vector<PointKey> points;
+    thread_local std::vector<std::uint32_t> original_point;
+    thread_local std::vector<std::uint64_t> original_stamp;
+    thread_local std::uint64_t stamp = 0;
+    if (original_point.size() < mesh_.positions.size()) {
+      original_point.resize(mesh_.positions.size());
+      original_stamp.assign(mesh_.positions.size(), 0);
+    }
+    ++stamp;
+    std::vector<std::uint32_t> constructed;
+    for (std::uint32_t c = 0; c < corners_.size(); ++c) {
+      const PointKey& k = corners_[c];
+      if (k.kind() != PointKind::original) {
+        constructed.push_back(c);
+        continue;
+      }
+      const std::uint32_t v = k.v[1];
+      if (original_stamp[v] != stamp) {
+        original_stamp[v] = stamp;
+        original_point[v] = static_cast<std::uint32_t>(points.size());
+        points.push_back(k);
+      }
+      point_of[c] = original_point[v];
+    }
+    std::stable_sort(constructed.begin(), constructed.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return corners_[a] < corners_[b]; });
+    for (std::size_t q = 0; q < constructed.size(); ++q) {
+      const std::uint32_t c = constructed[q];
+      if (q == 0 || corners_[c] != corners_[constructed[q - 1]]) points.push_back(corners_[c]);
+      point_of[c] = static_cast<std::uint32_t>(points.size() - 1);
+    }
+    // Points at the same position become one vertex (distinct names can round alike).
+    std::vector<Vec3> at(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) at[k] = positions_.position(points[k]);
+    std::vector<std::uint32_t> by_position(points.size());
+    for (std::uint32_t k = 0; k < points.size(); ++k) by_position[k] = k;
     auto less = [&](std::uint32_t a, std::uint32_t b) {
       return std::tie(at[a].x, at[a].y, at[a].z, a) < std::tie(at[b].x, at[b].y, at[b].z, b);
     };
     std::sort(by_position.begin(), by_position.end(), less);
-    std::vector<std::uint32_t> vertex(keys.size());
+    std::vector<std::uint32_t> same(points.size());
     for (std::size_t q = 0; q < by_position.size(); ++q) {
       const std::uint32_t k = by_position[q];
-      if (q > 0 && at[k] == at[by_position[q - 1]]) {
-        vertex[k] = vertex[by_position[q - 1]];
-        continue;
+      same[k] = q > 0 && at[k] == at[by_position[q - 1]] ? same[by_position[q - 1]] : k;
+    }
+    std::vector<std::uint32_t> vertex(points.size(), 0xffffffffu);
+    for (std::uint32_t k = 0; k < points.size(); ++k) {
+      if (vertex[same[k]] == 0xffffffffu) {
+        vertex[same[k]] = static_cast<std::uint32_t>(out_.positions.size());
+        out_.positions.push_back(at[same[k]]);
       }
-      vertex[k] = static_cast<std::uint32_t>(out_.positions.size());
-      out_.positions.push_back(at[k]);
+      vertex[k] = vertex[same[k]];
     }
     out_.on_planes.assign(out_.positions.size(), OnPlanes{});
     WorkMesh kept;
@@ -141,8 +182,7 @@ class CellBuilder {
     kept.has_uvs = out_.has_uvs;
     for (std::size_t t = 0; t < out_.materials.size(); ++t) {
       Triangle tri;
-      for (int c = 0; c < 3; ++c)
-        tri[c] = vertex[std::lower_bound(keys.begin(), keys.end(), corners_[3 * t + c]) - keys.begin()];
+      for (int c = 0; c < 3; ++c) tri[c] = vertex[point_of[3 * t + c]];
       if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) continue;  // collapsed by the merge
       kept.triangles.push_back(tri);
       kept.materials.push_back(out_.materials[t]);
@@ -192,6 +232,48 @@ class CellBuilder {
 
 namespace {
 
+// The solid's winding number at seed i: the number at a vertex v of its cell, stepped
+// by each of the cell's triangles that the segment from v to the seed crosses (+1
+// entering against the triangle's normal, -1 leaving). The segment lies in the convex
+// cell, so only the cell's triangles can cross it. Crossings are exact predicates on
+// the doubles (the vertex is its rounded position); a segment that grazes an edge or a
+// corner is dropped for the cell's next vertex.
+std::optional<int> seed_winding(const VoronoiComplex& vc, const WorkMesh& mesh, std::uint32_t i,
+                                const std::vector<std::uint32_t>& triangles, const std::vector<int>& winding) {
+  const IK::Point_3 seed(vc.seeds[i].x, vc.seeds[i].y, vc.seeds[i].z);
+  for (std::uint32_t f : vc.cell_faces[i])
+    for (std::uint32_t v : vc.faces[f].vertices) {
+      const Vec3 at = vc.vertex_positions[v];
+      const IK::Point_3 from(at.x, at.y, at.z);
+      int number = winding[v];
+      bool clean = true;
+      for (std::uint32_t t : triangles) {
+        const Triangle& tri = mesh.triangles[t];
+        const IK::Point_3 a = ik(mesh.positions[tri[0]]), b = ik(mesh.positions[tri[1]]), c = ik(mesh.positions[tri[2]]);
+        const CGAL::Orientation sf = CGAL::orientation(a, b, c, from), ss = CGAL::orientation(a, b, c, seed);
+        if (sf == ss && sf != CGAL::COPLANAR) continue;  // both on one side
+        if (sf == CGAL::COPLANAR || ss == CGAL::COPLANAR) {
+          clean = false;
+          break;
+        }
+        // Which side of the segment's line each edge passes: all alike, it crosses the
+        // triangle; two unlike, it misses; an edge on the line grazes.
+        const CGAL::Orientation e[3] = {CGAL::orientation(from, seed, a, b), CGAL::orientation(from, seed, b, c),
+                                        CGAL::orientation(from, seed, c, a)};
+        int positive = 0, negative = 0;
+        for (CGAL::Orientation o : e) positive += o == CGAL::POSITIVE, negative += o == CGAL::NEGATIVE;
+        if (positive > 0 && negative > 0) continue;
+        if (positive + negative < 3) {
+          clean = false;
+          break;
+        }
+        number += sf == CGAL::POSITIVE ? 1 : -1;
+      }
+      if (clean) return number;
+    }
+  return std::nullopt;
+}
+
 void add_time(std::vector<std::pair<std::string, double>>& timings, const std::string& phase, double ms) {
   for (auto& [name, total] : timings)
     if (name == phase) {
@@ -221,6 +303,15 @@ void cut_solid(const VoronoiComplex& vc, const WorkMesh& mesh, const NearestSeed
   std::vector<std::vector<std::uint32_t>> whole(vc.real_seeds);
   for (std::uint32_t t = 0; t < clipped.whole.size(); ++t)
     if (clipped.whole[t] != kNone) whole[clipped.whole[t]].push_back(t);
+  if (capped) {
+    parallel.for_each(vc.real_seeds, [&](std::size_t i) {
+      if (out.seed_inside[i]) return;
+      std::vector<std::uint32_t> triangles = whole[i];
+      for (std::size_t p = clipped.cell_begin[i]; p < clipped.cell_begin[i + 1]; ++p) triangles.push_back(clipped.pieces[p].triangle);
+      const std::optional<int> number = seed_winding(vc, mesh, static_cast<std::uint32_t>(i), triangles, caps.winding);
+      if (number && *number != 0) out.seed_inside[i] = 1;
+    });
+  }
   std::vector<WorkMesh> cells(vc.real_seeds);
   std::vector<std::vector<Plane>> planes(vc.real_seeds);
   std::vector<std::vector<std::uint32_t>> faces(vc.real_seeds);
@@ -267,6 +358,7 @@ CellMeshes cut_into_cells(const std::vector<WorkMesh>& solids, const std::vector
   NearestSeeds nearest;
   const VoronoiComplex vc = build_voronoi(seeds, lo, hi, all, nearest, parallel);
   for (const auto& f : vc.faces) out.face_seeds.push_back({f.i, f.j});
+  out.seed_inside.assign(vc.real_seeds, 0);
   out.timings_ms.push_back({"voronoi", ms_since(start)});
   std::size_t offset = 0;
   for (const WorkMesh& m : solids) {

@@ -20,6 +20,7 @@ struct CellMeshes {
   std::vector<std::vector<Plane>> cap_planes;
   std::vector<std::vector<std::uint32_t>> cap_faces;
   std::vector<std::array<std::uint32_t, 2>> face_seeds;  // per face number: its two seeds
+  std::vector<std::uint8_t> seed_inside;  // per seed: inside some closed solid
   std::size_t winding_conflicts = 0, cap_defects = 0;
   std::vector<std::pair<std::string, double>> timings_ms;
 };
