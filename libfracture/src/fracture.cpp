@@ -650,7 +650,7 @@ Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector
   Result<std::vector<Vec3>> seeds = timer.time("seeds", [&] { return cell_seeds(solids, settings, out); });
   if (!seeds) return seeds.error();
   out.seeds = seeds->size();
-  CellMeshes cells = cut_into_cells(solids, *seeds, cap_material, parallel);
+  CellMeshes cells = cut_into_cells(solids, *seeds, cap_material, parallel, settings.on_progress);
   if (out.input.closed && !settings.seed_points.empty())
     for (std::uint8_t inside : cells.seed_inside) out.seeds_outside += !inside;
   if (out.seeds_outside > 0)

@@ -6,7 +6,9 @@ three tools of one build, normally the ASan + UBSan one.
 
 Per mesh: fracture (a first run with one plane beyond any model gives the input's
 bounding box from the report; the second cuts through its centre across x and y),
-simulate (examples/scripts/blast.txt on the parts) and render (frame 30, 160x90, one
+fracture --voronoi 20 (for a closed mesh every part closed and the volume kept to
+1e-9; the GLB through the glTF validator when tests/tools has it), simulate
+(examples/scripts/blast.txt on the plane parts) and render (frame 30, 160x90, one
 sample). Each step must end with exit 0, or with exit 2 and a one-line message naming
 its input; exit 1, 3, a signal or any sanitizer report is a failure. Prints one row
 per mesh (a Markdown table with --table) and exits 1 when any step failed, 0
@@ -42,6 +44,28 @@ def run(args, name):
     return False, f"exit {done.returncode}", err
 
 
+validator = root / "tests" / "tools" / "validate_gltf.mjs"
+has_validator = (root / "tests" / "tools" / "node_modules").is_dir()
+
+
+def cells_step(fracture, mesh, work):
+    """fracture --voronoi 20: (ok, outcome, log)."""
+    cells, report = work / "cells.glb", work / "cells.json"
+    ok, outcome, err = run([fracture, mesh, "-o", cells, "--report", report, "-q", "--voronoi", "20", "--seed", "1"],
+                           mesh.name)
+    if not ok or outcome != "ok":
+        return ok, outcome, err
+    r = json.loads(report.read_text())
+    open_parts = sum(not p["closed"] for p in r["parts"])
+    if r["mesh"]["closed"] and (open_parts or r["volume_error"] > 1e-9):
+        return False, f"{open_parts} open parts, volume error {r['volume_error']:.2g}", err
+    if has_validator:
+        checked = subprocess.run(["node", str(validator), str(cells)], capture_output=True, text=True)
+        if checked.returncode != 0 or not checked.stdout.startswith("errors=0 warnings=0"):
+            return False, "glTF-Validator: " + checked.stdout.strip()[:200], err
+    return True, f"{r['part_count']} parts", err
+
+
 def sweep_one(build, mesh, work):
     fracture, simulate, render = (build / "cli" / t for t in ("fracture", "simulate", "render"))
     name = mesh.name
@@ -56,7 +80,12 @@ def sweep_one(build, mesh, work):
         if ok and outcome == "ok":
             outcome = f"{json.loads(report.read_text())['part_count']} parts"
     row["fracture"], row["failed"], row["log"] = outcome, not ok, err
-    if not ok or not outcome.endswith("parts"):
+    if ok:
+        ok, row["cells"], err = cells_step(fracture, mesh, work)
+        row["failed"], row["log"] = not ok, err
+    else:
+        row["cells"] = "-"
+    if not ok or not row["fracture"].endswith("parts"):
         row["simulate"] = row["render"] = "-"
         return row
     animated = work / "animated.glb"
@@ -83,17 +112,18 @@ def main():
     failures = 0
     start = time.monotonic()
     if table:
-        print("| mesh | fracture | simulate | render |\n|---|---|---|---|")
+        print("| mesh | fracture | --voronoi 20 | simulate | render |\n|---|---|---|---|---|")
     for i, mesh in enumerate(meshes):
         work = out / f"{i:03d}"
         work.mkdir(exist_ok=True)
         row = sweep_one(build, mesh, work)
         failures += row["failed"]
         if table:
-            print(f"| {row['mesh']} | {row['fracture']} | {row['simulate']} | {row['render']} |", flush=True)
+            print(f"| {row['mesh']} | {row['fracture']} | {row['cells']} | {row['simulate']} | {row['render']} |",
+                  flush=True)
         else:
             print(f"{'FAIL' if row['failed'] else 'ok  '} {row['mesh']}: fracture {row['fracture']}; "
-                  f"simulate {row['simulate']}; render {row['render']}", flush=True)
+                  f"cells {row['cells']}; simulate {row['simulate']}; render {row['render']}", flush=True)
         if row["failed"]:
             print(row["log"][-4000:], file=sys.stderr)
     print(f"corpus sweep: {len(meshes)} meshes, {failures} failures, {time.monotonic() - start:.0f} s")

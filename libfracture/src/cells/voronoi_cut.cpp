@@ -348,7 +348,7 @@ void cut_solid(const VoronoiComplex& vc, const WorkMesh& mesh, const NearestSeed
 }  // namespace
 
 CellMeshes cut_into_cells(const std::vector<WorkMesh>& solids, const std::vector<Vec3>& seeds, std::uint32_t cap_base,
-                          const Parallel& parallel) {
+                          const Parallel& parallel, const std::function<void(std::size_t, std::size_t)>& progress) {
   CellMeshes out;
   SteadyTime start = now();
   std::vector<Vec3> all;
@@ -360,13 +360,15 @@ CellMeshes cut_into_cells(const std::vector<WorkMesh>& solids, const std::vector
   for (const auto& f : vc.faces) out.face_seeds.push_back({f.i, f.j});
   out.seed_inside.assign(vc.real_seeds, 0);
   out.timings_ms.push_back({"voronoi", ms_since(start)});
-  std::size_t offset = 0;
+  std::size_t offset = 0, done = 1;
+  if (progress) progress(done, solids.size() + 1);  // the diagram and the nearest seeds
   for (const WorkMesh& m : solids) {
     NearestSeeds mine;
     mine.seed.assign(nearest.seed.begin() + offset, nearest.seed.begin() + offset + m.positions.size());
     mine.tie.assign(nearest.tie.begin() + offset, nearest.tie.begin() + offset + m.positions.size());
     offset += m.positions.size();
     cut_solid(vc, m, mine, m.closed, cap_base, parallel, out);
+    if (progress) progress(++done, solids.size() + 1);
   }
   return out;
 }

@@ -4,6 +4,7 @@
 // part, so overlapping solids stay separate parts.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "shardkit/fracture/fracture.h"
@@ -26,7 +27,9 @@ struct CellMeshes {
 };
 
 // seeds: distinct. Closed solids get caps; open surfaces are cut as surfaces.
+// progress (may be empty) hears (steps done, steps) as the solids' phases finish.
 CellMeshes cut_into_cells(const std::vector<WorkMesh>& solids, const std::vector<Vec3>& seeds, std::uint32_t cap_base,
-                          const Parallel& parallel);
+                          const Parallel& parallel,
+                          const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 }  // namespace shardkit::fracture::detail
