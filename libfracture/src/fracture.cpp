@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "shardkit/guard.h"
+#include "shardkit/mix64.h"
 #include "shardkit/parallel.h"
 #include "shardkit/timer.h"
 #include "shardkit/value_range.h"
@@ -459,14 +460,6 @@ void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Pl
   if (out.input.closed && out.input.volume != 0)
     out.volume_error = std::fabs(out.part_volume_sum - out.input.volume) / std::fabs(out.input.volume);
   set_centre_of_mass(out, leaf);
-}
-
-// SplitMix64's finaliser (Steele, Lea, Flood 2014): the seed of one part's level.
-constexpr std::uint64_t mix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
 }
 
 // One part broken into the Voronoi cells of `count` seeds in its volume. Its caps

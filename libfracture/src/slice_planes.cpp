@@ -2,23 +2,17 @@
 
 #include <cmath>
 
+#include "shardkit/mix64.h"
+
 namespace shardkit::fracture::detail {
 namespace {
-
-// SplitMix64's finaliser (Steele, Lea, Flood 2014).
-constexpr std::uint64_t mix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 // Uniform in [0, 1), a function of (seed, axis, cut, draw) only.
 double uniform(std::uint64_t seed, int axis, unsigned cut, int draw) {
   std::uint64_t h = mix64(mix64(seed) ^ 0x51ce5ULL);
   h = mix64(h ^ static_cast<std::uint64_t>(axis));
   h = mix64(h ^ cut);
-  return static_cast<double>(mix64(h ^ static_cast<std::uint64_t>(draw)) >> 11) * 0x1.0p-53;
+  return unit_interval_of(mix64(h ^ static_cast<std::uint64_t>(draw)));
 }
 
 }  // namespace

@@ -7,15 +7,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include "shardkit/mix64.h"
+
 namespace shardkit::sim::detail {
 
-// SplitMix64's finaliser (Steele, Lea, Flood 2014): a bijective avalanche mix.
-constexpr std::uint64_t mix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+using shardkit::mix64;
 
 // Folding each key part through the mix keeps (a, b) and (b, a) apart.
 constexpr std::uint64_t combine(std::uint64_t h, std::uint64_t part) { return mix64(h ^ mix64(part)); }
@@ -44,7 +40,7 @@ class Draws {
   constexpr Draws(ActionKey key, std::uint64_t particle) : stream_(combine(key.hash, particle)) {}
 
   // Uniform in [0, 1) with 53 random bits.
-  double uniform() { return static_cast<double>(bits() >> 11) * 0x1.0p-53; }
+  double uniform() { return unit_interval_of(bits()); }
   // Uniform in (0, 1]: safe under log().
   double uniform_open0() { return static_cast<double>((bits() >> 11) + 1) * 0x1.0p-53; }
   // Standard normal deviate (Box-Muller, one of the pair; two draws).

@@ -9,6 +9,8 @@
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
+#include "shardkit/mix64.h"
+
 namespace shardkit::fracture::detail {
 namespace {
 
@@ -18,17 +20,9 @@ using SurfaceMesh = CGAL::Surface_mesh<IK::Point_3>;
 constexpr double kImpactShare = 0.75;  // seeds in the impact sphere
 constexpr std::size_t kTriesPerSeed = 10000;
 
-// SplitMix64's finaliser (Steele, Lea, Flood 2014), the same mix as libsim's streams.
-constexpr std::uint64_t mix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 // Draw d of try k: uniform in [0, 1).
 double uniform(std::uint64_t seed, std::uint64_t k, std::uint64_t d) {
-  return static_cast<double>(mix64(mix64(mix64(seed) ^ k) ^ d) >> 11) * 0x1.0p-53;
+  return unit_interval_of(mix64(mix64(mix64(seed) ^ k) ^ d));
 }
 
 class InsideTest {
