@@ -431,13 +431,20 @@ void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Pl
     });
   });
   const auto shared = timer.time("neighbours", [&] { return shared_cap_areas(parts, cap_material, groups, tree.leaf, parallel); });
+  // Contacts below 2^-30 of the input's box diagonal squared are no faces: the seeds'
+  // untying move (untied_seeds, 2^-40 of the diagonal) turns a line where four cells
+  // met into a sliver face that wide and up to the diagonal long. The same bound on
+  // both sides keeps the relation symmetric.
+  const Vec3 box = out.input.bbox_max - out.input.bbox_min;
+  const double least_area = std::ldexp(dot(box, box), -30);
   timer.time("mass", [&] {
     out.scene.parts.resize(parts.size());
     parallel.for_each(parts.size(), [&](std::size_t i) {
       const std::vector<Plane> cut_by = planes_listed(parts[i], part_planes[i], settings.planes, cap_material);
       Part& part = out.scene.parts[i];
       part = make_part(std::move(parts[i]), settings, cut_by, cap_material);
-      for (const auto& [other, area] : shared[i]) part.neighbours.push_back({static_cast<int>(other), area});
+      for (const auto& [other, area] : shared[i])
+        if (area > least_area) part.neighbours.push_back({static_cast<int>(other), area});
       part.level = tree.level[i];
       part.parent = tree.parent[i];
       if (!tree.leaf[i]) part.mesh = Mesh{};
@@ -462,6 +469,32 @@ void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Pl
   set_centre_of_mass(out, leaf);
 }
 
+// The seeds the cells are built from: each moved by 2^-40 of the box's diagonal in a
+// fixed direction of its own (SplitMix64 of its index). Seeds on a lattice (a points
+// file, a grid of centres) put mesh edges exactly through Voronoi edges and make
+// Voronoi vertices of four or more seeds; the exact predicates would take those ties
+// as they are, but a point reached by two definitions would then get two names. The
+// move is thousands of ulps, so no tie survives it, and a trillionth of the model, so
+// nothing a user can see moves (a simulation of simplicity in numbers; Edelsbrunner &
+// Muecke 1990 do it symbolically).
+std::vector<Vec3> untied_seeds(const std::vector<Vec3>& seeds, const std::vector<WorkMesh>& solids) {
+  Vec3 lo = seeds[0], hi = seeds[0];
+  auto grow = [&](const Vec3& p) {
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  };
+  for (const Vec3& p : seeds) grow(p);
+  for (const WorkMesh& m : solids)
+    for (const Vec3& p : m.positions) grow(p);
+  const double step = std::ldexp(std::max(length(hi - lo), 1e-300), -40);
+  std::vector<Vec3> moved;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const std::uint64_t h = mix64(mix64(0x5eed5ULL) ^ i);
+    Vec3 d{unit_interval_of(mix64(h ^ 1)) - 0.5, unit_interval_of(mix64(h ^ 2)) - 0.5, unit_interval_of(mix64(h ^ 3)) - 0.5};
+    moved.push_back(seeds[i] + d * (2 * step));
+  }
+  return moved;
+}
+
 // One part broken into the Voronoi cells of `count` seeds in its volume. Its caps
 // stay caps: they keep their planes (materials cap_material + k) and the new caps
 // follow them, so a leaf lists its parent's planes, then its own.
@@ -483,7 +516,7 @@ Refracture refracture(const WorkMesh& part, const std::vector<Plane>& planes, co
     out.error = sample.error;
     return out;
   }
-  out.seeds = std::move(sample.seeds);
+  out.seeds = untied_seeds(sample.seeds, {part});
   CellMeshes cells = cut_into_cells({part}, out.seeds, cap_material + static_cast<std::uint32_t>(planes.size()), one);
   out.face_seeds = cells.face_seeds;
   for (std::size_t c = 0; c < cells.cells.size(); ++c)
@@ -643,6 +676,7 @@ Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector
   Result<std::vector<Vec3>> seeds = timer.time("seeds", [&] { return cell_seeds(solids, settings, out); });
   if (!seeds) return seeds.error();
   out.seeds = seeds->size();
+  *seeds = untied_seeds(*seeds, solids);
   CellMeshes cells = cut_into_cells(solids, *seeds, cap_material, parallel, settings.on_progress);
   if (out.input.closed && !settings.seed_points.empty())
     for (std::uint8_t inside : cells.seed_inside) out.seeds_outside += !inside;

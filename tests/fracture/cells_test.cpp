@@ -81,12 +81,12 @@ TEST(CellFracture, TwoCellsOfACubeShareTheMiddleFace) {
   FractureOutput out = run(cube_mesh({0, 0, 0}, {1, 1, 1}), settings);
   ASSERT_EQ(out.scene.parts.size(), 2u);
   expect_closed_parts_conserving_volume(out);
-  EXPECT_NEAR(out.scene.parts[0].volume, 0.5, 1e-15);
+  EXPECT_NEAR(out.scene.parts[0].volume, 0.5, 1e-11);  // seeds move by 2^-40 of the box (untied_seeds)
   ASSERT_EQ(out.scene.parts[0].neighbours.size(), 1u);
   ASSERT_EQ(out.scene.parts[1].neighbours.size(), 1u);
   EXPECT_EQ(out.scene.parts[0].neighbours[0].part, 1);
   EXPECT_EQ(out.scene.parts[1].neighbours[0].part, 0);
-  EXPECT_NEAR(out.scene.parts[0].neighbours[0].area, 1.0, 1e-14);
+  EXPECT_NEAR(out.scene.parts[0].neighbours[0].area, 1.0, 1e-11);
   EXPECT_EQ(out.scene.parts[0].neighbours[0].area, out.scene.parts[1].neighbours[0].area);
   EXPECT_EQ(out.scene.parts[0].cap_count, 1);
 }
@@ -104,9 +104,9 @@ TEST(CellFracture, UShapeCellSpanningBothArmsGivesTwoParts) {
   for (const Part& p : out.scene.parts)
     if (p.centre_of_mass.z > 1.5) {
       ++upper;
-      EXPECT_NEAR(p.volume, 1.5, 1e-12);
+      EXPECT_NEAR(p.volume, 1.5, 1e-10);
       ASSERT_EQ(p.neighbours.size(), 1u);  // only the lower part
-      EXPECT_NEAR(p.neighbours[0].area, 1.0, 1e-12);
+      EXPECT_NEAR(p.neighbours[0].area, 1.0, 1e-10);
     }
   EXPECT_EQ(upper, 2);
 }
@@ -193,6 +193,25 @@ TEST(CellFracture, SparseSolidsAreSampledByVolume) {
   EXPECT_GE(out.scene.parts.size(), 8u);
 }
 
+// Seeds on the mesh's own lattice: mesh edges through Voronoi edges, eight seeds on
+// one sphere. The seeds' tiny fixed move (untied_seeds) leaves no exact tie, so the
+// cells of a grid of centres are the grid's bricks.
+TEST(CellFracture, LatticeSeedsOnALatticeMeshGiveTheBricks) {
+  FractureSettings settings;
+  for (double x : {0.25, 0.75})
+    for (double y : {0.25, 0.75})
+      for (double z : {0.25, 0.75}) settings.seed_points.push_back({x, y, z});
+  FractureOutput out = run(cube_mesh({0, 0, 0}, {1, 1, 1}), settings);
+  ASSERT_EQ(out.scene.parts.size(), 8u);
+  expect_closed_parts_conserving_volume(out);
+  EXPECT_EQ(out.seeds_outside, 0u);
+  for (const Part& p : out.scene.parts) {
+    EXPECT_NEAR(p.volume, 0.125, 1e-11) << p.name;
+    ASSERT_EQ(p.neighbours.size(), 3u) << p.name;  // the face neighbours; edge and corner contacts have no area
+    for (const Part::Neighbour& n : p.neighbours) EXPECT_NEAR(n.area, 0.25, 1e-11);
+  }
+}
+
 TEST(CellFracture, MaxPartsRefusesBeforeWorking) {
   FractureSettings settings;
   settings.voronoi_count = 50;
@@ -250,7 +269,7 @@ TEST(CellFracture, OpenInputIsCutAsASurfaceWithoutCapsButItsClosedSolidsAreCappe
     EXPECT_EQ(p.closed, closed_cube) << p.name;
     EXPECT_EQ(p.cap_count, closed_cube ? 1 : 0) << p.name;
     if (closed_cube) {
-      EXPECT_NEAR(p.volume, 0.5, 1e-15);
+      EXPECT_NEAR(p.volume, 0.5, 1e-11);
     }
   }
   EXPECT_EQ(std::count(out.warnings.begin(), out.warnings.end(),
