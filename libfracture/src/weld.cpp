@@ -1,7 +1,10 @@
 #include "weld.h"
 
 #include <algorithm>
+#include <bit>
 #include <numeric>
+
+#include "shardkit/mix64.h"
 
 #include "shardkit/parallel.h"
 
@@ -10,41 +13,35 @@ namespace {
 
 double canonical_zero(double x) { return x == 0 ? 0.0 : x; }
 
-struct Keyed {
-  double x, y, z;
-  std::uint32_t index;
-};
-
-// For each input vertex, the lowest index of a vertex at the same position. Working
-// in input indices keeps the later passes in the input's (cache-friendly) order.
-std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions, const Parallel& parallel) {
-  std::vector<Keyed> keyed(positions.size());
+// For each input vertex, the lowest index of a vertex at the same position: one pass
+// in index order through an open-addressing table keyed by the coordinates' bits
+// (-0 folded onto +0). The table is only looked up, never iterated, so its order
+// cannot reach the output; a sort of the positions did the same in four times the time.
+std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions, const Parallel&) {
+  constexpr std::uint32_t kEmpty = 0xffffffffu;
+  std::size_t size = 16;
+  while (size < 2 * positions.size()) size *= 2;
+  std::vector<std::uint32_t> table(size, kEmpty);
+  std::vector<std::uint32_t> rep(positions.size());
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(canonical_zero(v)); };
   for (std::uint32_t i = 0; i < positions.size(); ++i) {
     const Vec3& p = positions[i];
-    keyed[i] = {canonical_zero(p.x), canonical_zero(p.y), canonical_zero(p.z), i};
-  }
-  // The index breaks ties, so the order is total (the result cannot depend on how
-  // the sort is split) and the first of a run is its lowest.
-  auto less = [](const Keyed& a, const Keyed& b) {
-    if (a.x != b.x) return a.x < b.x;
-    if (a.y != b.y) return a.y < b.y;
-    if (a.z != b.z) return a.z < b.z;
-    return a.index < b.index;
-  };
-  const auto middle = keyed.begin() + keyed.size() / 2;
-  auto sort_half = [&](std::size_t half) {
-    if (half == 0) std::sort(keyed.begin(), middle, less);
-    else std::sort(middle, keyed.end(), less);
-  };
-  if (keyed.size() < 50000) sort_half(0), sort_half(1);
-  else parallel.for_each(2, sort_half);
-  std::inplace_merge(keyed.begin(), middle, keyed.end(), less);
-  std::vector<std::uint32_t> rep(positions.size());
-  std::uint32_t current = 0;
-  for (std::size_t i = 0; i < keyed.size(); ++i) {
-    const Keyed& k = keyed[i];
-    if (i == 0 || k.x != keyed[i - 1].x || k.y != keyed[i - 1].y || k.z != keyed[i - 1].z) current = k.index;
-    rep[k.index] = current;
+    const std::uint64_t x = bits(p.x), y = bits(p.y), z = bits(p.z);
+    std::size_t slot = mix64(x ^ mix64(y ^ mix64(z))) & (size - 1);
+    while (true) {
+      const std::uint32_t at = table[slot];
+      if (at == kEmpty) {
+        table[slot] = i;
+        rep[i] = i;
+        break;
+      }
+      const Vec3& q = positions[at];
+      if (bits(q.x) == x && bits(q.y) == y && bits(q.z) == z) {
+        rep[i] = at;
+        break;
+      }
+      slot = (slot + 1) & (size - 1);
+    }
   }
   return rep;
 }
