@@ -258,14 +258,28 @@ void order_parts(std::vector<Part>& parts) {
   }
 }
 
+// Splits a side into its solids. Every solid of a side touches the plane, so it has
+// a cap loop of its own: a connected closed part cut with one clean loop on a side
+// leaves that side one solid, and its topology need not be worked out again (half of
+// a single cut's components phase).
+Solids side_solids(WorkMesh&& side, bool one_solid) {
+  if (!one_solid) return split_into_solids(std::move(side));
+  Solids out;
+  out.meshes.push_back(extract_triangles(side, {}));
+  out.meshes.back().closed = true;
+  return out;
+}
+
 // The two sides of a cut are independent, so a large cut splits them as two jobs.
 // Results land in fixed slots: the output does not depend on the timing.
-std::pair<Solids, Solids> split_sides(CutResult&& cut, const Parallel& parallel) {
+std::pair<Solids, Solids> split_sides(CutResult&& cut, bool connected_closed, const Parallel& parallel) {
   constexpr std::size_t kWorthAJob = 20000;  // triangles
   const bool small = cut.positive.triangles.size() + cut.negative.triangles.size() < kWorthAJob;
+  const bool clean = connected_closed && cut.open_chains == 0 && cut.cap_defects == 0;
   Solids sides[2];
   WorkMesh* meshes[2] = {&cut.positive, &cut.negative};
-  auto split = [&](std::size_t i) { sides[i] = split_into_solids(std::move(*meshes[i])); };
+  const bool one[2] = {clean && cut.positive_loops == 1, clean && cut.negative_loops == 1};
+  auto split = [&](std::size_t i) { sides[i] = side_solids(std::move(*meshes[i]), one[i]); };
   if (small) split(0), split(1);
   else parallel.for_each(2, split);
   return {std::move(sides[0]), std::move(sides[1])};
@@ -347,6 +361,8 @@ struct PartCut {
 PartCut cut_part(WorkMesh&& part, std::uint32_t plane, std::uint32_t plane_id, std::uint32_t cap_material,
                  const FractureSettings& settings, const Parallel& parallel) {
   PartCut out;
+  // split_into_solids made every part one edge-connected solid (with its voids).
+  const bool connected_closed = part.closed;
   CutResult cut = cut_by_plane(part, settings.planes[plane], plane_id, plane, CapStyle{cap_material + plane});
   out.cut_ms = cut.cut_ms;
   out.cap_ms = cut.cap_ms;
@@ -357,7 +373,7 @@ PartCut cut_part(WorkMesh&& part, std::uint32_t plane, std::uint32_t plane_id, s
     return out;
   }
   SteadyTime start = now();
-  auto [positive, negative] = split_sides(std::move(cut), parallel);
+  auto [positive, negative] = split_sides(std::move(cut), connected_closed, parallel);
   for (auto* side : {&positive, &negative})
     for (WorkMesh& solid : side->meshes) out.solids.push_back(std::move(solid));
   out.components_ms = ms_since(start);

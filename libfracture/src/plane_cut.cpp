@@ -179,7 +179,7 @@ std::vector<Edge> open_plane_edges(const WorkMesh& side, const Splitter& splitte
 
 // Chains directed edges into closed loops; edges of chains that cannot close (the cut
 // ran into an open boundary of the input) are dropped and counted.
-std::vector<Edge> closed_loop_edges(std::vector<Edge> edges, std::size_t& open_chains) {
+std::vector<Edge> closed_loop_edges(std::vector<Edge> edges, std::size_t& open_chains, std::size_t& loops) {
   std::sort(edges.begin(), edges.end());
   std::vector<bool> used(edges.size(), false);
   auto next_unused = [&](std::uint32_t from) -> std::ptrdiff_t {
@@ -221,6 +221,7 @@ std::vector<Edge> closed_loop_edges(std::vector<Edge> edges, std::size_t& open_c
       ++open_chains;
       continue;
     }
+    ++loops;
     for (std::ptrdiff_t e : chain) closed.push_back(edges[e]);
   }
   return closed;
@@ -439,8 +440,10 @@ CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t p
   std::vector<Edge> pos_open = open_plane_edges(result.positive, splitter);
   std::vector<Edge> neg_open = open_plane_edges(result.negative, splitter);
   bool mirrored = is_reverse_of(pos_open, neg_open);
-  std::vector<Edge> pos_loops = closed_loop_edges(pos_open, result.open_chains);
-  std::vector<Edge> neg_loops = mirrored ? std::vector<Edge>{} : closed_loop_edges(neg_open, result.open_chains);
+  std::vector<Edge> pos_loops = closed_loop_edges(pos_open, result.open_chains, result.positive_loops);
+  std::vector<Edge> neg_loops =
+      mirrored ? std::vector<Edge>{} : closed_loop_edges(neg_open, result.open_chains, result.negative_loops);
+  if (mirrored) result.negative_loops = result.positive_loops;
   if (mirrored) {
     // The usual case (a closed input): one triangulation serves both caps.
     WorkMesh cap;

@@ -21,6 +21,7 @@ struct CutResult {
   WorkMesh negative;
   std::size_t open_chains = 0;   // cut chains that end on an open boundary: not capped
   std::size_t cap_defects = 0;   // points the cap triangulation had to add (crossing loops)
+  std::size_t positive_loops = 0, negative_loops = 0;  // closed cut loops capped on each side
   double cut_ms = 0, cap_ms = 0;
 };
 
