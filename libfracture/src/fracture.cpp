@@ -558,6 +558,8 @@ Status add_levels(std::vector<WorkMesh>& parts, std::vector<std::vector<Plane>>&
   for (std::size_t l = 0; l < settings.level_counts.size(); ++l) {
     const int level = static_cast<int>(l) + 2;
     std::vector<Refracture> results(last.size());
+    std::mutex progress_lock;
+    std::size_t done = 0;
     timer.time("levels", [&] {
       parallel.for_each(last.size(), [&](std::size_t k) {
         const std::size_t i = last[k];
@@ -565,6 +567,10 @@ Status add_levels(std::vector<WorkMesh>& parts, std::vector<std::vector<Plane>>&
         const std::uint64_t seed = mix64(mix64(mix64(settings.seed) ^ static_cast<std::uint64_t>(level)) ^ i);
         results[k] = refracture(parts[i], part_planes[i], groups.group_of_material[i], settings.level_counts[l], seed,
                                 cap_material);
+        if (settings.on_progress) {
+          std::lock_guard lock(progress_lock);
+          settings.on_progress(++done, last.size());
+        }
       });
     });
     std::vector<std::size_t> next;

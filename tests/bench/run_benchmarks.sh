@@ -65,6 +65,8 @@ if [ -f "$shared/common3d/nefertiti.obj" ]; then
       $planes --report "$build/bench-nefertiti.json" -q
     python3 -c "import json,sys; r=json.load(open(sys.argv[1])); t=r['timings']; print('parts', r['part_count'], ' '.join(f'{k} {v:.0f}' for k, v in t.items()), 'ms')" "$build/bench-nefertiti.json"
   done
+  echo "== encoding those 10,689 parts again (write_bench)"
+  "$build/tests/write_bench" "$build/bench-nefertiti.glb" --runs 7
 fi
 
 # simulate's particle engine against numpy (same steps, float32 arrays).
