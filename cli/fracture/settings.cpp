@@ -76,6 +76,8 @@ glTF node per connected part. PATTERN is one of:
                                     a grid of NX*NY*NZ pieces across the bounding box,
                                     each plane tilted up to DEGREES and shifted up to
                                     OFFSET (0..0.5) of the spacing
+With --levels L --level-counts N2,..,NL, every piece is broken again, level by level.
+With no pattern the parts are the input's separate solids.
 
 Input: .obj (+.mtl), .ply, .stl, .off, .gltf, .glb, .drc; '-' reads standard input.
 Output: .glb, or .gltf with an embedded buffer; '-' writes GLB to standard output
@@ -96,8 +98,9 @@ Options:
                               N1,N2,..,NL, N1 then being --voronoi). The GLB nests each
                               piece's node under its parent's; only leaves have meshes
   --density RHO               mass per cubic world unit (default 1)
-  --max-parts N               refuse to make more than N parts (default 100000): checked on
-                              the input's solids and after every plane, before more work
+  --max-parts N               refuse to make more than N parts (default 100000): checked
+                              before any work against the seeds, slices and levels, then
+                              on the input's solids, after every plane, cells and level
   --interior-material NAME    name of the caps' material (default interior)
   --interior-color R,G,B      linear base colour of the caps (default 0.8,0.35,0.25)
   --cap-uv-scale S            cap UVs: 1 UV unit = 1/S world units (default 1)

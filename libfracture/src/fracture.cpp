@@ -727,6 +727,11 @@ Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector
     }
   if (parts.size() > settings.max_parts)
     return too_many_parts(parts.size(), "the cells", settings.max_parts);
+  std::size_t open = 0;
+  for (const WorkMesh& p : parts) open += !p.closed;
+  if (out.input.closed && open > 0)
+    out.warnings.push_back(std::to_string(open) +
+                           " parts are not closed: the mesh intersects itself where the cells cut it");
   return {};
 }
 

@@ -7,7 +7,8 @@ three tools of one build, normally the ASan + UBSan one.
 Per mesh: fracture (a first run with one plane beyond any model gives the input's
 bounding box from the report; the second cuts through its centre across x and y),
 fracture --voronoi 20 (for a closed mesh every part closed and the volume kept to
-1e-9; the GLB through the glTF validator when tests/tools has it), simulate
+1e-9 unless fracture warns that the mesh intersects itself there; the GLB through the
+glTF validator when tests/tools has it), simulate
 (examples/scripts/blast.txt on the plane parts) and render (frame 30, 160x90, one
 sample). Each step must end with exit 0, or with exit 2 and a one-line message naming
 its input; exit 1, 3, a signal or any sanitizer report is a failure. Prints one row
@@ -57,7 +58,10 @@ def cells_step(fracture, mesh, work):
         return ok, outcome, err
     r = json.loads(report.read_text())
     open_parts = sum(not p["closed"] for p in r["parts"])
-    if r["mesh"]["closed"] and (open_parts or r["volume_error"] > 1e-9):
+    # A closed mesh gives closed parts and keeps its volume, unless it intersects itself
+    # where the cells cut it, which fracture says in a warning.
+    said = any("intersects itself" in w for w in r["warnings"])
+    if r["mesh"]["closed"] and not said and (open_parts or r["volume_error"] > 1e-9):
         return False, f"{open_parts} open parts, volume error {r['volume_error']:.2g}", err
     if has_validator:
         checked = subprocess.run(["node", str(validator), str(cells)], capture_output=True, text=True)

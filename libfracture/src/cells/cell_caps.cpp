@@ -151,7 +151,6 @@ FaceResult triangulate_face(const VoronoiComplex& vc, std::uint32_t f, const std
   std::vector<std::array<std::uint32_t, 2>> local_segments;
   for (const Segment& s : segments) local_segments.push_back({local(s[0]), local(s[1])});
   CapTriangulation cap = triangulate_cap(points, local_segments);
-  out.defects = cap.extra_points.size() + cap.merged.size() + cap.split_segments.size();
   const int k1 = (axis + 1) % 3, k2 = (axis + 2) % 3;
   for (std::size_t x = 0; x < cap.extra_points.size(); ++x) {
     Vec3 p;
@@ -162,6 +161,13 @@ FaceResult triangulate_face(const VoronoiComplex& vc, std::uint32_t f, const std
   }
   auto key_of = [&](std::uint32_t q) { return q < keys.size() ? keys[q] : out.extras[q - keys.size()].first; };
   for (const auto& t : cap.triangles) out.cap.triangles.push_back({key_of(t[0]), key_of(t[1]), key_of(t[2])});
+  for (const auto& split : cap.split_segments) {
+    FaceCap::Split named{{key_of(split.from), key_of(split.to)}, {}};
+    for (std::uint32_t q : split.inner) named.inner.push_back(key_of(q));
+    out.cap.splits.push_back(std::move(named));
+  }
+  // Merged points would need renaming in every cell that uses them: still a defect.
+  out.defects = cap.merged.size() + (cap.split_segments.empty() ? cap.extra_points.size() : 0);
   return out;
 }
 

@@ -19,13 +19,21 @@ namespace shardkit::fracture::detail {
 
 struct FaceCap {
   std::vector<std::array<PointKey, 3>> triangles;  // facing out of cell i, toward cell j
+  // Loop segments the triangulation passes more points on (cut edges that cross where
+  // the mesh intersects itself, or a point exactly on one): the surface edge beside it
+  // must be split the same way, as the plane cutter does (apply_splits).
+  struct Split {
+    std::array<PointKey, 2> segment;  // as the cap runs
+    std::vector<PointKey> inner;      // in order from segment[0]
+  };
+  std::vector<Split> splits;
 };
 
 struct CellCaps {
   std::vector<FaceCap> faces;      // per face of the complex
   std::vector<int> winding;           // the solid's winding number at each Voronoi vertex
   std::size_t winding_conflicts = 0;  // Voronoi vertices reached with two winding numbers
-  std::size_t defects = 0;           // points the triangulations merged or added
+  std::size_t defects = 0;           // points the triangulations merged (not repaired)
 };
 
 // pieces: sorted by cell, cell_begin[i] the first of cell i (size cells + 1).

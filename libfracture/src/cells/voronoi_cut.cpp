@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <optional>
 
@@ -104,9 +105,25 @@ class CellBuilder {
     add_surface(t, {PointKey::original(tri[0]), PointKey::original(tri[1]), PointKey::original(tri[2])});
   }
 
-  void add_piece(const ClipPiece& piece) {
-    for (std::size_t q = 1; q + 1 < piece.points.size(); ++q)
-      add_surface(piece.triangle, {piece.points[0], piece.points[q], piece.points[q + 1]});
+  // splits: the cell's cap splits by unordered segment ends (see FaceCap::Split).
+  void add_piece(const ClipPiece& piece, const std::map<std::pair<PointKey, PointKey>, const FaceCap::Split*>& splits) {
+    const std::vector<PointKey>* points = &piece.points;
+    std::vector<PointKey> split_points;
+    if (!splits.empty()) {
+      const std::size_t n = piece.points.size();
+      for (std::size_t q = 0; q < n; ++q) {
+        const PointKey &u = piece.points[q], &v = piece.points[(q + 1) % n];
+        split_points.push_back(u);
+        if (piece.support[q] < 0) continue;
+        auto it = splits.find(u < v ? std::pair{u, v} : std::pair{v, u});
+        if (it == splits.end()) continue;
+        const FaceCap::Split& s = *it->second;
+        if (s.segment[0] == u) split_points.insert(split_points.end(), s.inner.begin(), s.inner.end());
+        else split_points.insert(split_points.end(), s.inner.rbegin(), s.inner.rend());
+      }
+      points = &split_points;
+    }
+    for (std::size_t q = 1; q + 1 < points->size(); ++q) add_surface(piece.triangle, {(*points)[0], (*points)[q], (*points)[q + 1]});
   }
 
   void add_cap(const std::array<PointKey, 3>& keys, std::uint32_t material) {
@@ -318,7 +335,13 @@ void cut_solid(const VoronoiComplex& vc, const WorkMesh& mesh, const NearestSeed
   parallel.for_each(vc.real_seeds, [&](std::size_t i) {
     CellBuilder builder(mesh, positions);
     for (std::uint32_t t : whole[i]) builder.add_whole(t);
-    for (std::size_t p = clipped.cell_begin[i]; p < clipped.cell_begin[i + 1]; ++p) builder.add_piece(clipped.pieces[p]);
+    std::map<std::pair<PointKey, PointKey>, const FaceCap::Split*> splits;
+    for (std::uint32_t f : vc.cell_faces[i])
+      for (const FaceCap::Split& s : caps.faces[f].splits) {
+        const PointKey &a = s.segment[0], &b = s.segment[1];
+        splits[a < b ? std::pair{a, b} : std::pair{b, a}] = &s;
+      }
+    for (std::size_t p = clipped.cell_begin[i]; p < clipped.cell_begin[i + 1]; ++p) builder.add_piece(clipped.pieces[p], splits);
     for (std::uint32_t f : vc.cell_faces[i]) {
       const FaceCap& cap = caps.faces[f];
       if (cap.triangles.empty()) continue;
