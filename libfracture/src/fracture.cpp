@@ -705,8 +705,11 @@ Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector
   if (out.seeds_outside > 0)
     out.warnings.push_back(std::to_string(out.seeds_outside) + " seed points lie outside the mesh");
   for (const auto& [phase, ms] : cells.timings_ms) timer.add(phase, ms);
-  if (!out.input.closed)
-    out.warnings.push_back("the mesh is not closed: the cells cut its open surfaces without caps");
+  out.open_cut_chains += cells.open_chains;
+  if (cells.open_chains > 0)
+    out.warnings.push_back(std::to_string(cells.open_chains) +
+                           " cut chains end on an open boundary of the mesh (or run on into another cell face) "
+                           "and were left uncapped");
   if (cells.winding_conflicts > 0 || cells.cap_defects > 0)
     out.warnings.push_back(std::to_string(cells.winding_conflicts + cells.cap_defects) +
                            " cap inconsistencies where the mesh intersects itself or touches a cell corner");

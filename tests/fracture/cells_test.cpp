@@ -258,10 +258,10 @@ TEST(CellFracture, DuplicateSeedsAreDroppedWithOneWarning) {
 
 TEST(CellFracture, OpenInputIsCutAsASurfaceWithoutCapsButItsClosedSolidsAreCapped) {
   Mesh box = cube_mesh({0, 0, 0}, {1, 1, 1});
-  box.triangles.resize(box.triangles.size() - 2);  // one face fewer
+  box.triangles.resize(box.triangles.size() - 2);  // without its x = 1 face
   const Mesh both = merged(box, cube_mesh({0, 0, 2}, {1, 1, 3}));
   FractureSettings settings;
-  settings.seed_points = {{0.25, 0.5, 0.5}, {0.75, 0.5, 0.5}};
+  settings.seed_points = {{0.5, 0.25, 0.5}, {0.5, 0.75, 0.5}};  // the bisector y = 0.5
   FractureOutput out = run(both, settings);
   ASSERT_EQ(out.scene.parts.size(), 4u);
   for (const Part& p : out.scene.parts) {
@@ -272,8 +272,41 @@ TEST(CellFracture, OpenInputIsCutAsASurfaceWithoutCapsButItsClosedSolidsAreCappe
       EXPECT_NEAR(p.volume, 0.5, 1e-11);
     }
   }
+  // The open box's cut is a U, which runs off its open side: left uncapped and counted.
+  EXPECT_EQ(out.open_cut_chains, 1u);
   EXPECT_EQ(std::count(out.warnings.begin(), out.warnings.end(),
-                       "the mesh is not closed: the cells cut its open surfaces without caps"), 1);
+                       "1 cut chains end on an open boundary of the mesh (or run on into another cell face) "
+                       "and were left uncapped"),
+            1);
+}
+
+// An open tube cut across: the cut is a closed loop within one face, so both halves
+// get a cap there, as plane mode caps loops that close; the tube's own ends stay open.
+TEST(CellFracture, OpenTubeGetsCapsWhereItsCutLoopCloses) {
+  Mesh tube;
+  const int n = 24;
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * 3.14159265358979323846 * i / n;
+      tube.positions.push_back({std::cos(a), std::sin(a), 2.0 * k});
+    }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t j = (i + 1) % n;
+    tube.triangles.push_back({i, j, j + n});
+    tube.triangles.push_back({i, j + n, i + n});
+  }
+  tube.triangle_material.assign(tube.triangles.size(), 0);
+  FractureSettings settings;
+  settings.seed_points = {{0, 0, 0.5}, {0, 0, 1.5}};  // the bisector z = 1
+  FractureOutput out = run(tube, settings);
+  ASSERT_EQ(out.scene.parts.size(), 2u);
+  for (const Part& p : out.scene.parts) {
+    EXPECT_FALSE(p.closed);
+    EXPECT_EQ(p.cap_count, 1) << p.name;
+  }
+  EXPECT_EQ(out.open_cut_chains, 0u);
+  ASSERT_EQ(out.scene.parts[0].neighbours.size(), 1u);
+  EXPECT_NEAR(out.scene.parts[0].neighbours[0].area, 0.5 * n * std::sin(2 * 3.14159265358979323846 / n), 1e-9);
 }
 
 TEST(CellFracture, SameBitsForAnyThreadCount) {

@@ -87,6 +87,73 @@ std::vector<int> vertex_winding(const VoronoiComplex& vc, const std::vector<std:
   return winding;
 }
 
+// Cell face.i's surface edges on face f, as its cap runs them (each one backwards).
+std::vector<Segment> cut_edges(const VoronoiComplex& vc, std::uint32_t f, const std::vector<ClipPiece>& pieces,
+                               const std::vector<std::size_t>& cell_begin) {
+  const VoronoiComplex::Face& face = vc.faces[f];
+  std::vector<Segment> segments;
+  for (std::size_t p = cell_begin[face.i]; p < cell_begin[face.i + 1]; ++p) {
+    const ClipPiece& piece = pieces[p];
+    const std::size_t n = piece.points.size();
+    for (std::size_t q = 0; q < n; ++q)
+      if (piece.support[q] == static_cast<std::int32_t>(face.j) && piece.points[q] != piece.points[(q + 1) % n])
+        segments.push_back({piece.points[(q + 1) % n], piece.points[q]});
+  }
+  return segments;
+}
+
+// An open surface's cap on a face: the cut edges that chain into closed loops within
+// the face, as plane mode caps only the loops that close. A chain that runs off the
+// surface's boundary (or on into the next face) is left uncapped and counted.
+std::vector<Segment> closed_cut_loops(std::vector<Segment> edges, std::size_t& open_chains) {
+  std::sort(edges.begin(), edges.end());
+  std::vector<char> used(edges.size(), 0);
+  auto next = [&](const PointKey& from) -> std::ptrdiff_t {
+    auto it = std::lower_bound(edges.begin(), edges.end(), Segment{from, PointKey{}},
+                               [](const Segment& a, const Segment& b) { return a[0] < b[0]; });
+    for (; it != edges.end() && (*it)[0] == from; ++it)
+      if (!used[it - edges.begin()]) return it - edges.begin();
+    return -1;
+  };
+  // Chains that can only be open start where a point has more edges out than in;
+  // walking those first keeps one open chain from being counted in pieces.
+  std::vector<std::pair<PointKey, int>> balance;
+  for (const Segment& e : edges) balance.push_back({e[0], 1}), balance.push_back({e[1], -1});
+  std::sort(balance.begin(), balance.end());
+  std::vector<std::size_t> starts;
+  for (std::size_t i = 0; i < balance.size();) {
+    int net = 0;
+    std::size_t j = i;
+    for (; j < balance.size() && balance[j].first == balance[i].first; ++j) net += balance[j].second;
+    if (net > 0) {
+      const std::ptrdiff_t e = next(balance[i].first);
+      if (e >= 0) starts.push_back(static_cast<std::size_t>(e));
+    }
+    i = j;
+  }
+  for (std::size_t e = 0; e < edges.size(); ++e) starts.push_back(e);
+  std::vector<Segment> loops;
+  for (std::size_t first : starts) {
+    if (used[first]) continue;
+    std::vector<std::size_t> chain{first};
+    used[first] = 1;
+    PointKey at = edges[first][1];
+    while (at != edges[first][0]) {
+      const std::ptrdiff_t e = next(at);
+      if (e < 0) break;
+      used[e] = 1;
+      chain.push_back(static_cast<std::size_t>(e));
+      at = edges[e][1];
+    }
+    if (at != edges[first][0]) {
+      ++open_chains;
+      continue;
+    }
+    for (std::size_t e : chain) loops.push_back(edges[e]);
+  }
+  return loops;
+}
+
 // The loops bounding face f's cap, directed counter-clockwise about its normal; a
 // stretch where the mesh winds w times around is there w times (reversed for w < 0),
 // as the plane cutter's caps are (cap_triangulation.h).
@@ -115,13 +182,7 @@ std::vector<Segment> cap_loops(const VoronoiComplex& vc, std::uint32_t f, const 
     }
     add(at, PointKey::voronoi_vertex(to), w);
   }
-  // The cell's surface edges on this face; the cap runs each one backwards.
-  for (std::size_t p = cell_begin[face.i]; p < cell_begin[face.i + 1]; ++p) {
-    const ClipPiece& piece = pieces[p];
-    const std::size_t n = piece.points.size();
-    for (std::size_t q = 0; q < n; ++q)
-      if (piece.support[q] == static_cast<std::int32_t>(face.j)) add(piece.points[(q + 1) % n], piece.points[q], 1);
-  }
+  for (const Segment& s : cut_edges(vc, f, pieces, cell_begin)) add(s[0], s[1], 1);
   return segments;
 }
 
@@ -174,22 +235,29 @@ FaceResult triangulate_face(const VoronoiComplex& vc, std::uint32_t f, const std
 }  // namespace
 
 CellCaps build_cell_caps(const VoronoiComplex& vc, const WorkMesh& mesh, const std::vector<ClipPiece>& pieces,
-                         const std::vector<std::size_t>& cell_begin, PointPositions& positions, const Parallel& parallel) {
+                         const std::vector<std::size_t>& cell_begin, bool closed, PointPositions& positions,
+                         const Parallel& parallel) {
   CellCaps caps;
-  const std::vector<std::vector<Crossing>> on_edges = crossings_on_edges(vc, mesh, positions);
-  caps.winding = vertex_winding(vc, on_edges, caps.winding_conflicts);
-  const std::vector<int>& winding = caps.winding;
+  std::vector<std::vector<Crossing>> on_edges;
+  if (closed) {
+    on_edges = crossings_on_edges(vc, mesh, positions);
+    caps.winding = vertex_winding(vc, on_edges, caps.winding_conflicts);
+  }
   std::vector<FaceResult> results(vc.faces.size());
+  std::vector<std::size_t> open_chains(vc.faces.size(), 0);
   parallel.for_blocks(vc.faces.size(), 16, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
-      const auto segments = cap_loops(vc, static_cast<std::uint32_t>(f), on_edges, winding, pieces, cell_begin);
-      results[f] = triangulate_face(vc, static_cast<std::uint32_t>(f), segments, positions);
+      const auto face = static_cast<std::uint32_t>(f);
+      const auto segments = closed ? cap_loops(vc, face, on_edges, caps.winding, pieces, cell_begin)
+                                   : closed_cut_loops(cut_edges(vc, face, pieces, cell_begin), open_chains[f]);
+      results[f] = triangulate_face(vc, face, segments, positions);
     }
   });
   caps.faces.resize(vc.faces.size());
   for (std::size_t f = 0; f < results.size(); ++f) {
     for (const auto& [key, p] : results[f].extras) positions.add_cap_extra(key, p);
     caps.defects += results[f].defects;
+    caps.open_chains += open_chains[f];
     caps.faces[f] = std::move(results[f].cap);
   }
   return caps;

@@ -34,10 +34,14 @@ struct CellCaps {
   std::vector<int> winding;           // the solid's winding number at each Voronoi vertex
   std::size_t winding_conflicts = 0;  // Voronoi vertices reached with two winding numbers
   std::size_t defects = 0;           // points the triangulations merged (not repaired)
+  std::size_t open_chains = 0;       // an open surface's cut chains that do not close: uncapped
 };
 
-// pieces: sorted by cell, cell_begin[i] the first of cell i (size cells + 1).
+// pieces: sorted by cell, cell_begin[i] the first of cell i (size cells + 1). closed:
+// the solid is closed (caps from winding numbers); else only cut loops that close
+// within a face are capped.
 CellCaps build_cell_caps(const VoronoiComplex& complex, const WorkMesh& mesh, const std::vector<ClipPiece>& pieces,
-                         const std::vector<std::size_t>& cell_begin, PointPositions& positions, const Parallel& parallel);
+                         const std::vector<std::size_t>& cell_begin, bool closed, PointPositions& positions,
+                         const Parallel& parallel);
 
 }  // namespace shardkit::fracture::detail

@@ -309,9 +309,8 @@ void cut_solid(const VoronoiComplex& vc, const WorkMesh& mesh, const NearestSeed
   add_time(out.timings_ms, "cut", ms_since(start));
 
   start = now();
-  CellCaps caps;
-  if (capped) caps = build_cell_caps(vc, mesh, clipped.pieces, clipped.cell_begin, positions, parallel);
-  else caps.faces.resize(vc.faces.size());
+  CellCaps caps = build_cell_caps(vc, mesh, clipped.pieces, clipped.cell_begin, capped, positions, parallel);
+  out.open_chains += caps.open_chains;
   out.winding_conflicts += caps.winding_conflicts;
   out.cap_defects += caps.defects;
   add_time(out.timings_ms, "cap", ms_since(start));

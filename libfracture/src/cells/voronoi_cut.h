@@ -23,10 +23,12 @@ struct CellMeshes {
   std::vector<std::array<std::uint32_t, 2>> face_seeds;  // per face number: its two seeds
   std::vector<std::uint8_t> seed_inside;  // per seed: inside some closed solid
   std::size_t winding_conflicts = 0, cap_defects = 0;
+  std::size_t open_chains = 0;  // open surfaces' cut chains left uncapped
   std::vector<std::pair<std::string, double>> timings_ms;
 };
 
-// seeds: distinct. Closed solids get caps; open surfaces are cut as surfaces.
+// seeds: distinct. Closed solids get caps; open surfaces are cut as surfaces, capped
+// where a cut loop closes within a face.
 // progress (may be empty) hears (steps done, steps) as the solids' phases finish.
 CellMeshes cut_into_cells(const std::vector<WorkMesh>& solids, const std::vector<Vec3>& seeds, std::uint32_t cap_base,
                           const Parallel& parallel,
