@@ -7,6 +7,7 @@
 
 #include "cap_loops.h"
 #include "cap_triangulation.h"
+#include "loop_chains.h"
 #include "exact_predicates.h"
 #include "shardkit/timer.h"
 
@@ -175,56 +176,6 @@ std::vector<Edge> open_plane_edges(const WorkMesh& side, const Splitter& splitte
     i = j;
   }
   return open;
-}
-
-// Chains directed edges into closed loops; edges of chains that cannot close (the cut
-// ran into an open boundary of the input) are dropped and counted.
-std::vector<Edge> closed_loop_edges(std::vector<Edge> edges, std::size_t& open_chains, std::size_t& loops) {
-  std::sort(edges.begin(), edges.end());
-  std::vector<bool> used(edges.size(), false);
-  auto next_unused = [&](std::uint32_t from) -> std::ptrdiff_t {
-    auto it = std::lower_bound(edges.begin(), edges.end(), Edge{from, 0});
-    for (; it != edges.end() && (*it)[0] == from; ++it)
-      if (!used[it - edges.begin()]) return it - edges.begin();
-    return -1;
-  };
-  // Chains that can only be open start where a vertex has more out- than in-edges.
-  std::vector<std::pair<std::uint32_t, int>> balance;
-  for (const Edge& e : edges) {
-    balance.push_back({e[0], 1});
-    balance.push_back({e[1], -1});
-  }
-  std::sort(balance.begin(), balance.end());
-  std::vector<std::uint32_t> starts;
-  for (std::size_t i = 0; i < balance.size();) {
-    int net = 0;
-    std::size_t j = i;
-    for (; j < balance.size() && balance[j].first == balance[i].first; ++j) net += balance[j].second;
-    for (int k = 0; k < net; ++k) starts.push_back(balance[i].first);
-    i = j;
-  }
-  for (const Edge& e : edges) starts.push_back(e[0]);
-
-  std::vector<Edge> closed;
-  for (std::uint32_t start : starts) {
-    std::ptrdiff_t first = next_unused(start);
-    if (first < 0) continue;
-    std::vector<std::ptrdiff_t> chain;
-    std::uint32_t at = start;
-    for (std::ptrdiff_t e = first; e >= 0; e = next_unused(at)) {
-      used[e] = true;
-      chain.push_back(e);
-      at = edges[e][1];
-      if (at == start) break;
-    }
-    if (at != start) {
-      ++open_chains;
-      continue;
-    }
-    ++loops;
-    for (std::ptrdiff_t e : chain) closed.push_back(edges[e]);
-  }
-  return closed;
 }
 
 // Builds the cap triangles for one side from the loops of its open plane edges.
@@ -440,9 +391,9 @@ CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t p
   std::vector<Edge> pos_open = open_plane_edges(result.positive, splitter);
   std::vector<Edge> neg_open = open_plane_edges(result.negative, splitter);
   bool mirrored = is_reverse_of(pos_open, neg_open);
-  std::vector<Edge> pos_loops = closed_loop_edges(pos_open, result.open_chains, result.positive_loops);
+  std::vector<Edge> pos_loops = closed_loops(pos_open, result.open_chains, result.positive_loops);
   std::vector<Edge> neg_loops =
-      mirrored ? std::vector<Edge>{} : closed_loop_edges(neg_open, result.open_chains, result.negative_loops);
+      mirrored ? std::vector<Edge>{} : closed_loops(neg_open, result.open_chains, result.negative_loops);
   if (mirrored) result.negative_loops = result.positive_loops;
   if (mirrored) {
     // The usual case (a closed input): one triangulation serves both caps.

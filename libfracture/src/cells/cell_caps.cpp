@@ -6,6 +6,7 @@
 
 #include "../cap_loops.h"
 #include "../cap_triangulation.h"
+#include "../loop_chains.h"
 
 namespace shardkit::fracture::detail {
 namespace {
@@ -106,52 +107,8 @@ std::vector<Segment> cut_edges(const VoronoiComplex& vc, std::uint32_t f, const 
 // the face, as plane mode caps only the loops that close. A chain that runs off the
 // surface's boundary (or on into the next face) is left uncapped and counted.
 std::vector<Segment> closed_cut_loops(std::vector<Segment> edges, std::size_t& open_chains) {
-  std::sort(edges.begin(), edges.end());
-  std::vector<char> used(edges.size(), 0);
-  auto next = [&](const PointKey& from) -> std::ptrdiff_t {
-    auto it = std::lower_bound(edges.begin(), edges.end(), Segment{from, PointKey{}},
-                               [](const Segment& a, const Segment& b) { return a[0] < b[0]; });
-    for (; it != edges.end() && (*it)[0] == from; ++it)
-      if (!used[it - edges.begin()]) return it - edges.begin();
-    return -1;
-  };
-  // Chains that can only be open start where a point has more edges out than in;
-  // walking those first keeps one open chain from being counted in pieces.
-  std::vector<std::pair<PointKey, int>> balance;
-  for (const Segment& e : edges) balance.push_back({e[0], 1}), balance.push_back({e[1], -1});
-  std::sort(balance.begin(), balance.end());
-  std::vector<std::size_t> starts;
-  for (std::size_t i = 0; i < balance.size();) {
-    int net = 0;
-    std::size_t j = i;
-    for (; j < balance.size() && balance[j].first == balance[i].first; ++j) net += balance[j].second;
-    if (net > 0) {
-      const std::ptrdiff_t e = next(balance[i].first);
-      if (e >= 0) starts.push_back(static_cast<std::size_t>(e));
-    }
-    i = j;
-  }
-  for (std::size_t e = 0; e < edges.size(); ++e) starts.push_back(e);
-  std::vector<Segment> loops;
-  for (std::size_t first : starts) {
-    if (used[first]) continue;
-    std::vector<std::size_t> chain{first};
-    used[first] = 1;
-    PointKey at = edges[first][1];
-    while (at != edges[first][0]) {
-      const std::ptrdiff_t e = next(at);
-      if (e < 0) break;
-      used[e] = 1;
-      chain.push_back(static_cast<std::size_t>(e));
-      at = edges[e][1];
-    }
-    if (at != edges[first][0]) {
-      ++open_chains;
-      continue;
-    }
-    for (std::size_t e : chain) loops.push_back(edges[e]);
-  }
-  return loops;
+  std::size_t loops = 0;
+  return closed_loops(std::move(edges), open_chains, loops);
 }
 
 // The loops bounding face f's cap, directed counter-clockwise about its normal; a
