@@ -99,12 +99,12 @@ Status validate_pattern(const FractureSettings& s) {
                        " (--max-parts)");
   if (s.slices) {
     const SliceGrid& g = *s.slices;
-    double pieces = 1;
+    double bricks = 1;
     for (unsigned n : g.counts) {
       if (n == 0) return input_error("slice counts must be at least 1");
-      pieces *= n;
+      bricks *= n;
     }
-    if (pieces > static_cast<double>(s.max_parts))
+    if (bricks > static_cast<double>(s.max_parts))
       return input_error("slices of " + std::to_string(g.counts[0]) + "x" + std::to_string(g.counts[1]) + "x" +
                          std::to_string(g.counts[2]) + " make more parts than the limit of " +
                          std::to_string(s.max_parts) + " (--max-parts)");
@@ -448,7 +448,7 @@ void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Pl
   });
   const auto shared = timer.time("neighbours", [&] { return shared_cap_areas(parts, cap_material, groups, tree.leaf, parallel); });
   // Contacts below 2^-30 of the input's box diagonal squared are no faces: the seeds'
-  // untying move (untied_seeds, 2^-40 of the diagonal) turns a line where four cells
+  // untying move (cells/voronoi_cut.cpp, 2^-40 of the diagonal) turns a line where four cells
   // met into a sliver face that wide and up to the diagonal long. The same bound on
   // both sides keeps the relation symmetric.
   const Vec3 box = out.input.bbox_max - out.input.bbox_min;
@@ -485,32 +485,6 @@ void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Pl
   set_centre_of_mass(out, leaf);
 }
 
-// The seeds the cells are built from: each moved by 2^-40 of the box's diagonal in a
-// fixed direction of its own (SplitMix64 of its index). Seeds on a lattice (a points
-// file, a grid of centres) put mesh edges exactly through Voronoi edges and make
-// Voronoi vertices of four or more seeds; the exact predicates would take those ties
-// as they are, but a point reached by two definitions would then get two names. The
-// move is thousands of ulps, so no tie survives it, and a trillionth of the model, so
-// nothing a user can see moves (a simulation of simplicity in numbers; Edelsbrunner &
-// Muecke 1990 do it symbolically).
-std::vector<Vec3> untied_seeds(const std::vector<Vec3>& seeds, const std::vector<WorkMesh>& solids) {
-  Vec3 lo = seeds[0], hi = seeds[0];
-  auto grow = [&](const Vec3& p) {
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  };
-  for (const Vec3& p : seeds) grow(p);
-  for (const WorkMesh& m : solids)
-    for (const Vec3& p : m.positions) grow(p);
-  const double step = std::ldexp(std::max(length(hi - lo), 1e-300), -40);
-  std::vector<Vec3> moved;
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
-    const std::uint64_t h = mix64(mix64(0x5eed5ULL) ^ i);
-    Vec3 d{unit_interval_of(mix64(h ^ 1)) - 0.5, unit_interval_of(mix64(h ^ 2)) - 0.5, unit_interval_of(mix64(h ^ 3)) - 0.5};
-    moved.push_back(seeds[i] + d * (2 * step));
-  }
-  return moved;
-}
-
 // One part broken into the Voronoi cells of `count` seeds in its volume. Its caps
 // stay caps: they keep their planes (materials cap_material + k) and the new caps
 // follow them, so a leaf lists its parent's planes, then its own.
@@ -518,8 +492,7 @@ struct Refracture {
   std::vector<WorkMesh> pieces;
   std::vector<std::vector<Plane>> planes;
   std::vector<std::vector<std::uint32_t>> groups;  // new faces numbered from 0
-  std::vector<std::array<std::uint32_t, 2>> face_seeds;
-  std::vector<Vec3> seeds;
+  std::vector<Plane> face_planes;
   std::string error;
 };
 
@@ -532,9 +505,8 @@ Refracture refracture(const WorkMesh& part, const std::vector<Plane>& planes, co
     out.error = sample.error;
     return out;
   }
-  out.seeds = untied_seeds(sample.seeds, {part});
-  CellMeshes cells = cut_into_cells({part}, out.seeds, cap_material + static_cast<std::uint32_t>(planes.size()), one);
-  out.face_seeds = cells.face_seeds;
+  CellMeshes cells = cut_into_cells({part}, sample.seeds, cap_material + static_cast<std::uint32_t>(planes.size()), one);
+  out.face_planes = std::move(cells.face_planes);
   for (std::size_t c = 0; c < cells.cells.size(); ++c)
     for (WorkMesh& piece : split_into_solids(std::move(cells.cells[c])).meshes) {
       out.pieces.push_back(std::move(piece));
@@ -578,10 +550,7 @@ Status add_levels(std::vector<WorkMesh>& parts, std::vector<std::vector<Plane>>&
       Refracture& r = results[k];
       if (!r.error.empty()) return input_error("level " + std::to_string(level) + ": " + r.error);
       const std::uint32_t face_base = static_cast<std::uint32_t>(groups.group_planes.size());
-      for (const auto& [a, b] : r.face_seeds) {
-        const Vec3 n = r.seeds[b] - r.seeds[a], mid = (r.seeds[a] + r.seeds[b]) * 0.5;
-        groups.group_planes.push_back({n.x, n.y, n.z, -dot(n, mid)});
-      }
+      groups.group_planes.insert(groups.group_planes.end(), r.face_planes.begin(), r.face_planes.end());
       for (std::size_t p = 0; p < r.pieces.size(); ++p) {
         for (std::uint32_t& g : r.groups[p])
           if (g & 0x80000000u) g = face_base + (g & 0x7fffffffu);
@@ -698,7 +667,6 @@ Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector
   Result<std::vector<Vec3>> seeds = timer.time("seeds", [&] { return cell_seeds(solids, settings, out); });
   if (!seeds) return seeds.error();
   out.seeds = seeds->size();
-  *seeds = untied_seeds(*seeds, solids);
   CellMeshes cells = cut_into_cells(solids, *seeds, cap_material, parallel, settings.on_progress);
   if (out.input.closed && !settings.seed_points.empty())
     for (std::uint8_t inside : cells.seed_inside) out.seeds_outside += !inside;
@@ -713,10 +681,7 @@ Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector
   if (cells.winding_conflicts > 0 || cells.cap_defects > 0)
     out.warnings.push_back(std::to_string(cells.winding_conflicts + cells.cap_defects) +
                            " cap inconsistencies where the mesh intersects itself or touches a cell corner");
-  for (const auto& [i, j] : cells.face_seeds) {
-    const Vec3 n = (*seeds)[j] - (*seeds)[i], mid = ((*seeds)[i] + (*seeds)[j]) * 0.5;
-    groups.group_planes.push_back({n.x, n.y, n.z, -dot(n, mid)});
-  }
+  groups.group_planes = cells.face_planes;
   std::vector<Solids> pieces = timer.time("components", [&] {
     std::vector<Solids> s(cells.cells.size());
     parallel.for_each(s.size(), [&](std::size_t c) { s[c] = split_into_solids(std::move(cells.cells[c])); });

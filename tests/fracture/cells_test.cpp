@@ -81,7 +81,7 @@ TEST(CellFracture, TwoCellsOfACubeShareTheMiddleFace) {
   FractureOutput out = run(cube_mesh({0, 0, 0}, {1, 1, 1}), settings);
   ASSERT_EQ(out.scene.parts.size(), 2u);
   expect_closed_parts_conserving_volume(out);
-  EXPECT_NEAR(out.scene.parts[0].volume, 0.5, 1e-11);  // seeds move by 2^-40 of the box (untied_seeds)
+  EXPECT_NEAR(out.scene.parts[0].volume, 0.5, 1e-11);  // seeds move by 2^-40 of the box (cells/voronoi_cut.cpp, untied)
   ASSERT_EQ(out.scene.parts[0].neighbours.size(), 1u);
   ASSERT_EQ(out.scene.parts[1].neighbours.size(), 1u);
   EXPECT_EQ(out.scene.parts[0].neighbours[0].part, 1);
@@ -194,7 +194,7 @@ TEST(CellFracture, SparseSolidsAreSampledByVolume) {
 }
 
 // Seeds on the mesh's own lattice: mesh edges through Voronoi edges, eight seeds on
-// one sphere. The seeds' tiny fixed move (untied_seeds) leaves no exact tie, so the
+// one sphere. The seeds' tiny fixed move (cells/voronoi_cut.cpp, untied) leaves no exact tie, so the
 // cells of a grid of centres are the grid's bricks.
 TEST(CellFracture, LatticeSeedsOnALatticeMeshGiveTheBricks) {
   FractureSettings settings;

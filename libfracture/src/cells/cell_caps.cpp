@@ -160,9 +160,8 @@ FaceResult triangulate_face(const VoronoiComplex& vc, std::uint32_t f, const std
   auto local = [&](const PointKey& k) {
     return static_cast<std::uint32_t>(std::lower_bound(keys.begin(), keys.end(), k) - keys.begin());
   };
-  const VoronoiComplex::Face& face = vc.faces[f];
-  const Vec3 n = vc.seeds[face.j] - vc.seeds[face.i], mid = (vc.seeds[face.i] + vc.seeds[face.j]) * 0.5;
-  const Plane plane{n.x, n.y, n.z, -dot(n, mid)};
+  const Plane plane = vc.face_plane(f);
+  const Vec3 n{plane.a, plane.b, plane.c};
   const int axis = dominant_axis(plane);
   std::vector<Vec2> points;
   for (const PointKey& k : keys) points.push_back(project_to_plane_axes(positions.position(k), axis));

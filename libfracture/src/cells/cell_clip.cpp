@@ -157,8 +157,9 @@ struct TriangleClipper::Impl {
   }
 };
 
-TriangleClipper::TriangleClipper(const VoronoiComplex& complex, const WorkMesh& mesh) : impl_(new Impl(complex, mesh)) {}
-TriangleClipper::~TriangleClipper() { delete impl_; }
+TriangleClipper::TriangleClipper(const VoronoiComplex& complex, const WorkMesh& mesh)
+    : impl_(std::make_unique<Impl>(complex, mesh)) {}
+TriangleClipper::~TriangleClipper() = default;
 void TriangleClipper::clip(std::uint32_t t, std::vector<std::uint32_t> start, std::vector<ClipPiece>& out) {
   impl_->clip(t, std::move(start), out);
 }

@@ -23,7 +23,6 @@ Vec3 exact_triangle_point(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
   return (a + b + c) * (1.0 / 3.0);
 }
 
-template <class T>
 const Vec3* lookup(const std::vector<std::pair<PointKey, Vec3>>& table, const PointKey& key) {
   auto it = std::lower_bound(table.begin(), table.end(), key, [](const auto& e, const PointKey& k) { return e.first < k; });
   return it != table.end() && it->first == key ? &it->second : nullptr;
@@ -65,10 +64,10 @@ Vec3 PointPositions::position(const PointKey& key) const {
     case PointKind::edge_point: return edge_point(key);
     case PointKind::voronoi_vertex: return vc_.vertex_positions[key.v[1]];
     case PointKind::triangle_point:
-      if (const Vec3* p = lookup<PointKey>(triangle_points_, key)) return *p;
+      if (const Vec3* p = lookup(triangle_points_, key)) return *p;
       break;
     case PointKind::cap_extra:
-      if (const Vec3* p = lookup<PointKey>(extras_, key)) return *p;
+      if (const Vec3* p = lookup(extras_, key)) return *p;
       break;
   }
   return {};

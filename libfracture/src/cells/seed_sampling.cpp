@@ -56,9 +56,9 @@ double enclosed_volume(const WorkMesh& mesh) {
 }
 
 // The solids with their boxes and point-in-solid tests (built on first use).
-class Solids {
+class SolidSet {
  public:
-  explicit Solids(const std::vector<WorkMesh>& solids) : solids_(solids), tests_(solids.size()) {
+  explicit SolidSet(const std::vector<WorkMesh>& solids) : solids_(solids), tests_(solids.size()) {
     for (const WorkMesh& m : solids) {
       Vec3 lo, hi;
       bounds(m, lo, hi);
@@ -91,7 +91,7 @@ class Solids {
 };
 
 // The solid whose share of the total volume holds u (in [0, 1)).
-std::size_t pick_solid(const Solids& solids, double u) {
+std::size_t pick_solid(const SolidSet& solids, double u) {
   double total = 0;
   for (std::size_t s = 0; s < solids.size(); ++s) total += solids.volume(s);
   double at = u * total;
@@ -104,17 +104,10 @@ std::size_t pick_solid(const Solids& solids, double u) {
 
 }  // namespace
 
-std::vector<std::uint8_t> points_inside(const std::vector<WorkMesh>& meshes, const std::vector<Vec3>& points) {
-  Solids solids(meshes);
-  std::vector<std::uint8_t> inside;
-  for (const Vec3& p : points) inside.push_back(solids.inside_any(p));
-  return inside;
-}
-
 SeedSample sample_seeds(const std::vector<WorkMesh>& meshes, bool closed, std::size_t count, std::uint64_t seed,
                         const std::optional<ImpactCluster>& impact) {
   SeedSample out;
-  Solids solids(meshes);
+  SolidSet solids(meshes);
   Vec3 lo = solids.lo(0), hi = solids.hi(0);
   for (std::size_t s = 1; s < solids.size(); ++s)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], solids.lo(s)[k]), hi[k] = std::max(hi[k], solids.hi(s)[k]);

@@ -30,7 +30,4 @@ struct SeedSample {
 SeedSample sample_seeds(const std::vector<WorkMesh>& solids, bool closed, std::size_t count, std::uint64_t seed,
                         const std::optional<ImpactCluster>& impact);
 
-// Which of the points lie inside any of the closed solids.
-std::vector<std::uint8_t> points_inside(const std::vector<WorkMesh>& solids, const std::vector<Vec3>& points);
-
 }  // namespace shardkit::fracture::detail

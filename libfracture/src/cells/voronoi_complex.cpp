@@ -127,6 +127,12 @@ std::uint32_t VoronoiComplex::find_face(std::uint32_t i, std::uint32_t j) const 
   return it != faces.end() && it->i == i && it->j == j ? static_cast<std::uint32_t>(it - faces.begin()) : kNone;
 }
 
+Plane VoronoiComplex::face_plane(std::uint32_t f) const {
+  const Vec3 &si = seeds[faces[f].i], &sj = seeds[faces[f].j];
+  const Vec3 n = sj - si, mid = (si + sj) * 0.5;
+  return {n.x, n.y, n.z, -dot(n, mid)};
+}
+
 VoronoiComplex build_voronoi(const std::vector<Vec3>& real_seeds, const Vec3& box_min, const Vec3& box_max,
                              const std::vector<Vec3>& queries, NearestSeeds& nearest, const Parallel& parallel) {
   VoronoiComplex vc;

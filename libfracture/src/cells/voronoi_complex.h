@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "shardkit/fracture/fracture.h"
 #include "shardkit/parallel.h"
 #include "shardkit/vec.h"
 
@@ -46,6 +47,8 @@ struct VoronoiComplex {
   // The edge with these seeds (any order), or UINT32_MAX.
   std::uint32_t find_edge(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
   std::uint32_t find_face(std::uint32_t i, std::uint32_t j) const;
+  // The bisector face f lies on, its normal seeds[j] - seeds[i]: outward of cell i.
+  Plane face_plane(std::uint32_t f) const;
 };
 
 // For each query point, its nearest real seed and whether another seed is exactly

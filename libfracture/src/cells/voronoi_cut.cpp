@@ -9,6 +9,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include "shardkit/mix64.h"
 #include "shardkit/timer.h"
 
 #include "cell_caps.h"
@@ -291,6 +292,26 @@ std::optional<int> seed_winding(const VoronoiComplex& vc, const WorkMesh& mesh, 
   return std::nullopt;
 }
 
+// The seeds the cells are built from: each moved by 2^-40 of the box's diagonal in a
+// fixed direction of its own (SplitMix64 of its index). Seeds on a lattice (a points
+// file, a grid of centres) put mesh edges exactly through Voronoi edges and make
+// Voronoi vertices of four or more seeds; the exact predicates would take those ties
+// as they are, but a point reached by two definitions would then get two names. The
+// move is thousands of ulps, so no tie survives it, and a trillionth of the model, so
+// nothing a user can see moves (a simulation of simplicity in numbers; Edelsbrunner &
+// Muecke 1990 do it symbolically).
+std::vector<Vec3> untied(const std::vector<Vec3>& seeds, const Vec3& lo, const Vec3& hi) {
+  const double step = std::ldexp(std::max(length(hi - lo), 1e-300), -40);
+  std::vector<Vec3> moved;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const std::uint64_t h = mix64(mix64(0x5eed5ULL) ^ i);
+    const Vec3 d{unit_interval_of(mix64(h ^ 1)) - 0.5, unit_interval_of(mix64(h ^ 2)) - 0.5,
+                 unit_interval_of(mix64(h ^ 3)) - 0.5};
+    moved.push_back(seeds[i] + d * (2 * step));
+  }
+  return moved;
+}
+
 void add_time(std::vector<std::pair<std::string, double>>& timings, const std::string& phase, double ms) {
   for (auto& [name, total] : timings)
     if (name == phase) {
@@ -348,10 +369,8 @@ void cut_solid(const VoronoiComplex& vc, const WorkMesh& mesh, const NearestSeed
       const bool first = face.i == i;
       // One plane per face for both cells, so a point gets the same cap UV on both
       // sides (cap normals follow each triangle's winding).
-      const Vec3 n = vc.seeds[face.j] - vc.seeds[face.i];
-      const Vec3 mid = (vc.seeds[face.i] + vc.seeds[face.j]) * 0.5;
       const std::uint32_t material = cap_base + static_cast<std::uint32_t>(planes[i].size());
-      planes[i].push_back({n.x, n.y, n.z, -dot(n, mid)});
+      planes[i].push_back(vc.face_plane(f));
       faces[i].push_back(f);
       for (const auto& t : cap.triangles) builder.add_cap(first ? t : std::array{t[0], t[2], t[1]}, material);
     }
@@ -378,8 +397,11 @@ CellMeshes cut_into_cells(const std::vector<WorkMesh>& solids, const std::vector
   Vec3 lo, hi;
   box_of(all, seeds, lo, hi);
   NearestSeeds nearest;
-  const VoronoiComplex vc = build_voronoi(seeds, lo, hi, all, nearest, parallel);
-  for (const auto& f : vc.faces) out.face_seeds.push_back({f.i, f.j});
+  const VoronoiComplex vc = build_voronoi(untied(seeds, lo, hi), lo, hi, all, nearest, parallel);
+  for (std::uint32_t f = 0; f < vc.faces.size(); ++f) {
+    out.face_seeds.push_back({vc.faces[f].i, vc.faces[f].j});
+    out.face_planes.push_back(vc.face_plane(f));
+  }
   out.seed_inside.assign(vc.real_seeds, 0);
   out.timings_ms.push_back({"voronoi", ms_since(start)});
   std::size_t offset = 0, done = 1;

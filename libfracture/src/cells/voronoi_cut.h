@@ -21,14 +21,17 @@ struct CellMeshes {
   std::vector<std::vector<Plane>> cap_planes;
   std::vector<std::vector<std::uint32_t>> cap_faces;
   std::vector<std::array<std::uint32_t, 2>> face_seeds;  // per face number: its two seeds
+  std::vector<Plane> face_planes;                        // per face number: its bisector
   std::vector<std::uint8_t> seed_inside;  // per seed: inside some closed solid
   std::size_t winding_conflicts = 0, cap_defects = 0;
   std::size_t open_chains = 0;  // open surfaces' cut chains left uncapped
   std::vector<std::pair<std::string, double>> timings_ms;
 };
 
-// seeds: distinct. Closed solids get caps; open surfaces are cut as surfaces, capped
-// where a cut loop closes within a face.
+// seeds: distinct. Each is moved by 2^-40 of the mesh-and-seeds box's diagonal before
+// the diagram is built, so no exact tie with the mesh is left (voronoi_cut.cpp,
+// untied); face_planes are the moved seeds' bisectors. Closed solids get caps; open
+// surfaces are cut as surfaces, capped where a cut loop closes within a face.
 // progress (may be empty) hears (steps done, steps) as the solids' phases finish.
 CellMeshes cut_into_cells(const std::vector<WorkMesh>& solids, const std::vector<Vec3>& seeds, std::uint32_t cap_base,
                           const Parallel& parallel,
