@@ -43,4 +43,4 @@ add_library(shardkit_render_core STATIC
   render/core/src/screen_tiles.cpp
   render/core/src/renderer.cpp)
 target_include_directories(shardkit_render_core PUBLIC render/core/include PRIVATE render/core/src)
-target_link_libraries(shardkit_render_core PUBLIC shardkit_model PRIVATE OpenGL::OpenGL OpenGL::EGL)
+target_link_libraries(shardkit_render_core PUBLIC shardkit_model PRIVATE OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})

@@ -31,10 +31,25 @@ env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=1",
            UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1")
 
 
+LSAN_TRACER_FAILED = "LeakSanitizer has encountered a fatal error"
+tracer_reruns = 0
+
+
+def run_once(args):
+    done = subprocess.run([str(a) for a in args], capture_output=True, text=True, errors="replace", env=env)
+    return done, done.stderr.strip()
+
+
 def run(args, name):
     """One step: (ok, outcome text)."""
-    done = subprocess.run([str(a) for a in args], capture_output=True, text=True, errors="replace", env=env)
-    err = done.stderr.strip()
+    global tracer_reruns
+    done, err = run_once(args)
+    # LeakSanitizer's exit-time scan itself can crash ("Tracer caught signal 11",
+    # google/sanitizers#1353): that is no finding about the tool, so the step runs once
+    # more and the summary counts it. A second crash fails the step.
+    if LSAN_TRACER_FAILED in err and "ERROR:" not in err:
+        tracer_reruns += 1
+        done, err = run_once(args)
     if any(word in err for word in SANITIZER_WORDS):
         return False, "sanitizer report", err
     if done.returncode == 0:
@@ -130,7 +145,8 @@ def main():
                   f"cells {row['cells']}; simulate {row['simulate']}; render {row['render']}", flush=True)
         if row["failed"]:
             print(row["log"][-4000:], file=sys.stderr)
-    print(f"corpus sweep: {len(meshes)} meshes, {failures} failures, {time.monotonic() - start:.0f} s")
+    print(f"corpus sweep: {len(meshes)} meshes, {failures} failures, {tracer_reruns} steps rerun after "
+          f"LeakSanitizer's tracer crashed, {time.monotonic() - start:.0f} s")
     return 1 if failures else 0
 
 

@@ -5,8 +5,14 @@
 #include <EGL/eglext.h>
 #include <GL/glcorearb.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
+#include <string_view>
 #include <vector>
 
 namespace shardkit::render {
@@ -100,6 +106,24 @@ Result<EGLContext> create_context(EGLDisplay display) {
   return context;
 }
 
+// Displays opened so far, for release_displays(). EGL hands back the same display for
+// the same device, so each is kept once.
+struct OpenDisplays {
+  std::mutex mutex;
+  std::vector<EGLDisplay> list;
+};
+
+OpenDisplays& open_displays() {
+  static OpenDisplays displays;
+  return displays;
+}
+
+void remember_display(EGLDisplay display) {
+  OpenDisplays& open = open_displays();
+  std::lock_guard lock(open.mutex);
+  if (std::find(open.list.begin(), open.list.end(), display) == open.list.end()) open.list.push_back(display);
+}
+
 std::string gl_string(GLenum name) {
   const auto* text = reinterpret_cast<const char*>(glGetString(name));
   return text != nullptr ? text : "?";
@@ -116,6 +140,7 @@ Result<std::unique_ptr<GlContext>> GlContext::create(Device device) {
   }
   EGLint major = 0, minor = 0;
   if (!eglInitialize(display, &major, &minor)) return egl_error("eglInitialize");
+  remember_display(display);
   Result<EGLContext> context = create_context(display);
   if (!context) return context.error();
   std::unique_ptr<GlContext> result(new GlContext());
@@ -130,8 +155,34 @@ GlContext::~GlContext() {
   if (context_ == nullptr) return;
   if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display_, context_);
-  // The display is never terminated: EGL displays are per process and not
-  // reference counted, so terminating would break other renderers (--jobs).
+  // The display is not terminated here: EGL displays are per process and not
+  // reference counted, so terminating would break other renderers (--jobs);
+  // release_displays() ends them once all are done.
+}
+
+namespace {
+
+// eglTerminate lets Mesa unload its DRI driver (and the LLVM it brought). Memory that
+// the driver's statics still point to would then read as leaked to LeakSanitizer,
+// which scans only mapped modules, so the driver is kept mapped until the process
+// ends, as it would be without eglTerminate.
+int pin_dri_driver(dl_phdr_info* info, std::size_t, void*) {
+  const std::string name = info->dlpi_name != nullptr ? info->dlpi_name : "";
+  constexpr std::string_view kSuffix = "_dri.so";
+  if (name.size() > kSuffix.size() && name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0)
+    dlopen(name.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+  return 0;
+}
+
+}  // namespace
+
+void release_displays() {
+  OpenDisplays& open = open_displays();
+  std::lock_guard lock(open.mutex);
+  if (!open.list.empty()) dl_iterate_phdr(pin_dri_driver, nullptr);
+  for (EGLDisplay display : open.list) eglTerminate(display);
+  open.list.clear();
+  eglReleaseThread();
 }
 
 Status GlContext::make_current() {

@@ -35,4 +35,10 @@ class GlContext {
   std::string description_;
 };
 
+// Ends EGL on every display GlContext::create opened, which joins llvmpipe's
+// rasteriser and compute threads. Call once, after every GlContext is gone: a process
+// that exits with those threads parked leaves LeakSanitizer's exit-time scan racing
+// them (it crashed that way in CI: "Tracer caught signal 11").
+void release_displays();
+
 }  // namespace shardkit::render
