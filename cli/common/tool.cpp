@@ -2,6 +2,7 @@
 
 #include "shardkit/io/output_set.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -21,6 +22,18 @@ namespace detail {
 void set_tool_name(const char* name) { name_slot() = name; }
 
 void handle_signals(const char* name) { io::remove_temporary_files_on_signals(name); }
+
+// The tools free and allocate hundreds of megabytes from phase to phase (a cut's work
+// meshes, then the parts' buffers for the GLB). By default glibc gives freed memory
+// back to the kernel at once and serves big blocks with fresh mmaps, so every phase
+// faults its memory in again: about 0.7 ms a megabyte on the measured machine, a
+// tenth of fracture's writing of 10,689 parts. A process that runs once and exits
+// keeps what it freed for its next phase instead; its peak use is unchanged.
+void keep_freed_memory() {
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest (HEAP_MAX_SIZE / 2 on 64-bit)
+  mallopt(M_TOP_PAD, 64 << 20);
+}
 
 int internal_failure(const char* what) {
   std::fprintf(stderr, "%s: internal error: %s\n", name_slot().c_str(), what);

@@ -70,6 +70,8 @@ void set_tool_name(const char* name);
 // exit with 130 and 143 (shardkit/io/output_set.h).
 void handle_signals(const char* name);
 int internal_failure(const char* what);
+// Tunes glibc's allocator for a run-once batch process (tool.cpp says why).
+void keep_freed_memory();
 }  // namespace detail
 
 // Parses, answers --help and --version, runs; an exception that escapes the tool's
@@ -78,6 +80,7 @@ template <class Command>
 int run_tool(const ToolSpec<Command>& tool, int argc, char** argv) {
   detail::set_tool_name(tool.name);
   detail::handle_signals(tool.name);
+  detail::keep_freed_memory();
   try {
     Result<Command> cmd = tool.parse({argv + 1, argv + argc});
     if (!cmd) return fail(cmd.error());

@@ -10,6 +10,7 @@
 
 #include "gltf_validator.h"
 #include "shardkit/io/atomic_file.h"
+#include "shardkit/io/byte_pieces.h"
 #include "shardkit/io/output_paths.h"
 #include "shardkit/io/output_set.h"
 
@@ -50,6 +51,31 @@ TEST(OutputSet, NothingIsReplacedBeforeCommitThenEverything) {
   EXPECT_EQ(text_of(dir + "/a.txt"), "new a");
   EXPECT_EQ(text_of(dir + "/b.txt"), "new b");
   EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a.txt", "b.txt"}));
+}
+
+// A GLB is staged as pieces that point into the encoder's storage (byte_pieces.h):
+// more pieces than one writev takes (IOV_MAX, 1024 on Linux), empty ones left out,
+// a large one among them, and the file holds exactly their bytes in order.
+TEST(OutputSet, PiecesAreWrittenInOrderPastOneWritevsWorth) {
+  const std::string dir = fresh_dir("Pieces");
+  std::vector<std::string> storage;
+  for (int i = 0; i < 3000; ++i) storage.push_back(std::to_string(i) + (i % 7 == 0 ? "" : ","));
+  storage[1500] = std::string(3 << 20, 'x');  // 3 MB in the middle
+  BytePieces pieces;
+  std::string expected;
+  for (const std::string& s : storage) {
+    pieces.add(s);
+    expected += s;
+  }
+  pieces.add_zeros(3);
+  expected.append(3, '\0');
+  EXPECT_EQ(pieces.size(), expected.size());
+  const std::vector<std::uint8_t> joined = pieces.joined();
+  EXPECT_EQ(std::string(joined.begin(), joined.end()), expected);
+  OutputSet set;
+  ASSERT_TRUE(set.stage(dir + "/pieces.bin", pieces).ok());
+  ASSERT_TRUE(set.commit().ok());
+  EXPECT_EQ(text_of(dir + "/pieces.bin"), expected);
 }
 
 // The tester's case: the second output fails, so the first keeps its old content

@@ -1,6 +1,8 @@
 #include "shardkit/io/output_set.h"
 
 #include <fcntl.h>
+#include <limits.h>
+#include <sys/uio.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -12,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <thread>
+#include <vector>
 
 #include "shardkit/io/atomic_file.h"
 
@@ -101,6 +104,33 @@ Status write_all(int fd, const std::uint8_t* data, std::size_t size, const std::
   return {};
 }
 
+// writev in batches of at most IOV_MAX pieces; a short write resumes inside its piece.
+Status write_all(int fd, const BytePieces& bytes, const std::string& name) {
+  const auto& pieces = bytes.pieces;
+  std::vector<iovec> batch;
+  std::size_t next = 0, skip = 0;  // the first piece not wholly written, and its bytes written
+  while (next < pieces.size()) {
+    batch.clear();
+    for (std::size_t k = next; k < pieces.size() && batch.size() < IOV_MAX; ++k) {
+      const std::size_t from = k == next ? skip : 0;
+      batch.push_back({const_cast<std::uint8_t*>(pieces[k].data()) + from, pieces[k].size() - from});
+    }
+    ssize_t n = ::writev(fd, batch.data(), static_cast<int>(batch.size()));
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return cannot_write(name);
+    }
+    auto left = static_cast<std::size_t>(n);
+    while (next < pieces.size() && left >= pieces[next].size() - skip) {
+      left -= pieces[next].size() - skip;
+      skip = 0;
+      ++next;
+    }
+    skip += left;
+  }
+  return {};
+}
+
 // ".NAME.tmp-PID-N" beside the destination: the same folder keeps rename() atomic,
 // and the process id and a counter make it unique among running processes.
 std::string temporary_name(const std::filesystem::path& target) {
@@ -154,8 +184,14 @@ Status OutputSet::stage(const std::string& path, std::string_view text) {
 }
 
 Status OutputSet::stage(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  BytePieces one;
+  one.add(bytes.data(), bytes.size());
+  return stage(path, one);
+}
+
+Status OutputSet::stage(const std::string& path, const BytePieces& bytes) {
   if (path == "-") {
-    stdout_bytes_ = bytes;
+    stdout_bytes_ = bytes.joined();
     to_stdout_ = true;
     return {};
   }
@@ -164,7 +200,7 @@ Status OutputSet::stage(const std::string& path, const std::vector<std::uint8_t>
   Result<int> fd = create_temporary(path, file.temp, file.slot);
   if (!fd) return fd.error();
   files_.push_back(file);  // from here on discard() removes it
-  Status status = write_all(*fd, bytes.data(), bytes.size(), path);
+  Status status = write_all(*fd, bytes, path);
   if (::close(*fd) != 0 && status.ok()) status = cannot_write(path);
   return status;
 }

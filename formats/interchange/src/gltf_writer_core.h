@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shardkit/io/byte_pieces.h"
 #include "shardkit/io/write_gltf.h"
 #include "shardkit/progress.h"
 #include "shardkit/model.h"
@@ -30,14 +31,19 @@ constexpr int kUnsignedInt = 5125;
 // One view per accessor because views shared by vertex attributes would need byteStride.
 // The views are kept as JSON text (json_text.h), comma-separated.
 struct BinaryBuffer {
+  // The parts' data comes first and is written from where it lies (their primitives),
+  // so it is only counted here: `base` bytes, a multiple of 4. `bytes` follows it.
+  std::size_t base = 0;
   std::vector<std::uint8_t> bytes;
   std::string views;
   std::size_t view_count = 0;
 
+  std::size_t size() const { return base + bytes.size(); }
+
   // target 0 writes no "target" (images, animation and extension data).
   int add_view(const void* data, std::size_t size, int target) {
     bytes.resize((bytes.size() + 3) & ~std::size_t{3}, 0);
-    append_view_text(views, view_count, bytes.size(), size, target);
+    append_view_text(views, view_count, base + bytes.size(), size, target);
     const auto* p = static_cast<const std::uint8_t*>(data);
     bytes.insert(bytes.end(), p, p + size);
     return static_cast<int>(view_count++);
@@ -72,16 +78,16 @@ using DocumentExtension = std::function<Status(Json& gltf, BinaryBuffer&, Access
 // `extend` add to it (may be empty) and serialises it; `progress` hears of each part.
 // Throws only what the JSON library or the allocator throws; callers wrap it in
 // shardkit::guard.
-Result<std::vector<std::uint8_t>> encode_document(const PartsScene& scene,
-                                                  GltfContainer container,
-                                                  const std::string& tool,
-                                                  const DocumentExtension& extend,
-                                                  const Progress& progress = {});
+Result<BytePieces> encode_document(const PartsScene& scene, GltfContainer container, const std::string& tool,
+                                   const DocumentExtension& extend, const Progress& progress = {});
 
 // .gltf (any case) gives the text container; anything else, and "-", GLB.
 GltfContainer container_for_path(const std::string& path);
 
 // Stages encoded bytes into `outputs`; an encoding error is prefixed with the path.
-Status write_encoded(const std::string& path, const Result<std::vector<std::uint8_t>>& bytes, OutputSet& outputs);
+Status write_encoded(const std::string& path, const Result<BytePieces>& bytes, OutputSet& outputs);
+
+// The pieces joined, for callers that want one buffer (encode_*_scene).
+Result<std::vector<std::uint8_t>> joined(Result<BytePieces>&& bytes);
 
 }  // namespace shardkit::io::detail

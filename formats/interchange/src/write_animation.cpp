@@ -300,9 +300,8 @@ Status add_particles(const Track& track, BinaryBuffer& buffer, Accessors& access
   return {};
 }
 
-Result<std::vector<std::uint8_t>> encode(const PartsScene& scene, const Track& track,
-                                         const AnimationOptions& options,
-                                         GltfContainer container) {
+Result<BytePieces> encode(const PartsScene& scene, const Track& track, const AnimationOptions& options,
+                          GltfContainer container) {
   if (Status s = detail::check_track(track); !s) return s.error();
   if (!std::isfinite(options.key_tolerance)) return internal_error("key tolerance is not finite");
   const auto extend = [&](Json& gltf, BinaryBuffer& buffer, Accessors& accessors) -> Status {
@@ -318,14 +317,15 @@ Result<std::vector<std::uint8_t>> encode(const PartsScene& scene, const Track& t
 Result<std::vector<std::uint8_t>> encode_animated_scene(const PartsScene& scene, const Track& track,
                                                         const AnimationOptions& options,
                                                         GltfContainer container) {
-  return guard("", "encoding glTF", [&] { return encode(scene, track, options, container); });
+  return guard("", "encoding glTF", [&] { return detail::joined(encode(scene, track, options, container)); });
 }
 
 Status write_animated_scene(const PartsScene& scene, const Track& track, const AnimationOptions& options,
                             const std::string& path, OutputSet& outputs) {
   return guard(path, "writing", [&] {
-    return detail::write_encoded(path, encode_animated_scene(scene, track, options, detail::container_for_path(path)),
-                                 outputs);
+    const GltfContainer container = detail::container_for_path(path);
+    return detail::write_encoded(
+        path, guard("", "encoding glTF", [&] { return encode(scene, track, options, container); }), outputs);
   });
 }
 

@@ -16,6 +16,7 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <new>
 #include <string>
 #include <string_view>
@@ -44,17 +45,16 @@ constexpr int kRepeat = 10497;
 // Input checks. A scene that breaks them is a bug upstream, so they are internal errors;
 // catching them here keeps an invalid file from ever being written.
 
-Status check_finite(double v, const std::string& what) {
-  if (std::isfinite(v)) return {};
-  return internal_error(what + " is not finite");
-}
-
-Status check_finite(const double* v, std::size_t n, const std::string& what) {
+// `owner` and `what` are joined only for the message: ten thousand parts of twenty
+// planes each are checked, and almost always pass.
+Status check_finite(const double* v, std::size_t n, const std::string& owner, const char* what) {
   for (std::size_t i = 0; i < n; ++i) {
-    if (Status s = check_finite(v[i], what); !s) return s;
+    if (!std::isfinite(v[i])) return internal_error(owner + what + " is not finite");
   }
   return {};
 }
+
+Status check_finite(double v, const std::string& owner, const char* what) { return check_finite(&v, 1, owner, what); }
 
 // Positions must also fit a float, the type they are written as.
 Status check_positions(const Mesh& mesh, const std::string& name) {
@@ -105,13 +105,13 @@ Status check_mesh(const Mesh& mesh, std::size_t material_count, const std::strin
 Status check_part(const Part& part, std::size_t material_count) {
   const std::string& n = part.name;
   const std::array<double, 3> scalars{part.volume, part.area, part.mass};
-  if (Status s = check_finite(scalars.data(), 3, n + ": volume, area or mass"); !s) return s;
-  if (Status s = check_finite(part.inertia.data(), 9, n + ": inertia"); !s) return s;
+  if (Status s = check_finite(scalars.data(), 3, n, ": volume, area or mass"); !s) return s;
+  if (Status s = check_finite(part.inertia.data(), 9, n, ": inertia"); !s) return s;
   for (const Vec3& v : {part.centre_of_mass, part.bbox_min, part.bbox_max}) {
     if (!is_finite(v)) return internal_error(n + ": centre of mass or bounding box is not finite");
   }
   for (const auto& plane : part.planes) {
-    if (Status s = check_finite(plane.data(), 4, n + ": cut plane"); !s) return s;
+    if (Status s = check_finite(plane.data(), 4, n, ": cut plane"); !s) return s;
   }
   return check_mesh(part.mesh, material_count, n);
 }
@@ -119,9 +119,9 @@ Status check_part(const Part& part, std::size_t material_count) {
 Status check_scene(const PartsScene& scene) {
   for (const Material& m : scene.materials) {
     const std::string what = "material '" + m.name + "'";
-    if (Status s = check_finite(m.base_color.data(), 4, what + ": base colour"); !s) return s;
-    if (Status s = check_finite(m.metallic, what + ": metallic"); !s) return s;
-    if (Status s = check_finite(m.roughness, what + ": roughness"); !s) return s;
+    if (Status s = check_finite(m.base_color.data(), 4, what, ": base colour"); !s) return s;
+    if (Status s = check_finite(m.metallic, what, ": metallic"); !s) return s;
+    if (Status s = check_finite(m.roughness, what, ": roughness"); !s) return s;
     if (m.base_color_image >= static_cast<int>(scene.images.size())) {
       return internal_error(what + ": image index out of range");
     }
@@ -133,12 +133,7 @@ Status check_scene(const PartsScene& scene) {
                             "', not image/png or image/jpeg");
     }
   }
-  // Parts are checked in parallel; the first failing part (in order) is reported.
-  std::vector<Status> parts(scene.parts.size());
-  Parallel().for_each(scene.parts.size(), [&](std::size_t i) { parts[i] = check_part(scene.parts[i], scene.materials.size()); });
-  for (Status& s : parts)
-    if (!s) return s;
-  return {};
+  return {};  // the parts are checked as they are built (add_parts)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -163,27 +158,29 @@ std::array<float, 3> face_normal(const Mesh& mesh, std::size_t t) {
   return {0.0f, 0.0f, 1.0f};  // degenerate face: any unit vector validates
 }
 
-std::vector<std::array<float, 3>> corner_normals(const Mesh& mesh) {
-  std::vector<std::array<float, 3>> out(mesh.corner_normals.size());
+void corner_normals(const Mesh& mesh, std::vector<std::array<float, 3>>& out) {
+  out.resize(mesh.corner_normals.size());
   for (std::size_t c = 0; c < out.size(); ++c) {
     if (!unit_float(mesh.corner_normals[c], out[c])) out[c] = face_normal(mesh, c / 3);
   }
-  return out;
 }
-
-// ---------------------------------------------------------------------------------------
-// Primitive vertices: corners de-duplicated on (position index, normal bits, uv bits).
-// Corners are bucketed by position index (a counting sort, linear time) and matched
-// within each bucket, so nothing depends on a hash or container iteration order.
-// Vertices are numbered in order of first use, so the index buffer reads front to back.
 
 using CornerAttributes = std::array<std::uint32_t, 5>;  // normal bits, then uv bits
 
-struct PrimitiveArrays {
-  std::vector<float> positions, normals, uvs;
-  std::vector<std::uint32_t> indices;
-  std::size_t vertex_count = 0;
+// Per-thread working arrays, reused from part to part: ten thousand parts would
+// otherwise allocate and fault in fresh memory for every one of them.
+struct Scratch {
+  std::vector<std::array<float, 3>> normals;
+  std::vector<CornerAttributes> attrs;
+  std::vector<std::uint32_t> start, order, fill, group, vertex_of, indices, first_corner;
+  std::vector<std::vector<std::uint32_t>> by_material;
+  std::string node, mesh, views, accessors;
 };
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
 
 struct CornerData {
   const Mesh& mesh;
@@ -207,9 +204,9 @@ std::uint32_t corner_position(const Mesh& mesh, const std::vector<std::uint32_t>
   return mesh.triangles[triangles[k / 3]][k % 3];
 }
 
-std::vector<CornerAttributes> corner_attributes(const CornerData& data,
-                                                const std::vector<std::uint32_t>& triangles) {
-  std::vector<CornerAttributes> out(3 * triangles.size(), CornerAttributes{});
+void corner_attributes(const CornerData& data, const std::vector<std::uint32_t>& triangles,
+                       std::vector<CornerAttributes>& out) {
+  out.assign(3 * triangles.size(), CornerAttributes{});
   for (std::size_t k = 0; k < out.size(); ++k) {
     const std::size_t c = mesh_corner(triangles, k);
     if (!data.normals.empty()) {
@@ -221,7 +218,6 @@ std::vector<CornerAttributes> corner_attributes(const CornerData& data,
       out[k][4] = std::bit_cast<std::uint32_t>(uv[1]);
     }
   }
-  return out;
 }
 
 // Within one position's bucket, labels each corner with a representative corner of
@@ -249,137 +245,168 @@ void match_bucket(std::uint32_t* begin, std::uint32_t* end,
   }
 }
 
-// group[k] for every corner of the primitive: equal labels exactly for equal keys.
-std::vector<std::uint32_t> corner_groups(const CornerData& data,
-                                         const std::vector<std::uint32_t>& triangles) {
-  const std::vector<CornerAttributes> attrs = corner_attributes(data, triangles);
-  const std::size_t n = attrs.size();
+// s.group[k] for every corner of the primitive: equal labels exactly for equal keys.
+void corner_groups(const CornerData& data, const std::vector<std::uint32_t>& triangles, Scratch& s) {
+  corner_attributes(data, triangles, s.attrs);
+  const std::size_t n = s.attrs.size();
   // Counting sort of the corners by position index: bucket p is order[start[p], start[p+1]).
-  std::vector<std::uint32_t> start(data.mesh.positions.size() + 1, 0);
-  for (std::size_t k = 0; k < n; ++k) ++start[corner_position(data.mesh, triangles, k) + 1];
-  for (std::size_t p = 1; p < start.size(); ++p) start[p] += start[p - 1];
-  std::vector<std::uint32_t> order(n), fill(start.begin(), start.end() - 1);
+  s.start.assign(data.mesh.positions.size() + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) ++s.start[corner_position(data.mesh, triangles, k) + 1];
+  for (std::size_t p = 1; p < s.start.size(); ++p) s.start[p] += s.start[p - 1];
+  s.order.resize(n);
+  s.fill.assign(s.start.begin(), s.start.end() - 1);
   for (std::size_t k = 0; k < n; ++k) {
-    order[fill[corner_position(data.mesh, triangles, k)]++] = static_cast<std::uint32_t>(k);
+    s.order[s.fill[corner_position(data.mesh, triangles, k)]++] = static_cast<std::uint32_t>(k);
   }
-  std::vector<std::uint32_t> group(n);
-  for (std::size_t p = 0; p + 1 < start.size(); ++p) {
-    match_bucket(order.data() + start[p], order.data() + start[p + 1], attrs, group);
+  s.group.resize(n);
+  for (std::size_t p = 0; p + 1 < s.start.size(); ++p) {
+    match_bucket(s.order.data() + s.start[p], s.order.data() + s.start[p + 1], s.attrs, s.group);
   }
-  return group;
-}
-
-void append_vertex(const CornerData& data, std::size_t c, std::uint32_t position,
-                   PrimitiveArrays& out) {
-  const Vec3 p = data.mesh.positions[position];
-  out.positions.insert(out.positions.end(),
-                       {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
-  if (!data.normals.empty()) {
-    out.normals.insert(out.normals.end(), data.normals[c].begin(), data.normals[c].end());
-  }
-  if (data.write_uvs) {
-    const auto uv = corner_uv(data, c);
-    out.uvs.insert(out.uvs.end(), uv.begin(), uv.end());
-  }
-  ++out.vertex_count;
-}
-
-// `triangles` are indices into data.mesh.triangles, all of one material.
-PrimitiveArrays build_primitive(const CornerData& data,
-                                const std::vector<std::uint32_t>& triangles) {
-  const std::vector<std::uint32_t> group = corner_groups(data, triangles);
-  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> vertex_of(group.size(), kNone);  // indexed by group label
-  PrimitiveArrays out;
-  out.indices.resize(group.size());
-  for (std::size_t k = 0; k < group.size(); ++k) {
-    std::uint32_t& v = vertex_of[group[k]];
-    if (v == kNone) {
-      v = static_cast<std::uint32_t>(out.vertex_count);
-      append_vertex(data, mesh_corner(triangles, k), corner_position(data.mesh, triangles, k), out);
-    }
-    out.indices[k] = v;
-  }
-  return out;
 }
 
 // ---------------------------------------------------------------------------------------
 // Parts as JSON text and buffer bytes. Each part is built in two parallel passes: its
-// primitives (vertex de-duplication), then, once a sequential prefix sum has placed
-// every part's views and accessors, its bytes, views, accessors, mesh and node text.
-// Every part writes only its own slots, so the bytes do not depend on the thread count.
+// primitives (vertex de-duplication, straight into the part's bytes), then, once a
+// sequential prefix sum has placed every part's views and accessors, its views,
+// accessors and mesh text. Every part writes only its own slots, so the bytes do not
+// depend on the thread count.
 
-// One bufferView's worth of a primitive: its bytes and its target.
+std::size_t align4(std::size_t n) { return (n + 3) & ~std::size_t{3}; }
+
+// One primitive of a part: where its views lie in the part's bytes.
+struct Primitive {
+  int material = 0;
+  std::size_t vertex_count = 0, index_count = 0;
+  std::size_t positions = 0, normals = 0, uvs = 0, indices = 0;  // byte offsets in PartBuild::bytes
+  bool has_normals = false, has_uvs = false;
+  std::array<double, 6> bounds{};  // POSITION min then max, of the floats written
+  // Below 65536 vertices no index reaches 65535, UNSIGNED_SHORT's primitive-restart value.
+  bool narrow() const { return vertex_count < 65536; }
+};
+
+// One bufferView's worth of a primitive: its place in the part's bytes and its target.
 struct ViewBlob {
-  const void* data;
-  std::size_t size;
+  std::size_t offset, size;
   int target;
 };
 
 struct PartBuild {
-  std::vector<PrimitiveArrays> primitives;
-  std::vector<int> materials;          // of each primitive
-  std::vector<std::uint16_t> narrow;   // UNSIGNED_SHORT indices of all primitives, in order
+  std::vector<Primitive> primitives;
+  // The part's views in buffer order (POSITION, NORMAL, TEXCOORD_0, indices of each
+  // primitive), each 4-aligned, the whole padded to 4: the file's bytes as they lie.
+  std::vector<std::uint8_t> bytes;
   std::size_t first_view = 0, first_accessor = 0, first_byte = 0;
-  std::string node, mesh, view_text, accessor_text;
+  // The node, mesh, views and accessors JSON back to back, one allocation a part.
+  std::string text;
+  std::size_t node_end = 0, mesh_end = 0, views_end = 0;
+  std::string_view node() const { return std::string_view(text).substr(0, node_end); }
+  std::string_view mesh() const { return std::string_view(text).substr(node_end, mesh_end - node_end); }
+  std::string_view views() const { return std::string_view(text).substr(mesh_end, views_end - mesh_end); }
+  std::string_view accessors() const { return std::string_view(text).substr(views_end); }
 };
 
-std::size_t align4(std::size_t n) { return (n + 3) & ~std::size_t{3}; }
+template <class T>
+void put_values(std::vector<std::uint8_t>& bytes, std::size_t at, const T* values, std::size_t count) {
+  std::memcpy(bytes.data() + at, values, count * sizeof(T));
+}
 
-// Below 65536 vertices no index reaches 65535, UNSIGNED_SHORT's primitive-restart value.
-bool narrow_indices(const PrimitiveArrays& p) { return p.vertex_count < 65536; }
+// Appends the primitive of `triangles` (indices into the mesh's, all of one material)
+// to the part's bytes: vertices numbered in order of first use, so the index buffer
+// reads front to back.
+Primitive build_primitive(const CornerData& data, const std::vector<std::uint32_t>& triangles, Scratch& s,
+                          std::vector<std::uint8_t>& bytes) {
+  corner_groups(data, triangles, s);
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  const std::size_t n = s.group.size();
+  s.vertex_of.assign(n, kNone);  // indexed by group label
+  s.indices.resize(n);
+  s.first_corner.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint32_t& v = s.vertex_of[s.group[k]];
+    if (v == kNone) {
+      v = static_cast<std::uint32_t>(s.first_corner.size());
+      s.first_corner.push_back(static_cast<std::uint32_t>(k));
+    }
+    s.indices[k] = v;
+  }
+  Primitive p;
+  p.vertex_count = s.first_corner.size();
+  p.index_count = n;
+  p.has_normals = !data.normals.empty();
+  p.has_uvs = data.write_uvs;
+  const std::size_t vc = p.vertex_count;
+  std::size_t at = bytes.size();  // 4-aligned: every view before is padded
+  p.positions = at;
+  at += 12 * vc;
+  p.normals = at;
+  at += p.has_normals ? 12 * vc : 0;
+  p.uvs = at;
+  at += p.has_uvs ? 8 * vc : 0;
+  p.indices = at;
+  at = align4(at + n * (p.narrow() ? 2 : 4));
+  bytes.resize(at, 0);
+  std::array<float, 6> box{};
+  for (std::size_t v = 0; v < vc; ++v) {
+    const std::size_t k = s.first_corner[v];
+    const Vec3 q = data.mesh.positions[corner_position(data.mesh, triangles, k)];
+    const float xyz[3] = {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z)};
+    put_values(bytes, p.positions + 12 * v, xyz, 3);
+    for (int i = 0; i < 3; ++i) {
+      box[i] = v == 0 ? xyz[i] : std::min(box[i], xyz[i]);
+      box[3 + i] = v == 0 ? xyz[i] : std::max(box[3 + i], xyz[i]);
+    }
+    const std::size_t c = mesh_corner(triangles, k);
+    if (p.has_normals) put_values(bytes, p.normals + 12 * v, data.normals[c].data(), 3);
+    if (p.has_uvs) put_values(bytes, p.uvs + 8 * v, corner_uv(data, c).data(), 2);
+  }
+  for (int i = 0; i < 6; ++i) p.bounds[i] = box[i];
+  if (p.narrow()) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto index = static_cast<std::uint16_t>(s.indices[k]);
+      put_values(bytes, p.indices + 2 * k, &index, 1);
+    }
+  } else {
+    put_values(bytes, p.indices, s.indices.data(), n);
+  }
+  return p;
+}
 
 // One primitive per material used, in ascending material index: the interior material
 // is the scene's last, so cap primitives come last.
 void build_primitives(const Part& part, const PartsScene& scene, PartBuild& out) {
+  Scratch& s = scratch();
   const Mesh& mesh = part.mesh;
-  std::vector<std::vector<std::uint32_t>> by_material(scene.materials.size());
+  s.by_material.resize(std::max(s.by_material.size(), scene.materials.size()));
+  for (auto& list : s.by_material) list.clear();
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    by_material[mesh.triangle_material[t]].push_back(static_cast<std::uint32_t>(t));
+    s.by_material[mesh.triangle_material[t]].push_back(static_cast<std::uint32_t>(t));
   }
-  const auto normals = corner_normals(mesh);
-  for (std::size_t m = 0; m < by_material.size(); ++m) {
-    if (by_material[m].empty()) continue;
+  corner_normals(mesh, s.normals);
+  // The part's bytes: a first guess that a closed part's corners share vertices six
+  // ways, so most parts need no second allocation.
+  out.bytes.reserve(mesh.triangles.size() * (mesh.has_uvs() ? 18 : 14) + 64);
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    if (s.by_material[m].empty()) continue;
     // A texture without TEXCOORD_0 is a validation error, so such a primitive gets
     // (0, 0) texture coordinates when the mesh has none.
     const bool textured = scene.materials[m].base_color_image >= 0;
-    const CornerData data{mesh, normals, mesh.has_uvs() || textured};
-    out.primitives.push_back(build_primitive(data, by_material[m]));
-    out.materials.push_back(static_cast<int>(m));
+    const CornerData data{mesh, s.normals, mesh.has_uvs() || textured};
+    out.primitives.push_back(build_primitive(data, s.by_material[m], s, out.bytes));
+    out.primitives.back().material = static_cast<int>(m);
   }
-  for (const PrimitiveArrays& p : out.primitives)
-    if (narrow_indices(p)) out.narrow.insert(out.narrow.end(), p.indices.begin(), p.indices.end());
 }
 
 // The views of a part's primitives in buffer order: POSITION, NORMAL, TEXCOORD_0,
 // indices for each.
 std::vector<ViewBlob> part_views(const PartBuild& b) {
   std::vector<ViewBlob> views;
-  std::size_t narrow_at = 0;
-  for (const PrimitiveArrays& p : b.primitives) {
-    views.push_back({p.positions.data(), p.positions.size() * sizeof(float), kArrayBuffer});
-    if (!p.normals.empty()) views.push_back({p.normals.data(), p.normals.size() * sizeof(float), kArrayBuffer});
-    if (!p.uvs.empty()) views.push_back({p.uvs.data(), p.uvs.size() * sizeof(float), kArrayBuffer});
-    if (narrow_indices(p)) {
-      views.push_back({b.narrow.data() + narrow_at, p.indices.size() * sizeof(std::uint16_t), kElementArrayBuffer});
-      narrow_at += p.indices.size();
-    } else {
-      views.push_back({p.indices.data(), p.indices.size() * sizeof(std::uint32_t), kElementArrayBuffer});
-    }
+  for (const Primitive& p : b.primitives) {
+    views.push_back({p.positions, 12 * p.vertex_count, kArrayBuffer});
+    if (p.has_normals) views.push_back({p.normals, 12 * p.vertex_count, kArrayBuffer});
+    if (p.has_uvs) views.push_back({p.uvs, 8 * p.vertex_count, kArrayBuffer});
+    views.push_back({p.indices, p.index_count * (p.narrow() ? 2 : 4), kElementArrayBuffer});
   }
   return views;
-}
-
-// POSITION needs min and max (the spec requires them), taken from the floats written.
-std::array<double, 6> float_bounds(const std::vector<float>& xyz) {
-  std::array<float, 6> b{xyz[0], xyz[1], xyz[2], xyz[0], xyz[1], xyz[2]};
-  for (std::size_t i = 3; i < xyz.size(); ++i) {
-    b[i % 3] = std::min(b[i % 3], xyz[i]);
-    b[3 + i % 3] = std::max(b[3 + i % 3], xyz[i]);
-  }
-  std::array<double, 6> out;
-  for (int k = 0; k < 6; ++k) out[k] = b[k];
-  return out;
 }
 
 void put_integers(std::string& out, const std::vector<std::size_t>& v) {
@@ -462,73 +489,91 @@ void put_node(std::string& out, const PartsScene& scene, std::size_t i, long lon
   out += '}';
 }
 
-// The part's views (bytes copied into place), accessors and mesh, at the indices the
-// prefix sum gave it.
-void place_part(const Part& part, PartBuild& b, std::vector<std::uint8_t>& bytes) {
-  std::size_t offset = b.first_byte, view = b.first_view;
-  for (const ViewBlob& v : part_views(b)) {
-    offset = align4(offset);
-    BinaryBuffer::append_view_text(b.view_text, view++, offset, v.size, v.target);
-    std::memcpy(bytes.data() + offset, v.data, v.size);
-    offset += v.size;
-  }
+// The part's views, accessors and mesh, at the indices and offsets the prefix sum gave
+// it, appended to its text after its node. Its bytes are written as they lie.
+void place_part(const Part& part, PartBuild& b) {
+  Scratch& s = scratch();
+  if (b.primitives.empty()) return;
+  s.mesh.clear();
+  s.views.clear();
+  s.accessors.clear();
+  std::size_t view = b.first_view;
+  for (const ViewBlob& v : part_views(b))
+    BinaryBuffer::append_view_text(s.views, view++, b.first_byte + v.offset, v.size, v.target);
   std::size_t accessor = b.first_accessor;
   view = b.first_view;
   auto add = [&](const char* key, int component, std::size_t count, const char* type, const double* bounds) {
     if (key) {
-      put_string(b.mesh, key);
-      b.mesh += ':';
+      put_string(s.mesh, key);
+      s.mesh += ':';
     }
-    Accessors::append_text(b.accessor_text, accessor, static_cast<int>(view++), component, count, type, bounds,
+    Accessors::append_text(s.accessors, accessor, static_cast<int>(view++), component, count, type, bounds,
                            bounds ? 3 : 0);
-    put_integer(b.mesh, static_cast<long long>(accessor++));
+    put_integer(s.mesh, static_cast<long long>(accessor++));
   };
-  b.mesh += '{';
-  put_key(b.mesh, "name", true);
-  put_string(b.mesh, part.name);
-  b.mesh += ",\"primitives\":[";
+  s.mesh += '{';
+  put_key(s.mesh, "name", true);
+  put_string(s.mesh, part.name);
+  s.mesh += ",\"primitives\":[";
   for (std::size_t k = 0; k < b.primitives.size(); ++k) {
-    const PrimitiveArrays& p = b.primitives[k];
-    const std::array<double, 6> bounds = float_bounds(p.positions);
-    if (k > 0) b.mesh += ',';
-    b.mesh += "{\"attributes\":{";
-    add("POSITION", kFloat, p.vertex_count, "VEC3", bounds.data());
-    if (!p.normals.empty()) {
-      b.mesh += ',';
+    const Primitive& p = b.primitives[k];
+    if (k > 0) s.mesh += ',';
+    s.mesh += "{\"attributes\":{";
+    add("POSITION", kFloat, p.vertex_count, "VEC3", p.bounds.data());
+    if (p.has_normals) {
+      s.mesh += ',';
       add("NORMAL", kFloat, p.vertex_count, "VEC3", nullptr);
     }
-    if (!p.uvs.empty()) {
-      b.mesh += ',';
+    if (p.has_uvs) {
+      s.mesh += ',';
       add("TEXCOORD_0", kFloat, p.vertex_count, "VEC2", nullptr);
     }
-    b.mesh += "},\"indices\":";
-    add(nullptr, narrow_indices(p) ? kUnsignedShort : kUnsignedInt, p.indices.size(), "SCALAR", nullptr);
-    b.mesh += ",\"material\":";
-    put_integer(b.mesh, b.materials[k]);
-    b.mesh += ",\"mode\":";
-    put_integer(b.mesh, kTriangles);
-    b.mesh += '}';
+    s.mesh += "},\"indices\":";
+    add(nullptr, p.narrow() ? kUnsignedShort : kUnsignedInt, p.index_count, "SCALAR", nullptr);
+    s.mesh += ",\"material\":";
+    put_integer(s.mesh, p.material);
+    s.mesh += ",\"mode\":";
+    put_integer(s.mesh, kTriangles);
+    s.mesh += '}';
   }
-  b.mesh += "]}";
+  s.mesh += "]}";
+}
+
+// The part's node and the rest (place_part) as one string, of one allocation.
+void part_text(const PartsScene& scene, std::size_t i, long long mesh, const std::vector<std::size_t>& children,
+               PartBuild& b) {
+  Scratch& s = scratch();
+  s.node.clear();
+  put_node(s.node, scene, i, mesh, children);
+  place_part(scene.parts[i], b);
+  const bool placed = !b.primitives.empty();
+  b.text.reserve(s.node.size() + (placed ? s.mesh.size() + s.views.size() + s.accessors.size() : 0));
+  b.text += s.node;
+  b.node_end = b.text.size();
+  if (placed) b.text += s.mesh;
+  b.mesh_end = b.text.size();
+  if (placed) b.text += s.views;
+  b.views_end = b.text.size();
+  if (placed) b.text += s.accessors;
 }
 
 std::size_t accessor_count(const PartBuild& b) {
   std::size_t n = 0;
-  for (const PrimitiveArrays& p : b.primitives) n += 2 + !p.normals.empty() + !p.uvs.empty();
+  for (const Primitive& p : b.primitives) n += 2 + p.has_normals + p.has_uvs;
   return n;
 }
 
-
-// Every part's data placed in the buffer, with its node, mesh, views and accessors as
-// JSON text (kept per part, so the document is copied together only once). Views and
+// Every part's views and accessors placed, with its node, mesh, views and accessors as
+// JSON text (kept per part, so the document is never copied together). Views and
 // accessors added later (images, extensions) follow them in the buffer's and the
 // accessors' own lists.
 struct PartsText {
   std::string root;               // node 0
-  std::vector<PartBuild> parts;   // node, mesh, view and accessor text of each part
+  std::vector<PartBuild> parts;   // text and bytes of each part
 };
 
-PartsText add_parts(const PartsScene& scene, BinaryBuffer& buffer, Accessors& accessors, const Progress& progress) {
+Result<PartsText> add_parts(const PartsScene& scene, BinaryBuffer& buffer, Accessors& accessors,
+                            const Progress& progress) {
   const std::size_t n = scene.parts.size();
   PartsText text;
   std::vector<PartBuild>& builds = text.parts;
@@ -545,27 +590,28 @@ PartsText add_parts(const PartsScene& scene, BinaryBuffer& buffer, Accessors& ac
     children[nested ? static_cast<std::size_t>(parent) + 1 : 0].push_back(i + 1);
     if (!scene.parts[i].mesh.triangles.empty()) mesh_index[i] = meshes++;
   }
+  // Each part is checked, then built; the first failing part (in order) is reported.
+  std::vector<Status> checked(n);
   parallel.for_each(n, [&](std::size_t i) {
-    build_primitives(scene.parts[i], scene, builds[i]);
-    put_node(builds[i].node, scene, i, mesh_index[i], children[i + 1]);
+    checked[i] = check_part(scene.parts[i], scene.materials.size());
+    if (checked[i]) build_primitives(scene.parts[i], scene, builds[i]);
   });
+  for (Status& s : checked)
+    if (!s) return s.error();
   if (progress) progress(n / 2, n);
-  std::size_t offset = buffer.bytes.size(), view = buffer.view_count, accessor = accessors.count;
+  // The parts' data is the buffer's first region (nothing is in the buffer yet). Each
+  // part's bytes are a multiple of 4 long, so every part starts 4-aligned.
+  std::size_t offset = 0, view = buffer.view_count, accessor = accessors.count;
   for (PartBuild& b : builds) {
     b.first_byte = offset;
     b.first_view = view;
     b.first_accessor = accessor;
-    const std::vector<ViewBlob> views = part_views(b);
-    for (const ViewBlob& v : views) offset = align4(offset) + v.size;
-    view += views.size();
+    offset += b.bytes.size();
+    view += part_views(b).size();
     accessor += accessor_count(b);
   }
-  buffer.bytes.resize(offset, 0);
-  parallel.for_each(n, [&](std::size_t i) {
-    if (!builds[i].primitives.empty()) place_part(scene.parts[i], builds[i], buffer.bytes);
-    builds[i].primitives = {};  // the bytes are in the buffer now
-    builds[i].narrow = {};
-  });
+  buffer.base = offset;
+  parallel.for_each(n, [&](std::size_t i) { part_text(scene, i, mesh_index[i], children[i + 1], builds[i]); });
   text.root += '{';
   put_key(text.root, "name", true);
   put_string(text.root, scene.root_name);
@@ -578,6 +624,11 @@ PartsText add_parts(const PartsScene& scene, BinaryBuffer& buffer, Accessors& ac
   accessors.count = accessor;
   if (progress) progress(n, n);
   return text;
+}
+
+// The parts' region of the buffer as pieces, one a part.
+void part_bytes(const std::vector<PartBuild>& parts, BytePieces& out) {
+  for (const PartBuild& b : parts) out.add(b.bytes.data(), b.bytes.size());
 }
 
 // ---------------------------------------------------------------------------------------
@@ -650,37 +701,14 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
   return out;
 }
 
-void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+void put_u32(std::uint8_t* out, std::size_t v) {
+  for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
-void put_chunk(std::vector<std::uint8_t>& out, std::uint32_t type, const std::uint8_t* data,
-               std::size_t size, std::uint8_t pad) {
-  const std::size_t padded = (size + 3) & ~std::size_t{3};
-  put_u32(out, static_cast<std::uint32_t>(padded));
-  put_u32(out, type);
-  out.insert(out.end(), data, data + size);
-  out.resize(out.size() + (padded - size), pad);
-}
-
-Result<std::vector<std::uint8_t>> glb(const std::string& json,
-                                      const std::vector<std::uint8_t>& bin) {
-  // Each chunk's length field and the header's total are 32-bit.
-  constexpr std::size_t kLimit = std::numeric_limits<std::uint32_t>::max() - 64;
-  if (json.size() + bin.size() > kLimit) {
-    return internal_error("scene is too large for a GLB file (4 GiB)");
-  }
-  std::vector<std::uint8_t> out;
-  out.reserve(12 + 8 + json.size() + 3 + 8 + bin.size() + 3);
-  put_u32(out, 0x46546C67);  // "glTF"
-  put_u32(out, 2);
-  put_u32(out, 0);           // total length, patched below
-  put_chunk(out, 0x4E4F534A, reinterpret_cast<const std::uint8_t*>(json.data()), json.size(), ' ');
-  if (!bin.empty()) put_chunk(out, 0x004E4942, bin.data(), bin.size(), 0);
-  const auto total = static_cast<std::uint32_t>(out.size());
-  for (int i = 0; i < 4; ++i) out[8 + i] = static_cast<std::uint8_t>(total >> (8 * i));
-  return out;
-}
+// The GLB header and chunk headers, kept with the document they describe.
+struct GlbHeads {
+  std::uint8_t file[12], json[8], bin[8];
+};
 
 struct Document {
   Json skeleton;  PartsText parts;
@@ -694,7 +722,9 @@ Result<Document> build_document(const PartsScene& scene, const std::string& tool
   gltf["asset"] = asset_json(scene, tool);
   gltf["scene"] = 0;
   gltf["scenes"] = Json::array({Json{{"nodes", Json::array({0})}}});
-  doc.parts = add_parts(scene, buffer, accessors, progress);
+  Result<PartsText> parts = add_parts(scene, buffer, accessors, progress);
+  if (!parts) return parts.error();
+  doc.parts = std::move(*parts);
   if (!scene.materials.empty()) {
     Json materials = Json::array();
     for (const Material& m : scene.materials) materials.push_back(material_json(m));
@@ -715,78 +745,133 @@ std::string dump(const Json& json, int indent) {
 }
 
 // The skeleton's text with the big arrays spliced in before its closing brace, each
-// array on one line (in the indented .gltf text too).
-std::string document_text(const Document& doc, const BinaryBuffer& buffer, const Accessors& accessors, int indent) {
-  const std::string skeleton = dump(doc.skeleton, indent);
+// array on one line (in the indented .gltf text too), as pieces into the document.
+void document_pieces(const Document& doc, const BinaryBuffer& buffer, const Accessors& accessors, int indent,
+                     const std::string& skeleton, BytePieces& out) {
   const bool pretty = indent >= 0;
   std::size_t close = skeleton.rfind('}');
   if (pretty && close > 0 && skeleton[close - 1] == '\n') --close;
   const std::vector<PartBuild>& parts = doc.parts.parts;
-  std::size_t size = skeleton.size() + doc.parts.root.size() + buffer.views.size() + accessors.list.size() + 256;
-  for (const PartBuild& b : parts) size += b.node.size() + b.mesh.size() + b.view_text.size() + b.accessor_text.size() + 4;
-  std::string text;
-  text.reserve(size);
-  text.append(skeleton, 0, close);
-  // ,"key":[first, each part's, then the list's]
-  auto array = [&](const char* key, const std::string* first, auto part_text, const std::string& last) {
-    const std::size_t start = text.size();
-    text += pretty ? ",\n  \"" : ",\"";
-    text += key;
-    text += pretty ? "\": [" : "\":[";
-    const std::size_t empty = text.size();
-    auto add = [&](const std::string& items) {
+  const std::string_view whole(skeleton);
+  out.add(whole.substr(0, close));
+  // ,"key":[first, each part's, then the list's]; an empty array is left out.
+  auto array = [&](std::string_view key, const std::string* first, auto part_text, std::string_view last) {
+    bool any = (first && !first->empty()) || !last.empty();
+    for (std::size_t i = 0; i < parts.size() && !any; ++i) any = !part_text(parts[i]).empty();
+    if (!any) return;
+    out.add(pretty ? std::string_view(",\n  \"") : std::string_view(",\""));
+    out.add(key);
+    out.add(pretty ? std::string_view("\": [") : std::string_view("\":["));
+    bool started = false;
+    auto add = [&](std::string_view items) {
       if (items.empty()) return;
-      if (text.size() != empty) text += ',';
-      text += items;
+      if (started) out.add(std::string_view(","));
+      out.add(items);
+      started = true;
     };
     if (first) add(*first);
     for (const PartBuild& b : parts) add(part_text(b));
     add(last);
-    if (text.size() == empty) text.resize(start);  // an empty array is left out
-    else text += ']';
+    out.add(std::string_view("]"));
   };
   const std::string none;
-  array("nodes", &doc.parts.root, [](const PartBuild& b) -> const std::string& { return b.node; }, none);
-  array("meshes", nullptr, [](const PartBuild& b) -> const std::string& { return b.mesh; }, none);
-  array("accessors", nullptr, [](const PartBuild& b) -> const std::string& { return b.accessor_text; }, accessors.list);
-  array("bufferViews", nullptr, [](const PartBuild& b) -> const std::string& { return b.view_text; }, buffer.views);
-  text.append(skeleton, close, std::string::npos);
-  return text;
+  array("nodes", &doc.parts.root, [](const PartBuild& b) { return b.node(); }, none);
+  array("meshes", nullptr, [](const PartBuild& b) { return b.mesh(); }, none);
+  array("accessors", nullptr, [](const PartBuild& b) { return b.accessors(); }, accessors.list);
+  array("bufferViews", nullptr, [](const PartBuild& b) { return b.views(); }, buffer.views);
+  out.add(whole.substr(close));
+}
+
+// What an encoded document's pieces point into. Built in place on the heap and never
+// moved, so the pieces stay valid for as long as the BytePieces holding it lives.
+struct EncodedDocument {
+  Document doc;
+  BinaryBuffer buffer;
+  Accessors accessors;
+  std::string skeleton, text;
+  GlbHeads heads;
+};
+
+// GLB: header, JSON chunk (space padded), BIN chunk (the parts' region, then the rest).
+Result<BytePieces> glb_pieces(std::shared_ptr<EncodedDocument> e) {
+  BytePieces json;
+  document_pieces(e->doc, e->buffer, e->accessors, -1, e->skeleton, json);
+  const std::size_t json_size = json.size(), bin_size = e->buffer.size();
+  // Each chunk's length field and the header's total are 32-bit.
+  constexpr std::size_t kLimit = std::numeric_limits<std::uint32_t>::max() - 64;
+  if (json_size + bin_size > kLimit) return internal_error("scene is too large for a GLB file (4 GiB)");
+  const std::size_t json_padded = align4(json_size);
+  const std::size_t total = 12 + 8 + json_padded + (bin_size > 0 ? 8 + bin_size : 0);
+  GlbHeads& h = e->heads;
+  put_u32(h.file, 0x46546C67);  // "glTF"
+  put_u32(h.file + 4, 2);
+  put_u32(h.file + 8, total);
+  put_u32(h.json, json_padded);
+  put_u32(h.json + 4, 0x4E4F534A);
+  put_u32(h.bin, bin_size);
+  put_u32(h.bin + 4, 0x004E4942);
+  BytePieces out;
+  out.add(h.file, sizeof h.file);
+  out.add(h.json, sizeof h.json);
+  out.pieces.insert(out.pieces.end(), json.pieces.begin(), json.pieces.end());
+  out.add(std::string_view("   ").substr(0, json_padded - json_size));
+  if (bin_size > 0) {
+    out.add(h.bin, sizeof h.bin);
+    part_bytes(e->doc.parts.parts, out);
+    out.add(e->buffer.bytes.data(), e->buffer.bytes.size());  // a multiple of 4 (build_document)
+  }
+  out.storage = std::move(e);
+  return out;
+}
+
+// .gltf: the indented text, with the buffer embedded as base64.
+BytePieces gltf_pieces(std::shared_ptr<EncodedDocument> e) {
+  Json& gltf = e->doc.skeleton;
+  if (e->buffer.size() > 0) {
+    BytePieces bin;
+    part_bytes(e->doc.parts.parts, bin);
+    bin.add(e->buffer.bytes.data(), e->buffer.bytes.size());
+    gltf["buffers"] = Json::array(
+        {Json{{"byteLength", e->buffer.size()},
+              {"uri", "data:application/octet-stream;base64," + base64(bin.joined())}}});
+  }
+  e->skeleton = dump(gltf, 2);
+  BytePieces text;
+  document_pieces(e->doc, e->buffer, e->accessors, 2, e->skeleton, text);
+  const std::vector<std::uint8_t> joined = text.joined();
+  e->text.assign(joined.begin(), joined.end());
+  e->text += '\n';
+  BytePieces out;
+  out.add(e->text);
+  out.storage = std::move(e);
+  return out;
 }
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> encode_document(const PartsScene& scene,
-                                                  GltfContainer container,
-                                                  const std::string& tool,
-                                                  const DocumentExtension& extend,
-                                                  const Progress& progress) {
+Result<BytePieces> encode_document(const PartsScene& scene, GltfContainer container, const std::string& tool,
+                                   const DocumentExtension& extend, const Progress& progress) {
   if (Status s = check_scene(scene); !s) return s.error();
-  BinaryBuffer buffer;
-  Accessors accessors;
-  Result<Document> built = build_document(scene, tool, extend, buffer, accessors, progress);
+  auto e = std::make_shared<EncodedDocument>();
+  Result<Document> built = build_document(scene, tool, extend, e->buffer, e->accessors, progress);
   if (!built) return built.error();
-  Json& gltf = built->skeleton;
-  if (container == GltfContainer::Glb) {
-    if (!buffer.bytes.empty()) {
-      gltf["buffers"] = Json::array({Json{{"byteLength", buffer.bytes.size()}}});
-    }
-    return glb(document_text(*built, buffer, accessors, -1), buffer.bytes);
-  }
-  if (!buffer.bytes.empty()) {
-    gltf["buffers"] = Json::array(
-        {Json{{"byteLength", buffer.bytes.size()},
-              {"uri", "data:application/octet-stream;base64," + base64(buffer.bytes)}}});
-  }
-  const std::string text = document_text(*built, buffer, accessors, 2) + "\n";
-  return std::vector<std::uint8_t>(text.begin(), text.end());
+  e->doc = std::move(*built);
+  if (container == GltfContainer::Gltf) return gltf_pieces(std::move(e));
+  if (e->buffer.size() > 0) e->doc.skeleton["buffers"] = Json::array({Json{{"byteLength", e->buffer.size()}}});
+  e->skeleton = dump(e->doc.skeleton, -1);
+  return glb_pieces(std::move(e));
 }
 
 GltfContainer container_for_path(const std::string& path) {
   return path != "-" && ends_with_ignoring_case(path, ".gltf") ? GltfContainer::Gltf : GltfContainer::Glb;
 }
 
-Status write_encoded(const std::string& path, const Result<std::vector<std::uint8_t>>& bytes, OutputSet& outputs) {
+Result<std::vector<std::uint8_t>> joined(Result<BytePieces>&& bytes) {
+  if (!bytes) return bytes.error();
+  return bytes->joined();
+}
+
+Status write_encoded(const std::string& path, const Result<BytePieces>& bytes, OutputSet& outputs) {
   if (!bytes) {
     const std::string name = path == "-" ? "<stdout>" : path;
     return Error{bytes.error().kind, name + ": " + bytes.error().message};
@@ -799,13 +884,17 @@ Status write_encoded(const std::string& path, const Result<std::vector<std::uint
 Result<std::vector<std::uint8_t>> encode_parts_scene(const PartsScene& scene, GltfContainer container,
                                                      const Progress& progress) {
   return guard("", "encoding glTF",
-               [&] { return detail::encode_document(scene, container, "fracture", nullptr, progress); });
+               [&] { return detail::joined(detail::encode_document(scene, container, "fracture", nullptr, progress)); });
 }
 
 Status write_parts_scene(const PartsScene& scene, const std::string& path, OutputSet& outputs,
                          const Progress& progress) {
   return guard(path, "writing", [&] {
-    return detail::write_encoded(path, encode_parts_scene(scene, detail::container_for_path(path), progress), outputs);
+    const GltfContainer container = detail::container_for_path(path);
+    return detail::write_encoded(path, guard("", "encoding glTF", [&] {
+                                   return detail::encode_document(scene, container, "fracture", nullptr, progress);
+                                 }),
+                                 outputs);
   });
 }
 

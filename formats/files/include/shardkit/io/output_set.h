@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shardkit/io/byte_pieces.h"
 #include "shardkit/result.h"
 
 namespace shardkit::io {
@@ -24,6 +25,8 @@ class OutputSet {
   // output, which is written at commit time. Nothing reaches `path` before commit().
   Status stage(const std::string& path, const std::vector<std::uint8_t>& bytes);
   Status stage(const std::string& path, std::string_view text);
+  // The same for bytes in pieces, written with writev as they lie.
+  Status stage(const std::string& path, const BytePieces& bytes);
 
   // Writes the standard-output part, then renames every temporary file over its
   // destination, in the order staged. SIGINT and SIGTERM wait for the renames.
