@@ -59,9 +59,9 @@ shardkit_test_binary(digest_tests digests shardkit_fracture shardkit_sim shardki
 
 # Benchmarks: built by `make bench`, never timed in tests.
 add_executable(write_bench EXCLUDE_FROM_ALL bench/write_bench.cpp)
-target_link_libraries(write_bench PRIVATE shardkit_interchange)
+target_link_libraries(write_bench PRIVATE shardkit_interchange shardkit_cli_common)
 add_executable(fracture_bench EXCLUDE_FROM_ALL bench/fracture_bench.cpp)
-target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_import shardkit_parallel)
+target_link_libraries(fracture_bench PRIVATE shardkit_fracture shardkit_import shardkit_parallel shardkit_cli_common)
 add_executable(particles_bench EXCLUDE_FROM_ALL bench/particles_bench.cpp)
 target_include_directories(particles_bench PRIVATE ${CMAKE_SOURCE_DIR}/libsim/src)
 target_link_libraries(particles_bench PRIVATE shardkit_sim shardkit_parallel)

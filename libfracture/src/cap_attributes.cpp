@@ -19,9 +19,10 @@ CapFrame cap_frame(const Plane& plane) {
   return f;
 }
 
-void complete_attributes(WorkMesh& mesh, std::uint32_t cap_base, const std::vector<Plane>& planes, double uv_scale) {
+void complete_attributes(WorkMesh& mesh, std::uint32_t cap_base, const std::vector<Plane>& planes, double uv_scale,
+                         const Parallel& parallel) {
   const std::size_t n = mesh.triangles.size();
-  if (!mesh.has_normals) generate_corner_normals(mesh, cap_base);
+  if (!mesh.has_normals) generate_corner_normals(mesh, cap_base, 45.0, parallel);
   if (!mesh.has_uvs) {
     mesh.corner_uvs.assign(3 * n, Vec2{});
     mesh.has_uvs = true;

@@ -7,12 +7,14 @@
 #include <vector>
 
 #include "shardkit/fracture/fracture.h"
+#include "shardkit/parallel.h"
 #include "work_mesh.h"
 
 namespace shardkit::fracture::detail {
 
 // Cap triangles carry material cap_base + the index of the plane that made them.
-void complete_attributes(WorkMesh& mesh, std::uint32_t cap_base, const std::vector<Plane>& planes, double uv_scale);
+void complete_attributes(WorkMesh& mesh, std::uint32_t cap_base, const std::vector<Plane>& planes, double uv_scale,
+                         const Parallel& parallel = Parallel(1));
 
 // The cap UV axes for a plane: u = normalize(n x e), v = n x u, with n the unit
 // normal and e the world axis least aligned with it. UV = (p.u, p.v) * scale, so the

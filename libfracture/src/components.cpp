@@ -77,9 +77,9 @@ bool is_compact(const WorkMesh& mesh) {
 
 }  // namespace
 
-Solids split_into_solids(WorkMesh mesh, bool flip_inside_out) {
+Solids split_into_solids(WorkMesh mesh, bool flip_inside_out, const Parallel& parallel) {
   Solids out;
-  Topology topo = analyze_topology(mesh.triangles, mesh.positions.size());
+  Topology topo = analyze_topology(mesh.triangles, mesh.positions.size(), parallel);
   out.edges = topo.total;
   std::vector<Shell> shells = find_shells(mesh, topo, topo.count > 1 || flip_inside_out);
   const bool closed = topo.total.closed();

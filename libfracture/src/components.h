@@ -20,6 +20,7 @@ struct Solids {
 // join their enclosing solid, and with flip_inside_out a negative shell that nothing
 // encloses is turned outward. When it is not, every edge-connected surface is its
 // own part.
-Solids split_into_solids(WorkMesh mesh, bool flip_inside_out = false);
+// `parallel` splits the topology pass of one large mesh (the input's).
+Solids split_into_solids(WorkMesh mesh, bool flip_inside_out = false, const Parallel& parallel = Parallel(1));
 
 }  // namespace shardkit::fracture::detail

@@ -114,11 +114,11 @@ Status validate_pattern(const FractureSettings& s) {
   return {};
 }
 
-Status validate(const Model& model, const FractureSettings& settings) {
+// Triangles [begin, end): their vertex indices, positions, materials and UVs.
+Status check_triangles(const Model& model, std::size_t begin, std::size_t end) {
   const Mesh& mesh = model.mesh;
-  if (mesh.triangles.empty()) return input_error("the mesh has no faces");
   const std::size_t materials = std::max<std::size_t>(model.materials.size(), 1);
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+  for (std::size_t t = begin; t < end; ++t) {
     for (std::uint32_t v : mesh.triangles[t]) {
       if (v >= mesh.positions.size())
         return input_error("triangle " + std::to_string(t) + " uses vertex " + std::to_string(v) + " of " +
@@ -132,13 +132,41 @@ Status validate(const Model& model, const FractureSettings& settings) {
       return input_error("triangle " + std::to_string(t) + " uses material " +
                          std::to_string(mesh.triangle_material[t]) + " of " + std::to_string(materials));
   }
-  if ((mesh.has_normals() && mesh.corner_normals.size() != 3 * mesh.triangles.size()) ||
-      (mesh.has_uvs() && mesh.corner_uvs.size() != 3 * mesh.triangles.size()))
-    return internal_error("corner attributes do not match the triangle count");
-  for (std::size_t c = 0; c < mesh.corner_uvs.size(); ++c)
+  return {};
+}
+
+Status check_uvs(const Mesh& mesh, std::size_t begin, std::size_t end) {
+  for (std::size_t c = 3 * begin; c < std::min(3 * end, mesh.corner_uvs.size()); ++c)
     if (!in_range(mesh.corner_uvs[c], kFloatRange))
       return input_error("triangle " + std::to_string(c / 3) + " corner " + std::to_string(c % 3) +
                          ": texture coordinate " + kFloatRange.says);
+  return {};
+}
+
+// Blocks of triangles are checked in parallel; the first failing block (in order)
+// gives the message, so it names what one pass in order would.
+template <class Check>
+Status check_in_blocks(std::size_t n, const Parallel& parallel, Check check) {
+  constexpr std::size_t kTrianglesPerBlock = 65536;
+  std::vector<Status> blocks((n + kTrianglesPerBlock - 1) / kTrianglesPerBlock);
+  parallel.for_blocks(n, kTrianglesPerBlock, [&](std::size_t begin, std::size_t end) {
+    blocks[begin / kTrianglesPerBlock] = check(begin, end);
+  });
+  for (Status& s : blocks)
+    if (!s) return s;
+  return {};
+}
+
+Status validate(const Model& model, const FractureSettings& settings, const Parallel& parallel) {
+  const Mesh& mesh = model.mesh;
+  const std::size_t n = mesh.triangles.size();
+  if (n == 0) return input_error("the mesh has no faces");
+  auto triangles = [&](std::size_t begin, std::size_t end) { return check_triangles(model, begin, end); };
+  if (Status s = check_in_blocks(n, parallel, triangles); !s) return s;
+  if ((mesh.has_normals() && mesh.corner_normals.size() != 3 * n) || (mesh.has_uvs() && mesh.corner_uvs.size() != 3 * n))
+    return internal_error("corner attributes do not match the triangle count");
+  auto uvs = [&](std::size_t begin, std::size_t end) { return check_uvs(mesh, begin, end); };
+  if (Status s = check_in_blocks(n, parallel, uvs); !s) return s;
   for (std::size_t i = 0; i < settings.planes.size(); ++i) {
     const Plane& p = settings.planes[i];
     std::string name = "plane " + std::to_string(i + 1) + " (" + format_plane(p) + ")";
@@ -192,10 +220,10 @@ std::size_t count_caps_and_unify(WorkMesh& m, std::uint32_t cap_base) {
 }
 
 Part make_part(WorkMesh&& m, const FractureSettings& settings, const std::vector<Plane>& planes,
-               std::uint32_t cap_material) {
+               std::uint32_t cap_material, const Parallel& parallel) {
   Part part;
   part.closed = m.closed;
-  MassProperties mp = mass_properties(m.positions, m.triangles);
+  MassProperties mp = mass_properties(m.positions, m.triangles, {}, parallel);
   part.area = mp.area;
   constexpr double inf = std::numeric_limits<double>::infinity();
   part.bbox_min = {inf, inf, inf};
@@ -285,14 +313,49 @@ std::pair<Solids, Solids> split_sides(CutResult&& cut, bool connected_closed, co
   return {std::move(sides[0]), std::move(sides[1])};
 }
 
-double surface_area(const WorkMesh& mesh) {
+// Fixed blocks of triangles, summed in block order: the same bits for any thread count.
+constexpr std::size_t kTrianglesPerBlock = 65536;
+
+double surface_area(const WorkMesh& mesh, const Parallel& parallel) {
+  const std::size_t n = mesh.triangles.size();
+  std::vector<double> blocks((n + kTrianglesPerBlock - 1) / kTrianglesPerBlock, 0.0);
+  parallel.for_blocks(n, kTrianglesPerBlock, [&](std::size_t begin, std::size_t end) {
+    double area = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Triangle& t = mesh.triangles[i];
+      area += 0.5 * length(cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]));
+    }
+    blocks[begin / kTrianglesPerBlock] = area;
+  });
   double area = 0;
-  for (const Triangle& t : mesh.triangles)
-    area += 0.5 * length(cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]));
+  for (double a : blocks) area += a;
   return area;
 }
 
-void describe_input(const Model& model, const WeldStats& weld, const Solids& solids, FractureOutput& out) {
+// The box of the corners' positions (unused vertices left out), block by block.
+void corner_box(const Mesh& mesh, const Parallel& parallel, Vec3& lo, Vec3& hi) {
+  const std::size_t n = mesh.triangles.size();
+  std::vector<std::pair<Vec3, Vec3>> blocks((n + kTrianglesPerBlock - 1) / kTrianglesPerBlock);
+  parallel.for_blocks(n, kTrianglesPerBlock, [&](std::size_t begin, std::size_t end) {
+    Vec3 a = mesh.positions[mesh.triangles[begin][0]], b = a;
+    for (std::size_t i = begin; i < end; ++i)
+      for (std::uint32_t v : mesh.triangles[i]) {
+        const Vec3& p = mesh.positions[v];
+        a = {std::min(a.x, p.x), std::min(a.y, p.y), std::min(a.z, p.z)};
+        b = {std::max(b.x, p.x), std::max(b.y, p.y), std::max(b.z, p.z)};
+      }
+    blocks[begin / kTrianglesPerBlock] = {a, b};
+  });
+  lo = blocks[0].first;
+  hi = blocks[0].second;
+  for (const auto& [a, b] : blocks) {
+    lo = {std::min(lo.x, a.x), std::min(lo.y, a.y), std::min(lo.z, a.z)};
+    hi = {std::max(hi.x, b.x), std::max(hi.y, b.y), std::max(hi.z, b.z)};
+  }
+}
+
+void describe_input(const Model& model, const WeldStats& weld, const Solids& solids, const Parallel& parallel,
+                    FractureOutput& out) {
   InputDiagnostics& d = out.input;
   d.input_triangles = model.mesh.triangles.size();
   d.welded_vertices = weld.merged_vertices;
@@ -303,16 +366,7 @@ void describe_input(const Model& model, const WeldStats& weld, const Solids& sol
   d.closed = solids.edges.closed();
   d.reoriented_shells = solids.flipped;
   d.volume = solids.volume;
-  d.bbox_min = d.bbox_max = Vec3{};
-  bool first = true;
-  for (const auto& t : model.mesh.triangles) {
-    for (std::uint32_t v : t) {
-      const Vec3 p = model.mesh.positions[v];
-      d.bbox_min = first ? p : Vec3{std::min(d.bbox_min.x, p.x), std::min(d.bbox_min.y, p.y), std::min(d.bbox_min.z, p.z)};
-      d.bbox_max = first ? p : Vec3{std::max(d.bbox_max.x, p.x), std::max(d.bbox_max.y, p.y), std::max(d.bbox_max.z, p.z)};
-      first = false;
-    }
-  }
+  corner_box(model.mesh, parallel, d.bbox_min, d.bbox_max);  // validate() made sure of a triangle
   if (weld.degenerate_triangles > 0)
     out.warnings.push_back(std::to_string(weld.degenerate_triangles) +
                            " degenerate triangles (a repeated vertex after welding) were dropped");
@@ -363,7 +417,7 @@ PartCut cut_part(WorkMesh&& part, std::uint32_t plane, std::uint32_t plane_id, s
   PartCut out;
   // split_into_solids made every part one edge-connected solid (with its voids).
   const bool connected_closed = part.closed;
-  CutResult cut = cut_by_plane(part, settings.planes[plane], plane_id, plane, CapStyle{cap_material + plane});
+  CutResult cut = cut_by_plane(part, settings.planes[plane], plane_id, plane, CapStyle{cap_material + plane}, parallel);
   out.cut_ms = cut.cut_ms;
   out.cap_ms = cut.cap_ms;
   out.open_chains = cut.open_chains;
@@ -443,7 +497,7 @@ void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Pl
                   std::uint32_t cap_material, const Parallel& parallel, PhaseTimer& timer, FractureOutput& out) {
   timer.time("attributes", [&] {
     parallel.for_each(parts.size(), [&](std::size_t i) {
-      if (tree.leaf[i]) complete_attributes(parts[i], cap_material, part_planes[i], settings.cap_uv_scale);
+      if (tree.leaf[i]) complete_attributes(parts[i], cap_material, part_planes[i], settings.cap_uv_scale, parallel);
     });
   });
   const auto shared = timer.time("neighbours", [&] { return shared_cap_areas(parts, cap_material, groups, tree.leaf, parallel); });
@@ -458,7 +512,7 @@ void finish_parts(std::vector<WorkMesh>& parts, const std::vector<std::vector<Pl
     parallel.for_each(parts.size(), [&](std::size_t i) {
       const std::vector<Plane> cut_by = planes_listed(parts[i], part_planes[i], settings.planes, cap_material);
       Part& part = out.scene.parts[i];
-      part = make_part(std::move(parts[i]), settings, cut_by, cap_material);
+      part = make_part(std::move(parts[i]), settings, cut_by, cap_material, parallel);
       for (const auto& [other, area] : shared[i])
         if (area > least_area) part.neighbours.push_back({static_cast<int>(other), area});
       part.level = tree.level[i];
@@ -704,17 +758,17 @@ Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector
 }
 
 Result<FractureOutput> run(const Model& model, const FractureSettings& given) {
-  if (Status s = validate(model, given); !s) return s.error();
+  const Parallel parallel(given.threads);
+  if (Status s = validate(model, given, parallel); !s) return s.error();
   FractureOutput out;
   PhaseTimer timer(out.timings_ms);
-  const Parallel parallel(given.threads);
 
   WeldStats weld;
   WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld, parallel); });
   if (mesh.triangles.empty()) return input_error("the mesh has no faces left after dropping degenerate triangles");
-  out.input.area = surface_area(mesh);
-  Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true); });
-  describe_input(model, weld, input, out);
+  out.input.area = surface_area(mesh, parallel);
+  Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true, parallel); });
+  describe_input(model, weld, input, parallel, out);
   std::vector<WorkMesh> parts = std::move(input.meshes);
   if (parts.size() > given.max_parts)
     return too_many_parts(parts.size(), "the input's separate solids", given.max_parts);

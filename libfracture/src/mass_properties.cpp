@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "shardkit/parallel.h"
+
 namespace shardkit::fracture::detail {
 namespace {
 
@@ -47,19 +49,27 @@ Sub subexpressions(double w0, double w1, double w2) {
   return s;
 }
 
-}  // namespace
 
-MassProperties mass_properties(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
-                               const std::vector<std::uint32_t>& faces) {
-  const Vec3 o = bbox_centre(positions, triangles, faces);
-  // Integrals of 1, x, y, z, x^2, y^2, z^2, xy, yz, zx over the solid (about o).
-  double in[10] = {};
+// The face integrals of one run of faces, summed in face order.
+struct FaceSums {
+  double in[10] = {};  // integrals of 1, x, y, z, x^2, y^2, z^2, xy, yz, zx (about o)
   double area = 0;
-  for_each_face(triangles, faces, [&](const Triangle& t) {
+  void add(const FaceSums& o) {
+    for (int i = 0; i < 10; ++i) in[i] += o.in[i];
+    area += o.area;
+  }
+};
+
+template <class Face>
+FaceSums face_sums(const std::vector<Vec3>& positions, Vec3 o, std::size_t begin, std::size_t end, Face face) {
+  FaceSums sums;
+  double* in = sums.in;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Triangle& t = face(i);
     Vec3 p0 = positions[t[0]] - o, p1 = positions[t[1]] - o, p2 = positions[t[2]] - o;
     Vec3 e1 = p1 - p0, e2 = p2 - p0;
     Vec3 d = cross(e1, e2);
-    area += 0.5 * length(d);
+    sums.area += 0.5 * length(d);
     Sub x = subexpressions(p0.x, p1.x, p2.x), y = subexpressions(p0.y, p1.y, p2.y),
         z = subexpressions(p0.z, p1.z, p2.z);
     in[0] += d.x * x.f1;
@@ -72,7 +82,28 @@ MassProperties mass_properties(const std::vector<Vec3>& positions, const std::ve
     in[7] += d.x * (p0.y * x.g0 + p1.y * x.g1 + p2.y * x.g2);
     in[8] += d.y * (p0.z * y.g0 + p1.z * y.g1 + p2.z * y.g2);
     in[9] += d.z * (p0.x * z.g0 + p1.x * z.g1 + p2.x * z.g2);
+  }
+  return sums;
+}
+
+}  // namespace
+
+MassProperties mass_properties(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
+                               const std::vector<std::uint32_t>& faces, const Parallel& parallel) {
+  const Vec3 o = bbox_centre(positions, triangles, faces);
+  // Sums of fixed blocks of faces, added in block order: the same bits for any thread
+  // count, and for up to one block the plain running sum.
+  constexpr std::size_t kFacesPerBlock = 65536;
+  const std::size_t n = faces.empty() ? triangles.size() : faces.size();
+  auto face = [&](std::size_t i) -> const Triangle& { return triangles[faces.empty() ? i : faces[i]]; };
+  std::vector<FaceSums> blocks((n + kFacesPerBlock - 1) / kFacesPerBlock);
+  parallel.for_blocks(n, kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
+    blocks[begin / kFacesPerBlock] = face_sums(positions, o, begin, end, face);
   });
+  FaceSums total;
+  for (const FaceSums& b : blocks) total.add(b);
+  double* in = total.in;
+  const double area = total.area;
   const double scale[10] = {1.0 / 6,   1.0 / 24,  1.0 / 24,  1.0 / 24,  1.0 / 60,
                             1.0 / 60,  1.0 / 60,  1.0 / 120, 1.0 / 120, 1.0 / 120};
   for (int i = 0; i < 10; ++i) in[i] *= scale[i];

@@ -6,6 +6,7 @@
 #include <array>
 #include <vector>
 
+#include "shardkit/parallel.h"
 #include "work_mesh.h"
 
 namespace shardkit::fracture::detail {
@@ -19,8 +20,10 @@ struct MassProperties {
 
 // Over the triangles `faces` (all when empty). Integrals are taken about the faces'
 // bounding-box centre, so far-from-origin parts keep their precision.
+// `parallel` splits large meshes into fixed blocks of faces (the result does not
+// depend on the thread count).
 MassProperties mass_properties(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
-                               const std::vector<std::uint32_t>& faces = {});
+                               const std::vector<std::uint32_t>& faces = {}, const Parallel& parallel = Parallel(1));
 
 // Signed volume only (cheaper), about `origin`.
 double signed_volume(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,

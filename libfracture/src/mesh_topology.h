@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "shardkit/parallel.h"
 #include "work_mesh.h"
 
 namespace shardkit::fracture::detail {
@@ -24,7 +25,10 @@ struct Topology {
   std::vector<EdgeCounts> component_edges;  // per component
   EdgeCounts total;
 };
-Topology analyze_topology(const std::vector<Triangle>& triangles, std::size_t vertex_count);
+// `parallel` splits the edge bucketing and sorting (the result is the same for any
+// thread count); the default is the calling thread.
+Topology analyze_topology(const std::vector<Triangle>& triangles, std::size_t vertex_count,
+                          const Parallel& parallel = Parallel(1));
 
 // Labels each triangle with its component: triangles are connected when they share
 // an edge used by exactly those two, in opposite directions. Solids that touch along

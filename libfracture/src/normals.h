@@ -2,6 +2,7 @@
 // across creases, the way most viewers shade a mesh that has no normals.
 #pragma once
 
+#include "shardkit/parallel.h"
 #include "work_mesh.h"
 
 namespace shardkit::fracture::detail {
@@ -10,6 +11,8 @@ namespace shardkit::fracture::detail {
 // (caps are flat and must not bend the surface's normals); a corner whose face normal
 // is more than crease_degrees from its vertex normal takes the face normal. Cap
 // corners are left for the caller.
-void generate_corner_normals(WorkMesh& mesh, std::uint32_t first_cap_material, double crease_degrees = 45.0);
+// `parallel` splits large meshes (the result does not depend on the thread count).
+void generate_corner_normals(WorkMesh& mesh, std::uint32_t first_cap_material, double crease_degrees = 45.0,
+                             const Parallel& parallel = Parallel(1));
 
 }  // namespace shardkit::fracture::detail

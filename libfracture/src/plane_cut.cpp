@@ -25,9 +25,9 @@ struct Corner {
 
 class Splitter {
  public:
-  Splitter(const WorkMesh& mesh, const Plane& plane, std::uint32_t plane_id)
+  Splitter(const WorkMesh& mesh, const Plane& plane, std::uint32_t plane_id, const Parallel& parallel)
       : mesh_(mesh), plane_(plane), plane_id_(plane_id) {
-    classify_points(plane, mesh.positions, sign_);
+    classify_points(plane, mesh.positions, sign_, parallel);
     for (std::size_t v = 0; v < mesh.positions.size(); ++v)
       if (mesh.on_planes[v].has(plane_id)) sign_[v] = 0;
   }
@@ -373,10 +373,10 @@ bool is_reverse_of(std::vector<Edge> a, std::vector<Edge> b) {
 }  // namespace
 
 CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t plane_id,
-                       std::uint32_t plane_index, const CapStyle& style) {
+                       std::uint32_t plane_index, const CapStyle& style, const Parallel& parallel) {
   CutResult result;
   SteadyTime start = now();
-  Splitter splitter(mesh, plane, plane_id);
+  Splitter splitter(mesh, plane, plane_id, parallel);
   if (!splitter.crosses()) {
     result.cut_ms = ms_since(start);
     return result;

@@ -6,6 +6,8 @@
 // are. Rounding of the new points can therefore never open a seam.
 #pragma once
 
+#include "shardkit/parallel.h"
+
 #include "shardkit/fracture/fracture.h"
 #include "work_mesh.h"
 
@@ -27,7 +29,8 @@ struct CutResult {
 
 // plane_id: canonical id of the plane (equal for identical planes); plane_index: its
 // position in the settings, recorded in cut_by.
+// `parallel` splits the sides' classification of a large mesh.
 CutResult cut_by_plane(const WorkMesh& mesh, const Plane& plane, std::uint32_t plane_id,
-                       std::uint32_t plane_index, const CapStyle& style);
+                       std::uint32_t plane_index, const CapStyle& style, const Parallel& parallel = Parallel(1));
 
 }  // namespace shardkit::fracture::detail

@@ -18,6 +18,7 @@
 #include "shardkit/io/read_points.h"
 #include "shardkit/parallel.h"
 #include "shardkit/timer.h"
+#include "tool.h"
 
 namespace {
 
@@ -26,6 +27,8 @@ using namespace shardkit;
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The allocator settings the tools run with (cli/common/tool.cpp).
+  shardkit::cli::detail::keep_freed_memory();
   std::string path;
   fracture::Plane plane{0.05, 0.02, 1, -0.013};
   int runs = 7;

@@ -11,8 +11,11 @@
 #include "shardkit/io/read_parts.h"
 #include "shardkit/io/write_gltf.h"
 #include "shardkit/timer.h"
+#include "tool.h"
 
 int main(int argc, char** argv) {
+  // The allocator settings the tools run with (cli/common/tool.cpp).
+  shardkit::cli::detail::keep_freed_memory();
   using namespace shardkit;
   std::string path, out;
   int runs = 7;
