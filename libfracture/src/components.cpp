@@ -17,15 +17,18 @@ struct Shell {
 
 // Volumes are needed to tell voids and inside-out shells; a lone shell that may not
 // be flipped needs none.
-std::vector<Shell> find_shells(const WorkMesh& mesh, const Topology& topo, bool need_volumes) {
+std::vector<Shell> find_shells(const WorkMesh& mesh, const Topology& topo, bool need_volumes, const Parallel& parallel) {
   std::vector<Shell> shells(topo.count);
+  std::vector<std::uint32_t> sizes(topo.count, 0);
+  for (std::uint32_t label : topo.labels) ++sizes[label];
+  for (std::uint32_t i = 0; i < topo.count; ++i) shells[i].faces.reserve(sizes[i]);
   for (std::uint32_t f = 0; f < topo.labels.size(); ++f) shells[topo.labels[f]].faces.push_back(f);
   for (std::uint32_t i = 0; i < topo.count; ++i) {
     Shell& s = shells[i];
     s.closed = topo.component_edges[i].closed();
     if (!need_volumes) continue;
     Vec3 origin = mesh.positions[mesh.triangles[s.faces[0]][0]];
-    s.volume = signed_volume(mesh.positions, mesh.triangles, s.faces, origin);
+    s.volume = signed_volume(mesh.positions, mesh.triangles, s.faces, origin, parallel);
   }
   return shells;
 }
@@ -77,11 +80,11 @@ bool is_compact(const WorkMesh& mesh) {
 
 }  // namespace
 
-Solids split_into_solids(WorkMesh mesh, bool flip_inside_out, const Parallel& parallel) {
+Solids split_into_solids(WorkMesh mesh, bool flip_inside_out, const Parallel& parallel, Topology* known) {
   Solids out;
-  Topology topo = analyze_topology(mesh.triangles, mesh.positions.size(), parallel);
+  Topology topo = known ? std::move(*known) : analyze_topology(mesh.triangles, mesh.positions.size(), parallel);
   out.edges = topo.total;
-  std::vector<Shell> shells = find_shells(mesh, topo, topo.count > 1 || flip_inside_out);
+  std::vector<Shell> shells = find_shells(mesh, topo, topo.count > 1 || flip_inside_out, parallel);
   const bool closed = topo.total.closed();
   if (closed) {
     assign_voids(mesh, shells);
@@ -112,7 +115,8 @@ Solids split_into_solids(WorkMesh mesh, bool flip_inside_out, const Parallel& pa
   out.meshes.reserve(groups.size());
   if (groups.size() == 1 && groups[0].size() == mesh.triangles.size()) {
     // One solid made of every triangle: only unused vertices need dropping.
-    out.meshes.push_back(is_compact(mesh) ? std::move(mesh) : extract_triangles(mesh, {}));
+    out.whole = out.flipped == 0 && is_compact(mesh);
+    out.meshes.push_back(out.whole ? std::move(mesh) : extract_triangles(mesh, {}));
     out.meshes.back().closed = group_closed[0];
     return out;
   }

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <optional>
 
 #include "shardkit/guard.h"
 #include "shardkit/mix64.h"
@@ -244,8 +246,8 @@ Part make_part(WorkMesh&& m, const FractureSettings& settings, const std::vector
   }
   for (const Plane& p : planes) part.planes.push_back({p.a, p.b, p.c, p.d});
   part.cap_count = static_cast<int>(count_caps_and_unify(m, cap_material));
-  part.mesh.positions.reserve(m.positions.size());
-  for (const Vec3& p : m.positions) part.mesh.positions.push_back(p - part.centre_of_mass);
+  for (Vec3& p : m.positions) p = p - part.centre_of_mass;  // in place: no second array
+  part.mesh.positions = std::move(m.positions);
   part.mesh.triangles = std::move(m.triangles);
   part.mesh.triangle_material = std::move(m.materials);
   part.mesh.corner_normals = std::move(m.corner_normals);
@@ -290,10 +292,10 @@ void order_parts(std::vector<Part>& parts) {
 // a cap loop of its own: a connected closed part cut with one clean loop on a side
 // leaves that side one solid, and its topology need not be worked out again (half of
 // a single cut's components phase).
-Solids side_solids(WorkMesh&& side, bool one_solid) {
+Solids side_solids(WorkMesh&& side, bool one_solid, const Parallel& parallel) {
   if (!one_solid) return split_into_solids(std::move(side));
   Solids out;
-  out.meshes.push_back(extract_triangles(side, {}));
+  out.meshes.push_back(extract_triangles(side, {}, parallel));
   out.meshes.back().closed = true;
   return out;
 }
@@ -307,7 +309,7 @@ std::pair<Solids, Solids> split_sides(CutResult&& cut, bool connected_closed, co
   Solids sides[2];
   WorkMesh* meshes[2] = {&cut.positive, &cut.negative};
   const bool one[2] = {clean && cut.positive_loops == 1, clean && cut.negative_loops == 1};
-  auto split = [&](std::size_t i) { sides[i] = side_solids(std::move(*meshes[i]), one[i]); };
+  auto split = [&](std::size_t i) { sides[i] = side_solids(std::move(*meshes[i]), one[i], parallel); };
   if (small) split(0), split(1);
   else parallel.for_each(2, split);
   return {std::move(sides[0]), std::move(sides[1])};
@@ -412,14 +414,17 @@ struct PartCut {
   double cut_ms = 0, cap_ms = 0, components_ms = 0;
 };
 
+// `precut`: the part's cut by this plane, made already (the input's first cut, made
+// while its topology was worked out; its time is counted there).
 PartCut cut_part(WorkMesh&& part, std::uint32_t plane, std::uint32_t plane_id, std::uint32_t cap_material,
-                 const FractureSettings& settings, const Parallel& parallel) {
+                 const FractureSettings& settings, const Parallel& parallel, CutResult* precut = nullptr) {
   PartCut out;
   // split_into_solids made every part one edge-connected solid (with its voids).
   const bool connected_closed = part.closed;
-  CutResult cut = cut_by_plane(part, settings.planes[plane], plane_id, plane, CapStyle{cap_material + plane}, parallel);
-  out.cut_ms = cut.cut_ms;
-  out.cap_ms = cut.cap_ms;
+  CutResult cut = precut ? std::move(*precut)
+                         : cut_by_plane(part, settings.planes[plane], plane_id, plane, CapStyle{cap_material + plane}, parallel);
+  out.cut_ms = precut ? 0 : cut.cut_ms;
+  out.cap_ms = precut ? 0 : cut.cap_ms;
   out.open_chains = cut.open_chains;
   out.cap_defects = cut.cap_defects;
   if (!cut.crossed) {
@@ -638,7 +643,7 @@ void add_wall_shares(PhaseTimer& timer, double wall_ms, const std::vector<PartCu
 // Cuts the parts by the planes in order; the parts end with cap materials
 // cap_material + plane index.
 Status cut_by_planes(std::vector<WorkMesh>& parts, const FractureSettings& settings, std::uint32_t cap_material,
-                     const Parallel& parallel, PhaseTimer& timer, FractureOutput& out) {
+                     const Parallel& parallel, PhaseTimer& timer, FractureOutput& out, CutResult* precut) {
   const std::vector<std::uint32_t> plane_ids = canonical_plane_ids(settings.planes);
   CutProgress progress(settings, settings.planes.size());
   for (std::uint32_t i = 0; i < settings.planes.size(); ++i) {
@@ -646,7 +651,8 @@ Status cut_by_planes(std::vector<WorkMesh>& parts, const FractureSettings& setti
     progress.next_plane();
     const SteadyTime start = now();
     parallel.for_each(parts.size(), [&](std::size_t k) {
-      cuts[k] = cut_part(std::move(parts[k]), i, plane_ids[i], cap_material, settings, parallel);
+      cuts[k] = cut_part(std::move(parts[k]), i, plane_ids[i], cap_material, settings, parallel,
+                         i == 0 && k == 0 ? precut : nullptr);
       progress.part_done(i, parts.size());
     });
     add_wall_shares(timer, ms_since(start), cuts);
@@ -757,6 +763,40 @@ Status cut_into_cell_parts(std::vector<WorkMesh>& parts, std::vector<std::vector
   return {};
 }
 
+// The input's solids. With explicit planes and more than one thread, the first
+// plane's cut of the whole welded mesh runs beside the topology pass: when the input
+// turns out to be one solid that is that mesh unchanged (the usual case), that cut is
+// exactly the one the first plane would make of it, and is kept in `precut`;
+// otherwise it is dropped and costs only the other core's time. The shared wall time
+// is split among the phases in the jobs' proportions, as a plane's jobs are.
+Solids input_solids(WorkMesh&& mesh, const FractureSettings& settings, std::uint32_t cap_material,
+                    const Parallel& parallel, PhaseTimer& timer, std::optional<CutResult>& precut) {
+  if (settings.planes.empty() || parallel.threads() < 2)
+    return timer.time("components", [&] { return split_into_solids(std::move(mesh), true, parallel); });
+  const SteadyTime start = now();
+  Topology topology;
+  CutResult cut;
+  double topology_ms = 0;
+  const std::uint32_t plane_id = canonical_plane_ids(settings.planes)[0];
+  parallel.for_each(2, [&](std::size_t job) {
+    const SteadyTime job_start = now();
+    if (job == 0) {
+      topology = analyze_topology(mesh.triangles, mesh.positions.size(), parallel);
+      topology_ms = ms_since(job_start);
+    } else {
+      cut = cut_by_plane(mesh, settings.planes[0], plane_id, 0, CapStyle{cap_material}, parallel);
+    }
+  });
+  const double busy = topology_ms + cut.cut_ms + cut.cap_ms, wall = ms_since(start);
+  const double scale = busy > 0 ? wall / busy : 0;
+  timer.add("components", topology_ms * scale);
+  timer.add("cut", cut.cut_ms * scale);
+  timer.add("cap", cut.cap_ms * scale);
+  Solids solids = timer.time("components", [&] { return split_into_solids(std::move(mesh), true, parallel, &topology); });
+  if (solids.whole) precut = std::move(cut);
+  return solids;
+}
+
 Result<FractureOutput> run(const Model& model, const FractureSettings& given) {
   const Parallel parallel(given.threads);
   if (Status s = validate(model, given, parallel); !s) return s.error();
@@ -767,7 +807,11 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& given) {
   WorkMesh mesh = timer.time("weld", [&] { return weld_exact(model.mesh, weld, parallel); });
   if (mesh.triangles.empty()) return input_error("the mesh has no faces left after dropping degenerate triangles");
   out.input.area = surface_area(mesh, parallel);
-  Solids input = timer.time("components", [&] { return split_into_solids(std::move(mesh), true, parallel); });
+  // Cap triangles carry material cap_material + k until the parts are final: plane k
+  // in plane mode, the part's own cap plane k in cell mode.
+  const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
+  std::optional<CutResult> precut;
+  Solids input = input_solids(std::move(mesh), given, cap_material, parallel, timer, precut);
   describe_input(model, weld, input, parallel, out);
   std::vector<WorkMesh> parts = std::move(input.meshes);
   if (parts.size() > given.max_parts)
@@ -776,16 +820,14 @@ Result<FractureOutput> run(const Model& model, const FractureSettings& given) {
   FractureSettings settings = given;
   if (settings.slices) settings.planes = slice_planes(*settings.slices, out.input.bbox_min, out.input.bbox_max, settings.seed);
   out.planes_used = settings.planes;
-  // Cap triangles carry material cap_material + k until the parts are final: plane k
-  // in plane mode, the part's own cap plane k in cell mode.
-  const std::uint32_t cap_material = static_cast<std::uint32_t>(std::max<std::size_t>(model.materials.size(), 1));
   std::vector<std::vector<Plane>> part_planes;
   CapGroups groups;
   if (uses_cells(settings)) {
     if (Status s = cut_into_cell_parts(parts, part_planes, groups, settings, cap_material, parallel, timer, out); !s)
       return s.error();
   } else {
-    if (Status s = cut_by_planes(parts, settings, cap_material, parallel, timer, out); !s) return s.error();
+    if (Status s = cut_by_planes(parts, settings, cap_material, parallel, timer, out, precut ? &*precut : nullptr); !s)
+      return s.error();
     groups = plane_groups(parts, settings.planes);
     part_planes = planes_of_parts(parts, settings.planes);
   }

@@ -26,8 +26,9 @@ MassProperties mass_properties(const std::vector<Vec3>& positions, const std::ve
                                const std::vector<std::uint32_t>& faces = {}, const Parallel& parallel = Parallel(1));
 
 // Signed volume only (cheaper), about `origin`.
+// Large face sets are summed in fixed blocks, as mass_properties does.
 double signed_volume(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
-                     const std::vector<std::uint32_t>& faces, Vec3 origin);
+                     const std::vector<std::uint32_t>& faces, Vec3 origin, const Parallel& parallel = Parallel(1));
 
 // Generalised winding number of a closed surface at point q (1 inside, 0 outside):
 // A. Jacobson et al., "Robust Inside-Outside Segmentation using Generalized Winding

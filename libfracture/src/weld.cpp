@@ -13,36 +13,45 @@ namespace {
 
 double canonical_zero(double x) { return x == 0 ? 0.0 : x; }
 
-// For each input vertex, the lowest index of a vertex at the same position: one pass
-// in index order through an open-addressing table keyed by the coordinates' bits
-// (-0 folded onto +0). The table is only looked up, never iterated, so its order
-// cannot reach the output; a sort of the positions did the same in four times the time.
-std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions, const Parallel&) {
+// For each input vertex, the lowest index of a vertex at the same position: open-
+// addressing tables keyed by the coordinates' bits (-0 folded onto +0), filled in
+// index order. The hash's top bit picks one of two tables, and each table is
+// one job that reads every position and keeps those that hash to it, so equal
+// positions meet in one table in index order, as in one pass, for any thread count.
+// The tables are only looked up, never iterated, so their order cannot reach the
+// output; a sort of the positions did the same in four times the time.
+std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions, const Parallel& parallel) {
   constexpr std::uint32_t kEmpty = 0xffffffffu;
+  const std::size_t n = positions.size();
+  const std::size_t partitions = n < (1u << 16) ? 1 : 2;
   std::size_t size = 16;
-  while (size < 2 * positions.size()) size *= 2;
-  std::vector<std::uint32_t> table(size, kEmpty);
-  std::vector<std::uint32_t> rep(positions.size());
+  while (size < 2 * n / partitions) size *= 2;
   auto bits = [](double v) { return std::bit_cast<std::uint64_t>(canonical_zero(v)); };
-  for (std::uint32_t i = 0; i < positions.size(); ++i) {
-    const Vec3& p = positions[i];
-    const std::uint64_t x = bits(p.x), y = bits(p.y), z = bits(p.z);
-    std::size_t slot = mix64(x ^ mix64(y ^ mix64(z))) & (size - 1);
-    while (true) {
-      const std::uint32_t at = table[slot];
-      if (at == kEmpty) {
-        table[slot] = i;
-        rep[i] = i;
-        break;
+  std::vector<std::uint32_t> rep(n);
+  parallel.for_each(partitions, [&](std::size_t part) {
+    std::vector<std::uint32_t> table(size, kEmpty);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Vec3& p = positions[i];
+      const std::uint64_t x = bits(p.x), y = bits(p.y), z = bits(p.z);
+      const std::uint64_t hash = mix64(x ^ mix64(y ^ mix64(z)));
+      if (partitions > 1 && (hash >> 63) != part) continue;
+      std::size_t slot = hash & (size - 1);
+      while (true) {
+        const std::uint32_t at = table[slot];
+        if (at == kEmpty) {
+          table[slot] = i;
+          rep[i] = i;
+          break;
+        }
+        const Vec3& q = positions[at];
+        if (bits(q.x) == x && bits(q.y) == y && bits(q.z) == z) {
+          rep[i] = at;
+          break;
+        }
+        slot = (slot + 1) & (size - 1);
       }
-      const Vec3& q = positions[at];
-      if (bits(q.x) == x && bits(q.y) == y && bits(q.z) == z) {
-        rep[i] = at;
-        break;
-      }
-      slot = (slot + 1) & (size - 1);
     }
-  }
+  });
   return rep;
 }
 

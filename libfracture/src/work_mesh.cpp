@@ -1,37 +1,43 @@
 #include "work_mesh.h"
 
+#include "first_use.h"
+
 namespace shardkit::fracture::detail {
 
-WorkMesh extract_triangles(const WorkMesh& from, const std::vector<std::uint32_t>& faces) {
+WorkMesh extract_triangles(const WorkMesh& from, const std::vector<std::uint32_t>& faces, const Parallel& parallel) {
   const bool all = faces.empty();
   const std::size_t n = all ? from.triangles.size() : faces.size();
+  auto face = [&](std::size_t i) { return all ? i : std::size_t{faces[i]}; };
+  const FirstUse use =
+      first_use_order(3 * n, [&](std::size_t k) { return from.triangles[face(k / 3)][k % 3]; }, from.positions.size());
   WorkMesh out;
   out.has_normals = from.has_normals;
   out.has_uvs = from.has_uvs;
   out.cut_by = from.cut_by;
+  out.positions.resize(use.order.size());
+  out.on_planes.resize(use.order.size());
   out.triangles.resize(n);
   out.materials.resize(n);
   if (out.has_normals) out.corner_normals.resize(3 * n);
   if (out.has_uvs) out.corner_uvs.resize(3 * n);
-  std::vector<std::uint32_t> renumber(from.positions.size(), kNoPlane);
-  out.positions.reserve(from.positions.size());
-  out.on_planes.reserve(from.positions.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t f = all ? i : faces[i];
-    out.materials[i] = from.materials[f];
-    for (int c = 0; c < 3; ++c) {
-      if (out.has_normals) out.corner_normals[3 * i + c] = from.corner_normals[3 * f + c];
-      if (out.has_uvs) out.corner_uvs[3 * i + c] = from.corner_uvs[3 * f + c];
-      const std::uint32_t v = from.triangles[f][c];
-      std::uint32_t& r = renumber[v];
-      if (r == kNoPlane) {
-        r = static_cast<std::uint32_t>(out.positions.size());
-        out.positions.push_back(from.positions[v]);
-        out.on_planes.push_back(from.on_planes[v]);
-      }
-      out.triangles[i][c] = r;
+  constexpr std::size_t kBlock = 1 << 16;
+  parallel.for_blocks(use.order.size(), kBlock, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      out.positions[i] = from.positions[use.order[i]];
+      out.on_planes[i] = from.on_planes[use.order[i]];
     }
-  }
+  });
+  parallel.for_blocks(n, kBlock, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      const std::size_t f = face(i);
+      out.materials[i] = from.materials[f];
+      for (int c = 0; c < 3; ++c) {
+        out.triangles[i][c] = use.renumber[from.triangles[f][c]];
+        if (out.has_normals) out.corner_normals[3 * i + c] = from.corner_normals[3 * f + c];
+        if (out.has_uvs) out.corner_uvs[3 * i + c] = from.corner_uvs[3 * f + c];
+      }
+    }
+  });
   return out;
 }
 

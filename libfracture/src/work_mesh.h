@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shardkit/model.h"
+#include "shardkit/parallel.h"
 
 namespace shardkit::fracture::detail {
 
@@ -55,6 +56,8 @@ inline void copy_triangle(const WorkMesh& from, std::size_t t, WorkMesh& to) {
 
 // A mesh made of the triangles `faces` of `from` (all of them when empty), with only
 // the vertices they use, renumbered in order of first use.
-WorkMesh extract_triangles(const WorkMesh& from, const std::vector<std::uint32_t>& faces);
+// `parallel` splits a large mesh (the result does not depend on the thread count).
+WorkMesh extract_triangles(const WorkMesh& from, const std::vector<std::uint32_t>& faces,
+                           const Parallel& parallel = Parallel(1));
 
 }  // namespace shardkit::fracture::detail

@@ -411,6 +411,46 @@ TEST(PlaneFracture, Determinism) {
   }
 }
 
+// Meshes past the block sizes (65,536 faces or vertices) take the parallel passes:
+// blocked input topology, partitioned weld, blocked sums, and the first cut made
+// beside the topology pass, which is kept only when the input is one solid that is
+// the welded mesh unchanged. Two solids and an inside-out sphere make it drop that
+// cut; all three must give one thread's bits for any thread count.
+TEST(PlaneFracture, LargeMeshesGiveTheSameBitsForAnyThreadCount) {
+  const Mesh sphere = uv_sphere_mesh({0.1, 0.2, 0.3}, 1.0, 300, 440);
+  ASSERT_GT(sphere.triangles.size(), 2u * 65536u);
+  Mesh inside_out = sphere;
+  for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
+  const Mesh two = merged(sphere, transformed(sphere, 0.5, {3, 0, 0}));
+  const std::vector<Plane> planes{{1, 2, 3, -0.4}, {0, 1, 0, 0.1}};
+  for (const Mesh* mesh : std::initializer_list<const Mesh*>{&sphere, &two, &inside_out}) {
+    FractureSettings one;
+    one.threads = 1;
+    const FractureOutput a = cut(*mesh, planes, one);
+    ASSERT_GE(a.scene.parts.size(), 4u);
+    for (unsigned threads : {2u, 3u}) {
+      FractureSettings many;
+      many.threads = threads;
+      const FractureOutput b = cut(*mesh, planes, many);
+      ASSERT_EQ(a.scene.parts.size(), b.scene.parts.size()) << threads << " threads";
+      for (std::size_t i = 0; i < a.scene.parts.size(); ++i) {
+        const Part &p = a.scene.parts[i], &q = b.scene.parts[i];
+        EXPECT_EQ(p.centre_of_mass, q.centre_of_mass) << threads << " threads";
+        EXPECT_EQ(p.mesh.positions, q.mesh.positions);
+        EXPECT_EQ(p.mesh.triangles, q.mesh.triangles);
+        EXPECT_EQ(p.mesh.corner_normals, q.mesh.corner_normals);
+        EXPECT_EQ(p.inertia, q.inertia);
+        EXPECT_EQ(p.area, q.area);
+      }
+      EXPECT_EQ(a.input.area, b.input.area);
+      EXPECT_EQ(a.input.volume, b.input.volume);
+      EXPECT_EQ(a.input.bbox_min, b.input.bbox_min);
+      EXPECT_EQ(a.input.welded_vertices, b.input.welded_vertices);
+      EXPECT_EQ(a.warnings, b.warnings);
+    }
+  }
+}
+
 TEST(PlaneFracture, SameBitsForAnyThreadCount) {
   // Large enough that both sides of a cut are split as jobs of their own, and cut into
   // enough parts that a plane's parts are cut in parallel.
