@@ -15,20 +15,30 @@ if ! cmp -s "$here/requirements.txt" "$venv/.installed"; then
     cp "$here/requirements.txt" "$venv/.installed"
 fi
 
+# Our tools keep freed memory for their next phase (cli/common/tool.cpp, mallopt);
+# the peer is run both as it comes and with the same allocator settings through glibc's
+# tunables, and its faster figure is the one to compare.
+same_allocator="glibc.malloc.trim_threshold=1073741824:glibc.malloc.mmap_threshold=33554432:glibc.malloc.top_pad=67108864"
+trimesh_slice() {
+  "$venv/bin/python" "$here/trimesh_slice.py" "$@"
+  echo "  (with our allocator settings:)"
+  GLIBC_TUNABLES="$same_allocator" "$venv/bin/python" "$here/trimesh_slice.py" "$@"
+}
+
 echo "== one plane through a 262,144-triangle torus, both halves capped"
 "$bench" --runs 15
-"$venv/bin/python" "$here/trimesh_slice.py" --runs 15
+trimesh_slice --runs 15
 
 if [ -f "$shared/common3d/igea.ply" ]; then
   # igea stores triangle strips; trimesh_slice.py unrolls them itself.
   echo "== one plane through igea (268,686 triangles, closed)"
   "$bench" "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --runs 15
-  "$venv/bin/python" "$here/trimesh_slice.py" "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --runs 15
+  trimesh_slice "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --runs 15
 fi
 if [ -f "$shared/libigl/armadillo.obj" ]; then
   echo "== one plane through the armadillo (86,482 triangles, closed)"
   "$bench" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 15
-  "$venv/bin/python" "$here/trimesh_slice.py" "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 15
+  trimesh_slice "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 15
 fi
 
 # Voronoi cells: 200 seeds uniform in the bounding box (numpy default_rng(1), written as
@@ -65,8 +75,8 @@ if [ -f "$shared/common3d/nefertiti.obj" ]; then
       $planes --report "$build/bench-nefertiti.json" -q
     python3 -c "import json,sys; r=json.load(open(sys.argv[1])); t=r['timings']; print('parts', r['part_count'], ' '.join(f'{k} {v:.0f}' for k, v in t.items()), 'ms')" "$build/bench-nefertiti.json"
   done
-  echo "== encoding those 10,689 parts again (write_bench)"
-  "$build/tests/write_bench" "$build/bench-nefertiti.glb" --runs 7
+  echo "== encoding and writing those 10,689 parts again (write_bench)"
+  "$build/tests/write_bench" "$build/bench-nefertiti.glb" --runs 7 --write "$build/bench-nefertiti-again.glb"
 fi
 
 # simulate's particle engine against numpy (same steps, float32 arrays).
