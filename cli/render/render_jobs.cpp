@@ -10,7 +10,6 @@
 #include "shardkit/io/png_preview.h"
 #include "shardkit/guard.h"
 #include "shardkit/parallel.h"
-#include "shardkit/render/gl_context.h"
 #include "shardkit/timer.h"
 
 namespace shardkit::cli {
@@ -155,7 +154,6 @@ Result<FrameJobsReport> render_frame_jobs(const FrameJobs& work) {
     for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(guarded, j);
     for (std::thread& t : threads) t.join();
   }
-  render::release_displays();
   if (shared.first_error) return shared.first_error->second;
   return shared.report;
 }

@@ -163,6 +163,8 @@ Status validate(const Model& model, const FractureSettings& settings, const Para
   const Mesh& mesh = model.mesh;
   const std::size_t n = mesh.triangles.size();
   if (n == 0) return input_error("the mesh has no faces");
+  // Half-edges keep a face index in 31 bits (mesh_topology.cpp).
+  if (n >= (std::size_t{1} << 31)) return input_error("the mesh has more than 2^31 - 1 triangles");
   auto triangles = [&](std::size_t begin, std::size_t end) { return check_triangles(model, begin, end); };
   if (Status s = check_in_blocks(n, parallel, triangles); !s) return s;
   if ((mesh.has_normals() && mesh.corner_normals.size() != 3 * n) || (mesh.has_uvs() && mesh.corner_uvs.size() != 3 * n))

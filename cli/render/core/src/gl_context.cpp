@@ -106,22 +106,45 @@ Result<EGLContext> create_context(EGLDisplay display) {
   return context;
 }
 
-// Displays opened so far, for release_displays(). EGL hands back the same display for
-// the same device, so each is kept once.
-struct OpenDisplays {
-  std::mutex mutex;
-  std::vector<EGLDisplay> list;
-};
-
-OpenDisplays& open_displays() {
-  static OpenDisplays displays;
-  return displays;
+// eglTerminate lets Mesa unload its DRI driver (and the LLVM it brought). Memory that
+// the driver's statics still point to would then read as leaked to LeakSanitizer,
+// which scans only mapped modules, so the driver is kept mapped until the process
+// ends, as it would be without eglTerminate.
+int pin_dri_driver(dl_phdr_info* info, std::size_t, void*) {
+  const std::string name = info->dlpi_name != nullptr ? info->dlpi_name : "";
+  constexpr std::string_view kSuffix = "_dri.so";
+  if (name.size() > kSuffix.size() && name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0)
+    dlopen(name.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+  return 0;
 }
 
-void remember_display(EGLDisplay display) {
-  OpenDisplays& open = open_displays();
-  std::lock_guard lock(open.mutex);
-  if (std::find(open.list.begin(), open.list.end(), display) == open.list.end()) open.list.push_back(display);
+// EGL displays are per process and not reference counted (a second eglInitialize is a
+// no-op, one eglTerminate ends every context on it), so the contexts alive on each
+// display are counted here: the first initialises it, the last one's end terminates
+// it. Terminating joins llvmpipe's rasteriser and compute threads; a process that
+// exits with them parked leaves LeakSanitizer's exit-time scan racing them (it crashed
+// that way in CI, "Tracer caught signal 11", in render and in the render tests).
+// Creating and destroying hold the lock, so no context is made on a display that
+// another thread is terminating.
+struct LiveContexts {
+  std::mutex mutex;
+  std::vector<std::pair<EGLDisplay, int>> count;
+
+  int& of(EGLDisplay display) {
+    for (auto& [d, n] : count)
+      if (d == display) return n;
+    return count.emplace_back(display, 0).second;
+  }
+};
+
+LiveContexts& live_contexts() {
+  static LiveContexts live;
+  return live;
+}
+
+void end_display(EGLDisplay display) {
+  dl_iterate_phdr(pin_dri_driver, nullptr);
+  eglTerminate(display);
 }
 
 std::string gl_string(GLenum name) {
@@ -138,11 +161,17 @@ Result<std::unique_ptr<GlContext>> GlContext::create(Device device) {
       return internal_error("OpenGL: no hardware EGL device found (--device gpu needs a GPU driver with EGL)");
     return egl_error("eglGetPlatformDisplay(surfaceless)");
   }
+  LiveContexts& live = live_contexts();
+  std::lock_guard lock(live.mutex);
+  int& count = live.of(display);
   EGLint major = 0, minor = 0;
   if (!eglInitialize(display, &major, &minor)) return egl_error("eglInitialize");
-  remember_display(display);
   Result<EGLContext> context = create_context(display);
-  if (!context) return context.error();
+  if (!context) {
+    if (count == 0) end_display(display);
+    return context.error();
+  }
+  ++count;
   std::unique_ptr<GlContext> result(new GlContext());
   result->display_ = display;
   result->context_ = *context;
@@ -153,36 +182,14 @@ Result<std::unique_ptr<GlContext>> GlContext::create(Device device) {
 
 GlContext::~GlContext() {
   if (context_ == nullptr) return;
+  LiveContexts& live = live_contexts();
+  std::lock_guard lock(live.mutex);
   if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display_, context_);
-  // The display is not terminated here: EGL displays are per process and not
-  // reference counted, so terminating would break other renderers (--jobs);
-  // release_displays() ends them once all are done.
-}
-
-namespace {
-
-// eglTerminate lets Mesa unload its DRI driver (and the LLVM it brought). Memory that
-// the driver's statics still point to would then read as leaked to LeakSanitizer,
-// which scans only mapped modules, so the driver is kept mapped until the process
-// ends, as it would be without eglTerminate.
-int pin_dri_driver(dl_phdr_info* info, std::size_t, void*) {
-  const std::string name = info->dlpi_name != nullptr ? info->dlpi_name : "";
-  constexpr std::string_view kSuffix = "_dri.so";
-  if (name.size() > kSuffix.size() && name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) == 0)
-    dlopen(name.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
-  return 0;
-}
-
-}  // namespace
-
-void release_displays() {
-  OpenDisplays& open = open_displays();
-  std::lock_guard lock(open.mutex);
-  if (!open.list.empty()) dl_iterate_phdr(pin_dri_driver, nullptr);
-  for (EGLDisplay display : open.list) eglTerminate(display);
-  open.list.clear();
-  eglReleaseThread();
+  if (--live.of(display_) == 0) {
+    end_display(display_);
+    eglReleaseThread();  // the thread's EGL state, for a thread that ends with the process
+  }
 }
 
 Status GlContext::make_current() {

@@ -19,6 +19,7 @@ class GlContext {
   // Internal error (one line, naming the packages to install) when EGL or the
   // context cannot start.
   static Result<std::unique_ptr<GlContext>> create(Device device);
+  // The last context of a display terminates it (gl_context.cpp says why).
   ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
@@ -35,10 +36,5 @@ class GlContext {
   std::string description_;
 };
 
-// Ends EGL on every display GlContext::create opened, which joins llvmpipe's
-// rasteriser and compute threads. Call once, after every GlContext is gone: a process
-// that exits with those threads parked leaves LeakSanitizer's exit-time scan racing
-// them (it crashed that way in CI: "Tracer caught signal 11").
-void release_displays();
 
 }  // namespace shardkit::render
