@@ -41,6 +41,13 @@ if [ -f "$shared/libigl/armadillo.obj" ]; then
   trimesh_slice "$shared/libigl/armadillo.obj" --plane 0,1,0,-0.3 --runs 15
 fi
 
+# The same ratio with ours and the peer's alternated, five rounds (plane_ratio.sh).
+echo "== plane-mode ratio, alternated: torus, then igea"
+"$here/plane_ratio.sh" "$build" --rounds 5
+if [ -f "$shared/common3d/igea.ply" ]; then
+  "$here/plane_ratio.sh" "$build" "$shared/common3d/igea.ply" --plane 0.2,1,0.1,0.03 --rounds 5
+fi
+
 # Voronoi cells: 200 seeds uniform in the bounding box (numpy default_rng(1), written as
 # a points file) through a 200k+ mesh and a 3-5k one, ours against manifold3d building
 # the same cells and intersecting each with the mesh; then 1000 seeds per core count.
