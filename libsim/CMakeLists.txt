@@ -35,3 +35,15 @@ target_link_libraries(shardkit_sim_hull PRIVATE shardkit_model CGAL::CGAL)
 target_sources(shardkit_sim PRIVATE src/rigid_body.cpp src/pieces.cpp src/parts_backend.cpp src/simulate.cpp
   $<TARGET_OBJECTS:shardkit_sim_hull>)
 target_link_libraries(shardkit_sim PRIVATE gmp mpfr)  # CGAL's exact fallback
+
+# Contacts between pieces (issue 11): Bullet 3.24 in double precision, behind
+# src/contacts/contact_world.h. Debian's BulletConfig.cmake defines no targets, so
+# pkg-config finds it (../shared/notes/dependencies.md).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+add_library(shardkit_sim_contacts OBJECT src/contacts/contact_world.cpp)
+target_include_directories(shardkit_sim_contacts PRIVATE src)
+target_compile_definitions(shardkit_sim_contacts PRIVATE BT_USE_DOUBLE_PRECISION)
+target_link_libraries(shardkit_sim_contacts PRIVATE shardkit_model PkgConfig::BULLET)
+target_sources(shardkit_sim PRIVATE $<TARGET_OBJECTS:shardkit_sim_contacts>)
+target_link_libraries(shardkit_sim PRIVATE PkgConfig::BULLET)

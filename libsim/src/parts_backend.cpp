@@ -14,7 +14,8 @@ constexpr std::size_t kExtraArrays = 7;  // position (double) x y z, orientation
 
 }  // namespace
 
-PartsBackend::PartsBackend(const PartsScene& scene) {
+PartsBackend::PartsBackend(const PartsScene& scene, bool contacts) {
+  if (contacts) contacts_ = std::make_unique<ContactWorld>();
   for (const Part& p : scene.parts) {
     Body b;
     b.shape = rigid_shape(p);
@@ -34,11 +35,16 @@ Status PartsBackend::init_group(ParticleGroup& g) {
     init.size = 2 * bodies_[i].shape.radius;
     g.append(init);
     write(g, g.size() - 1, bodies_[i].state);
+    if (contacts_) contacts_->add_piece(bodies_[i].shape, bodies_[i].state);  // index = part index
   }
   return {};
 }
 
+PartsBackend::~PartsBackend() = default;
+
 Status PartsBackend::check_bounce(const BounceParams& p) const {
+  if (contacts_ && (p.domain.kind == DomainKind::Plane || p.domain.kind == DomainKind::Box)) return {};
+  if (contacts_) return input_error("with contacts, pieces bounce off Plane and Box domains only, for now");
   if (p.domain.kind != DomainKind::Plane)
     return input_error("pieces bounce off Plane domains only (their convex hulls against the plane)");
   return {};
@@ -74,6 +80,16 @@ void PartsBackend::write(ParticleGroup& g, std::size_t i, const RigidState& s) {
 }
 
 void PartsBackend::bounce(ParticleGroup& g, const BounceParams& p, const StepContext& ctx) {
+  if (contacts_) {
+    // The domain is a static collider from its first step on; the world resolves the
+    // contacts in Move.
+    const std::uint64_t key = std::uint64_t{ctx.group} << 32 | ctx.action;
+    if (std::find(colliders_added_.begin(), colliders_added_.end(), key) != colliders_added_.end()) return;
+    colliders_added_.push_back(key);
+    if (p.domain.kind == DomainKind::Plane) contacts_->add_plane(p.domain.p0, p.domain.n);
+    else contacts_->add_box(p.domain.p0, p.domain.p1);
+    return;
+  }
   const Vec3 point = p.domain.p0, normal = p.domain.n;  // the Plane's point and unit normal
   for (std::size_t i = 0; i < g.size(); ++i) {
     Body& body = bodies_[g.id[i]];
@@ -111,7 +127,25 @@ void PartsBackend::sink(ParticleGroup& g, const SinkParams& p, const StepContext
   }
 }
 
+void PartsBackend::move_in_contact(ParticleGroup& g, const StepContext& ctx) {
+  // Pieces an action removed since the last step leave the world.
+  std::vector<std::uint8_t> present(bodies_.size(), 0);
+  for (std::size_t i = 0; i < g.size(); ++i) present[g.id[i]] = 1;
+  for (std::size_t id = 0; id < bodies_.size(); ++id)
+    if (!present[id]) contacts_->remove_piece(id);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const RigidState s = read(g, i);
+    contacts_->set_velocities(g.id[i], s.velocity, s.angular_velocity);
+  }
+  contacts_->step(ctx.dt);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    write(g, i, contacts_->state(g.id[i]));
+    bodies_[g.id[i]].last_velocity = bodies_[g.id[i]].state.velocity;
+  }
+}
+
 void PartsBackend::move(ParticleGroup& g, const MoveParams& p, const StepContext& ctx) {
+  if (contacts_) return move_in_contact(g, ctx);
   for (std::size_t i = 0; i < g.size(); ++i) {
     RigidState s = read(g, i);
     if (p.move_velocity) s.position = s.position + s.velocity * ctx.dt;

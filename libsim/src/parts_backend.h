@@ -4,7 +4,10 @@
 // rotation with the angular velocity in rvel (radians per second, world frame).
 #pragma once
 
+#include <memory>
 #include <vector>
+
+#include "contacts/contact_world.h"
 
 #include "pieces.h"
 #include "pieces_hook.h"
@@ -15,7 +18,10 @@ namespace shardkit::sim::detail {
 
 class PartsBackend final : public PiecesBackend {
  public:
-  explicit PartsBackend(const PartsScene& scene);
+  // contacts: pieces collide with each other and with the domains they Bounce off
+  // (contacts/contact_world.h) instead of bouncing off planes one by one.
+  explicit PartsBackend(const PartsScene& scene, bool contacts = false);
+  ~PartsBackend() override;
 
   Status init_group(ParticleGroup& pieces) override;
   Status check_bounce(const BounceParams& p) const override;
@@ -47,6 +53,9 @@ class PartsBackend final : public PiecesBackend {
   std::vector<std::string> names_;
   std::vector<Body> bodies_;  // by part index = particle id
   std::size_t extra_base_ = 0;  // first of the 7 extra arrays: px py pz qx qy qz qw
+  std::unique_ptr<ContactWorld> contacts_;
+  std::vector<std::uint64_t> colliders_added_;  // (group, action) of the Bounces made colliders
+  void move_in_contact(ParticleGroup& g, const StepContext& ctx);
 };
 
 }  // namespace shardkit::sim::detail

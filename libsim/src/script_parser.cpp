@@ -9,7 +9,7 @@
 namespace shardkit::sim::detail {
 namespace {
 
-constexpr std::string_view kGlobalNames[] = {"fps", "duration", "frames", "substeps", "seed"};
+constexpr std::string_view kGlobalNames[] = {"fps", "duration", "frames", "substeps", "seed", "contacts"};
 
 std::vector<std::string_view> action_names() {
   std::vector<std::string_view> names;

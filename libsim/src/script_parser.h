@@ -34,7 +34,7 @@ class ScriptParser {
   struct Place {
     std::size_t line = 0, offset = 0;
   };
-  enum Global { kFps, kDuration, kFrames, kSubsteps, kSeed, kGlobalCount };
+  enum Global { kFps, kDuration, kFrames, kSubsteps, kSeed, kContacts, kGlobalCount };
   static constexpr std::size_t kSourceKeys = 8;
 
   void statement(const std::vector<Token>& tokens);

@@ -106,6 +106,7 @@ void ScriptParser::global(Global which, const std::vector<Token>& tokens) {
       break;
     case kFrames: script_.frames = static_cast<int>(whole_number(name, item, 1, kMaxFrames)); break;
     case kSubsteps: script_.substeps = static_cast<int>(whole_number(name, item, 1, kMaxSubsteps)); break;
+    case kContacts: script_.contacts = whole_number(name, item, 0, 1) == 1; break;
     default: script_.seed = whole_number(name, item, 0, UINT64_MAX); break;
   }
 }

@@ -42,7 +42,7 @@ Result<Track> run(const Script& script, const PartsScene* parts, const SimulateS
   if (parts)
     if (Status s = check_parts(*parts); !s) return s.error();
   const PartsScene empty;
-  PartsBackend backend(parts ? *parts : empty);
+  PartsBackend backend(parts ? *parts : empty, script.contacts);
   SimulationOptions options;
   options.seed = settings.seed;
   options.threads = settings.threads;  // 0: every hardware thread

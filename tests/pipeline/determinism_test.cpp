@@ -101,6 +101,22 @@ TEST(Determinism, SimulateBytesIgnoreThreadsNamesFoldersAndWorkingDirectory) {
   EXPECT_EQ(outputs[0].find(root), std::string::npos) << "a path reached the output";
 }
 
+// Contacts (Bullet) step on one thread; the engine's other work around them does not
+// move their bits either.
+TEST(Determinism, SimulateContactsIgnoreThreads) {
+  const std::string root = test_output_dir("Determinism.SimulateContacts");
+  std::vector<std::string> outputs;
+  for (std::size_t k = 0; k < kThreads.size(); ++k) {
+    const std::string out = root + "/pile" + std::to_string(k) + ".glb";
+    CliRun run = run_simulate({ring_parts(), kExamples + "/scripts/falling_pile_contacts.txt", "-o", out, "--threads",
+                               kThreads[k], "-q"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    outputs.push_back(read_text(out));
+  }
+  ASSERT_GT(outputs[0].size(), 10000u);
+  for (std::size_t k = 1; k < outputs.size(); ++k) EXPECT_EQ(outputs[k], outputs[0]) << "--threads " << kThreads[k];
+}
+
 TEST(Determinism, RenderBytesIgnoreThreadsJobsNamesFoldersAndWorkingDirectory) {
   const std::string root = test_output_dir("Determinism.Render");
   const std::string scene = process_output_dir("Determinism.Render") + "/ring_blast.glb";

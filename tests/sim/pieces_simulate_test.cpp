@@ -95,6 +95,38 @@ TEST(PiecesSimulate, SunkPiecesKeepTheirLastTransform) {
 // Defence in depth: simulate() itself refuses what its readers refuse, so a library
 // caller's NaN or 3.4e38 never reaches CGAL's convex hull (GMP's mpq_set_d traps on
 // non-finite numbers: the tester's SIGFPE) or the rigid bodies.
+// `contacts 1`: the pieces collide (Bullet, contacts/contact_world.h). A box dropped
+// onto another lands on it instead of passing through, and both end at rest on the
+// floor, the lower one's bottom within 1% of its size of the floor.
+TEST(PiecesSimulate, WithContactsAPieceLandsOnAnotherInsteadOfPassingThrough) {
+  const std::string script = std::string("contacts 1\n") + kFloorScript;
+  PartsScene parts;
+  parts.parts.push_back(box_part("part_000", {0, 0.2, 0}, 0.4, 0.2, 0.4, 3));
+  parts.parts.push_back(box_part("part_001", {0.05, 1.2, 0}, 0.2, 0.2, 0.2, 1));
+  for (bool contacts : {false, true}) {
+    Track t = run(contacts ? script : std::string(kFloorScript), parts);
+    ASSERT_EQ(t.pieces.size(), 2u);
+    const int last = t.frames - 1;
+    const double gap = lowest_corner(t, parts.parts[1], 1, last) - t.pieces[0].translation[last].y;
+    if (contacts) {
+      EXPECT_NEAR(gap, 0.2, 0.01) << "the small box rests on the big one's top";
+      EXPECT_NEAR(lowest_corner(t, parts.parts[0], 0, last), 0, 0.008);
+    } else {
+      EXPECT_LT(gap, 0.0) << "without contacts the pieces pass through each other";
+    }
+  }
+}
+
+TEST(PiecesSimulate, ContactsTakeZeroOrOne) {
+  Result<Script> script = parse_script("frames 1\ncontacts 2\n", "test.txt");
+  ASSERT_FALSE(script.ok());
+  EXPECT_EQ(script.error().message.substr(0, script.error().message.find('\n')),
+            "test.txt:2:10: contacts must be a whole number from 0 to 1, got 2");
+  Result<Script> on = parse_script(std::string("contacts 1\n") + kFloorScript, "test.txt");
+  ASSERT_TRUE(on.ok()) << on.error().message;
+  EXPECT_TRUE(on->contacts);
+}
+
 TEST(PiecesSimulate, NonFiniteOrHugePartValuesAreInputErrors) {
   Result<Script> script = parse_script(kFloorScript, "test.txt");
   ASSERT_TRUE(script.ok());

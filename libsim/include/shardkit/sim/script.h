@@ -93,6 +93,7 @@ struct Script {
   int frames = 0;               // frames to write (frame 0 is the initial state); from `frames` or `duration`
   int substeps = 1;             // simulation steps per frame: dt = 1 / (fps * substeps)
   std::uint64_t seed = 0;       // the command line's --seed overrides it when given
+  bool contacts = false;        // `contacts 1`: pieces collide with each other and their Bounce domains
   std::vector<GroupSpec> groups;
   SourceLocation at;            // the script's file (no line): where errors of the whole script point
 
