@@ -57,7 +57,8 @@ EdgeBuckets bucket_edges(const std::vector<Triangle>& triangles, const std::vect
   std::vector<std::vector<std::uint32_t>> at(blocks, std::vector<std::uint32_t>(vertex_count, 0));
   parallel.for_each(blocks, [&](std::size_t b) {
     std::uint32_t* count = at[b].data();
-    for (auto [i, end] = block_range(b); i < end; ++i)
+    const auto [begin, end] = block_range(b);
+    for (std::size_t i = begin; i < end; ++i)
       triangle_edges(tri(i), [&](std::uint32_t lo, std::uint32_t, bool) { ++count[lo]; });
   });
   EdgeBuckets out;
@@ -88,7 +89,8 @@ EdgeBuckets bucket_edges(const std::vector<Triangle>& triangles, const std::vect
   out.edges.reset(new HalfEdge[3 * n]);
   parallel.for_each(blocks, [&](std::size_t b) {
     std::uint32_t* fill = at[b].data();
-    for (auto [i, end] = block_range(b); i < end; ++i)
+    const auto [begin, end] = block_range(b);
+    for (std::size_t i = begin; i < end; ++i)  // a plain variable: clang 14 cannot capture a binding
       triangle_edges(tri(i), [&](std::uint32_t lo, std::uint32_t hi, bool forward) {
         out.edges[fill[lo]++] = {hi, static_cast<std::uint32_t>(i) << 1 | std::uint32_t{forward}};
       });

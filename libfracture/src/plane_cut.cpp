@@ -182,7 +182,7 @@ std::vector<Edge> open_plane_edges(const WorkMesh& side, const Splitter& splitte
 class CapBuilder {
  public:
   CapBuilder(const Plane& plane, std::uint32_t plane_id, const CapStyle& style, Splitter& splitter)
-      : plane_(plane), plane_id_(plane_id), style_(style), splitter_(splitter) {
+      : plane_{plane}, plane_id_(plane_id), style_(style), splitter_(splitter) {
     axis_ = dominant_axis(plane);
   }
 
