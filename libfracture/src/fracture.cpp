@@ -149,12 +149,7 @@ Status check_uvs(const Mesh& mesh, std::size_t begin, std::size_t end) {
 // gives the message, so it names what one pass in order would.
 template <class Check>
 Status check_in_blocks(std::size_t n, const Parallel& parallel, Check check) {
-  constexpr std::size_t kTrianglesPerBlock = 65536;
-  std::vector<Status> blocks((n + kTrianglesPerBlock - 1) / kTrianglesPerBlock);
-  parallel.for_blocks(n, kTrianglesPerBlock, [&](std::size_t begin, std::size_t end) {
-    blocks[begin / kTrianglesPerBlock] = check(begin, end);
-  });
-  for (Status& s : blocks)
+  for (Status& s : block_results<Status>(parallel, n, kFacesPerBlock, check))
     if (!s) return s;
   return {};
 }
@@ -318,44 +313,34 @@ std::pair<Solids, Solids> split_sides(CutResult&& cut, bool connected_closed, co
 }
 
 // Fixed blocks of triangles, summed in block order: the same bits for any thread count.
-constexpr std::size_t kTrianglesPerBlock = 65536;
-
 double surface_area(const WorkMesh& mesh, const Parallel& parallel) {
-  const std::size_t n = mesh.triangles.size();
-  std::vector<double> blocks((n + kTrianglesPerBlock - 1) / kTrianglesPerBlock, 0.0);
-  parallel.for_blocks(n, kTrianglesPerBlock, [&](std::size_t begin, std::size_t end) {
-    double area = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      const Triangle& t = mesh.triangles[i];
-      area += 0.5 * length(cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]));
-    }
-    blocks[begin / kTrianglesPerBlock] = area;
-  });
   double area = 0;
-  for (double a : blocks) area += a;
+  for (double a : block_results<double>(parallel, mesh.triangles.size(), kFacesPerBlock, [&](std::size_t b, std::size_t e) {
+         double sum = 0;
+         for (std::size_t i = b; i < e; ++i) {
+           const Triangle& t = mesh.triangles[i];
+           sum += 0.5 * length(cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]));
+         }
+         return sum;
+       }))
+    area += a;
   return area;
 }
 
 // The box of the corners' positions (unused vertices left out), block by block.
 void corner_box(const Mesh& mesh, const Parallel& parallel, Vec3& lo, Vec3& hi) {
-  const std::size_t n = mesh.triangles.size();
-  std::vector<std::pair<Vec3, Vec3>> blocks((n + kTrianglesPerBlock - 1) / kTrianglesPerBlock);
-  parallel.for_blocks(n, kTrianglesPerBlock, [&](std::size_t begin, std::size_t end) {
-    Vec3 a = mesh.positions[mesh.triangles[begin][0]], b = a;
-    for (std::size_t i = begin; i < end; ++i)
-      for (std::uint32_t v : mesh.triangles[i]) {
-        const Vec3& p = mesh.positions[v];
-        a = {std::min(a.x, p.x), std::min(a.y, p.y), std::min(a.z, p.z)};
-        b = {std::max(b.x, p.x), std::max(b.y, p.y), std::max(b.z, p.z)};
-      }
-    blocks[begin / kTrianglesPerBlock] = {a, b};
-  });
-  lo = blocks[0].first;
-  hi = blocks[0].second;
-  for (const auto& [a, b] : blocks) {
-    lo = {std::min(lo.x, a.x), std::min(lo.y, a.y), std::min(lo.z, a.z)};
-    hi = {std::max(hi.x, b.x), std::max(hi.y, b.y), std::max(hi.z, b.z)};
-  }
+  auto min3 = [](Vec3 a, Vec3 b) { return Vec3{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)}; };
+  auto max3 = [](Vec3 a, Vec3 b) { return Vec3{std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)}; };
+  const auto boxes = block_results<std::pair<Vec3, Vec3>>(
+      parallel, mesh.triangles.size(), kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
+        Vec3 a = mesh.positions[mesh.triangles[begin][0]], b = a;
+        for (std::size_t i = begin; i < end; ++i)
+          for (std::uint32_t v : mesh.triangles[i]) a = min3(a, mesh.positions[v]), b = max3(b, mesh.positions[v]);
+        return std::pair{a, b};
+      });
+  lo = boxes[0].first;
+  hi = boxes[0].second;
+  for (const auto& [a, b] : boxes) lo = min3(lo, a), hi = max3(hi, b);
 }
 
 void describe_input(const Model& model, const WeldStats& weld, const Solids& solids, const Parallel& parallel,

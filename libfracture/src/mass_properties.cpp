@@ -50,8 +50,6 @@ Sub subexpressions(double w0, double w1, double w2) {
 }
 
 
-constexpr std::size_t kFacesPerBlock = 65536;
-
 // The face integrals of one run of faces, summed in face order.
 struct FaceSums {
   double in[10] = {};  // integrals of 1, x, y, z, x^2, y^2, z^2, xy, yz, zx (about o)
@@ -97,12 +95,11 @@ MassProperties mass_properties(const std::vector<Vec3>& positions, const std::ve
   // count, and for up to one block the plain running sum.
   const std::size_t n = faces.empty() ? triangles.size() : faces.size();
   auto face = [&](std::size_t i) -> const Triangle& { return triangles[faces.empty() ? i : faces[i]]; };
-  std::vector<FaceSums> blocks((n + kFacesPerBlock - 1) / kFacesPerBlock);
-  parallel.for_blocks(n, kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
-    blocks[begin / kFacesPerBlock] = face_sums(positions, o, begin, end, face);
-  });
   FaceSums total;
-  for (const FaceSums& b : blocks) total.add(b);
+  for (const FaceSums& b : block_results<FaceSums>(parallel, n, kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
+         return face_sums(positions, o, begin, end, face);
+       }))
+    total.add(b);
   double* in = total.in;
   const double area = total.area;
   const double scale[10] = {1.0 / 6,   1.0 / 24,  1.0 / 24,  1.0 / 24,  1.0 / 60,
@@ -131,17 +128,16 @@ MassProperties mass_properties(const std::vector<Vec3>& positions, const std::ve
 double signed_volume(const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
                      const std::vector<std::uint32_t>& faces, Vec3 origin, const Parallel& parallel) {
   const std::size_t n = faces.empty() ? triangles.size() : faces.size();
-  std::vector<double> blocks((n + kFacesPerBlock - 1) / kFacesPerBlock, 0.0);
-  parallel.for_blocks(n, kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
-    double six_v = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      const Triangle& t = triangles[faces.empty() ? i : faces[i]];
-      six_v += dot(positions[t[0]] - origin, cross(positions[t[1]] - origin, positions[t[2]] - origin));
-    }
-    blocks[begin / kFacesPerBlock] = six_v;
-  });
   double six_v = 0;
-  for (double b : blocks) six_v += b;
+  for (double b : block_results<double>(parallel, n, kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
+         double sum = 0;
+         for (std::size_t i = begin; i < end; ++i) {
+           const Triangle& t = triangles[faces.empty() ? i : faces[i]];
+           sum += dot(positions[t[0]] - origin, cross(positions[t[1]] - origin, positions[t[2]] - origin));
+         }
+         return sum;
+       }))
+    six_v += b;
   return six_v / 6;
 }
 

@@ -38,9 +38,10 @@ void triangle_edges(const Triangle& t, Emit emit) {
 
 // Large meshes are bucketed in triangle blocks, each counting and placing its own
 // half-edges; block b's edges follow blocks 0..b-1's in every bucket, so each bucket
-// holds its edges in triangle order, as the one-block pass gives them. The block
-// count follows the size only (at most kMaxBlocks, so the counts stay 32 bytes a
-// vertex), never the thread count.
+// holds its edges in triangle order, as the one-block pass gives them, so the result
+// does not depend on the block count. It follows the size (at most kMaxBlocks, so the
+// counts stay 32 bytes a vertex), and one thread takes one block, which spares it
+// the blocks' prefix pass.
 constexpr std::size_t kTrianglesPerBlock = 32768;
 constexpr std::size_t kMaxBlocks = 8;
 constexpr std::size_t kVerticesPerRange = 16384;

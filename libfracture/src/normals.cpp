@@ -4,21 +4,13 @@
 #include <numbers>
 
 namespace shardkit::fracture::detail {
-namespace {
-
-// Meshes below this many triangles are done in one pass on the calling thread.
-constexpr std::size_t kFacesPerBlock = 65536;
-
-}  // namespace
-
 void generate_corner_normals(WorkMesh& mesh, std::uint32_t first_cap_material, double crease_degrees,
                              const Parallel& parallel) {
   const std::size_t n = mesh.triangles.size();
-  const Parallel& work = n < 2 * kFacesPerBlock ? Parallel(1) : parallel;
   auto is_cap = [&](std::size_t f) { return mesh.materials[f] >= first_cap_material; };
   // The cross product's length is twice the area: this is the area weighting.
   std::vector<Vec3> face_area(n), face_normal(n);
-  work.for_blocks(n, kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
+  parallel.for_blocks(n, kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
       if (is_cap(f)) continue;
       const Triangle& t = mesh.triangles[f];
@@ -32,12 +24,12 @@ void generate_corner_normals(WorkMesh& mesh, std::uint32_t first_cap_material, d
     if (is_cap(f)) continue;
     for (std::uint32_t v : mesh.triangles[f]) vertex_normal[v] = vertex_normal[v] + face_area[f];
   }
-  work.for_blocks(vertex_normal.size(), kFacesPerBlock, [&](std::size_t v0, std::size_t v1) {
+  parallel.for_blocks(vertex_normal.size(), kFacesPerBlock, [&](std::size_t v0, std::size_t v1) {
     for (std::size_t v = v0; v < v1; ++v) vertex_normal[v] = normalized(vertex_normal[v]);
   });
   const double min_cos = std::cos(crease_degrees * std::numbers::pi / 180.0);
   mesh.corner_normals.assign(3 * n, Vec3{});
-  work.for_blocks(n, kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
+  parallel.for_blocks(n, kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
       if (is_cap(f)) continue;
       for (int c = 0; c < 3; ++c) {

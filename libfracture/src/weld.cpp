@@ -23,7 +23,7 @@ double canonical_zero(double x) { return x == 0 ? 0.0 : x; }
 std::vector<std::uint32_t> representatives(const std::vector<Vec3>& positions, const Parallel& parallel) {
   constexpr std::uint32_t kEmpty = 0xffffffffu;
   const std::size_t n = positions.size();
-  const std::size_t partitions = n < (1u << 16) ? 1 : 2;
+  const std::size_t partitions = n < kFacesPerBlock ? 1 : 2;
   std::size_t size = 16;
   while (size < 2 * n / partitions) size *= 2;
   auto bits = [](double v) { return std::bit_cast<std::uint64_t>(canonical_zero(v)); };

@@ -20,14 +20,13 @@ WorkMesh extract_triangles(const WorkMesh& from, const std::vector<std::uint32_t
   out.materials.resize(n);
   if (out.has_normals) out.corner_normals.resize(3 * n);
   if (out.has_uvs) out.corner_uvs.resize(3 * n);
-  constexpr std::size_t kBlock = 1 << 16;
-  parallel.for_blocks(use.order.size(), kBlock, [&](std::size_t b, std::size_t e) {
+  parallel.for_blocks(use.order.size(), kFacesPerBlock, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       out.positions[i] = from.positions[use.order[i]];
       out.on_planes[i] = from.on_planes[use.order[i]];
     }
   });
-  parallel.for_blocks(n, kBlock, [&](std::size_t b, std::size_t e) {
+  parallel.for_blocks(n, kFacesPerBlock, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       const std::size_t f = face(i);
       out.materials[i] = from.materials[f];

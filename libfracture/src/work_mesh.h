@@ -14,6 +14,10 @@ namespace shardkit::fracture::detail {
 
 constexpr std::uint32_t kNoPlane = 0xffffffffu;
 
+// The fixed block of faces (or vertices) that the passes over one large mesh are cut
+// into: validation, sums, normals, copies (design.md, "Determinism").
+constexpr std::size_t kFacesPerBlock = std::size_t{1} << 16;
+
 // The canonical ids of the planes a constructed vertex lies on by construction. Its
 // rounded coordinates may sit a hair off those planes; cutting by the same plane
 // again must still see it as "on", so the sign test consults this first.

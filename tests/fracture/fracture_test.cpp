@@ -411,6 +411,21 @@ TEST(PlaneFracture, Determinism) {
   }
 }
 
+// The parts of two runs (one thread against `threads`) bit for bit.
+void expect_same_parts(const FractureOutput& a, const FractureOutput& b, unsigned threads) {
+  ASSERT_EQ(a.scene.parts.size(), b.scene.parts.size()) << threads << " threads";
+  for (std::size_t i = 0; i < a.scene.parts.size(); ++i) {
+    const Part &p = a.scene.parts[i], &q = b.scene.parts[i];
+    EXPECT_EQ(p.centre_of_mass, q.centre_of_mass) << threads << " threads, part " << i;
+    EXPECT_EQ(p.mesh.positions, q.mesh.positions);
+    EXPECT_EQ(p.mesh.triangles, q.mesh.triangles);
+    EXPECT_EQ(p.mesh.corner_normals, q.mesh.corner_normals);
+    EXPECT_EQ(p.mesh.corner_uvs, q.mesh.corner_uvs);
+    EXPECT_EQ(p.inertia, q.inertia);
+    EXPECT_EQ(p.area, q.area);
+  }
+}
+
 // Meshes past the block sizes (65,536 faces or vertices) take the parallel passes:
 // blocked input topology, partitioned weld, blocked sums, and the first cut made
 // beside the topology pass, which is kept only when the input is one solid that is
@@ -432,16 +447,7 @@ TEST(PlaneFracture, LargeMeshesGiveTheSameBitsForAnyThreadCount) {
       FractureSettings many;
       many.threads = threads;
       const FractureOutput b = cut(*mesh, planes, many);
-      ASSERT_EQ(a.scene.parts.size(), b.scene.parts.size()) << threads << " threads";
-      for (std::size_t i = 0; i < a.scene.parts.size(); ++i) {
-        const Part &p = a.scene.parts[i], &q = b.scene.parts[i];
-        EXPECT_EQ(p.centre_of_mass, q.centre_of_mass) << threads << " threads";
-        EXPECT_EQ(p.mesh.positions, q.mesh.positions);
-        EXPECT_EQ(p.mesh.triangles, q.mesh.triangles);
-        EXPECT_EQ(p.mesh.corner_normals, q.mesh.corner_normals);
-        EXPECT_EQ(p.inertia, q.inertia);
-        EXPECT_EQ(p.area, q.area);
-      }
+      expect_same_parts(a, b, threads);
       EXPECT_EQ(a.input.area, b.input.area);
       EXPECT_EQ(a.input.volume, b.input.volume);
       EXPECT_EQ(a.input.bbox_min, b.input.bbox_min);
@@ -465,16 +471,7 @@ TEST(PlaneFracture, SameBitsForAnyThreadCount) {
     FractureSettings many;
     many.threads = threads;
     const FractureOutput b = cut(sphere, planes, many);
-    ASSERT_EQ(a.scene.parts.size(), b.scene.parts.size()) << threads << " threads";
-    for (std::size_t i = 0; i < a.scene.parts.size(); ++i) {
-      const Part &p = a.scene.parts[i], &q = b.scene.parts[i];
-      EXPECT_EQ(p.centre_of_mass, q.centre_of_mass) << threads << " threads";
-      EXPECT_EQ(p.mesh.positions, q.mesh.positions);
-      EXPECT_EQ(p.mesh.triangles, q.mesh.triangles);
-      EXPECT_EQ(p.mesh.corner_normals, q.mesh.corner_normals);
-      EXPECT_EQ(p.mesh.corner_uvs, q.mesh.corner_uvs);
-      EXPECT_EQ(p.inertia, q.inertia);
-    }
+    expect_same_parts(a, b, threads);
     EXPECT_EQ(a.warnings, b.warnings);
   }
 }

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 namespace shardkit {
 
@@ -37,5 +38,15 @@ class Parallel {
   unsigned threads_;
   Arena* arena_ = nullptr;  // the process's arena of threads_ threads; null for 1
 };
+
+// One result per block of `block` items (job(begin, end) for each), in block order,
+// for the caller to combine in that order: a sum of block sums then has the same
+// bits for any thread count, and for up to one block is the plain running sum.
+template <class T, class Job>
+[[nodiscard]] std::vector<T> block_results(const Parallel& parallel, std::size_t count, std::size_t block, Job job) {
+  std::vector<T> out((count + block - 1) / block);
+  parallel.for_blocks(count, block, [&](std::size_t begin, std::size_t end) { out[begin / block] = job(begin, end); });
+  return out;
+}
 
 }  // namespace shardkit
