@@ -101,6 +101,16 @@ struct Provenance {
   std::vector<InputRecord> inputs;
 };
 
+// Static geometry that pieces land on (a floor, terrain, walls): what a script's
+// `scenery` statement loads, and the Bounce domains that became colliders, drawn as
+// meshes. Written as nodes without animation; render draws them, engines get them.
+struct Scenery {
+  std::string name;                 // the node's name
+  Mesh mesh;                        // world space; triangle_material indexes materials
+  std::vector<Material> materials;  // at least one
+  std::vector<Image> images;        // what the materials' base_color_image index
+};
+
 // A fractured model: what `fracture` writes and `simulate` reads.
 struct PartsScene {
   std::string root_name;
@@ -109,6 +119,7 @@ struct PartsScene {
   std::vector<Image> images;
   int interior_material = -1;       // index into materials
   Provenance provenance;            // written into the asset's extras
+  std::vector<Scenery> scenery;     // static colliders, after the parts (simulate's output)
 };
 
 }  // namespace shardkit
