@@ -8,7 +8,7 @@ CMAKE_FLAGS ?=
 # exrheader, which a test reads our EXR headers back with).
 DEBIAN_PACKAGES := build-essential cmake ninja-build pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
-  libdraco-dev libtinyobjloader-dev libopenexr-dev openexr libtbb-dev libbullet-dev libgtest-dev libgmock-dev \
+  libdraco-dev libtinyobjloader-dev libopenexr-dev openexr libtbb-dev libbullet-dev libbullet-extras-dev libgtest-dev libgmock-dev \
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri \
   blender python3-numpy python3-venv
 # Node runs the glTF-Validator. Debian's nodejs and npm are installed only when no

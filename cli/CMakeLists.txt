@@ -10,7 +10,7 @@ target_link_libraries(fracture PRIVATE shardkit_fracture shardkit_import shardki
 
 add_executable(simulate simulate/main.cpp simulate/settings.cpp)
 target_include_directories(simulate PRIVATE simulate)
-target_link_libraries(simulate PRIVATE shardkit_sim shardkit_interchange shardkit_files shardkit_cli_common)
+target_link_libraries(simulate PRIVATE shardkit_sim shardkit_import shardkit_interchange shardkit_files shardkit_cli_common)
 
 # render's front-end: settings, frame patterns, jobs (one thread per --jobs job) and
 # --compare; the files directly in render/.

@@ -32,7 +32,7 @@ set_source_files_properties(src/actions_particle.cpp PROPERTIES COMPILE_OPTIONS 
 add_library(shardkit_sim_hull OBJECT src/convex_hull.cpp)
 target_include_directories(shardkit_sim_hull PRIVATE src)
 target_link_libraries(shardkit_sim_hull PRIVATE shardkit_model CGAL::CGAL)
-target_sources(shardkit_sim PRIVATE src/rigid_body.cpp src/pieces.cpp src/parts_backend.cpp src/simulate.cpp
+target_sources(shardkit_sim PRIVATE src/rigid_body.cpp src/pieces.cpp src/parts_backend.cpp src/domain_mesh.cpp src/simulate.cpp
   $<TARGET_OBJECTS:shardkit_sim_hull>)
 target_link_libraries(shardkit_sim PRIVATE gmp mpfr)  # CGAL's exact fallback
 
@@ -41,9 +41,15 @@ target_link_libraries(shardkit_sim PRIVATE gmp mpfr)  # CGAL's exact fallback
 # pkg-config finds it (../shared/notes/dependencies.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-add_library(shardkit_sim_contacts OBJECT src/contacts/contact_world.cpp)
+# HACD (convex decomposition) comes with Bullet's extras (libbullet-extras-dev), which
+# ship no pkg-config file.
+find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
+find_path(HACD_INCLUDE_DIR hacdHACD.h PATH_SUFFIXES bullet/HACD REQUIRED)
+add_library(shardkit_sim_contacts OBJECT src/contacts/contact_world.cpp src/contacts/statics.cpp
+  src/contacts/glue.cpp src/contacts/convex_parts.cpp)
 target_include_directories(shardkit_sim_contacts PRIVATE src)
+target_include_directories(shardkit_sim_contacts SYSTEM PRIVATE ${HACD_INCLUDE_DIR})
 target_compile_definitions(shardkit_sim_contacts PRIVATE BT_USE_DOUBLE_PRECISION)
 target_link_libraries(shardkit_sim_contacts PRIVATE shardkit_model PkgConfig::BULLET)
 target_sources(shardkit_sim PRIVATE $<TARGET_OBJECTS:shardkit_sim_contacts>)
-target_link_libraries(shardkit_sim PRIVATE PkgConfig::BULLET)
+target_link_libraries(shardkit_sim PRIVATE PkgConfig::BULLET ${HACD_LIBRARY})

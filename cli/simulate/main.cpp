@@ -13,6 +13,7 @@
 #include "shardkit/io/output_paths.h"
 #include "shardkit/io/output_set.h"
 #include "shardkit/io/read_file.h"
+#include "shardkit/io/read_model.h"
 #include "shardkit/io/read_parts.h"
 #include "shardkit/io/write_animation.h"
 #include "shardkit/io/write_track.h"
@@ -60,6 +61,28 @@ Result<PartsScene> read_parts(const cli::SimulateCommand& cmd, Provenance& made)
   return leaf_parts(std::move(*scene));  // a fracture hierarchy moves as its leaves
 }
 
+// The script's `scenery` files, read as meshes (any format fracture reads) relative to
+// the script's folder, into the scene's scenery; errors point at their line.
+Status load_scenery(const sim::Script& script, const cli::SimulateCommand& cmd, PartsScene& scene) {
+  const std::string base = io::input_location(cmd.script).base_dir;
+  for (const sim::SceneryFile& file : script.scenery) {
+    const std::string path = file.path.front() == '/' || base.empty() ? file.path : base + "/" + file.path;
+    Result<InputFile> in = read_input(path, "scenery");
+    if (!in) return Error{in.error().kind, sim::located(file.at, "scenery: " + in.error().message)};
+    Result<Model> model = io::read_model_bytes(in->bytes, cli::display_name(file.path),
+                                               io::input_location(path).base_dir, io::format_from_extension(path));
+    if (!model) return Error{model.error().kind, sim::located(file.at, "scenery: " + model.error().message)};
+    scene.provenance.inputs.push_back(in->record);
+    Scenery s;
+    s.name = "scenery_" + std::to_string(scene.scenery.size()) + "_" + model->name;
+    s.mesh = std::move(model->mesh);
+    s.materials = std::move(model->materials);
+    s.images = std::move(model->images);
+    scene.scenery.push_back(std::move(s));
+  }
+  return {};
+}
+
 // The GLB and the tracks are one set: all are replaced, or none.
 Status write_outputs(const cli::SimulateCommand& cmd, const PartsScene& parts, const Track& track) {
   io::AnimationOptions animation;
@@ -105,14 +128,18 @@ int run(const cli::SimulateCommand& cmd) {
   settings.seed = cmd.common.seed;
   settings.threads = cmd.common.threads;
   settings.on_progress = [&](int done, int total) { bar.update(double(done) / total); };
-  Result<Track> track = sim::simulate(*script, cmd.parts.empty() ? nullptr : &*parts, settings);
+  if (Status s = load_scenery(*script, cmd, *parts); !s) return cli::fail(s.error());
+  Result<sim::Simulated> done = sim::simulate_scene(*script, cmd.parts.empty() ? nullptr : &*parts, settings);
   // Errors of the script, found by the parser or by the run, are "FILE:LINE:COL: message"
   // (sim::located()), printed alike after the tool's name.
-  if (!track) return cli::fail(track.error());
+  if (!done) return cli::fail(done.error());
+  // What the pieces collided with is drawn beside them: the scenery loaded, then the
+  // Bounce domains as meshes.
+  for (Scenery& s : done->colliders) parts->scenery.push_back(std::move(s));
   bar.stage("writing");
-  if (Status s = write_outputs(cmd, *parts, *track); !s) return cli::fail(s.error());
+  if (Status s = write_outputs(cmd, *parts, done->track); !s) return cli::fail(s.error());
   bar.finish();
-  if (cmd.common.verbose()) print_summary(cmd, *track, script_file->name);
+  if (cmd.common.verbose()) print_summary(cmd, done->track, script_file->name);
   return 0;
 }
 

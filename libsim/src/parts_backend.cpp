@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "action_params.h"
+#include "contacts/convex_parts.h"
+#include "domain_mesh.h"
 #include "domains.h"
 #include "particles.h"
 
@@ -12,17 +14,50 @@ namespace {
 
 constexpr std::size_t kExtraArrays = 7;  // position (double) x y z, orientation x y z w
 
+void add_collider(ContactWorld& world, const Domain& d) {
+  using K = DomainKind;
+  switch (d.kind) {
+    case K::Plane: world.add_plane(d.p0, d.n); break;
+    case K::Box: world.add_box(d.p0, d.p1); break;
+    case K::Sphere: world.add_sphere(d.p0, d.r_out); break;
+    case K::Cylinder: world.add_cylinder(d.p0, d.u, d.r_out); break;
+    case K::Cone: world.add_cone(d.p0, d.u, d.r_out); break;
+    default: {
+      // The flat kinds: their mesh, two-sided.
+      const Scenery s = domain_scenery(d, "", {}, 1);
+      world.add_triangles(s.mesh.positions, s.mesh.triangles);
+    }
+  }
+}
+
 }  // namespace
 
-PartsBackend::PartsBackend(const PartsScene& scene, bool contacts) {
-  if (contacts) contacts_ = std::make_unique<ContactWorld>();
+PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contacts) {
+  Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (const Part& p : scene.parts) {
     Body b;
     b.shape = rigid_shape(p);
     b.state.position = p.centre_of_mass;
     bodies_.push_back(std::move(b));
     names_.push_back(p.name);
+    lo = {std::min(lo.x, p.bbox_min.x), std::min(lo.y, p.bbox_min.y), std::min(lo.z, p.bbox_min.z)};
+    hi = {std::max(hi.x, p.bbox_max.x), std::max(hi.y, p.bbox_max.y), std::max(hi.z, p.bbox_max.z)};
   }
+  if (!scene.parts.empty()) scene_centre_ = (lo + hi) * 0.5, scene_extent_ = std::max(length(hi - lo), 1e-6);
+  if (!contacts) return;
+  ContactSettings settings;
+  settings.friction = contacts->friction;
+  settings.restitution = contacts->restitution;
+  settings.sleeping = contacts->sleeping;
+  settings.glue_strength = contacts->glue;
+  contacts_ = std::make_unique<ContactWorld>(settings);
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+    contacts_->add_piece(bodies_[i].shape, bodies_[i].state,
+                         convex_parts(scene.parts[i].mesh, bodies_[i].shape.volume, bodies_[i].shape.hull));
+  for (std::size_t i = 0; i < scene.parts.size(); ++i)
+    for (const Part::Neighbour& n : scene.parts[i].neighbours)
+      if (static_cast<std::size_t>(n.part) > i) contacts_->add_bond(i, static_cast<std::size_t>(n.part), n.area);
+  for (const Scenery& s : scene.scenery) contacts_->add_triangles(s.mesh.positions, s.mesh.triangles);
 }
 
 Status PartsBackend::init_group(ParticleGroup& g) {
@@ -35,7 +70,6 @@ Status PartsBackend::init_group(ParticleGroup& g) {
     init.size = 2 * bodies_[i].shape.radius;
     g.append(init);
     write(g, g.size() - 1, bodies_[i].state);
-    if (contacts_) contacts_->add_piece(bodies_[i].shape, bodies_[i].state);  // index = part index
   }
   return {};
 }
@@ -43,10 +77,16 @@ Status PartsBackend::init_group(ParticleGroup& g) {
 PartsBackend::~PartsBackend() = default;
 
 Status PartsBackend::check_bounce(const BounceParams& p) const {
-  if (contacts_ && (p.domain.kind == DomainKind::Plane || p.domain.kind == DomainKind::Box)) return {};
-  if (contacts_) return input_error("with contacts, pieces bounce off Plane and Box domains only, for now");
-  if (p.domain.kind != DomainKind::Plane)
-    return input_error("pieces bounce off Plane domains only (their convex hulls against the plane)");
+  using K = DomainKind;
+  const K kind = p.domain.kind;
+  const bool surface = kind == K::Plane || kind == K::Box || kind == K::Sphere || kind == K::Cylinder ||
+                       kind == K::Cone || kind == K::Disc || kind == K::Rectangle || kind == K::Triangle;
+  if (contacts_ && !surface)
+    return input_error("pieces collide with Plane, Box, Sphere, Cylinder, Cone, Disc, Rectangle and Triangle "
+                       "domains; this one has no surface to land on");
+  if (!contacts_ && kind != K::Plane)
+    return input_error("pieces bounce off Plane domains only without contacts (their convex hulls against the "
+                       "plane); 'contacts 1' makes every surface domain a collider");
   return {};
 }
 
@@ -80,16 +120,17 @@ void PartsBackend::write(ParticleGroup& g, std::size_t i, const RigidState& s) {
 }
 
 void PartsBackend::bounce(ParticleGroup& g, const BounceParams& p, const StepContext& ctx) {
-  if (contacts_) {
-    // The domain is a static collider from its first step on; the world resolves the
-    // contacts in Move.
-    const std::uint64_t key = std::uint64_t{ctx.group} << 32 | ctx.action;
-    if (std::find(colliders_added_.begin(), colliders_added_.end(), key) != colliders_added_.end()) return;
+  // The domain is remembered from its first step on, to be shown in the output; with
+  // contacts it is a static collider from then on, and the world resolves the
+  // contacts in Move.
+  const std::uint64_t key = std::uint64_t{ctx.group} << 32 | ctx.action;
+  const bool first = std::find(colliders_added_.begin(), colliders_added_.end(), key) == colliders_added_.end();
+  if (first) {
     colliders_added_.push_back(key);
-    if (p.domain.kind == DomainKind::Plane) contacts_->add_plane(p.domain.p0, p.domain.n);
-    else contacts_->add_box(p.domain.p0, p.domain.p1);
-    return;
+    collider_domains_.push_back(p.domain);
+    if (contacts_) add_collider(*contacts_, p.domain);
   }
+  if (contacts_) return;
   const Vec3 point = p.domain.p0, normal = p.domain.n;  // the Plane's point and unit normal
   for (std::size_t i = 0; i < g.size(); ++i) {
     Body& body = bodies_[g.id[i]];
@@ -125,6 +166,16 @@ void PartsBackend::sink(ParticleGroup& g, const SinkParams& p, const StepContext
       bodies_[g.id[i]].alive = false;
     }
   }
+}
+
+std::vector<Scenery> PartsBackend::colliders() const {
+  std::vector<Scenery> out;
+  for (std::size_t i = 0; i < collider_domains_.size(); ++i) {
+    const std::string number = std::to_string(i);
+    out.push_back(domain_scenery(collider_domains_[i], "collider_" + std::string(3 - std::min<std::size_t>(3, number.size()), '0') + number,
+                                 scene_centre_, 20 * scene_extent_));
+  }
+  return out;
 }
 
 void PartsBackend::move_in_contact(ParticleGroup& g, const StepContext& ctx) {

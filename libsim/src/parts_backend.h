@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contacts/contact_world.h"
+#include "domains.h"
 
 #include "pieces.h"
 #include "pieces_hook.h"
@@ -18,9 +19,10 @@ namespace shardkit::sim::detail {
 
 class PartsBackend final : public PiecesBackend {
  public:
-  // contacts: pieces collide with each other and with the domains they Bounce off
-  // (contacts/contact_world.h) instead of bouncing off planes one by one.
-  explicit PartsBackend(const PartsScene& scene, bool contacts = false);
+  // contacts (not null): pieces collide with each other, with the scene's scenery and
+  // with the domains they Bounce off (contacts/contact_world.h) instead of bouncing
+  // off planes one by one; glued along the parts' neighbours when it says so.
+  explicit PartsBackend(const PartsScene& scene, const ContactOptions* contacts = nullptr);
   ~PartsBackend() override;
 
   Status init_group(ParticleGroup& pieces) override;
@@ -39,6 +41,8 @@ class PartsBackend final : public PiecesBackend {
   // Called after each step (or before a snapshot) so surface_*() and snapshots read
   // the group's current state.
   void sync_from(const ParticleGroup& pieces);
+  // The Bounce domains that acted on the pieces, as meshes, in the order they first did.
+  std::vector<Scenery> colliders() const;
 
  private:
   struct Body {
@@ -54,7 +58,10 @@ class PartsBackend final : public PiecesBackend {
   std::vector<Body> bodies_;  // by part index = particle id
   std::size_t extra_base_ = 0;  // first of the 7 extra arrays: px py pz qx qy qz qw
   std::unique_ptr<ContactWorld> contacts_;
-  std::vector<std::uint64_t> colliders_added_;  // (group, action) of the Bounces made colliders
+  std::vector<std::uint64_t> colliders_added_;  // (group, action) of the Bounces met, in order
+  std::vector<Domain> collider_domains_;         // their domains
+  Vec3 scene_centre_;
+  double scene_extent_ = 1;                      // the parts' bounding box diagonal (at least 1e-6)
   void move_in_contact(ParticleGroup& g, const StepContext& ctx);
 };
 

@@ -16,9 +16,11 @@ RigidShape rigid_shape(const Part& part) {
   if (part.mass > 0) {
     s.mass = part.mass;
     s.inertia = part.inertia;
+    s.volume = part.volume > 0 ? part.volume : 0;
   } else {
     const double r = std::max(s.radius, 1e-9);
     s.mass = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    s.volume = s.mass;
     const double i = 0.4 * s.mass * r * r;
     s.inertia = {i, 0, 0, 0, i, 0, 0, 0, i};
   }

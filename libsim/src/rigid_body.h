@@ -28,6 +28,7 @@ struct RigidShape {
   Mat3 inertia{};                 // about the centre of mass
   std::vector<Vec3> hull;         // convex hull vertices
   double radius = 0;              // of the bounding sphere about the centre of mass
+  double volume = 0;              // of the solid (the part's; a sphere's for an open surface)
   // Surface triangles (rest frame) with cumulative areas, to emit smoke from.
   std::vector<std::array<Vec3, 3>> surface;
   std::vector<double> cumulative_area;

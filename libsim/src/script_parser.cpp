@@ -23,6 +23,14 @@ Script ScriptParser::parse() {
   script_.at.file = file_;
   for (line_ = 0; line_ < lines_.size(); ++line_) {
     try {
+      // `scenery FILE` is read before the lexer: a file name is no token.
+      const std::string_view line = lines_[line_];
+      const std::size_t first = line.find_first_not_of(" \t");
+      if (first != std::string_view::npos && line.substr(first, 7) == "scenery" &&
+          (first + 7 == line.size() || line[first + 7] == ' ' || line[first + 7] == '\t')) {
+        scenery(first + 7);
+        continue;
+      }
       std::vector<Token> tokens = tokenize_line(lines_[line_]);
       if (!tokens.empty()) statement(tokens);
     } catch (const LineError& e) {
@@ -65,6 +73,7 @@ void ScriptParser::unknown_word(const Token& word) {
   } else {
     for (std::string_view k : kGlobalNames) candidates.push_back(k);
     candidates.push_back("group");
+    candidates.push_back("scenery");
   }
   std::string_view best = nearest_name(word.text, candidates);
   bool looks_like_action = (word.text[0] >= 'A' && word.text[0] <= 'Z') || find_action(best) != nullptr;
@@ -142,6 +151,9 @@ void ScriptParser::finish() {
   if (globals_[kDuration]) frames_from_duration();
   if (script_.groups.empty())
     throw ScriptError{0, 0, "the script has no group; add 'group NAME' ... 'end'"};
+  if (scenery_line_ && !script_.contacts)
+    throw ScriptError{scenery_line_->line, scenery_line_->offset,
+                      "scenery is what pieces land on through contacts; add 'contacts 1'"};
   if (pieces_domain_) {
     bool has_pieces = false;
     for (const GroupSpec& g : script_.groups) has_pieces = has_pieces || g.pieces;

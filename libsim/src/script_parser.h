@@ -39,6 +39,8 @@ class ScriptParser {
 
   void statement(const std::vector<Token>& tokens);
   void global(Global which, const std::vector<Token>& tokens);
+  void contacts(const Token& key, const std::vector<Arg>& args);
+  void scenery(std::size_t keyword_end);
   void open_group(const std::vector<Token>& tokens);
   void group_setting(GroupSpec& group, const Arg& arg, bool& capacity_set);
   void close(const std::vector<Token>& tokens);
@@ -71,6 +73,7 @@ class ScriptParser {
   std::optional<Place> open_group_, open_block_;  // where the open `group` / `at` / `during` is
   std::string_view block_keyword_;
   std::array<std::size_t, kSourceKeys> source_lines_{};  // 1-based line of each `source` key set; 0 = unset
+  std::optional<Place> scenery_line_;                     // the first `scenery`
   std::optional<Place> pieces_domain_;                    // the first Pieces(...) written
   std::unordered_map<std::string, int> group_lines_;      // name -> 1-based line, so many groups stay fast
 };

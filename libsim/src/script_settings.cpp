@@ -1,4 +1,5 @@
 // The settings statements: the globals, the `group` line and `source`.
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -94,6 +95,7 @@ void ScriptParser::global(Global which, const std::vector<Token>& tokens) {
     fail_at(key.offset, "frames and duration are both set (the other on line " +
                             std::to_string(globals_[other]->line + 1) + "); keep one");
   std::vector<Arg> args = parse_arguments(tokens, 1);
+  if (which == kContacts) return contacts(key, args);
   Number number = single_number(name, key, args, 1, 0);
   const Item& item = *number.item;
   globals_[which] = Place{line_, item.begin};
@@ -106,9 +108,72 @@ void ScriptParser::global(Global which, const std::vector<Token>& tokens) {
       break;
     case kFrames: script_.frames = static_cast<int>(whole_number(name, item, 1, kMaxFrames)); break;
     case kSubsteps: script_.substeps = static_cast<int>(whole_number(name, item, 1, kMaxSubsteps)); break;
-    case kContacts: script_.contacts = whole_number(name, item, 0, 1) == 1; break;
     default: script_.seed = whole_number(name, item, 0, UINT64_MAX); break;
   }
+}
+
+// `contacts 0|1 [friction=F] [restitution=R] [sleep=0|1] [glue=S]`.
+void ScriptParser::contacts(const Token& key, const std::vector<Arg>& args) {
+  const char* usage = "contacts takes 0 or 1, then friction=, restitution=, sleep= or glue= settings";
+  if (args.empty() || args[0].named()) fail_at(args.empty() ? key.offset : args[0].name_offset, usage);
+  globals_[kContacts] = Place{line_, args[0].value.begin};
+  script_.contacts = whole_number("contacts", args[0].value, 0, 1) == 1;
+  const std::vector<std::string_view> names = {"friction", "restitution", "sleep", "glue"};
+  std::array<bool, 4> seen{};
+  ContactOptions& o = script_.contact;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const Arg& arg = args[i];
+    if (!arg.named()) fail_at(arg.value.begin, usage);
+    std::size_t k = 0;
+    while (k < names.size() && arg.name != names[k]) ++k;
+    if (k == names.size())
+      fail_at(arg.name_offset, "contacts: unknown setting " + quoted(arg.name) + did_you_mean(arg.name, names));
+    if (seen[k]) fail_at(arg.name_offset, "contacts: " + std::string(names[k]) + " is given twice");
+    seen[k] = true;
+    const std::string what = "contacts: " + std::string(names[k]);
+    if (k == 2) {
+      o.sleeping = whole_number(what, arg.value, 0, 1) == 1;
+      continue;
+    }
+    if (arg.value.kind != ItemKind::Number)
+      fail_at(arg.value.begin, what + " expects a number, got " + binder().describe(arg.value));
+    const double x = arg.value.number;
+    const bool unit = k == 1;  // restitution is a fraction of the approach speed kept
+    if (!(x >= 0) || std::isinf(x) || (unit && x > 1))
+      fail_at(arg.value.begin, what + (unit ? " must be from 0 to 1, got " : " must be finite and >= 0, got ") +
+                                   number_text(x));
+    (k == 0 ? o.friction : k == 1 ? o.restitution : o.glue) = x;
+  }
+}
+
+// `scenery FILE`: the rest of the line names the file (in double quotes when it has
+// spaces or '#'); its reading is the front-end's.
+void ScriptParser::scenery(std::size_t keyword_end) {
+  if (open_group_) fail_at(keyword_end - 7, "'scenery' is a script setting; put it outside groups");
+  std::string_view line = lines_[line_];
+  std::size_t i = keyword_end;
+  while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+  const std::size_t begin = i;
+  std::string path;
+  std::size_t end = i;
+  if (i < line.size() && line[i] == '"') {
+    end = line.find('"', i + 1);
+    if (end == std::string_view::npos) fail_at(i, "scenery: the file name's closing '\"' is missing");
+    path = std::string(line.substr(i + 1, end - i - 1));
+    ++end;
+  } else {
+    end = std::min(line.find('#', i), line.size());
+    std::string_view name = line.substr(i, end - i);
+    while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.remove_suffix(1);
+    path = std::string(name);
+    end = i + name.size();
+  }
+  if (path.empty()) fail_at(begin, "scenery needs a file, e.g. 'scenery floor.glb'");
+  std::size_t rest = end;
+  while (rest < line.size() && (line[rest] == ' ' || line[rest] == '\t')) ++rest;
+  if (rest < line.size() && line[rest] != '#') fail_at(rest, "scenery takes one file; put each on its own line");
+  script_.scenery.push_back({path, location(begin)});
+  if (!scenery_line_) scenery_line_ = Place{line_, keyword_end - 7};
 }
 
 void ScriptParser::frames_from_duration() {

@@ -38,11 +38,11 @@ Status check_parts(const PartsScene& parts) {
   return {};
 }
 
-Result<Track> run(const Script& script, const PartsScene* parts, const SimulateSettings& settings) {
+Result<Simulated> run(const Script& script, const PartsScene* parts, const SimulateSettings& settings) {
   if (parts)
     if (Status s = check_parts(*parts); !s) return s.error();
   const PartsScene empty;
-  PartsBackend backend(parts ? *parts : empty, script.contacts);
+  PartsBackend backend(parts ? *parts : empty, script.contacts ? &script.contact : nullptr);
   SimulationOptions options;
   options.seed = settings.seed;
   options.threads = settings.threads;  // 0: every hardware thread
@@ -52,7 +52,8 @@ Result<Track> run(const Script& script, const PartsScene* parts, const SimulateS
   Simulation& sim = *created;
   const int pieces = pieces_group(sim);
 
-  Track track;
+  Simulated out;
+  Track& track = out.track;
   track.fps = script.fps;
   track.frames = script.frames;
   for (int frame = 0; frame < script.frames; ++frame) {
@@ -65,13 +66,20 @@ Result<Track> run(const Script& script, const PartsScene* parts, const SimulateS
     sim.snapshot_into(track);
     if (settings.on_progress) settings.on_progress(frame + 1, script.frames);
   }
-  return track;
+  if (parts) out.colliders = backend.colliders();
+  return out;
 }
 
 }  // namespace
 
-Result<Track> simulate(const Script& script, const PartsScene* parts, const SimulateSettings& settings) {
+Result<Simulated> simulate_scene(const Script& script, const PartsScene* parts, const SimulateSettings& settings) {
   return guard(script.at.file, "simulating", [&] { return run(script, parts, settings); });
+}
+
+Result<Track> simulate(const Script& script, const PartsScene* parts, const SimulateSettings& settings) {
+  Result<Simulated> done = simulate_scene(script, parts, settings);
+  if (!done) return done.error();
+  return std::move(done->track);
 }
 
 }  // namespace shardkit::sim

@@ -1,24 +1,39 @@
-// Pieces in contact (issue 11, first part): a Bullet world of convex pieces and static
-// colliders, behind a hidden Impl so no Bullet type leaves libsim/src/contacts.
+// Pieces in contact (issue 11): a Bullet world of convex pieces, glued clusters and
+// static colliders, behind a hidden Impl so no Bullet type leaves libsim/src/contacts.
 //
 // The world is deterministic when it is built afresh for a run and fed the same calls
 // in the same order: pieces are added in id order and stepped on one thread with a
 // fixed time step (Bullet's own substepping is off). It runs in double precision
 // (Debian's bullet-float64).
+//
+// Pieces are numbered in the order they are added. A piece rides a body: its own, or
+// a cluster's when it is glued to others (add_bond); bodies are an internal matter,
+// every call here speaks of pieces.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "rigid_body.h"
 
 namespace shardkit::sim::detail {
 
 struct ContactSettings {
-  double friction = 0.5;
-  double restitution = 0.1;
-  bool sleeping = true;  // pieces at rest stop being integrated until something touches them
+  double friction = 0.5;     // Coulomb coefficient; a pair uses the product of its two (Bullet)
+  double restitution = 0.1;  // likewise the product
+  bool sleeping = true;      // pieces at rest stop being integrated until something wakes them
+  // Bond strength per unit of glued area, as a stress (force per area, Pa in SI
+  // units): a bond of area A breaks in a step whose load across it exceeds
+  // glue_strength * A * dt in impulse. 0: no bond holds (add_bond adds nothing).
+  double glue_strength = 0;
 };
+
+// A piece's convex parts (a convex decomposition, contacts/convex_parts.h), vertices
+// in the rest frame; empty: the piece's own hull is its only part.
+using ConvexParts = std::vector<std::vector<Vec3>>;
 
 class ContactWorld {
  public:
@@ -27,28 +42,46 @@ class ContactWorld {
   ContactWorld(const ContactWorld&) = delete;
   ContactWorld& operator=(const ContactWorld&) = delete;
 
-  // A piece with its hull, mass and inertia (the rest frame of RigidShape) in `state`.
-  // Returns its index: pieces are numbered in the order they are added.
-  std::size_t add_piece(const RigidShape& shape, const RigidState& state);
-  // Static colliders: the half-space below the plane through `point` with unit
-  // `normal` (the normal points out of it), and an axis-aligned box.
+  // A piece with its hull, mass and inertia (the rest frame of RigidShape) in `state`,
+  // colliding through `parts` when it has them (a non-convex piece) or its hull.
+  std::size_t add_piece(const RigidShape& shape, const RigidState& state, const ConvexParts& parts = {});
+  // Glue between two pieces sharing `area` of crack surface. Call after the pieces are
+  // added and before the first step; pieces joined by bonds become one body.
+  void add_bond(std::size_t a, std::size_t b, double area);
+
+  // Static colliders. The half-space below the plane through `point` with unit
+  // `normal` (the normal points out of it); an axis-aligned box; solid balls, cylinders
+  // and cones (axis from base/apex, its length the height); two-sided triangles.
   void add_plane(Vec3 point, Vec3 normal);
   void add_box(Vec3 lo, Vec3 hi);
+  void add_sphere(Vec3 centre, double radius);
+  void add_cylinder(Vec3 base, Vec3 axis, double radius);
+  void add_cone(Vec3 apex, Vec3 axis, double radius);  // apex + axis is the base's centre
+  void add_triangles(const std::vector<Vec3>& positions, const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
   // The piece's velocities (what the actions made of them) before a step.
   void set_velocities(std::size_t piece, Vec3 velocity, Vec3 angular_velocity);
   // One step of dt seconds: gravity is the actions' business, so the world has none.
+  // Bonds whose load exceeds their strength break after it.
   void step(double dt);
 
-  // Takes the piece out of the world (Sink, KillOld); its index stays taken.
+  // Takes the piece out of the world (Sink, KillOld); its index stays taken. A glued
+  // piece leaves its cluster.
   void remove_piece(std::size_t piece);
 
   [[nodiscard]] RigidState state(std::size_t piece) const;
   [[nodiscard]] bool asleep(std::size_t piece) const;
   [[nodiscard]] std::size_t piece_count() const;
+  // Pieces glued to this one now (this one included): 1 for a free piece.
+  [[nodiscard]] std::size_t cluster_size(std::size_t piece) const;
+  [[nodiscard]] std::size_t bonds_left() const;
+  // The deepest overlap among the last step's contacts between two pieces, as a
+  // fraction of the smaller piece's size (the cube root of its volume); 0 without any.
+  [[nodiscard]] double deepest_penetration() const;
+
+  struct Impl;  // contacts/world_impl.h
 
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -88,12 +88,30 @@ struct GroupSpec {
   SourceLocation at;
 };
 
+// The `contacts` line's settings beside its 0 or 1 (docs/script.md, "contacts").
+struct ContactOptions {
+  double friction = 0.5;     // Coulomb coefficient of pieces and colliders; a pair uses the product
+  double restitution = 0.1;  // likewise
+  bool sleeping = true;      // pieces at rest sleep until something wakes them
+  double glue = 0;           // bond strength per unit of glued area (a stress, Pa in SI); 0: no glue
+};
+
+// `scenery FILE`: static meshes (a GLB or any mesh fracture reads) the pieces land on.
+// The file is the caller's to read (libsim reads no files): simulate's front-end loads
+// it, relative to the script's folder, into PartsScene::scenery.
+struct SceneryFile {
+  std::string path;  // as written
+  SourceLocation at;
+};
+
 struct Script {
   double fps = 30;              // output frames per second
   int frames = 0;               // frames to write (frame 0 is the initial state); from `frames` or `duration`
   int substeps = 1;             // simulation steps per frame: dt = 1 / (fps * substeps)
   std::uint64_t seed = 0;       // the command line's --seed overrides it when given
   bool contacts = false;        // `contacts 1`: pieces collide with each other and their Bounce domains
+  ContactOptions contact;       // the rest of the `contacts` line
+  std::vector<SceneryFile> scenery;
   std::vector<GroupSpec> groups;
   SourceLocation at;            // the script's file (no line): where errors of the whole script point
 

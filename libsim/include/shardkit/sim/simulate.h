@@ -25,4 +25,14 @@ struct SimulateSettings {
 // Frame 0 is the initial state; frame i is after i * substeps steps.
 Result<Track> simulate(const Script& script, const PartsScene* parts, const SimulateSettings& settings);
 
+// The track and the static colliders the pieces met, as meshes for the output to show:
+// each Bounce domain of the pieces group, in the order they first acted (an infinite
+// Plane as a square 20 times the scene's size). parts->scenery (what `scenery` lines
+// loaded) is collided with too but not repeated here.
+struct Simulated {
+  Track track;
+  std::vector<Scenery> colliders;
+};
+Result<Simulated> simulate_scene(const Script& script, const PartsScene* parts, const SimulateSettings& settings);
+
 }  // namespace shardkit::sim

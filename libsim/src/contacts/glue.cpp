@@ -1,0 +1,119 @@
+// Glue that breaks. Glued pieces ride one rigid body (a cluster), so nothing inside it
+// is ever solved for; what a bond carries is read off afterwards. A piece that took an
+// impulse J in a step (its contacts' and the actions' together) but moved as the
+// cluster did, by dv, was held by its bonds with J_held = m dv - J. That is shared
+// among its bonds by area; a bond takes the part that pulls the piece towards its
+// neighbour or slides it along the crack (pushes into the neighbour are contact, which
+// glue need not carry), and breaks when that exceeds strength * area * dt. Pieces whose
+// bonds broke leave with the velocity they would have had on their own (v - J_held/m),
+// so the momentum of the cluster is shared out, not made. In the spirit of the stress
+// estimates of NVIDIA Blast and Bullet's fracture demo, much simplified.
+#include <algorithm>
+#include <numeric>
+
+#include "contacts/world_impl.h"
+
+namespace shardkit::sim::detail {
+namespace {
+
+// The impulse every contact of the step put on each piece in a cluster, by the
+// compound child it touched (bodies carry their index as Bullet's user index).
+std::vector<btVector3> cluster_impulses(btCollisionDispatcher& dispatcher,
+                                        const std::vector<ContactWorld::Impl::Body>& bodies, std::size_t pieces) {
+  std::vector<btVector3> impulse(pieces, btVector3(0, 0, 0));
+  auto add = [&](const btCollisionObject* object, int child, const btVector3& j) {
+    const int index = object->getUserIndex();
+    if (index < 0) return;
+    const auto& body = bodies[index];
+    if (body.members.size() < 2 || child < 0 || static_cast<std::size_t>(child) >= body.child_piece.size()) return;
+    impulse[body.child_piece[child]] += j;
+  };
+  for (int k = 0; k < dispatcher.getNumManifolds(); ++k) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(k);
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      const btManifoldPoint& p = manifold->getContactPoint(c);
+      // The normal points from body 1 to body 0; the solver's impulses push body 0
+      // along it and along the friction directions, body 1 the other way.
+      const btVector3 j = p.m_normalWorldOnB * p.m_appliedImpulse +
+                          p.m_lateralFrictionDir1 * p.m_appliedImpulseLateral1 +
+                          p.m_lateralFrictionDir2 * p.m_appliedImpulseLateral2;
+      add(manifold->getBody0(), p.m_index0, j);
+      add(manifold->getBody1(), p.m_index1, -j);
+    }
+  }
+  return impulse;
+}
+
+}  // namespace
+
+void ContactWorld::Impl::break_bonds(double dt) {
+  const double strength = settings.glue_strength;
+  const std::size_t body_count = bodies.size();  // splitting appends
+  const std::vector<btVector3> impulse = cluster_impulses(dispatcher, bodies, pieces.size());
+  for (std::size_t index = 0; index < body_count; ++index) {
+    Body& body = bodies[index];
+    if (!body.rigid || body.members.size() < 2 || !body.rigid->isActive()) continue;
+    std::vector<RigidState> states(pieces.size());
+    std::vector<btVector3> held(pieces.size(), btVector3(0, 0, 0));
+    bool broke = false;
+    for (std::size_t i : body.members) {
+      Piece& p = pieces[i];
+      states[i] = piece_state(i);
+      const btVector3 total = impulse[i] + (p.action_v - p.reported_v) * p.mass;
+      held[i] = (bt(states[i].velocity) - p.reported_v) * p.mass - total;
+      double glued_area = 0;
+      for (std::size_t b : piece_bonds[i])
+        if (bonds[b].intact) glued_area += bonds[b].area;
+      if (glued_area <= 0) continue;
+      for (std::size_t b : piece_bonds[i]) {
+        Bond& bond = bonds[b];
+        if (!bond.intact) continue;
+        const std::size_t other = bond.a == i ? bond.b : bond.a;
+        const btVector3 towards = (bt(piece_state(other).position) - bt(states[i].position)).normalized();
+        const btVector3 share = held[i] * (bond.area / glued_area);
+        const double pull = share.dot(towards);
+        const double load = std::max(pull, 0.0) + (share - towards * pull).length();
+        if (load > strength * bond.area * dt) bond.intact = false, broke = true;
+      }
+    }
+    if (!broke) continue;
+    for (std::size_t i : body.members) {
+      states[i].velocity = ours(bt(states[i].velocity) - held[i] / pieces[i].mass);
+    }
+    split(static_cast<int>(index), states);
+  }
+}
+
+void ContactWorld::Impl::split(int index, const std::vector<RigidState>& states) {
+  const std::vector<std::size_t> members = bodies[index].members;
+  drop_body(index);
+  std::vector<std::size_t> root(pieces.size());
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  for (std::size_t i : members)
+    for (std::size_t b : piece_bonds[i]) {
+      const Bond& bond = bonds[b];
+      if (bond.intact && pieces[bond.a].alive && pieces[bond.b].alive) {
+        const std::size_t ra = find(bond.a), rb = find(bond.b);
+        root[std::max(ra, rb)] = std::min(ra, rb);
+      }
+    }
+  // Components in the order of their lowest piece (members are ascending).
+  std::vector<std::vector<std::size_t>> components;
+  std::vector<std::size_t> component_of(pieces.size(), SIZE_MAX);
+  for (std::size_t i : members) {
+    if (!pieces[i].alive) {
+      pieces[i].body = -1;
+      continue;
+    }
+    const std::size_t r = find(i);
+    if (component_of[r] == SIZE_MAX) component_of[r] = components.size(), components.emplace_back();
+    components[component_of[r]].push_back(i);
+  }
+  for (const auto& component : components) make_body(component, states);
+}
+
+}  // namespace shardkit::sim::detail

@@ -1,0 +1,89 @@
+// ContactWorld's insides, shared by its files: the pieces, the bodies they ride
+// (contact_world.cpp), the static colliders (statics.cpp) and the bonds between
+// glued pieces (glue.cpp). Bullet types stay in libsim/src/contacts.
+#pragma once
+
+#include <btBulletDynamicsCommon.h>
+
+#include <memory>
+#include <vector>
+
+#include "contacts/contact_world.h"
+
+namespace shardkit::sim::detail {
+
+inline btVector3 bt(Vec3 v) { return {v.x, v.y, v.z}; }
+inline Vec3 ours(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+inline btQuaternion bt(const Quat& q) { return {q.x, q.y, q.z, q.w}; }
+inline Quat ours(const btQuaternion& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+inline btMatrix3x3 bt(const Mat3& m) { return {m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]}; }
+
+struct ContactWorld::Impl {
+  ContactSettings settings;
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+
+  struct Piece {
+    double mass = 1;
+    btMatrix3x3 inertia = btMatrix3x3::getIdentity();  // about the centre of mass, rest-frame axes
+    double radius = 0, size = 0, inscribed = 0;
+    // Collision shapes in the rest frame, one per convex part; `single` is what the
+    // piece collides with on a body of its own, in its principal frame (a hull, or a
+    // compound of the parts).
+    std::vector<std::unique_ptr<btConvexHullShape>> parts;
+    std::unique_ptr<btCollisionShape> single;
+    std::unique_ptr<btCompoundShape> single_compound;  // owns nothing, points at parts
+    btQuaternion principal = btQuaternion::getIdentity();  // rest frame -> principal frame
+    btVector3 moments{1, 1, 1};                             // principal moments of inertia
+    int body = -1;           // the body it rides, -1 before the first step or once removed
+    btTransform local = btTransform::getIdentity();  // the piece's rest frame in its body's frame
+    RigidState start;        // before the first step
+    // Velocities as last reported (after a step) and as the actions left them.
+    btVector3 reported_v{0, 0, 0}, reported_w{0, 0, 0}, action_v{0, 0, 0}, action_w{0, 0, 0};
+    bool alive = true;
+  };
+  struct Body {
+    std::unique_ptr<btRigidBody> rigid;
+    std::unique_ptr<btCompoundShape> compound;  // a cluster's; children point at its pieces' parts
+    std::vector<std::size_t> members;           // pieces, ascending
+    std::vector<std::size_t> child_piece;       // compound child -> piece
+    btVector3 last_action_dv{0, 0, 0};          // what the actions changed last step
+  };
+  struct Bond {
+    std::size_t a = 0, b = 0;
+    double area = 0;
+    bool intact = true;
+  };
+  std::vector<Piece> pieces;
+  std::vector<Body> bodies;  // slots; a split cluster's slot is emptied (rigid null)
+  std::vector<Bond> bonds;
+  std::vector<std::vector<std::size_t>> piece_bonds;  // piece -> bond indices
+  bool built = false;
+  std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> statics;
+  std::vector<std::unique_ptr<btTriangleIndexVertexArray>> static_meshes;
+  std::vector<std::vector<btScalar>> static_vertices;
+  std::vector<std::vector<int>> static_indices;
+
+  ~Impl();
+  void add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& where);
+
+  // Bodies for every piece, clusters along intact bonds (before the first step).
+  void build_bodies();
+  // A body for `members` (ascending, alive) from their current world states.
+  void make_body(const std::vector<std::size_t>& members, const std::vector<RigidState>& states);
+  void drop_body(int body);
+  [[nodiscard]] RigidState piece_state(std::size_t piece) const;
+  // The actions' velocities into each body that they changed.
+  void push_velocities();
+  // After a step: bonds over their strength break and their clusters split (glue.cpp).
+  void break_bonds(double dt);
+  // The cluster `body` split into the pieces' components along intact bonds, each
+  // piece starting with the given velocities.
+  void split(int body, const std::vector<RigidState>& states);
+};
+
+}  // namespace shardkit::sim::detail
