@@ -14,18 +14,22 @@ namespace {
 
 constexpr std::size_t kExtraArrays = 7;  // position (double) x y z, orientation x y z w
 
-void add_collider(ContactWorld& world, const Domain& d) {
+// The domain as a static collider; a piece meets it with the Bounce's friction and
+// resilience (fric_min_vel has no part: Bullet's friction stops slow slides itself).
+void add_collider(ContactWorld& world, const BounceParams& p) {
   using K = DomainKind;
+  const Domain& d = p.domain;
+  const Surface surface{p.friction, p.resilience};
   switch (d.kind) {
-    case K::Plane: world.add_plane(d.p0, d.n); break;
-    case K::Box: world.add_box(d.p0, d.p1); break;
-    case K::Sphere: world.add_sphere(d.p0, d.r_out); break;
-    case K::Cylinder: world.add_cylinder(d.p0, d.u, d.r_out); break;
-    case K::Cone: world.add_cone(d.p0, d.u, d.r_out); break;
+    case K::Plane: world.add_plane(d.p0, d.n, surface); break;
+    case K::Box: world.add_box(d.p0, d.p1, surface); break;
+    case K::Sphere: world.add_sphere(d.p0, d.r_out, surface); break;
+    case K::Cylinder: world.add_cylinder(d.p0, d.u, d.r_out, surface); break;
+    case K::Cone: world.add_cone(d.p0, d.u, d.r_out, surface); break;
     default: {
       // The flat kinds: their mesh, two-sided.
       const Scenery s = domain_scenery(d, "", {}, 1);
-      world.add_triangles(s.mesh.positions, s.mesh.triangles);
+      world.add_triangles(s.mesh.positions, s.mesh.triangles, surface);
     }
   }
 }
@@ -40,10 +44,13 @@ PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contac
     b.state.position = p.centre_of_mass;
     bodies_.push_back(std::move(b));
     names_.push_back(p.name);
-    lo = {std::min(lo.x, p.bbox_min.x), std::min(lo.y, p.bbox_min.y), std::min(lo.z, p.bbox_min.z)};
-    hi = {std::max(hi.x, p.bbox_max.x), std::max(hi.y, p.bbox_max.y), std::max(hi.z, p.bbox_max.z)};
+    for (const Vec3& v : p.mesh.positions) {  // relative to the centre of mass
+      const Vec3 w = p.centre_of_mass + v;
+      lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
+      hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
+    }
   }
-  if (!scene.parts.empty()) scene_centre_ = (lo + hi) * 0.5, scene_extent_ = std::max(length(hi - lo), 1e-6);
+  if (lo.x <= hi.x) scene_centre_ = (lo + hi) * 0.5, scene_extent_ = std::max(length(hi - lo), 1e-6);
   if (!contacts) return;
   ContactSettings settings;
   settings.friction = contacts->friction;
@@ -57,7 +64,7 @@ PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contac
   for (std::size_t i = 0; i < scene.parts.size(); ++i)
     for (const Part::Neighbour& n : scene.parts[i].neighbours)
       if (static_cast<std::size_t>(n.part) > i) contacts_->add_bond(i, static_cast<std::size_t>(n.part), n.area);
-  for (const Scenery& s : scene.scenery) contacts_->add_triangles(s.mesh.positions, s.mesh.triangles);
+  for (const Scenery& s : scene.scenery) contacts_->add_triangles(s.mesh.positions, s.mesh.triangles, {}, true);
 }
 
 Status PartsBackend::init_group(ParticleGroup& g) {
@@ -128,7 +135,7 @@ void PartsBackend::bounce(ParticleGroup& g, const BounceParams& p, const StepCon
   if (first) {
     colliders_added_.push_back(key);
     collider_domains_.push_back(p.domain);
-    if (contacts_) add_collider(*contacts_, p.domain);
+    if (contacts_) add_collider(*contacts_, p);
   }
   if (contacts_) return;
   const Vec3 point = p.domain.p0, normal = p.domain.n;  // the Plane's point and unit normal

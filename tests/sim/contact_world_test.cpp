@@ -295,7 +295,7 @@ TEST(ContactWorld, AnUnbrokenClusterFallsAsOne) {
   const RigidState a = world.state(0), b = world.state(1);
   EXPECT_NEAR(a.position.y, 0.1, 0.003);
   EXPECT_NEAR(b.position.y, 0.1, 0.003);
-  EXPECT_NEAR(b.position.x - a.position.x, 0.2, 1e-6);
+  EXPECT_NEAR(length(b.position - a.position), 0.2, 1e-9) << "glued: the two keep their distance";
 }
 
 TEST(ContactWorld, AGluedWallHitAtOneCornerCrumblesFromThatCorner) {

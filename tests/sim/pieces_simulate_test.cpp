@@ -127,6 +127,142 @@ TEST(PiecesSimulate, ContactsTakeZeroOrOne) {
   EXPECT_TRUE(on->contacts);
 }
 
+std::string first_line(const std::string& message) { return message.substr(0, message.find('\n')); }
+
+std::string parse_error(const std::string& text) {
+  Result<Script> script = parse_script(text, "test.txt");
+  EXPECT_FALSE(script.ok()) << text;
+  return script.ok() ? std::string() : first_line(script.error().message);
+}
+
+TEST(PiecesSimulate, ContactsTakeTheirSettingsByName) {
+  Result<Script> on = parse_script("frames 1\ncontacts 1 friction=0.3 restitution=0.5 sleep=0 glue=1e4\ngroup pieces\nend\n",
+                                   "test.txt");
+  ASSERT_TRUE(on.ok()) << on.error().message;
+  EXPECT_TRUE(on->contacts);
+  EXPECT_EQ(on->contact.friction, 0.3);
+  EXPECT_EQ(on->contact.restitution, 0.5);
+  EXPECT_FALSE(on->contact.sleeping);
+  EXPECT_EQ(on->contact.glue, 1e4);
+  EXPECT_EQ(parse_error("frames 1\ncontacts 1 restitution=2\n"),
+            "test.txt:2:24: contacts: restitution must be from 0 to 1, got 2");
+  EXPECT_EQ(parse_error("frames 1\ncontacts 1 glue=-1\n"), "test.txt:2:17: contacts: glue must be finite and >= 0, got -1");
+  EXPECT_EQ(parse_error("frames 1\ncontacts 1 frction=1\n"),
+            "test.txt:2:12: contacts: unknown setting 'frction'; did you mean 'friction'?");
+  EXPECT_EQ(parse_error("frames 1\ncontacts 1 sleep=2\n"),
+            "test.txt:2:18: contacts: sleep must be a whole number from 0 to 1, got 2");
+  EXPECT_EQ(parse_error("frames 1\ncontacts friction=1\n"),
+            "test.txt:2:10: contacts takes 0 or 1, then friction=, restitution=, sleep= or glue= settings");
+}
+
+TEST(PiecesSimulate, SceneryNamesAFileForTheFrontEndToRead) {
+  Result<Script> s = parse_script(
+      "frames 1\ncontacts 1\nscenery floor.glb  # the floor\n  scenery \"my terrain #2.glb\"\ngroup pieces\nend\n", "test.txt");
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  ASSERT_EQ(s->scenery.size(), 2u);
+  EXPECT_EQ(s->scenery[0].path, "floor.glb");
+  EXPECT_EQ(s->scenery[0].at.line, 3);
+  EXPECT_EQ(s->scenery[0].at.column, 9);
+  EXPECT_EQ(s->scenery[1].path, "my terrain #2.glb");
+  EXPECT_EQ(parse_error("frames 1\nscenery floor.glb\ngroup pieces\nend\n"),
+            "test.txt:2:1: scenery is what pieces land on through contacts; add 'contacts 1'");
+  EXPECT_EQ(parse_error("frames 1\ncontacts 1\nscenery\n"), "test.txt:3:8: scenery needs a file, e.g. 'scenery floor.glb'");
+  EXPECT_EQ(parse_error("frames 1\ncontacts 1\nscenery \"a b.glb\" c.glb\n"),
+            "test.txt:3:19: scenery takes one file; put each on its own line");
+  EXPECT_EQ(parse_error("frames 1\ncontacts 1\ngroup pieces\n  scenery a.glb\nend\n"),
+            "test.txt:4:3: 'scenery' is a script setting; put it outside groups");
+}
+
+// A terrain: a height field of 60 x 60 cells over [-3, 3]^2, two gentle waves.
+double terrain_height(double x, double z) { return 0.15 * std::sin(2 * x) + 0.1 * std::cos(3 * z); }
+
+Scenery terrain() {
+  Scenery t;
+  t.name = "terrain";
+  const int n = 60;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const double x = -3 + 6.0 * i / n, z = -3 + 6.0 * j / n;
+      t.mesh.positions.push_back({x, terrain_height(x, z), z});
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      t.mesh.triangles.push_back({a, c, b});
+      t.mesh.triangles.push_back({b, c, d});
+    }
+  t.mesh.triangle_material.assign(t.mesh.triangles.size(), 0);
+  t.materials.emplace_back();
+  return t;
+}
+
+TEST(PiecesSimulate, PiecesDroppedOnATerrainMeshEndAtRestAboveIt) {
+  PartsScene parts;
+  for (int k = 0; k < 9; ++k) {
+    const double x = -1.0 + (k % 3), z = -1.0 + (k / 3);
+    parts.parts.push_back(box_part("part_00" + std::to_string(k), {x, terrain_height(x, z) + 0.4, z}, 0.1, 0.1, 0.1, 1));
+  }
+  parts.scenery.push_back(terrain());
+  Track t = run("fps 30\nduration 5\nsubsteps 8\ncontacts 1\ngroup pieces\n  Gravity (0, -9.81, 0)\n  Move\nend\n", parts);
+  ASSERT_EQ(t.pieces.size(), 9u);
+  const int last = t.frames - 1;
+  for (std::size_t i = 0; i < 9; ++i) {
+    const Vec3 end = t.pieces[i].translation[last];
+    // Every corner above the terrain under it, within 1% of the box's size (the mesh
+    // itself is within 0.2% of the waves).
+    for (const Vec3& h : parts.parts[i].mesh.positions) {
+      const Vec3 corner = end + rotate_by_matrix(t.pieces[i].rotation[last], h);
+      EXPECT_GT(corner.y, terrain_height(corner.x, corner.z) - 0.006) << "piece " << i << " sank into the terrain";
+    }
+    EXPECT_LT(end.y - terrain_height(end.x, end.z), 0.2) << "piece " << i << " rests on the terrain, not in the air";
+    EXPECT_LT(length(end - t.pieces[i].translation[last - 1]), 1e-5) << "piece " << i << " is at rest";
+  }
+}
+
+TEST(PiecesSimulate, TheBounceDomainsComeBackAsMeshesToShow) {
+  PartsScene parts;
+  parts.parts.push_back(box_part("part_000", {0, 2, 0}, 0.1, 0.1, 0.1, 1));
+  Result<Script> script = parse_script(
+      "frames 3\ncontacts 1\ngroup pieces\n  Gravity (0, -9.81, 0)\n"
+      "  Bounce friction=0.5 resilience=0.2 fric_min_vel=0 domain=Plane((0, -1, 0), (0, 1, 0))\n"
+      "  Bounce friction=0.5 resilience=0.2 fric_min_vel=0 domain=Sphere((3, 0, 0), 0.5)\n  Move\nend\n",
+      "test.txt");
+  ASSERT_TRUE(script.ok()) << script.error().message;
+  Result<Simulated> done = simulate_scene(*script, &parts, {});
+  ASSERT_TRUE(done.ok()) << done.error().message;
+  ASSERT_EQ(done->colliders.size(), 2u);
+  const Scenery& floor = done->colliders[0];
+  EXPECT_EQ(floor.name, "collider_000");
+  ASSERT_EQ(floor.mesh.triangles.size(), 2u);
+  double lo = 1e9, hi = -1e9;
+  for (const Vec3& p : floor.mesh.positions) {
+    EXPECT_EQ(p.y, -1);
+    lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+  }
+  EXPECT_NEAR(hi - lo, 20 * std::sqrt(3 * 0.2 * 0.2), 1e-9) << "20 times the parts' bounding box diagonal";
+  EXPECT_GT(dot(floor.mesh.corner_normals[0], Vec3{0, 1, 0}), 0.99) << "facing up, out of the solid side";
+  const Scenery& ball = done->colliders[1];
+  EXPECT_EQ(ball.name, "collider_001");
+  for (const Vec3& p : ball.mesh.positions) EXPECT_NEAR(length(p - Vec3{3, 0, 0}), 0.5, 1e-9);
+  EXPECT_FALSE(ball.materials.at(0).double_sided);
+  EXPECT_TRUE(floor.materials.at(0).double_sided);
+}
+
+TEST(PiecesSimulate, WithContactsADomainWithoutSurfaceIsNoCollider) {
+  PartsScene parts;
+  parts.parts.push_back(box_part("part_000", {0, 2, 0}, 0.1, 0.1, 0.1, 1));
+  Result<Script> script = parse_script(
+      "frames 3\ncontacts 1\ngroup pieces\n  Bounce friction=0.5 resilience=0.2 fric_min_vel=0 domain=Point((0, 0, 0))\n"
+      "  Move\nend\n",
+      "test.txt");
+  ASSERT_TRUE(script.ok()) << script.error().message;
+  Result<Track> track = simulate(*script, &parts, {});
+  ASSERT_FALSE(track.ok());
+  EXPECT_EQ(first_line(track.error().message),
+            "test.txt:4:3: Bounce: pieces collide with Plane, Box, Sphere, Cylinder, Cone, Disc, Rectangle and "
+            "Triangle domains; this one has no surface to land on");
+}
+
 TEST(PiecesSimulate, NonFiniteOrHugePartValuesAreInputErrors) {
   Result<Script> script = parse_script(kFloorScript, "test.txt");
   ASSERT_TRUE(script.ok());

@@ -78,12 +78,19 @@ ContactWorld::Impl::~Impl() {
   for (auto& s : statics) world.removeCollisionObject(s.get());
 }
 
-void ContactWorld::Impl::add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& where) {
+void ContactWorld::Impl::add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& where,
+                                    Surface surface) {
   auto object = std::make_unique<btCollisionObject>();
   object->setCollisionShape(shape.get());
   object->setWorldTransform(where);
-  object->setFriction(settings.friction);
-  object->setRestitution(settings.restitution);
+  // Bullet uses the product of the two sides' values; pieces carry the square root
+  // of theirs (make_body), so the collider's own is the pair's over that.
+  auto own = [](double pair, double pieces) {
+    if (pair < 0) pair = pieces;
+    return pieces > 0 ? pair / std::sqrt(pieces) : 0.0;
+  };
+  object->setFriction(own(surface.friction, settings.friction));
+  object->setRestitution(own(surface.restitution, settings.restitution));
   world.addCollisionObject(object.get());
   static_shapes.push_back(std::move(shape));
   statics.push_back(std::move(object));
@@ -223,8 +230,10 @@ void ContactWorld::Impl::make_body(const std::vector<std::size_t>& members, cons
   }
   btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, moments);
   info.m_startWorldTransform = where;
-  info.m_friction = settings.friction;
-  info.m_restitution = settings.restitution;
+  // Bullet multiplies the two sides' friction (and restitution): the square roots
+  // make two pieces in contact meet with the values the script gave.
+  info.m_friction = std::sqrt(settings.friction);
+  info.m_restitution = std::sqrt(settings.restitution);
   // Asleep below these for two seconds (Bullet's deactivation time): Blender's
   // defaults for a piece of unit radius, scaled with the smallest piece's size.
   info.m_linearSleepingThreshold = 0.4 * radius;

@@ -22,8 +22,8 @@
 namespace shardkit::sim::detail {
 
 struct ContactSettings {
-  double friction = 0.5;     // Coulomb coefficient; a pair uses the product of its two (Bullet)
-  double restitution = 0.1;  // likewise the product
+  double friction = 0.5;     // Coulomb coefficient of two pieces in contact
+  double restitution = 0.1;  // the fraction of the approach speed two pieces part with
   bool sleeping = true;      // pieces at rest stop being integrated until something wakes them
   // Bond strength per unit of glued area, as a stress (force per area, Pa in SI
   // units): a bond of area A breaks in a step whose load across it exceeds
@@ -34,6 +34,14 @@ struct ContactSettings {
 // A piece's convex parts (a convex decomposition, contacts/convex_parts.h), vertices
 // in the rest frame; empty: the piece's own hull is its only part.
 using ConvexParts = std::vector<std::vector<Vec3>>;
+
+// What a piece meets on a static collider: the friction and restitution of that pair
+// (Bullet multiplies the two sides' values; the collider gets what makes the product
+// this). Negative: the values between pieces (ContactSettings).
+struct Surface {
+  double friction = -1;
+  double restitution = -1;
+};
 
 class ContactWorld {
  public:
@@ -51,13 +59,16 @@ class ContactWorld {
 
   // Static colliders. The half-space below the plane through `point` with unit
   // `normal` (the normal points out of it); an axis-aligned box; solid balls, cylinders
-  // and cones (axis from base/apex, its length the height); two-sided triangles.
-  void add_plane(Vec3 point, Vec3 normal);
-  void add_box(Vec3 lo, Vec3 hi);
-  void add_sphere(Vec3 centre, double radius);
-  void add_cylinder(Vec3 base, Vec3 axis, double radius);
-  void add_cone(Vec3 apex, Vec3 axis, double radius);  // apex + axis is the base's centre
-  void add_triangles(const std::vector<Vec3>& positions, const std::vector<std::array<std::uint32_t, 3>>& triangles);
+  // and cones (axis from base/apex, its length the height); two-sided triangles
+  // (smooth_edges: a surface, such as terrain, that pieces slide over without catching
+  // on the edges between its triangles).
+  void add_plane(Vec3 point, Vec3 normal, Surface surface = {});
+  void add_box(Vec3 lo, Vec3 hi, Surface surface = {});
+  void add_sphere(Vec3 centre, double radius, Surface surface = {});
+  void add_cylinder(Vec3 base, Vec3 axis, double radius, Surface surface = {});
+  void add_cone(Vec3 apex, Vec3 axis, double radius, Surface surface = {});  // apex + axis is the base's centre
+  void add_triangles(const std::vector<Vec3>& positions, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                     Surface surface = {}, bool smooth_edges = false);
 
   // The piece's velocities (what the actions made of them) before a step.
   void set_velocities(std::size_t piece, Vec3 velocity, Vec3 angular_velocity);

@@ -3,6 +3,7 @@
 // glued pieces (glue.cpp). Bullet types stay in libsim/src/contacts.
 #pragma once
 
+#include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <memory>
@@ -67,9 +68,10 @@ struct ContactWorld::Impl {
   std::vector<std::unique_ptr<btTriangleIndexVertexArray>> static_meshes;
   std::vector<std::vector<btScalar>> static_vertices;
   std::vector<std::vector<int>> static_indices;
+  std::vector<std::unique_ptr<btTriangleInfoMap>> edge_maps;  // scenery's edges, for smooth_internal_edges
 
   ~Impl();
-  void add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& where);
+  void add_static(std::unique_ptr<btCollisionShape> shape, const btTransform& where, Surface surface);
 
   // Bodies for every piece, clusters along intact bonds (before the first step).
   void build_bodies();
