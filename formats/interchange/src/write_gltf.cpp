@@ -116,22 +116,41 @@ Status check_part(const Part& part, std::size_t material_count) {
   return check_mesh(part.mesh, material_count, n);
 }
 
-Status check_scene(const PartsScene& scene) {
-  for (const Material& m : scene.materials) {
-    const std::string what = "material '" + m.name + "'";
+Status check_materials(const std::vector<Material>& materials, std::size_t image_count, const std::string& owner) {
+  for (const Material& m : materials) {
+    const std::string what = owner + "material '" + m.name + "'";
     if (Status s = check_finite(m.base_color.data(), 4, what, ": base colour"); !s) return s;
     if (Status s = check_finite(m.metallic, what, ": metallic"); !s) return s;
     if (Status s = check_finite(m.roughness, what, ": roughness"); !s) return s;
-    if (m.base_color_image >= static_cast<int>(scene.images.size())) {
+    if (m.base_color_image >= static_cast<int>(image_count)) {
       return internal_error(what + ": image index out of range");
     }
   }
-  for (const Image& image : scene.images) {
-    if (image.bytes.empty()) return internal_error("image '" + image.name + "' has no bytes");
+  return {};
+}
+
+Status check_images(const std::vector<Image>& images, const std::string& owner) {
+  for (const Image& image : images) {
+    if (image.bytes.empty()) return internal_error(owner + "image '" + image.name + "' has no bytes");
     if (image.mime_type != "image/png" && image.mime_type != "image/jpeg") {
-      return internal_error("image '" + image.name + "' has MIME type '" + image.mime_type +
+      return internal_error(owner + "image '" + image.name + "' has MIME type '" + image.mime_type +
                             "', not image/png or image/jpeg");
     }
+  }
+  return {};
+}
+
+std::string scenery_label(const Scenery& s) { return "scenery '" + s.name + "'"; }
+
+Status check_scene(const PartsScene& scene) {
+  if (Status s = check_materials(scene.materials, scene.images.size(), ""); !s) return s;
+  if (Status s = check_images(scene.images, ""); !s) return s;
+  for (const Scenery& scenery : scene.scenery) {
+    const std::string label = scenery_label(scenery);
+    if (scenery.materials.empty()) return internal_error(label + " has no material");
+    if (Status s = check_materials(scenery.materials, scenery.images.size(), label + ": "); !s) return s;
+    if (Status s = check_images(scenery.images, label + ": "); !s) return s;
+    if (Status s = check_mesh(scenery.mesh, scenery.materials.size(), label); !s) return s;
   }
   return {};  // the parts are checked as they are built (add_parts)
 }
@@ -373,10 +392,9 @@ Primitive build_primitive(const CornerData& data, const std::vector<std::uint32_
 
 // One primitive per material used, in ascending material index: the interior material
 // is the scene's last, so cap primitives come last.
-void build_primitives(const Part& part, const PartsScene& scene, PartBuild& out) {
+void build_primitives(const Mesh& mesh, const std::vector<Material>& materials, PartBuild& out) {
   Scratch& s = scratch();
-  const Mesh& mesh = part.mesh;
-  s.by_material.resize(std::max(s.by_material.size(), scene.materials.size()));
+  s.by_material.resize(std::max(s.by_material.size(), materials.size()));
   for (auto& list : s.by_material) list.clear();
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     s.by_material[mesh.triangle_material[t]].push_back(static_cast<std::uint32_t>(t));
@@ -385,11 +403,11 @@ void build_primitives(const Part& part, const PartsScene& scene, PartBuild& out)
   // The part's bytes: a first guess that a closed part's corners share vertices six
   // ways, so most parts need no second allocation.
   out.bytes.reserve(mesh.triangles.size() * (mesh.has_uvs() ? 18 : 14) + 64);
-  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+  for (std::size_t m = 0; m < materials.size(); ++m) {
     if (s.by_material[m].empty()) continue;
     // A texture without TEXCOORD_0 is a validation error, so such a primitive gets
     // (0, 0) texture coordinates when the mesh has none.
-    const bool textured = scene.materials[m].base_color_image >= 0;
+    const bool textured = materials[m].base_color_image >= 0;
     const CornerData data{mesh, s.normals, mesh.has_uvs() || textured};
     out.primitives.push_back(build_primitive(data, s.by_material[m], s, out.bytes));
     out.primitives.back().material = static_cast<int>(m);
@@ -491,7 +509,7 @@ void put_node(std::string& out, const PartsScene& scene, std::size_t i, long lon
 
 // The part's views, accessors and mesh, at the indices and offsets the prefix sum gave
 // it, appended to its text after its node. Its bytes are written as they lie.
-void place_part(const Part& part, PartBuild& b) {
+void place_part(const std::string& name, PartBuild& b) {
   Scratch& s = scratch();
   if (b.primitives.empty()) return;
   s.mesh.clear();
@@ -513,7 +531,7 @@ void place_part(const Part& part, PartBuild& b) {
   };
   s.mesh += '{';
   put_key(s.mesh, "name", true);
-  put_string(s.mesh, part.name);
+  put_string(s.mesh, name);
   s.mesh += ",\"primitives\":[";
   for (std::size_t k = 0; k < b.primitives.size(); ++k) {
     const Primitive& p = b.primitives[k];
@@ -545,7 +563,7 @@ void part_text(const PartsScene& scene, std::size_t i, long long mesh, const std
   Scratch& s = scratch();
   s.node.clear();
   put_node(s.node, scene, i, mesh, children);
-  place_part(scene.parts[i], b);
+  place_part(scene.parts[i].name, b);
   const bool placed = !b.primitives.empty();
   b.text.reserve(s.node.size() + (placed ? s.mesh.size() + s.views.size() + s.accessors.size() : 0));
   b.text += s.node;
@@ -590,11 +608,13 @@ Result<PartsText> add_parts(const PartsScene& scene, BinaryBuffer& buffer, Acces
     children[nested ? static_cast<std::size_t>(parent) + 1 : 0].push_back(i + 1);
     if (!scene.parts[i].mesh.triangles.empty()) mesh_index[i] = meshes++;
   }
+  // The scenery's nodes follow the parts' (add_scenery), children of the root too.
+  for (std::size_t k = 0; k < scene.scenery.size(); ++k) children[0].push_back(n + 1 + k);
   // Each part is checked, then built; the first failing part (in order) is reported.
   std::vector<Status> checked(n);
   parallel.for_each(n, [&](std::size_t i) {
     checked[i] = check_part(scene.parts[i], scene.materials.size());
-    if (checked[i]) build_primitives(scene.parts[i], scene, builds[i]);
+    if (checked[i]) build_primitives(scene.parts[i].mesh, scene.materials, builds[i]);
   });
   for (Status& s : checked)
     if (!s) return s.error();
@@ -626,6 +646,71 @@ Result<PartsText> add_parts(const PartsScene& scene, BinaryBuffer& buffer, Acces
   return text;
 }
 
+// The scenery's nodes and meshes as JSON text; its views and accessors go into the
+// buffer's and the accessors' own lists, right after the parts'.
+struct SceneryText {
+  std::string nodes, meshes;
+};
+
+// Scenery k is node parts + 1 + k: no transform (its mesh is in world space), its
+// primitives' materials and textures numbered after the parts' and the scenery
+// before it, and extras that mark it and list the file's materials and images it
+// owns, in its own order, so a reader gets the same Scenery back.
+SceneryText add_scenery(const PartsScene& scene, BinaryBuffer& buffer, Accessors& accessors) {
+  SceneryText text;
+  long long mesh = 0;
+  for (const Part& part : scene.parts) mesh += part.mesh.triangles.empty() ? 0 : 1;
+  std::size_t material_base = scene.materials.size(), image_base = scene.images.size();
+  for (const Scenery& scenery : scene.scenery) {
+    PartBuild b;
+    build_primitives(scenery.mesh, scenery.materials, b);
+    for (Primitive& p : b.primitives) p.material += static_cast<int>(material_base);
+    buffer.bytes.resize(align4(buffer.bytes.size()), 0);
+    b.first_byte = buffer.size();
+    b.first_view = buffer.view_count;
+    b.first_accessor = accessors.count;
+    buffer.bytes.insert(buffer.bytes.end(), b.bytes.begin(), b.bytes.end());
+    const bool placed = !b.primitives.empty();
+    if (placed) {
+      place_part(scenery.name, b);
+      const Scratch& s = scratch();
+      if (!buffer.views.empty()) buffer.views += ',';
+      buffer.views += s.views;
+      buffer.view_count += part_views(b).size();
+      if (!accessors.list.empty()) accessors.list += ',';
+      accessors.list += s.accessors;
+      accessors.count += accessor_count(b);
+      if (!text.meshes.empty()) text.meshes += ',';
+      text.meshes += s.mesh;
+    }
+    if (!text.nodes.empty()) text.nodes += ',';
+    std::string& out = text.nodes;
+    out += '{';
+    put_key(out, "name", true);
+    put_string(out, scenery.name);
+    if (placed) {
+      put_key(out, "mesh");
+      put_integer(out, mesh++);
+    }
+    put_key(out, "extras");
+    out += '{';
+    put_key(out, "scenery", true);
+    out += "true";
+    std::vector<std::size_t> owned;
+    for (std::size_t m = 0; m < scenery.materials.size(); ++m) owned.push_back(material_base + m);
+    put_key(out, "materials");
+    put_integers(out, owned);
+    owned.clear();
+    for (std::size_t i = 0; i < scenery.images.size(); ++i) owned.push_back(image_base + i);
+    put_key(out, "images");
+    put_integers(out, owned);
+    out += "}}";
+    material_base += scenery.materials.size();
+    image_base += scenery.images.size();
+  }
+  return text;
+}
+
 // The parts' region of the buffer as pieces, one a part.
 void part_bytes(const std::vector<PartBuild>& parts, BytePieces& out) {
   for (const PartBuild& b : parts) out.add(b.bytes.data(), b.bytes.size());
@@ -649,12 +734,17 @@ Json material_json(const Material& m) {
               {"doubleSided", m.double_sided}};
 }
 
-// Texture i samples image i; every image is embedded in the buffer.
+// Texture i samples image i; every image is embedded in the buffer: the parts',
+// then each scenery's in turn.
 void add_images(const PartsScene& scene, BinaryBuffer& buffer, Json& gltf) {
-  if (scene.images.empty()) return;
+  std::vector<const Image*> all;
+  for (const Image& image : scene.images) all.push_back(&image);
+  for (const Scenery& scenery : scene.scenery)
+    for (const Image& image : scenery.images) all.push_back(&image);
+  if (all.empty()) return;
   Json images = Json::array(), textures = Json::array();
-  for (std::size_t i = 0; i < scene.images.size(); ++i) {
-    const Image& image = scene.images[i];
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Image& image = *all[i];
     images.push_back(Json{{"name", image.name},
                           {"bufferView", buffer.add_view(image.bytes, 0)},
                           {"mimeType", image.mime_type}});
@@ -712,6 +802,7 @@ struct GlbHeads {
 
 struct Document {
   Json skeleton;  PartsText parts;
+  SceneryText scenery;
 };
 
 Result<Document> build_document(const PartsScene& scene, const std::string& tool, const DocumentExtension& extend,
@@ -725,11 +816,18 @@ Result<Document> build_document(const PartsScene& scene, const std::string& tool
   Result<PartsText> parts = add_parts(scene, buffer, accessors, progress);
   if (!parts) return parts.error();
   doc.parts = std::move(*parts);
-  if (!scene.materials.empty()) {
-    Json materials = Json::array();
-    for (const Material& m : scene.materials) materials.push_back(material_json(m));
-    gltf["materials"] = std::move(materials);
+  doc.scenery = add_scenery(scene, buffer, accessors);
+  Json materials = Json::array();
+  for (const Material& m : scene.materials) materials.push_back(material_json(m));
+  int image_base = static_cast<int>(scene.images.size());
+  for (const Scenery& scenery : scene.scenery) {
+    for (Material m : scenery.materials) {
+      if (m.base_color_image >= 0) m.base_color_image += image_base;
+      materials.push_back(material_json(m));
+    }
+    image_base += static_cast<int>(scenery.images.size());
   }
+  if (!materials.empty()) gltf["materials"] = std::move(materials);
   add_images(scene, buffer, gltf);
   if (extend) {
     if (Status s = extend(gltf, buffer, accessors); !s) return s.error();
@@ -774,9 +872,8 @@ void document_pieces(const Document& doc, const BinaryBuffer& buffer, const Acce
     add(last);
     out.add(std::string_view("]"));
   };
-  const std::string none;
-  array("nodes", &doc.parts.root, [](const PartBuild& b) { return b.node(); }, none);
-  array("meshes", nullptr, [](const PartBuild& b) { return b.mesh(); }, none);
+  array("nodes", &doc.parts.root, [](const PartBuild& b) { return b.node(); }, doc.scenery.nodes);
+  array("meshes", nullptr, [](const PartBuild& b) { return b.mesh(); }, doc.scenery.meshes);
   array("accessors", nullptr, [](const PartBuild& b) { return b.accessors(); }, accessors.list);
   array("bufferViews", nullptr, [](const PartBuild& b) { return b.views(); }, buffer.views);
   out.add(whole.substr(close));

@@ -1,5 +1,9 @@
 // Writes a PartsScene as glTF 2.0: GLB, or .gltf with an embedded buffer when the
-// output name ends in .gltf. The layout is the contract in docs/fracture.md.
+// output name ends in .gltf. The layout is the contract in docs/fracture.md. Each
+// scene.scenery entry k becomes node parts + 1 + k, a child of the root after the
+// parts: no transform, its mesh as a part's is written, its materials and images
+// appended after the parts' (and the scenery's before it), and node extras
+// {"scenery": true, "materials": [file indices], "images": [file indices]}.
 #pragma once
 
 #include <cstdint>
