@@ -189,11 +189,12 @@ struct PrimitiveRange {
 
 class MeshAssembler {
  public:
-  MeshAssembler(const tinygltf::Model& gltf, const std::string& part, Failure& failure)
-      : gltf_(gltf), part_(part), failure_(failure) {}
+  // label: what the messages call the mesh's owner ("part 'part_003'").
+  MeshAssembler(const tinygltf::Model& gltf, std::string label, Failure& failure)
+      : gltf_(gltf), label_(std::move(label)), failure_(failure) {}
 
   bool add_primitive(std::size_t index, const tinygltf::Primitive& p) {
-    const std::string where = "part '" + part_ + "': primitive " + std::to_string(index);
+    const std::string where = label_ + ": primitive " + std::to_string(index);
     if (p.mode != TINYGLTF_MODE_TRIANGLES) {
       return failure_.fail(where + " is not TRIANGLES (mode " + std::to_string(p.mode) + ")");
     }
@@ -326,7 +327,7 @@ class MeshAssembler {
   }
 
   const tinygltf::Model& gltf_;
-  const std::string& part_;
+  std::string label_;
   Failure& failure_;
   Mesh mesh_;
   std::map<std::array<std::uint32_t, 3>, std::uint32_t> weld_;
@@ -340,7 +341,7 @@ bool read_part_mesh(const tinygltf::Model& gltf, const tinygltf::Node& node, Par
     return failure.fail("node '" + node.name + "': mesh " + std::to_string(node.mesh) +
                         " does not exist");
   }
-  MeshAssembler assembler(gltf, part.name, failure);
+  MeshAssembler assembler(gltf, "part '" + part.name + "'", failure);
   const auto& primitives = gltf.meshes[node.mesh].primitives;
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     if (!assembler.add_primitive(i, primitives[i])) return false;
@@ -493,11 +494,43 @@ struct PartNode {
   int node, parent_node, level;
 };
 
-bool part_nodes(const tinygltf::Model& gltf, int root, std::vector<PartNode>& out, Failure& failure) {
+// A node's extras.scenery: 1 when true, 0 when absent or false, -1 when it is not a
+// boolean (a message in `failure`).
+int scenery_mark(const detail::GltfDocument& doc, int node, Failure& failure) {
+  const Json* nodes = member(doc.json, "nodes");
+  if (!nodes || !nodes->is_array() || node < 0 || std::size_t(node) >= nodes->size()) return 0;
+  const Json* extras = member((*nodes)[node], "extras");
+  const Json* mark = extras ? member(*extras, "scenery") : nullptr;
+  if (!mark) return 0;
+  if (!mark->is_boolean()) {
+    failure.fail("node " + std::to_string(node) + ": extras.scenery is not true or false");
+    return -1;
+  }
+  return mark->get<bool>() ? 1 : 0;
+}
+
+// The part nodes and the scenery nodes (children of the root marked
+// extras.scenery, after every part child), each list in node order.
+bool part_nodes(const detail::GltfDocument& doc, int root, std::vector<PartNode>& out, std::vector<int>& scenery,
+                Failure& failure) {
+  const tinygltf::Model& gltf = doc.gltf;
   std::vector<int> seen(gltf.nodes.size(), 0);
   seen[root] = 1;
   std::vector<PartNode> stack;
-  for (int child : gltf.nodes[root].children) stack.push_back({child, -1, 1});
+  for (int child : gltf.nodes[root].children) {
+    const int mark = scenery_mark(doc, child, failure);
+    if (mark < 0) return false;
+    if (mark == 0 && !scenery.empty()) {
+      return failure.fail("node " + std::to_string(child) + ": a part after the scenery among the root's children");
+    }
+    if (mark == 0) {
+      stack.push_back({child, -1, 1});
+      continue;
+    }
+    if (std::size_t(child) >= gltf.nodes.size()) return failure.fail("node " + std::to_string(child) + " does not exist");
+    if (seen[child]++) return failure.fail("node " + std::to_string(child) + " appears twice in the scene's tree");
+    scenery.push_back(child);
+  }
   while (!stack.empty()) {
     const PartNode at = stack.back();
     stack.pop_back();
@@ -506,23 +539,146 @@ bool part_nodes(const tinygltf::Model& gltf, int root, std::vector<PartNode>& ou
     if (seen[at.node]++) return failure.fail("node " + std::to_string(at.node) + " appears twice in the scene's tree");
     if (at.level > kMaxLevels)
       return failure.fail("node " + std::to_string(at.node) + " is nested deeper than " + std::to_string(kMaxLevels) + " levels");
+    const int mark = scenery_mark(doc, at.node, failure);
+    if (mark < 0) return false;
+    if (mark > 0) return failure.fail("node " + std::to_string(at.node) + ": scenery must be a child of the root");
     out.push_back(at);
     for (int child : gltf.nodes[at.node].children) stack.push_back({child, at.node, at.level + 1});
   }
   std::sort(out.begin(), out.end(), [](const PartNode& a, const PartNode& b) { return a.node < b.node; });
+  std::sort(scenery.begin(), scenery.end());
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// Scenery: a node in world space whose extras list the file's materials and images it
+// owns ("materials": [i, ...], "images": [j, ...]), which come after the parts' own.
+
+bool identity_transform(const tinygltf::Node& n) {
+  const auto equals = [](const std::vector<double>& v, std::initializer_list<double> want) {
+    return v.empty() || std::equal(v.begin(), v.end(), want.begin(), want.end());
+  };
+  return equals(n.matrix, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}) && equals(n.translation, {0, 0, 0}) &&
+         equals(n.rotation, {0, 0, 0, 1}) && equals(n.scale, {1, 1, 1});
+}
+
+// extras[key]: distinct integers below `limit`, into `out`; absent is an empty list
+// unless `required`.
+bool owned_indices(const Json& extras, const char* key, std::size_t limit, bool required, const std::string& label,
+                   std::vector<int>& out, Failure& failure) {
+  const Json* list = member(extras, key);
+  if (!list && !required) return true;
+  const std::string expected = label + ": extras." + key + " is not an array of distinct indices below " +
+                               std::to_string(limit);
+  if (!list) return failure.fail(not_ours(label + " has no extras." + key));
+  if (!list->is_array() || (required && list->empty())) return failure.fail(expected);
+  for (const Json& v : *list) {
+    if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() >= std::int64_t(limit))
+      return failure.fail(expected);
+    const int i = v.get<int>();
+    if (std::find(out.begin(), out.end(), i) != out.end()) return failure.fail(expected);
+    out.push_back(i);
+  }
+  return true;
+}
+
+int local_index(const std::vector<int>& owned, int file_index) {
+  const auto it = std::find(owned.begin(), owned.end(), file_index);
+  return it == owned.end() ? -1 : int(it - owned.begin());
+}
+
+// `materials` and `images`: every one of the file's, as read. What the scenery owns is
+// appended to `claimed_*` in its own order.
+bool read_scenery(const detail::GltfDocument& doc, int index, const std::vector<Material>& materials,
+                  const std::vector<Image>& images, Scenery& out, std::vector<int>& claimed_materials,
+                  std::vector<int>& claimed_images, Failure& failure) {
+  const tinygltf::Node& node = doc.gltf.nodes[index];
+  out.name = node.name;
+  const std::string label = "scenery '" + node.name + "'";
+  if (!node.children.empty()) return failure.fail(label + " has children");
+  if (!identity_transform(node))
+    return failure.fail(label + " has a transform (scenery is written in world space, untransformed)");
+  const Json& extras = *member((*member(doc.json, "nodes"))[index], "extras");  // scenery_mark found them
+  std::vector<int> own_materials, own_images;
+  if (!owned_indices(extras, "materials", materials.size(), true, label, own_materials, failure) ||
+      !owned_indices(extras, "images", images.size(), false, label, own_images, failure))
+    return false;
+  for (int m : own_materials) {
+    Material material = materials[std::size_t(m)];
+    if (material.base_color_image >= 0) {
+      const int local = local_index(own_images, material.base_color_image);
+      if (local < 0)
+        return failure.fail(label + ": material '" + material.name + "' uses image " +
+                            std::to_string(material.base_color_image) + ", which is not in its extras.images");
+      material.base_color_image = local;
+    }
+    out.materials.push_back(std::move(material));
+  }
+  for (int i : own_images) out.images.push_back(images[std::size_t(i)]);
+  if (node.mesh >= 0) {
+    if (std::size_t(node.mesh) >= doc.gltf.meshes.size())
+      return failure.fail(label + ": mesh " + std::to_string(node.mesh) + " does not exist");
+    MeshAssembler assembler(doc.gltf, label, failure);
+    const auto& primitives = doc.gltf.meshes[node.mesh].primitives;
+    for (std::size_t i = 0; i < primitives.size(); ++i) {
+      if (!assembler.add_primitive(i, primitives[i])) return false;
+      const int local = local_index(own_materials, primitives[i].material);
+      if (local < 0)
+        return failure.fail(label + ": primitive " + std::to_string(i) + " uses material " +
+                            std::to_string(primitives[i].material) + ", which is not in its extras.materials");
+    }
+    out.mesh = assembler.finish();
+    for (std::uint32_t& m : out.mesh.triangle_material) m = std::uint32_t(local_index(own_materials, int(m)));
+  }
+  claimed_materials.insert(claimed_materials.end(), own_materials.begin(), own_materials.end());
+  claimed_images.insert(claimed_images.end(), own_images.begin(), own_images.end());
+  return true;
+}
+
+// What the scenery claimed must be the file's last `claimed.size()` entries, in
+// order: the parts keep the ones before, with their indices unchanged.
+bool trailing(const std::vector<int>& claimed, std::size_t total) {
+  const std::size_t first = total - claimed.size();
+  for (std::size_t k = 0; k < claimed.size(); ++k)
+    if (claimed[k] != int(first + k)) return false;
+  return true;
+}
+
+// Reads the scenery nodes, then leaves in `scene` only the parts' materials and images.
+bool read_all_scenery(const detail::GltfDocument& doc, const std::vector<int>& nodes, PartsScene& scene,
+                      Failure& failure) {
+  std::vector<int> claimed_materials, claimed_images;
+  for (int node : nodes) {
+    Scenery scenery;
+    if (!read_scenery(doc, node, scene.materials, scene.images, scenery, claimed_materials, claimed_images, failure))
+      return false;
+    scene.scenery.push_back(std::move(scenery));
+  }
+  if (!trailing(claimed_materials, scene.materials.size()))
+    return failure.fail("the scenery's extras.materials are not the file's last materials, in node order");
+  if (!trailing(claimed_images, scene.images.size()))
+    return failure.fail("the scenery's extras.images are not the file's last images, in node order");
+  scene.materials.resize(scene.materials.size() - claimed_materials.size());
+  scene.images.resize(scene.images.size() - claimed_images.size());
+  for (const Material& m : scene.materials) {
+    if (m.base_color_image >= int(scene.images.size()))
+      return failure.fail("material '" + m.name + "' uses image " + std::to_string(m.base_color_image) +
+                          ", which belongs to the scenery");
+  }
   return true;
 }
 
 bool read_scene(const detail::GltfDocument& doc, std::optional<int> chosen_root, PartsScene& scene,
                 Failure& failure) {
   int root = 0;
+  std::vector<PartNode> nodes;
+  std::vector<int> scenery;
   if (!root_node(doc.gltf, chosen_root, root, failure) || !read_images(doc.gltf, scene, failure) ||
-      !read_materials(doc.gltf, scene, failure) || !read_asset(doc.json, scene, failure)) {
+      !read_materials(doc.gltf, scene, failure) || !part_nodes(doc, root, nodes, scenery, failure) ||
+      !read_all_scenery(doc, scenery, scene, failure) || !read_asset(doc.json, scene, failure)) {
     return false;
   }
   scene.root_name = doc.gltf.nodes[root].name;
-  std::vector<PartNode> nodes;
-  if (!part_nodes(doc.gltf, root, nodes, failure)) return false;
   std::vector<int> part_of_node(doc.gltf.nodes.size(), -1);
   for (const PartNode& n : nodes) {
     Part part;
@@ -531,6 +687,11 @@ bool read_scene(const detail::GltfDocument& doc, std::optional<int> chosen_root,
     if (n.parent_node >= 0) {
       part.parent = part_of_node[n.parent_node];
       if (part.parent < 0) return failure.fail("node " + std::to_string(n.node) + " comes before its parent node");
+    }
+    for (std::uint32_t m : part.mesh.triangle_material) {
+      if (m >= scene.materials.size())
+        return failure.fail("part '" + part.name + "' uses material " + std::to_string(m) +
+                            ", which belongs to the scenery");
     }
     part_of_node[n.node] = static_cast<int>(scene.parts.size());
     scene.parts.push_back(std::move(part));
@@ -550,6 +711,11 @@ Result<PartsScene> read_checked(const std::vector<std::uint8_t>& bytes, const st
 }
 
 }  // namespace
+
+bool detail::is_scenery_node(const GltfDocument& doc, int node) {
+  Failure ignored;
+  return scenery_mark(doc, node, ignored) > 0;
+}
 
 bool detail::read_parts_document(const GltfDocument& doc, std::optional<int> root, PartsScene& scene,
                                  Failure& failure) {

@@ -15,4 +15,7 @@ namespace shardkit::io::detail {
 bool read_parts_document(const GltfDocument& doc, std::optional<int> root, PartsScene& scene,
                          Failure& failure);
 
+// Whether the node is a scenery node (extras.scenery is true).
+bool is_scenery_node(const GltfDocument& doc, int node);
+
 }  // namespace shardkit::io::detail

@@ -224,8 +224,8 @@ const tinygltf::Animation* simulate_animation(const tinygltf::Model& gltf) {
 
 class AnimationReader {
  public:
-  AnimationReader(const tinygltf::Model& gltf, const PartsScene& scene, int root, Failure& failure)
-      : gltf_(gltf), scene_(scene), root_(root), failure_(failure) {}
+  AnimationReader(const GltfDocument& doc, const PartsScene& scene, int root, Failure& failure)
+      : doc_(doc), gltf_(doc.gltf), scene_(scene), root_(root), failure_(failure) {}
 
   bool read(const tinygltf::Animation& anim, std::vector<PieceChannels>& out) {
     for (std::size_t i = 0; i < anim.channels.size(); ++i) {
@@ -282,6 +282,7 @@ class AnimationReader {
 
   // Part i is the parts root's child i.
   int part_index(int node) const {
+    if (detail::is_scenery_node(doc_, node)) return -1;  // scenery is never animated
     const std::vector<int>& children = gltf_.nodes[root_].children;
     for (std::size_t i = 0; i < children.size() && i < scene_.parts.size(); ++i) {
       if (children[i] == node) return int(i);
@@ -297,6 +298,7 @@ class AnimationReader {
     return out.back();
   }
 
+  const GltfDocument& doc_;
   const tinygltf::Model& gltf_;
   const PartsScene& scene_;
   int root_;
@@ -509,7 +511,7 @@ bool read_track(const GltfDocument& doc, const PartsScene& scene, int root, Trac
   if (particles && !ParticleReader(doc.gltf, failure).read(*particles, track, frames)) return false;
   std::vector<PieceChannels> pieces;
   if (const tinygltf::Animation* anim = simulate_animation(doc.gltf)) {
-    if (!AnimationReader(doc.gltf, scene, root, failure).read(*anim, pieces)) return false;
+    if (!AnimationReader(doc, scene, root, failure).read(*anim, pieces)) return false;
   }
   if (!particles && !pieces.empty()) track.fps = inferred_fps(pieces);
   long last = -1;

@@ -9,6 +9,12 @@
 // share become one vertex again. Triangles come back grouped by material in ascending
 // order (the writer's primitive order), each group in its written order.
 //
+// Scenery nodes (children of the root after the parts, extras.scenery true; see
+// write_gltf.h) come back into PartsScene::scenery, in node order, with the
+// materials and images their extras list renumbered from 0, and are left out of
+// the parts, their materials and images. A scenery node must have no transform,
+// and what the scenery lists must be the file's last materials and images.
+//
 // A glTF file without Shardkit's node extras is not guessed at: the error names the
 // first thing that is missing. Errors are one line, "PATH: message", ErrorKind::Input.
 #pragma once

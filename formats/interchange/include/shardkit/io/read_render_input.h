@@ -2,7 +2,8 @@
 // .gltf), optionally with cameras and KHR_lights_punctual lights added by hand or by
 // another tool.
 //
-// - Parts: exactly as read_parts.h reads them. The scene may have more root nodes than
+// - Parts and scenery: exactly as read_parts.h reads them (no channel may target a
+//   scenery node). The scene may have more root nodes than
 //   the parts root, as long as each extra root's subtree holds cameras or lights and no
 //   meshes (a camera rig); exactly one other root must remain: the parts root.
 // - Track, from the animation named "simulate" (docs/simulate.md, "Output layout"):
