@@ -50,6 +50,7 @@ render::Camera look_at_camera(const RenderInput& input, const cli::RenderCommand
   const double distance = std::sqrt(dot(d, d));
   camera.znear = std::max(distance - bounds.radius, bounds.radius * 1e-3) * 0.5;
   camera.zfar = (distance + bounds.radius) * 2;
+  render::fit_depth_to_scenery(input, camera);
   return camera;
 }
 
@@ -60,9 +61,14 @@ Result<render::Camera> pick_camera(const RenderInput& input, const cli::RenderCo
 }
 
 Result<std::vector<DecodedImage>> decode_textures(const RenderInput& input) {
+  // The parts' images, then each scenery's (Renderer::load's order).
+  std::vector<const Image*> images;
+  for (const Image& image : input.scene.images) images.push_back(&image);
+  for (const Scenery& scenery : input.scene.scenery)
+    for (const Image& image : scenery.images) images.push_back(&image);
   std::vector<DecodedImage> textures;
-  for (const Image& image : input.scene.images) {
-    Result<DecodedImage> decoded = io::decode_image(image);
+  for (const Image* image : images) {
+    Result<DecodedImage> decoded = io::decode_image(*image);
     if (!decoded) return decoded.error();
     textures.push_back(std::move(*decoded));
   }

@@ -335,6 +335,66 @@ TEST(Renderer, BaseColourTextureIsDecodedFromSrgb) {
   EXPECT_EQ(renderer->warnings().size(), 1u);
 }
 
+// Scenery draws in world space with its own materials and textures (its images
+// follow the parts' in the texture list) and the ids after the parts'; it casts
+// onto the parts too: a roof above a part darkens the part's top.
+TEST(Renderer, SceneryHasItsOwnMaterialsTexturesIdsAndShadows) {
+  RenderInput input = scene_of({make_part(cube_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}), {0, 0, 0}, "part_000")});
+  input.scene.materials[0].base_color_image = 0;
+  input.scene.images.push_back(Image{"red", "image/png", {}});
+  Scenery wall;  // behind the cube, facing +z, at z = -2
+  wall.name = "wall";
+  wall.mesh.positions = {{-6, -6, -2}, {6, -6, -2}, {6, 6, -2}, {-6, 6, -2}};
+  wall.mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  wall.mesh.triangle_material = {1, 1};
+  wall.mesh.corner_uvs.assign(6, Vec2{0.5, 0.5});
+  wall.materials = {Material{.name = "unused"}, Material{.name = "green", .base_color_image = 0}};
+  wall.images.push_back(Image{"green", "image/png", {}});
+  input.scene.scenery.push_back(wall);
+  const DecodedImage red{1, 1, {255, 0, 0, 255}}, green{1, 1, {0, 255, 0, 255}};
+  auto renderer = make_renderer(square(64, 1));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(input, {red, green}).ok());
+  EXPECT_TRUE(renderer->warnings().empty());
+  Result<FrameImage> image = renderer->render(0, camera_on_z(4, 0.9));
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  const std::size_t centre = pixel(*image, 32, 32), corner = pixel(*image, 2, 2);
+  EXPECT_EQ(image->id[centre], 1u);
+  EXPECT_EQ(image->id[corner], 2u) << "the wall's id follows the part's";
+  EXPECT_EQ(count_ids(*image, 0), 0u) << "the wall fills the background";
+  EXPECT_GT(image->rgba[centre * 4], 4 * image->rgba[centre * 4 + 1]) << "the part is red";
+  EXPECT_GT(image->rgba[corner * 4 + 1], 4 * image->rgba[corner * 4]) << "the wall is green";
+  EXPECT_NEAR(image->depth[corner], std::sqrt(36.0 + 2 * std::pow(6 * std::tan(0.45) * 29.5 / 32, 2)), 0.02);
+  EXPECT_NEAR(image->normal[corner * 3 + 2], 1.0, 1e-3);
+
+  // A roof (double-sided, no normals) over the part, seen from the side.
+  Scenery roof;
+  roof.name = "roof";
+  roof.mesh.positions = {{-3, 1.5, -3}, {3, 1.5, -3}, {3, 1.5, 3}, {-3, 1.5, 3}};
+  roof.mesh.triangles = {{0, 2, 1}, {0, 3, 2}};
+  roof.mesh.triangle_material = {0, 0};
+  roof.materials = {Material{.name = "roof", .double_sided = true}};
+  Camera side;
+  side.eye = {0, 0.8, 4};
+  side.target = {0, 0.5, 0};
+  RenderInput open = input, covered = input;
+  open.scene.scenery.clear();
+  covered.scene.scenery = {roof};
+  ASSERT_TRUE(renderer->load(open, {red}).ok());
+  Result<FrameImage> lit = renderer->render(0, side);
+  ASSERT_TRUE(renderer->load(covered, {red}).ok());
+  Result<FrameImage> shaded = renderer->render(0, side);
+  ASSERT_TRUE(lit.ok() && shaded.ok());
+  int darker = 0, top = 0;
+  for (std::size_t i = 0; i < lit->id.size(); ++i) {
+    if (lit->id[i] != 1 || shaded->id[i] != 1 || lit->normal[i * 3 + 1] < 0.9f) continue;  // the cube's top
+    ++top;
+    darker += shaded->rgba[i * 4] < lit->rgba[i * 4] * 0.5f;
+  }
+  EXPECT_GT(top, 20);
+  EXPECT_GT(darker, top * 9 / 10) << "the roof shades the part's top";
+}
+
 // Floor pixels (id 1) at least 30% darker with `caster` over the floor than with
 // it moved far below (still inside the shadow map's bounds).
 int pixels_in_its_shadow(const Part& caster) {

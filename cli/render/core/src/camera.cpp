@@ -75,7 +75,29 @@ Sphere animation_bounds(const RenderInput& input) {
   SphereSet set;
   for (const Part& part : input.scene.parts) add_part_spheres(part, input.track, set);
   if (set.spheres.empty()) add_particle_spheres(input.track, set);
+  if (set.spheres.empty())
+    for (const Scenery& scenery : input.scene.scenery) set.add(local_sphere(scenery.mesh));
   return set.bound();
+}
+
+void fit_depth_to_scenery(const RenderInput& input, Camera& camera) {
+  const Vec3 forward = normalized(camera.target - camera.eye);
+  bool any = false;
+  double nearest = 0, farthest = 0;
+  for (const Scenery& scenery : input.scene.scenery)
+    for (const Vec3& p : scenery.mesh.positions) {
+      const double depth = dot(p - camera.eye, forward);
+      if (!std::isfinite(depth)) continue;
+      nearest = any ? std::min(nearest, depth) : depth;
+      farthest = any ? std::max(farthest, depth) : depth;
+      any = true;
+    }
+  if (!any || !(farthest > 0)) return;  // all of it behind the camera
+  // The floor a nearer scenery vertex cannot push the near plane below: reversed
+  // float depth keeps Z exact over that range.
+  const double floor = length(camera.target - camera.eye) * 1e-3;
+  if (nearest * 0.99 < camera.znear) camera.znear = std::max(std::min(camera.znear, floor), nearest * 0.99);
+  if (camera.zfar > 0 && farthest * 1.01 > camera.zfar) camera.zfar = farthest * 1.01;
 }
 
 Camera auto_camera(const RenderInput& input, double aspect, double yfov) {
@@ -91,6 +113,7 @@ Camera auto_camera(const RenderInput& input, double aspect, double yfov) {
   camera.yfov = yfov;
   camera.znear = std::max(distance - bounds.radius * 1.5, distance * 1e-3);
   camera.zfar = distance + bounds.radius * 1.5;
+  fit_depth_to_scenery(input, camera);
   return camera;
 }
 

@@ -78,6 +78,8 @@ struct Renderer::State {
   // What load kept of the input: per part its piece track (or none) and rest pose.
   std::vector<int> piece_of_part;
   std::vector<Vec3> rest_translation;
+  std::size_t scenery_count = 0;    // drawn after the parts, never moved
+  std::vector<Vec3> scenery_corners;  // of the scenery's box, for the shadow map's depth range
   Track track;
   std::vector<SceneLight> lights;
   Sphere bounds;
@@ -168,7 +170,7 @@ Status Renderer::State::init() {
 }
 
 std::vector<std::array<float, 16>> Renderer::State::models(int frame) const {
-  std::vector<std::array<float, 16>> out(piece_of_part.size());
+  std::vector<std::array<float, 16>> out(piece_of_part.size() + scenery_count, to_float(identity_mat4()));
   for (std::size_t p = 0; p < piece_of_part.size(); ++p) {
     Vec3 t = rest_translation[p];
     Quat q;
@@ -183,13 +185,25 @@ std::vector<std::array<float, 16>> Renderer::State::models(int frame) const {
 }
 
 // Orthographic depth map from the shadowed directional light, fitted to the whole
-// animation's bounds so it does not swim from frame to frame.
+// animation's bounds so it does not swim from frame to frame. Across the light it
+// covers the parts' bounding sphere only (every shadow a part casts lies in it, in
+// the light's view, however far it falls), never the scenery: a floor quad 20 times
+// the scene's size would blur the pieces' shadows 20 times. Along the light it
+// reaches the scenery too, so a floor below receives and a wall above casts.
 void Renderer::State::shadow_pass(const LightSet& lights, Mat4& shadow_matrix) {
   const double r = bounds.radius;
   Vec3 d{lights.direction[3 * lights.shadow], lights.direction[3 * lights.shadow + 1],
          lights.direction[3 * lights.shadow + 2]};
-  const Mat4 view = look_at(bounds.centre - d * (2 * r), bounds.centre, safe_up(d, {0, 1, 0}));
-  const Mat4 view_projection = multiply(orthographic(-r, r, -r, r, r * 0.9, r * 3.1), view);
+  const Vec3 eye = bounds.centre - d * (2 * r);
+  const Mat4 view = look_at(eye, bounds.centre, safe_up(d, {0, 1, 0}));
+  double znear = r * 0.9, zfar = r * 3.1;
+  const Vec3 along = normalized(d);
+  for (const Vec3& corner : scenery_corners) {
+    const double depth = dot(corner - eye, along);
+    znear = std::min(znear, depth - r * 0.01);
+    zfar = std::max(zfar, depth + r * 0.01);
+  }
+  const Mat4 view_projection = multiply(orthographic(-r, r, -r, r, znear, zfar), view);
   const Mat4 to_unit{0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1};
   shadow_matrix = multiply(to_unit, view_projection);
   glBindFramebuffer(GL_FRAMEBUFFER, targets->shadow_fbo);
@@ -542,6 +556,20 @@ Status Renderer::load(const RenderInput& input, const std::vector<DecodedImage>&
       s.rest_translation.push_back(part.centre_of_mass);
       if (auto it = piece_by_name.find(part.name); it != piece_by_name.end()) s.piece_of_part[p] = it->second;
     }
+    s.scenery_count = input.scene.scenery.size();
+    s.scenery_corners.clear();
+    bool any = false;
+    Vec3 lo, hi;
+    for (const Scenery& scenery : input.scene.scenery)
+      for (const Vec3& p : scenery.mesh.positions) {
+        if (!is_finite(p)) continue;
+        lo = any ? Vec3{std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)} : p;
+        hi = any ? Vec3{std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)} : p;
+        any = true;
+      }
+    if (any)
+      for (int c = 0; c < 8; ++c)
+        s.scenery_corners.push_back({c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z});
     s.track = input.track;
     s.lights = input.lights;
     s.bounds = animation_bounds(input);

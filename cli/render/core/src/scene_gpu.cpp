@@ -55,10 +55,11 @@ bool valid_triangle(const Mesh& mesh, const std::array<std::uint32_t, 3>& t) {
   return t[0] < n && t[1] < n && t[2] < n;
 }
 
-void add_part(const Mesh& mesh, std::uint32_t part, Geometry& g) {
+// The mesh's triangle_material indexes `materials` materials from `first_material`
+// of the combined list (the parts', then each scenery's); out of range is the first.
+void add_part(const Mesh& mesh, std::uint32_t part, std::size_t first_material, std::size_t materials, Geometry& g) {
   std::unordered_map<CornerKey, std::uint32_t, CornerHash> seen;
   seen.reserve(mesh.triangles.size() * 2);
-  const std::size_t materials = g.indices_by_material.size();
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     if (!valid_triangle(mesh, tri)) {
@@ -67,6 +68,7 @@ void add_part(const Mesh& mesh, std::uint32_t part, Geometry& g) {
     }
     std::size_t m = t < mesh.triangle_material.size() ? mesh.triangle_material[t] : 0;
     if (m >= materials) m = 0;
+    m += first_material;
     const Vec3 flat = mesh.has_normals() ? Vec3{} : face_normal(mesh, tri);
     for (int c = 0; c < 3; ++c) {
       const std::size_t corner = t * 3 + c;
@@ -164,14 +166,33 @@ unsigned SceneGpu::texture_for(int image, const std::vector<DecodedImage>& textu
 Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>& textures) {
   release();
   Geometry g;
+  // The parts' materials, then each scenery's, its images numbered after the
+  // parts' and the scenery's before it (the order of `textures`).
   std::vector<Material> materials = scene.materials;
   if (materials.empty()) materials.push_back(Material{});
+  const std::size_t part_materials = materials.size();
+  std::vector<std::size_t> scenery_first_material;
+  int image_base = int(scene.images.size());
+  for (const Scenery& scenery : scene.scenery) {
+    scenery_first_material.push_back(materials.size());
+    for (Material m : scenery.materials) {
+      if (m.base_color_image >= 0) m.base_color_image += image_base;
+      materials.push_back(m);
+    }
+    if (scenery.materials.empty()) materials.push_back(Material{});
+    image_base += int(scenery.images.size());
+  }
   g.indices_by_material.resize(materials.size());
-  for (std::size_t p = 0; p < scene.parts.size(); ++p) add_part(scene.parts[p].mesh, std::uint32_t(p), g);
+  for (std::size_t p = 0; p < scene.parts.size(); ++p)
+    add_part(scene.parts[p].mesh, std::uint32_t(p), 0, part_materials, g);
+  // Scenery k draws as part parts + k with an identity model matrix: its id follows the parts'.
+  for (std::size_t k = 0; k < scene.scenery.size(); ++k)
+    add_part(scene.scenery[k].mesh, std::uint32_t(scene.parts.size() + k), scenery_first_material[k],
+             std::max<std::size_t>(scene.scenery[k].materials.size(), 1), g);
   if (g.skipped > 0) warnings_.push_back(std::to_string(g.skipped) + " triangles with bad indices skipped");
   if (g.vertices.size() > 0xffffffffull) return input_error("render: too many vertices for 32-bit indices");
 
-  textures_.assign(scene.images.size(), 0);
+  textures_.assign(std::size_t(image_base), 0);
   std::vector<std::uint32_t> all;
   for (std::size_t m = 0; m < materials.size(); ++m) {
     GpuMaterial gm = to_gpu(materials[m]);
@@ -189,13 +210,15 @@ Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>
   for (std::size_t m = 0; m < materials.size(); ++m)
     for (std::size_t i = 0; i + 2 < g.indices_by_material[m].size(); i += 3) {
       const std::uint32_t* t = &g.indices_by_material[m][i];
-      const bool cullable = !materials[m].double_sided && scene.parts[g.vertices[t[0]].part].closed;
+      // Scenery is open geometry (a floor quad): it casts from both sides.
+      const std::uint32_t part = g.vertices[t[0]].part;
+      const bool cullable = !materials[m].double_sided && part < scene.parts.size() && scene.parts[part].closed;
       (cullable ? all : open).insert((cullable ? all : open).end(), t, t + 3);
     }
   shadow_culled_ = {drawn_indices, all.size() - drawn_indices};
   shadow_open_ = {all.size(), open.size()};
   all.insert(all.end(), open.begin(), open.end());
-  part_count_ = scene.parts.size();
+  part_count_ = scene.parts.size() + scene.scenery.size();
   screen_geometry_ = cpu_copy(g.vertices, std::vector<std::uint32_t>(all.begin(), all.begin() + drawn_indices));
 
   glCreateVertexArrays(1, &vao_);

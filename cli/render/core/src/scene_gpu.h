@@ -1,7 +1,8 @@
 // The parts on the GPU, uploaded once: one vertex buffer and one index buffer for
 // all parts, indices grouped by material so that a frame is one draw per material.
 // Each vertex carries its part index; the parts' model matrices live in a storage
-// buffer (binding 0), the only thing that changes from frame to frame.
+// buffer (binding 0), the only thing that changes from frame to frame. Scenery k
+// is drawn as part parts.size() + k, whose model matrix is the identity.
 #pragma once
 
 #include <cstddef>
@@ -47,10 +48,11 @@ class SceneGpu {
   SceneGpu(const SceneGpu&) = delete;
   SceneGpu& operator=(const SceneGpu&) = delete;
 
-  // textures[i] is scene.images[i] decoded; a missing or empty one leaves its
-  // materials untextured and adds a warning. Needs a current GL context.
+  // textures[i] is scene.images[i] decoded, then each scenery's images in turn; a
+  // missing or empty one leaves its materials untextured and adds a warning. Needs
+  // a current GL context.
   Status upload(const PartsScene& scene, const std::vector<DecodedImage>& textures);
-  // Column-major float matrices, one per part, in part order.
+  // Column-major float matrices, one per part, in part order, then one per scenery.
   void set_models(const std::vector<std::array<float, 16>>& models);
   void bind() const;  // the VAO and the model buffer
   void draw(const GpuMaterial& material) const;
@@ -63,7 +65,7 @@ class SceneGpu {
   const std::vector<std::string>& warnings() const { return warnings_; }
   const ScreenGeometry& screen_geometry() const { return screen_geometry_; }  // a CPU copy
   std::size_t triangle_count() const { return index_count_ / 3; }
-  std::size_t part_count() const { return part_count_; }
+  std::size_t part_count() const { return part_count_; }  // parts and scenery
 
  private:
   void release();

@@ -23,9 +23,16 @@ struct Sphere {
 inline constexpr Vec3 kAutoDirection{1, 0.8, 1.4};
 
 // Bounds of every part over every frame (the rest pose when the track has no
-// frames); the particles' bounds when there are no parts; a unit sphere for nothing.
+// frames); the particles' bounds when there are no parts; the scenery's when there
+// are neither; a unit sphere for nothing. Scenery never widens the parts' bounds:
+// a floor quad many times the scene's size would shrink the parts in the picture.
 Sphere animation_bounds(const RenderInput& input);
-// Fits animation_bounds in both the vertical (yfov) and horizontal field of view.
+// Moves znear and zfar out so that the scenery in front of the camera is inside the
+// frustum: zfar to its farthest vertex, znear toward its nearest one but never below
+// 1e-3 of the eye's distance to the target. Nothing changes without scenery.
+void fit_depth_to_scenery(const RenderInput& input, Camera& camera);
+// Fits animation_bounds in both the vertical (yfov) and horizontal field of view,
+// then fit_depth_to_scenery.
 Camera auto_camera(const RenderInput& input, double aspect, double yfov);
 // A glTF camera node: looks down its local -z with local +y up.
 Camera scene_camera(const SceneCamera& camera);

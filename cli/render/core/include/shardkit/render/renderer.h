@@ -1,12 +1,15 @@
-// render's GL renderer: draws a RenderInput's parts (with their animation) and
-// particles into a FrameImage through an off-screen OpenGL 4.5 core context.
+// render's GL renderer: draws a RenderInput's parts (with their animation), its
+// scenery (static, in world space) and particles into a FrameImage through an
+// off-screen OpenGL 4.5 core context.
 //
 // AOVs of one FrameImage (row 0 at the top):
 //   rgba   linear, premultiplied; the background colour where nothing is drawn.
 //          With MSAA, the mean of the samples' shading (see shaders.cpp).
 //   depth  Z = |p - eye| in world units, +inf for background.
 //   normal world-space unit normals of the shading surface, 0 for background.
-//   id     part index + 1 (the part's node index in shardkit files), 0 for background.
+//   id     part index + 1 (the part's node index in shardkit files), 0 for background;
+//          scenery k gets parts + 1 + k (its node index too: scenery nodes follow
+//          the parts').
 // With MSAA, id is the one covering most of the pixel's samples (ties to the sample
 // nearest the centre), and depth and normal come from that sample, so the three
 // describe the same surface and are never averaged.
@@ -45,8 +48,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Uploads the parts once; textures[i] is input.scene.images[i] decoded (missing
-  // ones draw untextured, with a warning). Replaces what an earlier load uploaded.
+  // Uploads the parts and the scenery once; textures[i] is input.scene.images[i]
+  // decoded, followed by each scenery's images in turn (missing ones draw
+  // untextured, with a warning). Replaces what an earlier load uploaded.
   Status load(const RenderInput& input, const std::vector<DecodedImage>& textures);
   // frame: 0 .. track.frames - 1, or 0 for a static file; anything else is an Input error.
   Result<FrameImage> render(int frame, const Camera& camera);
