@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `make bench`: our figures and the peers' on the same machine, same meshes.
-# trimesh, numpy and pyrender run in a private virtual environment (build/bench-venv)
+# trimesh, numpy, pyrender and pybullet run in a private virtual environment (build/bench-venv)
 # made on first use.
 set -euo pipefail
 build="${1:-build}"
@@ -94,6 +94,14 @@ if [ -x "$particles" ]; then
   "$venv/bin/python" "$here/numpy_particles.py" --steps 200
 else
   echo "== simulate: skipped, $particles is not built (cmake --build $build --target particles_bench)"
+fi
+
+# simulate with contacts (issue 11): Voronoi cells of a box dropped on a plane, 100 and
+# 1000 pieces, ours against pybullet on the same hulls and settings (contacts_bench.sh).
+if [ -x "$build/cli/simulate" ] && [ -x "$build/cli/fracture" ]; then
+  "$here/contacts_bench.sh" "$build" --pieces 100 --pieces 1000 --runs 3
+else
+  echo "== contacts: skipped, $build/cli/simulate or fracture is not built (cmake --build $build --target fracture simulate)"
 fi
 
 # render: one 1920x1080 frame at 4x MSAA, ours and pyrender's on the same scenes and
