@@ -89,7 +89,7 @@ for n in "${pieces[@]}"; do
   "$python" "$here/pybullet_pile.py" --track-rest "$work/pile_$n.csv" --fps 60
   peer=()
   for ((r = 0; r < runs; ++r)); do
-    out=$("$python" "$here/pybullet_pile.py" "$parts" --frames 240 --substeps 4 2>&1 | grep -v '^pybullet build time')
+    out=$("$python" "$here/pybullet_pile.py" "$parts" --frames 240 --substeps 4 --sleeping 2>&1 | grep -v '^pybullet build time')
     printf '%s\n' "$out"
     line=$(printf '%s\n' "$out" | grep '^pybullet ms/frame')
     peer+=("${line##* }")

@@ -16,8 +16,9 @@ with what `simulate`'s `contacts 1` gives them (libsim/src/contacts/contact_worl
 - the part's mass (node extras `mass`) and principal moments (the eigenvalues of
   extras `inertia`, given as localInertiaDiagonal, not computed from the shape);
 - collision margin 0.5% of the part's radius (its farthest vertex from the centre of
-  mass), the ground plane's margin 0; friction 0.5 and restitution 0.1 on every body
-  and on the plane (Bullet multiplies the two sides' values, as in ours);
+  mass), the ground plane's margin 0; friction 0.5 and restitution 0.1 for every pair
+  in contact, as `contacts 1` gives them: Bullet multiplies the two sides' values, so
+  every body and the plane carry their square roots, as ours do;
 - the solver as ours: btContactSolverInfo's defaults, where pybullet changes them
   (contactERP 0.08 -> 0.2, warm starting 0.1 -> 0.85, contact slop 1e-5 -> 0,
   residual threshold 1e-7 -> 0, island batch 0 -> 128), and 20 iterations;
@@ -48,6 +49,9 @@ import numpy as np
 
 COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
 WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+# What contacts_pile.txt's Bounce gives the pieces on the floor, and `contacts 1`'s
+# defaults between pieces: the same 0.5 and 0.1.
+PAIR_FRICTION, PAIR_RESTITUTION = 0.5, 0.1
 
 
 def read_glb(path):
@@ -188,7 +192,8 @@ def main():
 
     ground_shape = p.createCollisionShape(p.GEOM_PLANE, planeNormal=[0, 1, 0])
     ground = p.createMultiBody(0, ground_shape, basePosition=[0, 0, 0], useMaximalCoordinates=True, flags=flags)
-    p.changeDynamics(ground, -1, lateralFriction=0.5, restitution=0.1, collisionMargin=0.0)
+    p.changeDynamics(ground, -1, lateralFriction=PAIR_FRICTION ** 0.5, restitution=PAIR_RESTITUTION ** 0.5,
+                     collisionMargin=0.0)
 
     bodies, names = [], []
     with tempfile.TemporaryDirectory(prefix="pybullet_pile_") as folder:
@@ -207,7 +212,8 @@ def main():
                                      useMaximalCoordinates=True, flags=flags)
             # changeDynamics sets a btRigidBody's inertia with the mass it is given: without
             # mass= it would be 0 and the body's inverse inertia infinite.
-            p.changeDynamics(body, -1, lateralFriction=0.5, restitution=0.1, linearDamping=0, angularDamping=0,
+            p.changeDynamics(body, -1, lateralFriction=PAIR_FRICTION ** 0.5, restitution=PAIR_RESTITUTION ** 0.5,
+                             linearDamping=0, angularDamping=0,
                              mass=mass, localInertiaDiagonal=moments.tolist(), collisionMargin=0.005 * radius)
             if index == 0:
                 info = p.getDynamicsInfo(body, -1)

@@ -5,7 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <map>
 #include <cstdlib>
 #include <sstream>
 #include <thread>
@@ -229,6 +232,85 @@ TEST(SimulateCli, PiecesGroupNeedsParts) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   EXPECT_FALSE(file_exists(dir + "/out.glb"));
+}
+
+// A track CSV as node -> frame -> translation.
+std::map<std::string, std::vector<std::array<double, 3>>> track_translations(const std::string& csv) {
+  std::map<std::string, std::vector<std::array<double, 3>>> out;
+  std::vector<std::string> rows = lines(read_text(csv));
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    std::stringstream ss(rows[r]);
+    std::string frame, time, node, x, y, z;
+    std::getline(ss, frame, ','), std::getline(ss, time, ','), std::getline(ss, node, ',');
+    std::getline(ss, x, ','), std::getline(ss, y, ','), std::getline(ss, z, ',');
+    out[node].push_back({std::stod(x), std::stod(y), std::stod(z)});
+  }
+  return out;
+}
+
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+// examples/scripts/glued_wall.txt as its comment says to run it: the wall stands
+// glued under its own weight, the blast at its top left corner breaks pieces away
+// there, and the far end stays where it was. The floor comes out as scenery, which
+// Blender imports with the animation.
+TEST(SimulateCli, TheGluedWallLosesItsBlastedCornerAndKeepsTheRest) {
+  const std::string dir = test_output_dir("SimulateCli.GluedWall");
+  CliRun cut = run_fracture({kExamples + "/data/wall.obj", "--voronoi", "60", "--seed", "3", "--density", "1000", "-o",
+                             dir + "/wall.glb", "-q"});
+  ASSERT_EQ(cut.exit_code, 0) << cut.err;
+  CliRun run = run_simulate({dir + "/wall.glb", kExamples + "/scripts/glued_wall.txt", "-o", dir + "/out.glb", "--track",
+                             dir + "/track.csv", "-q"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(PassesGltfValidator(dir + "/out.glb"));
+  const auto track = track_translations(dir + "/track.csv");
+  ASSERT_EQ(track.size(), 60u);
+  int far_end = 0, blasted = 0;
+  for (const auto& [node, frames] : track) {
+    ASSERT_EQ(frames.size(), 90u) << node;
+    EXPECT_LT(distance(frames[0], frames[14]), 0.005) << node << " moved before the blast: the glue holds the wall up";
+    const double x = frames[0][0], moved = distance(frames[0], frames.back());
+    if (x > 0.3) {
+      ++far_end;
+      EXPECT_LT(moved, 0.01) << node << " on the far side moved";
+    }
+    if (x < -0.5 && moved > 0.2) ++blasted;
+  }
+  EXPECT_GT(far_end, 10);
+  EXPECT_GE(blasted, 3) << "pieces at the blasted corner broke away";
+  EXPECT_NE(read_text(dir + "/out.glb").find("\"collider_000\""), std::string::npos) << "the floor is in the file";
+  CliRun blender = run_tool("blender", {"-b", "--factory-startup", "--python", SHARDKIT_BLENDER_CHECK, "--",
+                                        dir + "/out.glb", dir + "/track.csv", "30", "0", "20", "60", "89"});
+  ASSERT_NE(blender.exit_code, 127) << "blender is not installed: run `make test`, which installs it";
+  EXPECT_EQ(blender.exit_code, 0) << blender.out << blender.err;
+  EXPECT_NE(blender.out.find("compared 240 transforms, 0 mismatches"), std::string::npos) << blender.out;
+  EXPECT_NE(blender.out.find("scenery collider_000: 4 vertices"), std::string::npos) << blender.out;
+}
+
+// `scenery FILE` is read relative to the script's folder and written into the output;
+// a piece dropped on it rests on it. A missing file is an input error at its line.
+TEST(SimulateCli, SceneryFilesAreReadBesideTheScriptAndWritten) {
+  const std::string dir = test_output_dir("SimulateCli.Scenery");
+  write_text(dir + "/floor.obj", "v -2 -1 -2\nv 2 -1 -2\nv 2 -1 2\nv -2 -1 2\nf 1 3 2\nf 1 4 3\n");
+  write_text(dir + "/drop.txt",
+             "fps 30\nduration 2\nsubsteps 8\ncontacts 1\nscenery floor.obj\ngroup pieces\n  Gravity (0, -9.81, 0)\n"
+             "  Move\nend\n");
+  CliRun run = run_simulate({ring_parts(), dir + "/drop.txt", "-o", dir + "/out.glb", "--track", dir + "/track.csv", "-q"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(PassesGltfValidator(dir + "/out.glb"));
+  EXPECT_NE(read_text(dir + "/out.glb").find("\"scenery_0_floor\""), std::string::npos);
+  for (const auto& [node, frames] : track_translations(dir + "/track.csv")) {
+    EXPECT_GT(frames.back()[1], -1.0) << node << " fell through the floor";
+    EXPECT_LT(frames.back()[1], -0.4) << node << " did not land";
+  }
+  write_text(dir + "/missing.txt", "frames 2\ncontacts 1\nscenery nothing_here.glb\ngroup pieces\nend\n");
+  CliRun missing = run_simulate({ring_parts(), dir + "/missing.txt", "-o", dir + "/missing.glb"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err.rfind("simulate: " + dir + "/missing.txt:3:9: scenery: ", 0), 0u) << missing.err;
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+  EXPECT_FALSE(file_exists(dir + "/missing.glb"));
 }
 
 // Blender (Debian's 3.4, installed by `make test`) imports the baked animation and

@@ -50,6 +50,10 @@ def main():
             if dt > TOLERANCE or dq > TOLERANCE:
                 mismatches += 1
                 print(f"MISMATCH frame {frame} {node}: translation off by {dt:.3g}, rotation by {dq:.3g}")
+    # Static scenery (simulate's scenery files and Bounce domains) comes in as meshes.
+    for obj in sorted(bpy.data.objects, key=lambda o: o.name):
+        if obj.type == "MESH" and (obj.name.startswith("collider_") or obj.name.startswith("scenery_")):
+            print(f"scenery {obj.name}: {len(obj.data.vertices)} vertices")
     print(f"compared {compared} transforms, {mismatches} mismatches")
     sys.exit(0 if compared > 0 and mismatches == 0 else 1)
 

@@ -54,23 +54,37 @@ void ContactWorld::Impl::break_bonds(double dt) {
     Body& body = bodies[index];
     if (!body.rigid || body.members.size() < 2 || !body.rigid->isActive()) continue;
     std::vector<RigidState> states(pieces.size());
+    for (std::size_t i : body.members) states[i] = piece_state(i);
+    auto direction = [&](std::size_t from, std::size_t to) {
+      return (bt(states[to].position) - bt(states[from].position)).normalized();
+    };
     std::vector<btVector3> held(pieces.size(), btVector3(0, 0, 0));
     bool broke = false;
     for (std::size_t i : body.members) {
       Piece& p = pieces[i];
-      states[i] = piece_state(i);
       const btVector3 total = impulse[i] + (p.action_v - p.reported_v) * p.mass;
       held[i] = (bt(states[i].velocity) - p.reported_v) * p.mass - total;
+      // The neighbours' directions, and the one the held impulse pushes the piece
+      // most squarely away from: contact with that neighbour carries the push (a
+      // piece under the ones above it is held by them in compression, which is no
+      // load on glue); what is left is the bonds' to carry.
       double glued_area = 0;
-      for (std::size_t b : piece_bonds[i])
-        if (bonds[b].intact) glued_area += bonds[b].area;
-      if (glued_area <= 0) continue;
+      btVector3 against(0, 0, 0);
+      double most = 0;
       for (std::size_t b : piece_bonds[i]) {
         Bond& bond = bonds[b];
         if (!bond.intact) continue;
-        const std::size_t other = bond.a == i ? bond.b : bond.a;
-        const btVector3 towards = (bt(piece_state(other).position) - bt(states[i].position)).normalized();
-        const btVector3 share = held[i] * (bond.area / glued_area);
+        glued_area += bond.area;
+        const btVector3 towards = direction(i, bond.a == i ? bond.b : bond.a);
+        if (held[i].dot(towards) < most) most = held[i].dot(towards), against = towards;
+      }
+      if (glued_area <= 0) continue;
+      const btVector3 glue_load = held[i] - against * most;
+      for (std::size_t b : piece_bonds[i]) {
+        Bond& bond = bonds[b];
+        if (!bond.intact) continue;
+        const btVector3 towards = direction(i, bond.a == i ? bond.b : bond.a);
+        const btVector3 share = glue_load * (bond.area / glued_area);
         const double pull = share.dot(towards);
         const double load = std::max(pull, 0.0) + (share - towards * pull).length();
         if (load > strength * bond.area * dt) bond.intact = false, broke = true;
