@@ -36,7 +36,7 @@ void add_collider(ContactWorld& world, const BounceParams& p) {
 
 }  // namespace
 
-PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contacts) {
+PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contacts, unsigned threads) {
   Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (const Part& p : scene.parts) {
     Body b;
@@ -57,6 +57,7 @@ PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contac
   settings.restitution = contacts->restitution;
   settings.sleeping = contacts->sleeping;
   settings.glue_strength = contacts->glue;
+  settings.threads = threads;
   contacts_ = std::make_unique<ContactWorld>(settings);
   for (std::size_t i = 0; i < bodies_.size(); ++i)
     contacts_->add_piece(bodies_[i].shape, bodies_[i].state,

@@ -22,7 +22,8 @@ class PartsBackend final : public PiecesBackend {
   // contacts (not null): pieces collide with each other, with the scene's scenery and
   // with the domains they Bounce off (contacts/contact_world.h) instead of bouncing
   // off planes one by one; glued along the parts' neighbours when it says so.
-  explicit PartsBackend(const PartsScene& scene, const ContactOptions* contacts = nullptr);
+  // threads: for the contacts' narrow phase (0: every hardware thread).
+  explicit PartsBackend(const PartsScene& scene, const ContactOptions* contacts = nullptr, unsigned threads = 0);
   ~PartsBackend() override;
 
   Status init_group(ParticleGroup& pieces) override;

@@ -42,7 +42,7 @@ Result<Simulated> run(const Script& script, const PartsScene* parts, const Simul
   if (parts)
     if (Status s = check_parts(*parts); !s) return s.error();
   const PartsScene empty;
-  PartsBackend backend(parts ? *parts : empty, script.contacts ? &script.contact : nullptr);
+  PartsBackend backend(parts ? *parts : empty, script.contacts ? &script.contact : nullptr, settings.threads);
   SimulationOptions options;
   options.seed = settings.seed;
   options.threads = settings.threads;  // 0: every hardware thread

@@ -96,8 +96,7 @@ void ContactWorld::Impl::add_static(std::unique_ptr<btCollisionShape> shape, con
   statics.push_back(std::move(object));
 }
 
-ContactWorld::ContactWorld(const ContactSettings& settings) : impl_(std::make_unique<Impl>()) {
-  impl_->settings = settings;
+ContactWorld::ContactWorld(const ContactSettings& settings) : impl_(std::make_unique<Impl>(settings)) {
   impl_->world.setGravity(btVector3(0, 0, 0));
   btContactSolverInfo& solver = impl_->world.getSolverInfo();
   solver.m_numIterations = 20;
@@ -399,7 +398,7 @@ double ContactWorld::deepest_penetration() const {
                                                                                : nullptr;
   };
   double deepest = 0;
-  btCollisionDispatcher& dispatcher = const_cast<btCollisionDispatcher&>(m.dispatcher);
+  btCollisionDispatcher& dispatcher = const_cast<ParallelDispatcher&>(m.dispatcher);
   for (int k = 0; k < dispatcher.getNumManifolds(); ++k) {
     const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(k);
     for (int c = 0; c < manifold->getNumContacts(); ++c) {

@@ -29,6 +29,9 @@ struct ContactSettings {
   // units): a bond of area A breaks in a step whose load across it exceeds
   // glue_strength * A * dt in impulse. 0: no bond holds (add_bond adds nothing).
   double glue_strength = 0;
+  // Threads for the narrow phase (contacts/parallel_dispatch.h): 0 every hardware
+  // thread; the result is the same for any value.
+  unsigned threads = 0;
 };
 
 // A piece's convex parts (a convex decomposition, contacts/convex_parts.h), vertices

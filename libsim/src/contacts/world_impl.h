@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "contacts/contact_world.h"
+#include "contacts/parallel_dispatch.h"
 
 namespace shardkit::sim::detail {
 
@@ -20,9 +21,11 @@ inline Quat ours(const btQuaternion& q) { return {q.x(), q.y(), q.z(), q.w()}; }
 inline btMatrix3x3 bt(const Mat3& m) { return {m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]}; }
 
 struct ContactWorld::Impl {
+  explicit Impl(const ContactSettings& s) : settings(s), dispatcher(&configuration, s.threads) {}
+
   ContactSettings settings;
   btDefaultCollisionConfiguration configuration;
-  btCollisionDispatcher dispatcher{&configuration};
+  ParallelDispatcher dispatcher;
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
