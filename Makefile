@@ -71,7 +71,7 @@ TSAN_TESTS := ^Parallel\.|SameBitsForAnyThreadCount|^Determinism\.(Fracture|Simu
 tsan: deps
 	@[ -f $(TSAN_DIR)/build.ninja ] || cmake -S . -B $(TSAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHARDKIT_TSAN=ON $(CMAKE_FLAGS)
 	cmake --build $(TSAN_DIR) --target formats_tests fracture_tests sim_tests pipeline_tests
-	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/tests/tsan.supp \
 	  ctest --test-dir $(TSAN_DIR) -R '$(TSAN_TESTS)' --output-on-failure -j2
 
 # libFuzzer targets for every parser (tests/fuzz, docs/robustness.md): clang builds

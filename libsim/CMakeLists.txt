@@ -32,7 +32,7 @@ set_source_files_properties(src/actions_particle.cpp PROPERTIES COMPILE_OPTIONS 
 add_library(shardkit_sim_hull OBJECT src/convex_hull.cpp)
 target_include_directories(shardkit_sim_hull PRIVATE src)
 target_link_libraries(shardkit_sim_hull PRIVATE shardkit_model CGAL::CGAL)
-target_sources(shardkit_sim PRIVATE src/rigid_body.cpp src/pieces.cpp src/parts_backend.cpp src/domain_mesh.cpp src/simulate.cpp
+target_sources(shardkit_sim PRIVATE src/rigid_body.cpp src/pieces.cpp src/parts_backend.cpp src/crack_neighbours.cpp src/domain_mesh.cpp src/simulate.cpp
   $<TARGET_OBJECTS:shardkit_sim_hull>)
 target_link_libraries(shardkit_sim PRIVATE gmp mpfr)  # CGAL's exact fallback
 

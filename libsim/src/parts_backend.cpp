@@ -5,6 +5,7 @@
 
 #include "action_params.h"
 #include "contacts/convex_parts.h"
+#include "crack_neighbours.h"
 #include "domain_mesh.h"
 #include "domains.h"
 #include "particles.h"
@@ -62,8 +63,13 @@ PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contac
   for (std::size_t i = 0; i < bodies_.size(); ++i)
     contacts_->add_piece(bodies_[i].shape, bodies_[i].state,
                          convex_parts(scene.parts[i].mesh, bodies_[i].shape.volume, bodies_[i].shape.hull));
+  // Glue along fracture's neighbours; a file from before it wrote them has none, and
+  // gets them from its cap faces.
+  const bool listed = std::any_of(scene.parts.begin(), scene.parts.end(), [](const Part& p) { return !p.neighbours.empty(); });
+  std::vector<std::vector<Part::Neighbour>> derived;
+  if (contacts->glue > 0 && !listed) derived = crack_neighbours(scene);
   for (std::size_t i = 0; i < scene.parts.size(); ++i)
-    for (const Part::Neighbour& n : scene.parts[i].neighbours)
+    for (const Part::Neighbour& n : listed || derived.empty() ? scene.parts[i].neighbours : derived[i])
       if (static_cast<std::size_t>(n.part) > i) contacts_->add_bond(i, static_cast<std::size_t>(n.part), n.area);
   for (const Scenery& s : scene.scenery) contacts_->add_triangles(s.mesh.positions, s.mesh.triangles, {}, true);
 }

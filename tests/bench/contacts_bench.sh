@@ -10,8 +10,9 @@
 #
 # Ours: the wall time of `simulate` with 241 frames (frame 0, the initial state, and 240
 # stepped ones) minus that of the same command with 1 frame (reading, setting up the
-# world, writing; no step), over 240 frames; --threads 1 (the
-# world steps on one thread anyway). The GLB's animation is written in both runs.
+# world, writing; no step), over 240 frames, on every core (the narrow phase runs on the
+# parallel layer; the bits are the same for any thread count). The GLB's animation is
+# written in both runs.
 # pybullet: stepSimulation alone, timed inside the script. Each figure is the median
 # of R runs.
 set -euo pipefail
@@ -78,14 +79,14 @@ for n in "${pieces[@]}"; do
   echo "== contacts: $n Voronoi cells of a 1 m box dropped 0.5 m onto a plane, dt 1/240, 240 frames"
   ours=()
   for ((r = 0; r < runs; ++r)); do
-    full=$(wall "$simulate" "$parts" "$here/contacts_pile.txt" -o "$work/pile_$n.glb" --threads 1 -q)
-    one=$(wall "$simulate" "$parts" "$work/contacts_pile_1.txt" -o "$work/pile_${n}_1.glb" --threads 1 -q)
+    full=$(wall "$simulate" "$parts" "$here/contacts_pile.txt" -o "$work/pile_$n.glb" -q)
+    one=$(wall "$simulate" "$parts" "$work/contacts_pile_1.txt" -o "$work/pile_${n}_1.glb" -q)
     ours+=("$(echo "($full - $one) * 1000 / 240" | bc -l)")
     printf '  ours run %d: %.2f s for 240 frames, %.2f s for 1 frame: %.1f ms a frame\n' $((r + 1)) "$full" "$one" "${ours[-1]}"
   done
   ours_ms=$(printf '%s\n' "${ours[@]}" | median)
   # The at-rest check reads the last two frames of the track (one more run, not timed).
-  "$simulate" "$parts" "$here/contacts_pile.txt" -o "$work/pile_$n.glb" --track "$work/pile_$n.csv" --threads 1 -q
+  "$simulate" "$parts" "$here/contacts_pile.txt" -o "$work/pile_$n.glb" --track "$work/pile_$n.csv" -q
   "$python" "$here/pybullet_pile.py" --track-rest "$work/pile_$n.csv" --fps 60
   peer=()
   for ((r = 0; r < runs; ++r)); do
@@ -97,4 +98,12 @@ for n in "${pieces[@]}"; do
   peer_ms=$(printf '%s\n' "${peer[@]}" | median)
   printf '  %d pieces: ours %.1f ms a frame, pybullet %.1f ms a frame, ratio %.2f (target <= 0.5)\n' \
     "$n" "$ours_ms" "$peer_ms" "$(echo "$ours_ms / $peer_ms" | bc -l)"
+  if [ "$n" = 1000 ]; then
+    # Ours only (pybullet has no glue): the same cells glued, a blast breaking them.
+    echo "== contacts: the 1000 cells glued (contacts_glued.txt), dropped, then blasted at 1 s"
+    sed 's/^frames .*/frames 1/' "$here/contacts_glued.txt" > "$work/contacts_glued_1.txt"
+    full=$(wall "$simulate" "$parts" "$here/contacts_glued.txt" -o "$work/glued_$n.glb" -q)
+    one=$(wall "$simulate" "$parts" "$work/contacts_glued_1.txt" -o "$work/glued_${n}_1.glb" -q)
+    printf '  ours, glued: %.1f ms a frame\n' "$(echo "($full - $one) * 1000 / 240" | bc -l)"
+  fi
 done

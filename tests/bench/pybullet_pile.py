@@ -16,7 +16,7 @@ with what `simulate`'s `contacts 1` gives them (libsim/src/contacts/contact_worl
 - the part's mass (node extras `mass`) and principal moments (the eigenvalues of
   extras `inertia`, given as localInertiaDiagonal, not computed from the shape);
 - collision margin 0.5% of the part's radius (its farthest vertex from the centre of
-  mass), the ground plane's margin 0; friction 0.5 and restitution 0.1 for every pair
+  mass), the ground plane's margin 0; friction 0.25 and restitution 0 for every pair
   in contact, as `contacts 1` gives them: Bullet multiplies the two sides' values, so
   every body and the plane carry their square roots, as ours do;
 - the solver as ours: btContactSolverInfo's defaults, where pybullet changes them
@@ -50,8 +50,8 @@ import numpy as np
 COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
 WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
 # What contacts_pile.txt's Bounce gives the pieces on the floor, and `contacts 1`'s
-# defaults between pieces: the same 0.5 and 0.1.
-PAIR_FRICTION, PAIR_RESTITUTION = 0.5, 0.1
+# defaults between pieces: the same 0.25 and 0.
+PAIR_FRICTION, PAIR_RESTITUTION = 0.25, 0.0
 
 
 def read_glb(path):

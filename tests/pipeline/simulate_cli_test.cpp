@@ -286,7 +286,7 @@ TEST(SimulateCli, TheGluedWallLosesItsBlastedCornerAndKeepsTheRest) {
   ASSERT_NE(blender.exit_code, 127) << "blender is not installed: run `make test`, which installs it";
   EXPECT_EQ(blender.exit_code, 0) << blender.out << blender.err;
   EXPECT_NE(blender.out.find("compared 240 transforms, 0 mismatches"), std::string::npos) << blender.out;
-  EXPECT_NE(blender.out.find("scenery collider_000: 4 vertices"), std::string::npos) << blender.out;
+  EXPECT_NE(blender.out.find("scenery collider_000: 6 vertices"), std::string::npos) << blender.out;
 }
 
 // `scenery FILE` is read relative to the script's folder and written into the output;

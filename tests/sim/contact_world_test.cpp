@@ -362,3 +362,50 @@ TEST(ContactWorld, GlueAndConvexPartsGiveTheSameBitsEachRun) {
 
 }  // namespace
 }  // namespace shardkit::sim::detail
+
+#include "crack_neighbours.h"
+
+namespace shardkit::sim::detail {
+namespace {
+
+// An axis-aligned box part from lo to hi; faces whose outward normal is in `caps`
+// (+x = 0, -x = 1, +y = 2, ...) get the interior material 1, the rest material 0.
+Part box_between(Vec3 lo, Vec3 hi, std::vector<int> caps) {
+  Part p;
+  p.centre_of_mass = (lo + hi) * 0.5;
+  const Vec3 h = (hi - lo) * 0.5;
+  for (int i = 0; i < 8; ++i) p.mesh.positions.push_back({i & 1 ? h.x : -h.x, i & 2 ? h.y : -h.y, i & 4 ? h.z : -h.z});
+  // Faces as (outward axis index, its two triangles), counter-clockwise from outside.
+  const std::uint32_t faces[6][6] = {{1, 3, 7, 1, 7, 5}, {0, 4, 6, 0, 6, 2}, {2, 6, 7, 2, 7, 3},
+                                     {0, 1, 5, 0, 5, 4}, {4, 5, 7, 4, 7, 6}, {0, 2, 3, 0, 3, 1}};
+  for (int f = 0; f < 6; ++f) {
+    const std::uint32_t material = std::find(caps.begin(), caps.end(), f) != caps.end() ? 1 : 0;
+    for (int t = 0; t < 2; ++t) {
+      p.mesh.triangles.push_back({faces[f][3 * t], faces[f][3 * t + 1], faces[f][3 * t + 2]});
+      p.mesh.triangle_material.push_back(material);
+    }
+  }
+  return p;
+}
+
+TEST(CrackNeighbours, PartsWithoutNeighboursAreGluedWhereTheirCapsMeet) {
+  PartsScene scene;
+  scene.interior_material = 1;
+  scene.parts.push_back(box_between({-1, 0, 0}, {0, 1, 1}, {0}));     // its +x face is a cap
+  scene.parts.push_back(box_between({0, 0, 0}, {1, 1, 1}, {1, 2}));   // -x against part 0; +y on part 2
+  scene.parts.push_back(box_between({0, 1, 0}, {1, 1.5, 0.5}, {3}));  // -y: half of part 1's top
+  scene.parts.push_back(box_between({5, 0, 0}, {6, 1, 1}, {0, 1}));   // caps that touch nothing
+  const auto n = crack_neighbours(scene);
+  ASSERT_EQ(n.size(), 4u);
+  ASSERT_EQ(n[0].size(), 1u);
+  EXPECT_EQ(n[0][0].part, 1);
+  EXPECT_NEAR(n[0][0].area, 1.0, 1e-12);
+  ASSERT_EQ(n[1].size(), 2u);
+  EXPECT_EQ(n[1][0].part, 0);
+  EXPECT_EQ(n[1][1].part, 2);
+  EXPECT_NEAR(n[1][1].area, 0.5, 1e-12) << "the smaller side's cap area: part 2's base";
+  EXPECT_TRUE(n[3].empty());
+}
+
+}  // namespace
+}  // namespace shardkit::sim::detail

@@ -203,7 +203,8 @@ TEST(PiecesSimulate, PiecesDroppedOnATerrainMeshEndAtRestAboveIt) {
     parts.parts.push_back(box_part("part_00" + std::to_string(k), {x, terrain_height(x, z) + 0.4, z}, 0.1, 0.1, 0.1, 1));
   }
   parts.scenery.push_back(terrain());
-  Track t = run("fps 30\nduration 5\nsubsteps 8\ncontacts 1\ngroup pieces\n  Gravity (0, -9.81, 0)\n  Move\nend\n", parts);
+  // Friction above the waves' steepest slope (0.42), or the boxes slide down it.
+  Track t = run("fps 30\nduration 5\nsubsteps 8\ncontacts 1 friction=0.6\ngroup pieces\n  Gravity (0, -9.81, 0)\n  Move\nend\n", parts);
   ASSERT_EQ(t.pieces.size(), 9u);
   const int last = t.frames - 1;
   for (std::size_t i = 0; i < 9; ++i) {

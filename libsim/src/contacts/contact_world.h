@@ -22,8 +22,8 @@
 namespace shardkit::sim::detail {
 
 struct ContactSettings {
-  double friction = 0.5;     // Coulomb coefficient of two pieces in contact
-  double restitution = 0.1;  // the fraction of the approach speed two pieces part with
+  double friction = 0.25;  // Coulomb coefficient of two pieces in contact
+  double restitution = 0;  // the fraction of the approach speed two pieces part with
   bool sleeping = true;      // pieces at rest stop being integrated until something wakes them
   // Bond strength per unit of glued area, as a stress (force per area, Pa in SI
   // units): a bond of area A breaks in a step whose load across it exceeds

@@ -90,8 +90,10 @@ struct GroupSpec {
 
 // The `contacts` line's settings beside its 0 or 1 (docs/script.md, "contacts").
 struct ContactOptions {
-  double friction = 0.5;     // Coulomb coefficient of pieces and colliders; a pair uses the product
-  double restitution = 0.1;  // likewise
+  // Blender's defaults as a pair meets them (friction 0.5 and bounciness 0 on each
+  // object, which Bullet multiplies).
+  double friction = 0.25;    // Coulomb coefficient of two pieces, or a piece and scenery, in contact
+  double restitution = 0;    // the part of the approach speed they part with
   bool sleeping = true;      // pieces at rest sleep until something wakes them
   double glue = 0;           // bond strength per unit of glued area (a stress, Pa in SI); 0: no glue
 };
