@@ -40,25 +40,16 @@ target_link_libraries(shardkit_sim PRIVATE gmp mpfr)  # CGAL's exact fallback
 # src/contacts/contact_world.h. Debian's BulletConfig.cmake defines no targets, so
 # pkg-config finds it (../shared/notes/dependencies.md).
 find_package(PkgConfig REQUIRED)
-option(SHARDKIT_BULLET_DOUBLE "contacts in Bullet's double-precision build (Debian's bullet-float64)" ON)
-if(SHARDKIT_BULLET_DOUBLE)
-  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-  set(SHARDKIT_HACD_NAME HACD-float64)
-else()
-  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
-  set(SHARDKIT_HACD_NAME HACD)
-endif()
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 # HACD (convex decomposition) comes with Bullet's extras (libbullet-extras-dev), which
 # ship no pkg-config file.
-find_library(HACD_LIBRARY NAMES ${SHARDKIT_HACD_NAME} REQUIRED)
+find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 find_path(HACD_INCLUDE_DIR hacdHACD.h PATH_SUFFIXES bullet/HACD REQUIRED)
 add_library(shardkit_sim_contacts OBJECT src/contacts/contact_world.cpp src/contacts/statics.cpp
   src/contacts/glue.cpp src/contacts/convex_parts.cpp src/contacts/parallel_dispatch.cpp)
 target_include_directories(shardkit_sim_contacts PRIVATE src)
 target_include_directories(shardkit_sim_contacts SYSTEM PRIVATE ${HACD_INCLUDE_DIR})
-if(SHARDKIT_BULLET_DOUBLE)
-  target_compile_definitions(shardkit_sim_contacts PRIVATE BT_USE_DOUBLE_PRECISION)
-endif()
+target_compile_definitions(shardkit_sim_contacts PRIVATE BT_USE_DOUBLE_PRECISION)
 target_link_libraries(shardkit_sim_contacts PRIVATE shardkit_model shardkit_parallel PkgConfig::BULLET)
 target_sources(shardkit_sim PRIVATE $<TARGET_OBJECTS:shardkit_sim_contacts>)
 target_link_libraries(shardkit_sim PRIVATE PkgConfig::BULLET ${HACD_LIBRARY})

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "action_params.h"
 #include "contacts/convex_parts.h"
@@ -185,9 +186,9 @@ void PartsBackend::sink(ParticleGroup& g, const SinkParams& p, const StepContext
 std::vector<Scenery> PartsBackend::colliders() const {
   std::vector<Scenery> out;
   for (std::size_t i = 0; i < collider_domains_.size(); ++i) {
-    const std::string number = std::to_string(i);
-    out.push_back(domain_scenery(collider_domains_[i], "collider_" + std::string(3 - std::min<std::size_t>(3, number.size()), '0') + number,
-                                 scene_centre_, 20 * scene_extent_));
+    char name[32];
+    std::snprintf(name, sizeof name, "collider_%03zu", i);
+    out.push_back(domain_scenery(collider_domains_[i], name, scene_centre_, 20 * scene_extent_));
   }
   return out;
 }
