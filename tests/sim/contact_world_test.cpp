@@ -290,8 +290,9 @@ TEST(ContactWorld, AnUnbrokenClusterFallsAsOne) {
   const auto owned = glued_pair(1e6);
   ContactWorld& world = *owned;
   world.add_plane({0, 0, 0}, {0, 1, 0});
-  step_with_gravity(world, 2 * 240);
+  step_with_gravity(world, 5 * 240);
   EXPECT_EQ(world.cluster_size(1), 2u);
+  EXPECT_TRUE(world.asleep(0) && world.asleep(1)) << "a glued cluster at rest sleeps like a piece";
   const RigidState a = world.state(0), b = world.state(1);
   EXPECT_NEAR(a.position.y, 0.1, 0.003);
   EXPECT_NEAR(b.position.y, 0.1, 0.003);

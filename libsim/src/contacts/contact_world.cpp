@@ -319,8 +319,10 @@ void ContactWorld::Impl::push_velocities() {
     // A sleeping body stays asleep under a steady pull (Gravity adds the same each
     // step, and its contacts took that away before it slept); a change, or a touch
     // from an awake body, wakes it.
-    const bool steady = (dv - body.last_action_dv).length() <= 1e-6 * (dv.length() + 1e-12) + 1e-12 &&
-                        (w - rigid.getAngularVelocity()).length2() == 0;
+    // (A cluster's angular velocity comes from summed moments and is a rounding error
+    // away from zero under a uniform pull, hence the tolerance.)
+    const bool steady = (dv - body.last_action_dv).length() <= 1e-6 * dv.length() + 1e-12 &&
+                        (w - rigid.getAngularVelocity()).length() <= 1e-6 * rigid.getAngularSleepingThreshold();
     body.last_action_dv = dv;
     const bool sleeping = rigid.getActivationState() == ISLAND_SLEEPING;
     if (sleeping && steady) continue;
