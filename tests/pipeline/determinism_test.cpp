@@ -117,6 +117,25 @@ TEST(Determinism, SimulateContactsIgnoreThreads) {
   for (std::size_t k = 1; k < outputs.size(); ++k) EXPECT_EQ(outputs[k], outputs[0]) << "--threads " << kThreads[k];
 }
 
+// Many pieces, so the narrow phase really runs on several threads (contacts/
+// parallel_dispatch.cpp), glue breaking and the floor's scenery node: the glued-wall
+// example's output has the same bytes for every thread count.
+TEST(Determinism, SimulateGluedWallIgnoresThreads) {
+  const std::string root = test_output_dir("Determinism.GluedWall");
+  CliRun cut = run_fracture({kExamples + "/data/wall.obj", "--voronoi", "60", "--seed", "3", "--density", "1000", "-o",
+                             root + "/wall.glb", "-q"});
+  ASSERT_EQ(cut.exit_code, 0) << cut.err;
+  std::vector<std::string> outputs;
+  for (std::size_t k = 0; k < kThreads.size(); ++k) {
+    const std::string out = root + "/blast" + std::to_string(k) + ".glb";
+    CliRun run = run_simulate({root + "/wall.glb", kExamples + "/scripts/glued_wall.txt", "-o", out, "--threads",
+                               kThreads[k], "-q"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    outputs.push_back(read_text(out));
+  }
+  for (std::size_t k = 1; k < outputs.size(); ++k) EXPECT_EQ(outputs[k], outputs[0]) << "--threads " << kThreads[k];
+}
+
 TEST(Determinism, RenderBytesIgnoreThreadsJobsNamesFoldersAndWorkingDirectory) {
   const std::string root = test_output_dir("Determinism.Render");
   const std::string scene = process_output_dir("Determinism.Render") + "/ring_blast.glb";

@@ -51,7 +51,7 @@ void ParallelDispatcher::dispatchAllCollisionPairs(btOverlappingPairCache* pairs
     if (settled(pair)) ready_.push_back(&pair);
     else getNearCallback()(pair, *this, info);
   }
-  parallel_.for_blocks(ready_.size(), 64, [&](std::size_t begin, std::size_t end) {
+  parallel_.for_blocks(ready_.size(), 16, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) process(*ready_[k], info);
   });
 }
