@@ -1,6 +1,7 @@
 // simulate: a thin front-end. Parse arguments, read the parts and the script, run,
 // write; errors map to exit codes through cli/common/tool.h (0 ok, 1 internal, 2 usage or input).
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -66,7 +67,7 @@ Result<PartsScene> read_parts(const cli::SimulateCommand& cmd, Provenance& made)
 Status load_scenery(const sim::Script& script, const cli::SimulateCommand& cmd, PartsScene& scene) {
   const std::string base = io::input_location(cmd.script).base_dir;
   for (const sim::SceneryFile& file : script.scenery) {
-    const std::string path = file.path.front() == '/' || base.empty() ? file.path : base + "/" + file.path;
+    const std::string path = (std::filesystem::path(base) / file.path).string();  // an absolute path stays
     Result<InputFile> in = read_input(path, "scenery");
     if (!in) return Error{in.error().kind, sim::located(file.at, "scenery: " + in.error().message)};
     Result<Model> model = io::read_model_bytes(in->bytes, cli::display_name(file.path),

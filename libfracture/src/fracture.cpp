@@ -329,18 +329,16 @@ double surface_area(const WorkMesh& mesh, const Parallel& parallel) {
 
 // The box of the corners' positions (unused vertices left out), block by block.
 void corner_box(const Mesh& mesh, const Parallel& parallel, Vec3& lo, Vec3& hi) {
-  auto min3 = [](Vec3 a, Vec3 b) { return Vec3{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)}; };
-  auto max3 = [](Vec3 a, Vec3 b) { return Vec3{std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)}; };
   const auto boxes = block_results<std::pair<Vec3, Vec3>>(
       parallel, mesh.triangles.size(), kFacesPerBlock, [&](std::size_t begin, std::size_t end) {
         Vec3 a = mesh.positions[mesh.triangles[begin][0]], b = a;
         for (std::size_t i = begin; i < end; ++i)
-          for (std::uint32_t v : mesh.triangles[i]) a = min3(a, mesh.positions[v]), b = max3(b, mesh.positions[v]);
+          for (std::uint32_t v : mesh.triangles[i]) a = min_each(a, mesh.positions[v]), b = max_each(b, mesh.positions[v]);
         return std::pair{a, b};
       });
   lo = boxes[0].first;
   hi = boxes[0].second;
-  for (const auto& [a, b] : boxes) lo = min3(lo, a), hi = max3(hi, b);
+  for (const auto& [a, b] : boxes) lo = min_each(lo, a), hi = max_each(hi, b);
 }
 
 void describe_input(const Model& model, const WeldStats& weld, const Solids& solids, const Parallel& parallel,

@@ -33,10 +33,7 @@ Caps caps_of(const Part& part, int interior) {
     c.normal = n * (0.5 / c.area);
     c.offset = dot(c.normal, c.corner[0]);
     c.centroid = (c.corner[0] + c.corner[1] + c.corner[2]) * (1.0 / 3);
-    for (const Vec3& p : c.corner) {
-      caps.lo = {std::min(caps.lo.x, p.x), std::min(caps.lo.y, p.y), std::min(caps.lo.z, p.z)};
-      caps.hi = {std::max(caps.hi.x, p.x), std::max(caps.hi.y, p.y), std::max(caps.hi.z, p.z)};
-    }
+    for (const Vec3& p : c.corner) caps.lo = min_each(caps.lo, p), caps.hi = max_each(caps.hi, p);
     caps.triangles.push_back(c);
   }
   return caps;
@@ -79,8 +76,7 @@ std::vector<std::vector<Part::Neighbour>> crack_neighbours(const PartsScene& sce
     caps.push_back(caps_of(p, scene.interior_material));
     const Caps& c = caps.back();
     if (c.triangles.empty()) continue;
-    lo = {std::min(lo.x, c.lo.x), std::min(lo.y, c.lo.y), std::min(lo.z, c.lo.z)};
-    hi = {std::max(hi.x, c.hi.x), std::max(hi.y, c.hi.y), std::max(hi.z, c.hi.z)};
+    lo = min_each(lo, c.lo), hi = max_each(hi, c.hi);
   }
   std::vector<std::vector<Part::Neighbour>> out(scene.parts.size());
   if (!(lo.x <= hi.x)) return out;

@@ -46,11 +46,8 @@ PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contac
     b.state.position = p.centre_of_mass;
     bodies_.push_back(std::move(b));
     names_.push_back(p.name);
-    for (const Vec3& v : p.mesh.positions) {  // relative to the centre of mass
-      const Vec3 w = p.centre_of_mass + v;
-      lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
-      hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
-    }
+    for (const Vec3& v : p.mesh.positions)  // relative to the centre of mass
+      lo = min_each(lo, p.centre_of_mass + v), hi = max_each(hi, p.centre_of_mass + v);
   }
   if (lo.x <= hi.x) scene_centre_ = (lo + hi) * 0.5, scene_extent_ = std::max(length(hi - lo), 1e-6);
   if (!contacts) return;

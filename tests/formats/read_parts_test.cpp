@@ -96,12 +96,7 @@ void expect_same_mesh(const Mesh& got, const Mesh& want, const std::string& n) {
 void expect_same_scene(const PartsScene& got, const PartsScene& want) {
   EXPECT_EQ(got.root_name, want.root_name);
   EXPECT_EQ(got.materials, want.materials);
-  ASSERT_EQ(got.images.size(), want.images.size());
-  for (std::size_t i = 0; i < want.images.size(); ++i) {
-    EXPECT_EQ(got.images[i].name, want.images[i].name);
-    EXPECT_EQ(got.images[i].mime_type, want.images[i].mime_type);
-    EXPECT_EQ(got.images[i].bytes, want.images[i].bytes);
-  }
+  EXPECT_EQ(got.images, want.images);
   EXPECT_EQ(got.interior_material, want.interior_material);
   EXPECT_EQ(got.provenance.tool_version, want.provenance.tool_version);
   EXPECT_EQ(got.provenance.options, want.provenance.options);

@@ -75,12 +75,7 @@ void expect_same_scenery(const std::vector<Scenery>& got, const std::vector<Scen
     SCOPED_TRACE(w.name);
     EXPECT_EQ(g.name, w.name);
     EXPECT_EQ(g.materials, w.materials);
-    ASSERT_EQ(g.images.size(), w.images.size());
-    for (std::size_t i = 0; i < w.images.size(); ++i) {
-      EXPECT_EQ(g.images[i].name, w.images[i].name);
-      EXPECT_EQ(g.images[i].mime_type, w.images[i].mime_type);
-      EXPECT_EQ(g.images[i].bytes, w.images[i].bytes);
-    }
+    EXPECT_EQ(g.images, w.images);
     ASSERT_EQ(g.mesh.triangles.size(), w.mesh.triangles.size());
     EXPECT_EQ(g.mesh.positions.size(), w.mesh.positions.size());
     EXPECT_EQ(g.mesh.has_normals(), w.mesh.has_normals());

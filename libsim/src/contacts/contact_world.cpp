@@ -148,30 +148,44 @@ void ContactWorld::add_bond(std::size_t a, std::size_t b, double area) {
 
 void ContactWorld::Impl::build_bodies() {
   built = true;
-  // Union-find over the bonds; clusters come out in the order of their lowest piece,
-  // so the world's order is the pieces' order.
-  std::vector<std::size_t> root(pieces.size());
-  std::iota(root.begin(), root.end(), 0);
-  auto find = [&](std::size_t x) {
-    while (root[x] != x) x = root[x] = root[root[x]];
-    return x;
-  };
-  for (const Bond& b : bonds)
-    if (pieces[b.a].alive && pieces[b.b].alive) {
-      const std::size_t ra = find(b.a), rb = find(b.b);
-      root[std::max(ra, rb)] = std::min(ra, rb);
-    }
-  std::vector<std::vector<std::size_t>> clusters(pieces.size());
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    if (pieces[i].alive) clusters[find(i)].push_back(i);
+  std::vector<std::size_t> all(pieces.size());
+  std::iota(all.begin(), all.end(), 0);
+  const auto clusters = glued_components(all);
   std::vector<RigidState> states(pieces.size());
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     states[i] = pieces[i].start;
     states[i].velocity = ours(pieces[i].action_v);
     states[i].angular_velocity = ours(pieces[i].action_w);
   }
-  for (const auto& members : clusters)
-    if (!members.empty()) make_body(members, states);
+  for (const auto& members : clusters) make_body(members, states);
+}
+
+std::vector<std::vector<std::size_t>> ContactWorld::Impl::glued_components(const std::vector<std::size_t>& members) const {
+  // Union-find over the intact bonds between living pieces; the root of a set is its
+  // lowest piece, so components come out in the order of their lowest piece.
+  std::vector<std::size_t> root(pieces.size());
+  std::iota(root.begin(), root.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (root[x] != x) x = root[x] = root[root[x]];
+    return x;
+  };
+  for (std::size_t i : members)
+    for (std::size_t b : piece_bonds[i]) {
+      const Bond& bond = bonds[b];
+      if (bond.intact && pieces[bond.a].alive && pieces[bond.b].alive) {
+        const std::size_t ra = find(bond.a), rb = find(bond.b);
+        root[std::max(ra, rb)] = std::min(ra, rb);
+      }
+    }
+  std::vector<std::vector<std::size_t>> components;
+  std::vector<std::size_t> component_of(pieces.size(), SIZE_MAX);
+  for (std::size_t i : members) {
+    if (!pieces[i].alive) continue;
+    const std::size_t r = find(i);
+    if (component_of[r] == SIZE_MAX) component_of[r] = components.size(), components.emplace_back();
+    components[component_of[r]].push_back(i);
+  }
+  return components;
 }
 
 void ContactWorld::Impl::make_body(const std::vector<std::size_t>& members, const std::vector<RigidState>& states) {
@@ -198,12 +212,12 @@ void ContactWorld::Impl::make_body(const std::vector<std::size_t>& members, cons
     moments = p.moments;
     shape = p.single ? p.single.get() : static_cast<btCollisionShape*>(p.single_compound.get());
     angular_velocity = bt(s.angular_velocity);
+    p.local = btTransform(p.principal.inverse());
   } else {
     // A cluster: mass properties summed about the common centre (parallel axes), its
     // principal frame from the summed tensor, each piece's parts as children.
     btMatrix3x3 inertia(0, 0, 0, 0, 0, 0, 0, 0, 0);
     btVector3 angular_momentum(0, 0, 0);
-    std::vector<btMatrix3x3> world_inertia;
     for (std::size_t i : members) {
       const btMatrix3x3 r(bt(states[i].orientation));
       const btMatrix3x3 own = r * pieces[i].inertia * r.transpose();
@@ -218,9 +232,9 @@ void ContactWorld::Impl::make_body(const std::vector<std::size_t>& members, cons
     body.compound = std::make_unique<btCompoundShape>();
     const btTransform to_body = where.inverse();
     for (std::size_t i : members) {
-      const btTransform local = to_body * btTransform(bt(states[i].orientation), bt(states[i].position));
+      pieces[i].local = to_body * btTransform(bt(states[i].orientation), bt(states[i].position));
       for (auto& part : pieces[i].parts) {
-        body.compound->addChildShape(local, part.get());
+        body.compound->addChildShape(pieces[i].local, part.get());
         body.child_piece.push_back(i);
       }
     }
@@ -249,13 +263,7 @@ void ContactWorld::Impl::make_body(const std::vector<std::size_t>& members, cons
   }
   if (!settings.sleeping) body.rigid->setActivationState(DISABLE_DEACTIVATION);
   const int index = static_cast<int>(bodies.size());
-  const btTransform to_body = where.inverse();
-  for (std::size_t i : members) {
-    Piece& p = pieces[i];
-    p.body = index;
-    p.local = members.size() == 1 ? btTransform(p.principal.inverse())
-                                  : to_body * btTransform(bt(states[i].orientation), bt(states[i].position));
-  }
+  for (std::size_t i : members) pieces[i].body = index;
   body.rigid->setUserIndex(index);  // contacts name the body they touched by it
   world.addRigidBody(body.rigid.get());
   bodies.push_back(std::move(body));

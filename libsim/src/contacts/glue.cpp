@@ -9,7 +9,6 @@
 // so the momentum of the cluster is shared out, not made. In the spirit of the stress
 // estimates of NVIDIA Blast and Bullet's fracture demo, much simplified.
 #include <algorithm>
-#include <numeric>
 
 #include "contacts/world_impl.h"
 
@@ -101,33 +100,9 @@ void ContactWorld::Impl::break_bonds(double dt) {
 void ContactWorld::Impl::split(int index, const std::vector<RigidState>& states) {
   const std::vector<std::size_t> members = bodies[index].members;
   drop_body(index);
-  std::vector<std::size_t> root(pieces.size());
-  std::iota(root.begin(), root.end(), 0);
-  auto find = [&](std::size_t x) {
-    while (root[x] != x) x = root[x] = root[root[x]];
-    return x;
-  };
   for (std::size_t i : members)
-    for (std::size_t b : piece_bonds[i]) {
-      const Bond& bond = bonds[b];
-      if (bond.intact && pieces[bond.a].alive && pieces[bond.b].alive) {
-        const std::size_t ra = find(bond.a), rb = find(bond.b);
-        root[std::max(ra, rb)] = std::min(ra, rb);
-      }
-    }
-  // Components in the order of their lowest piece (members are ascending).
-  std::vector<std::vector<std::size_t>> components;
-  std::vector<std::size_t> component_of(pieces.size(), SIZE_MAX);
-  for (std::size_t i : members) {
-    if (!pieces[i].alive) {
-      pieces[i].body = -1;
-      continue;
-    }
-    const std::size_t r = find(i);
-    if (component_of[r] == SIZE_MAX) component_of[r] = components.size(), components.emplace_back();
-    components[component_of[r]].push_back(i);
-  }
-  for (const auto& component : components) make_body(component, states);
+    if (!pieces[i].alive) pieces[i].body = -1;
+  for (const auto& component : glued_components(members)) make_body(component, states);
 }
 
 }  // namespace shardkit::sim::detail

@@ -78,6 +78,9 @@ struct ContactWorld::Impl {
 
   // Bodies for every piece, clusters along intact bonds (before the first step).
   void build_bodies();
+  // The living pieces of `members` (ascending) grouped by the intact bonds between
+  // them, in the order of each group's lowest piece.
+  [[nodiscard]] std::vector<std::vector<std::size_t>> glued_components(const std::vector<std::size_t>& members) const;
   // A body for `members` (ascending, alive) from their current world states.
   void make_body(const std::vector<std::size_t>& members, const std::vector<RigidState>& states);
   void drop_body(int body);

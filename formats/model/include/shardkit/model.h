@@ -18,6 +18,7 @@ struct Image {
   std::string name;
   std::string mime_type;  // "image/png" or "image/jpeg"
   std::vector<std::uint8_t> bytes;
+  friend bool operator==(const Image&, const Image&) = default;
 };
 
 // A glTF metallic-roughness material. Readers of other formats map theirs onto it
