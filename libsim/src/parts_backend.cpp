@@ -56,6 +56,7 @@ PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contac
   settings.restitution = contacts->restitution;
   settings.sleeping = contacts->sleeping;
   settings.glue_strength = contacts->glue;
+  settings.crush_strength = contacts->crush;
   settings.threads = threads;
   contacts_ = std::make_unique<ContactWorld>(settings);
   for (std::size_t i = 0; i < bodies_.size(); ++i)

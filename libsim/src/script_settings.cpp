@@ -112,14 +112,14 @@ void ScriptParser::global(Global which, const std::vector<Token>& tokens) {
   }
 }
 
-// `contacts 0|1 [friction=F] [restitution=R] [sleep=0|1] [glue=S]`.
+// `contacts 0|1 [friction=F] [restitution=R] [sleep=0|1] [glue=S] [crush=C]`.
 void ScriptParser::contacts(const Token& key, const std::vector<Arg>& args) {
-  const char* usage = "contacts takes 0 or 1, then friction=, restitution=, sleep= or glue= settings";
+  const char* usage = "contacts takes 0 or 1, then friction=, restitution=, sleep=, glue= or crush= settings";
   if (args.empty() || args[0].named()) fail_at(args.empty() ? key.offset : args[0].name_offset, usage);
   globals_[kContacts] = Place{line_, args[0].value.begin};
   script_.contacts = whole_number("contacts", args[0].value, 0, 1) == 1;
-  const std::vector<std::string_view> names = {"friction", "restitution", "sleep", "glue"};
-  std::array<bool, 4> seen{};
+  const std::vector<std::string_view> names = {"friction", "restitution", "sleep", "glue", "crush"};
+  std::array<bool, 5> seen{};
   ContactOptions& o = script_.contact;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const Arg& arg = args[i];
@@ -142,7 +142,7 @@ void ScriptParser::contacts(const Token& key, const std::vector<Arg>& args) {
     if (!(x >= 0) || std::isinf(x) || (unit && x > 1))
       fail_at(arg.value.begin, what + (unit ? " must be from 0 to 1, got " : " must be finite and >= 0, got ") +
                                    number_text(x));
-    (k == 0 ? o.friction : k == 1 ? o.restitution : o.glue) = x;
+    (k == 0 ? o.friction : k == 1 ? o.restitution : k == 3 ? o.glue : o.crush) = x;
   }
 }
 

@@ -334,6 +334,80 @@ TEST(ContactWorld, AGluedWallHitAtOneCornerCrumblesFromThatCorner) {
   EXPECT_GT(world.bonds_left(), 0u);
 }
 
+// A glued statue: a column of 2 x 6 x 2 boxes (0.2 units, unit density), tilted by 30
+// degrees about z so that one bottom corner lands first, dropped from `drop` units up.
+struct Statue {
+  std::unique_ptr<ContactWorld> world;
+  std::vector<int> level;  // each piece's row, 0 at the bottom
+  std::size_t corner = 0;  // the piece that lands first
+  std::size_t bonds = 0;
+};
+
+Statue dropped_statue(double strength, double crush, double drop, double turn = M_PI / 6) {
+  ContactSettings settings;
+  settings.glue_strength = strength;
+  settings.crush_strength = crush;
+  Statue statue;
+  statue.world = std::make_unique<ContactWorld>(settings);
+  ContactWorld& world = *statue.world;
+  world.add_plane({0, 0, 0}, {0, 1, 0});
+  const double c = std::cos(turn), s = std::sin(turn);
+  const double centre = 0.2 * s + 0.6 * c + drop;  // the lowest corner (-0.2, -0.6) at `drop`
+  auto id = [](int x, int y, int z) { return static_cast<std::size_t>((y * 2 + x) * 2 + z); };
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 2; ++x)
+      for (int z = 0; z < 2; ++z) {
+        const double px = -0.1 + 0.2 * x, py = -0.5 + 0.2 * y;
+        RigidState state = at({px * c - py * s, centre + px * s + py * c, -0.1 + 0.2 * z});
+        state.orientation = {0, 0, std::sin(turn / 2), std::cos(turn / 2)};
+        world.add_piece(box_shape(0.1), state);
+        statue.level.push_back(y);
+      }
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 2; ++x)
+      for (int z = 0; z < 2; ++z) {
+        if (x == 0) world.add_bond(id(x, y, z), id(1, y, z), 0.04), ++statue.bonds;
+        if (z == 0) world.add_bond(id(x, y, z), id(x, y, 1), 0.04), ++statue.bonds;
+        if (y < 5) world.add_bond(id(x, y, z), id(x, y + 1, z), 0.04), ++statue.bonds;
+      }
+  statue.corner = id(0, 0, 0);
+  return statue;
+}
+
+TEST(ContactWorld, ADroppedGluedStatueCracksWhereItLands) {
+  Statue statue = dropped_statue(100, -1, 0.8);
+  ContactWorld& world = *statue.world;
+  step_with_gravity(world, 240);
+  const std::size_t top = world.piece_count() - 1;
+  EXPECT_LT(world.bonds_left(), statue.bonds) << "the landing broke bonds";
+  EXPECT_FALSE(world.same_cluster(statue.corner, top)) << "the corner it landed on broke off";
+  int off = 0;
+  for (std::size_t i = 0; i < world.piece_count(); ++i) {
+    if (world.same_cluster(i, top)) continue;
+    ++off;
+    EXPECT_LE(statue.level[i], 2) << "piece " << i << " of row " << statue.level[i] << " broke off far from the ground";
+  }
+  EXPECT_GT(off, 0);
+  EXPECT_GE(world.cluster_size(top), 12u) << "the upper half is still one piece";
+}
+
+TEST(ContactWorld, AStatueLandingOnItsBaseIsCrushedThereOnlyAboveItsCrushStrength) {
+  // Flat on its base the landing only presses the bottom row into the one above it:
+  // no tension or shear, so nothing breaks unless compression can.
+  Statue crushed = dropped_statue(100, -1, 0.8, 0);  // crush 10 x 100
+  step_with_gravity(*crushed.world, 240);
+  ContactWorld& world = *crushed.world;
+  const std::size_t top = world.piece_count() - 1;
+  EXPECT_LT(world.bonds_left(), crushed.bonds) << "the bottom row was crushed";
+  for (std::size_t i = 0; i < world.piece_count(); ++i)
+    if (!world.same_cluster(i, top)) EXPECT_EQ(crushed.level[i], 0) << "piece " << i << " broke off above the bottom row";
+  for (const auto& [crush, drop] : {std::pair{1e9, 0.8}, std::pair{-1.0, 0.01}}) {
+    Statue whole = dropped_statue(100, crush, drop, 0);
+    step_with_gravity(*whole.world, 240);
+    EXPECT_EQ(whole.world->bonds_left(), whole.bonds) << "crush " << crush << ", dropped " << drop << ": stays whole";
+  }
+}
+
 TEST(ContactWorld, GlueAndConvexPartsGiveTheSameBitsEachRun) {
   auto run = [] {
     ContactSettings settings;

@@ -136,7 +136,7 @@ std::string parse_error(const std::string& text) {
 }
 
 TEST(PiecesSimulate, ContactsTakeTheirSettingsByName) {
-  Result<Script> on = parse_script("frames 1\ncontacts 1 friction=0.3 restitution=0.5 sleep=0 glue=1e4\ngroup pieces\nend\n",
+  Result<Script> on = parse_script("frames 1\ncontacts 1 friction=0.3 restitution=0.5 sleep=0 glue=1e4 crush=5e4\ngroup pieces\nend\n",
                                    "test.txt");
   ASSERT_TRUE(on.ok()) << on.error().message;
   EXPECT_TRUE(on->contacts);
@@ -144,15 +144,20 @@ TEST(PiecesSimulate, ContactsTakeTheirSettingsByName) {
   EXPECT_EQ(on->contact.restitution, 0.5);
   EXPECT_FALSE(on->contact.sleeping);
   EXPECT_EQ(on->contact.glue, 1e4);
+  EXPECT_EQ(on->contact.crush, 5e4);
+  Result<Script> plain = parse_script("frames 1\ncontacts 1 glue=1e4\ngroup pieces\nend\n", "test.txt");
+  ASSERT_TRUE(plain.ok());
+  EXPECT_LT(plain->contact.crush, 0) << "unset: 10 x glue, resolved by the contact world";
   EXPECT_EQ(parse_error("frames 1\ncontacts 1 restitution=2\n"),
             "test.txt:2:24: contacts: restitution must be from 0 to 1, got 2");
   EXPECT_EQ(parse_error("frames 1\ncontacts 1 glue=-1\n"), "test.txt:2:17: contacts: glue must be finite and >= 0, got -1");
+  EXPECT_EQ(parse_error("frames 1\ncontacts 1 crush=-5\n"), "test.txt:2:18: contacts: crush must be finite and >= 0, got -5");
   EXPECT_EQ(parse_error("frames 1\ncontacts 1 frction=1\n"),
             "test.txt:2:12: contacts: unknown setting 'frction'; did you mean 'friction'?");
   EXPECT_EQ(parse_error("frames 1\ncontacts 1 sleep=2\n"),
             "test.txt:2:18: contacts: sleep must be a whole number from 0 to 1, got 2");
   EXPECT_EQ(parse_error("frames 1\ncontacts friction=1\n"),
-            "test.txt:2:10: contacts takes 0 or 1, then friction=, restitution=, sleep= or glue= settings");
+            "test.txt:2:10: contacts takes 0 or 1, then friction=, restitution=, sleep=, glue= or crush= settings");
 }
 
 TEST(PiecesSimulate, SceneryNamesAFileForTheFrontEndToRead) {

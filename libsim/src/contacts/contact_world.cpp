@@ -6,6 +6,7 @@
 
 #include "contacts/world_impl.h"
 
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
 
 namespace shardkit::sim::detail {
@@ -100,6 +101,13 @@ ContactWorld::ContactWorld(const ContactSettings& settings) : impl_(std::make_un
   impl_->world.setGravity(btVector3(0, 0, 0));
   btContactSolverInfo& solver = impl_->world.getSolverInfo();
   solver.m_numIterations = 20;
+  // The broadphase tree pads every box by 0.05 units so that a body moving a little
+  // keeps its leaf; pieces a tenth of a unit across then overlap three times as many
+  // boxes as they touch, and each such pair is a narrow-phase test every step. Without
+  // the padding (what pybullet sets too) a moved leaf is re-inserted instead: 25% less
+  // time on the 1000-piece pile. A process global, like Bullet's other tunables
+  // (docs/design.md); every world sets the same value.
+  gDbvtMargin = 0;
 }
 
 ContactWorld::~ContactWorld() = default;
@@ -389,6 +397,12 @@ std::size_t ContactWorld::cluster_size(std::size_t piece) const {
   if (!impl_->built) impl_->build_bodies();
   const int body = impl_->pieces[piece].body;
   return body < 0 ? 0 : impl_->bodies[body].members.size();
+}
+
+bool ContactWorld::same_cluster(std::size_t a, std::size_t b) const {
+  if (!impl_->built) impl_->build_bodies();
+  const int body = impl_->pieces[a].body;
+  return body >= 0 && body == impl_->pieces[b].body;
 }
 
 std::size_t ContactWorld::bonds_left() const {

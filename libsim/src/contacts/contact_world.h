@@ -29,6 +29,10 @@ struct ContactSettings {
   // units): a bond of area A breaks in a step whose load across it exceeds
   // glue_strength * A * dt in impulse. 0: no bond holds (add_bond adds nothing).
   double glue_strength = 0;
+  // What a bond bears in compression, the same way (a stress): what the held impulse
+  // pushes a piece into its most opposed neighbour with goes through that bond.
+  // Negative: 10 x glue_strength.
+  double crush_strength = -1;
   // Threads for the narrow phase (contacts/parallel_dispatch.h): 0 every hardware
   // thread; the result is the same for any value.
   unsigned threads = 0;
@@ -89,6 +93,8 @@ class ContactWorld {
   // Pieces glued to this one now (this one included): 1 for a free piece.
   [[nodiscard]] std::size_t cluster_size(std::size_t piece) const;
   [[nodiscard]] std::size_t bonds_left() const;
+  // Whether two living pieces ride one body (glued, directly or through others).
+  [[nodiscard]] bool same_cluster(std::size_t a, std::size_t b) const;
   // The deepest overlap among the last step's contacts between two pieces, as a
   // fraction of the smaller piece's size (the cube root of its volume); 0 without any.
   [[nodiscard]] double deepest_penetration() const;

@@ -3,8 +3,12 @@
 // impulse J in a step (its contacts' and the actions' together) but moved as the
 // cluster did, by dv, was held by its bonds with J_held = m dv - J. That is shared
 // among its bonds by area; a bond takes the part that pulls the piece towards its
-// neighbour or slides it along the crack (pushes into the neighbour are contact, which
-// glue need not carry), and breaks when that exceeds strength * area * dt. Pieces whose
+// neighbour or slides it along the crack, and breaks when that exceeds strength * area
+// * dt. The push towards the neighbour the piece is driven most squarely against is
+// compression (a piece under the ones above it is held up by them so), borne by the
+// bonds it presses on, each by its area and how squarely it meets the push; a bond
+// breaks when its share exceeds crush strength * area * dt, so a dropped cluster
+// cracks where it lands, where the ground's impulse comes in. Pieces whose
 // bonds broke leave with the velocity they would have had on their own (v - J_held/m),
 // so the momentum of the cluster is shared out, not made. In the spirit of the stress
 // estimates of NVIDIA Blast and Bullet's fracture demo, much simplified.
@@ -47,6 +51,7 @@ std::vector<btVector3> cluster_impulses(btCollisionDispatcher& dispatcher,
 
 void ContactWorld::Impl::break_bonds(double dt) {
   const double strength = settings.glue_strength;
+  const double crush = settings.crush_strength >= 0 ? settings.crush_strength : 10 * strength;
   const std::size_t body_count = bodies.size();  // splitting appends
   const std::vector<btVector3> impulse = cluster_impulses(dispatcher, bodies, pieces.size());
   for (std::size_t index = 0; index < body_count; ++index) {
@@ -61,31 +66,39 @@ void ContactWorld::Impl::break_bonds(double dt) {
     bool broke = false;
     for (std::size_t i : body.members) {
       Piece& p = pieces[i];
+      auto towards = [&](const Bond& bond) { return direction(i, bond.a == i ? bond.b : bond.a); };
       const btVector3 total = impulse[i] + (p.action_v - p.reported_v) * p.mass;
       held[i] = (bt(states[i].velocity) - p.reported_v) * p.mass - total;
-      // The neighbours' directions, and the one the held impulse pushes the piece
-      // most squarely away from: contact with that neighbour carries the push (a
-      // piece under the ones above it is held by them in compression, which is no
-      // load on glue); what is left is the bonds' to carry.
-      double glued_area = 0;
+      // The neighbour the held impulse pushes the piece most squarely towards: that
+      // push is compression; what is left is tension and shear.
+      double glued_area = 0, pressed_weight = 0;
       btVector3 against(0, 0, 0);
       double most = 0;
       for (std::size_t b : piece_bonds[i]) {
         Bond& bond = bonds[b];
         if (!bond.intact) continue;
         glued_area += bond.area;
-        const btVector3 towards = direction(i, bond.a == i ? bond.b : bond.a);
-        if (held[i].dot(towards) < most) most = held[i].dot(towards), against = towards;
+        const double along = held[i].dot(towards(bond));
+        if (along < most) most = along, against = towards(bond);
+        if (along < 0) pressed_weight -= along * bond.area;
       }
       if (glued_area <= 0) continue;
+      for (std::size_t b : piece_bonds[i]) {
+        Bond& bond = bonds[b];
+        if (!bond.intact) continue;
+        const double along = held[i].dot(towards(bond));
+        if (along >= 0) continue;
+        const double share = -most * (-along * bond.area / pressed_weight);
+        if (share > crush * bond.area * dt) bond.intact = false, broke = true;
+      }
       const btVector3 glue_load = held[i] - against * most;
       for (std::size_t b : piece_bonds[i]) {
         Bond& bond = bonds[b];
         if (!bond.intact) continue;
-        const btVector3 towards = direction(i, bond.a == i ? bond.b : bond.a);
+        const btVector3 to = towards(bond);
         const btVector3 share = glue_load * (bond.area / glued_area);
-        const double pull = share.dot(towards);
-        const double load = std::max(pull, 0.0) + (share - towards * pull).length();
+        const double pull = share.dot(to);
+        const double load = std::max(pull, 0.0) + (share - to * pull).length();
         if (load > strength * bond.area * dt) bond.intact = false, broke = true;
       }
     }

@@ -96,6 +96,9 @@ struct ContactOptions {
   double restitution = 0;    // the part of the approach speed they part with
   bool sleeping = true;      // pieces at rest sleep until something wakes them
   double glue = 0;           // bond strength per unit of glued area (a stress, Pa in SI); 0: no glue
+  // What a bond bears in compression, as a stress; negative: 10 x glue (stone and
+  // concrete bear about ten times in compression what they bear in tension).
+  double crush = -1;
 };
 
 // `scenery FILE`: static meshes (a GLB or any mesh fracture reads) the pieces land on.
