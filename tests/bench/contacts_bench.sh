@@ -13,8 +13,9 @@
 # world, writing; no step), over 240 frames, on every core (the narrow phase runs on the
 # parallel layer; the bits are the same for any thread count). The GLB's animation is
 # written in both runs.
-# pybullet: stepSimulation alone, timed inside the script. Each figure is the median
-# of R runs.
+# pybullet: stepSimulation alone, timed inside the script, with Bullet's contact
+# breaking threshold and with our padding (--padded-as-ours); the faster counts. Each
+# figure is the median of R runs.
 set -euo pipefail
 build=build
 if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then build="$1"; shift; fi
@@ -88,14 +89,21 @@ for n in "${pieces[@]}"; do
   # The at-rest check reads the last two frames of the track (one more run, not timed).
   "$simulate" "$parts" "$here/contacts_pile.txt" -o "$work/pile_$n.glb" --track "$work/pile_$n.csv" -q
   "$python" "$here/pybullet_pile.py" --track-rest "$work/pile_$n.csv" --fps 60
-  peer=()
-  for ((r = 0; r < runs; ++r)); do
-    out=$("$python" "$here/pybullet_pile.py" "$parts" --frames 240 --substeps 4 --sleeping 2>&1 | grep -v '^pybullet build time')
-    printf '%s\n' "$out"
-    line=$(printf '%s\n' "$out" | grep '^pybullet ms/frame')
-    peer+=("${line##* }")
+  # pybullet twice: with Bullet's 0.02-unit contact breaking threshold (our contact
+  # distances) and with ours as its padding (fewer pairs; its contacts then start
+  # nearer). The peer's figure is the faster of the two.
+  peer_ms=
+  for padding in "" --padded-as-ours; do
+    peer=()
+    for ((r = 0; r < runs; ++r)); do
+      out=$("$python" "$here/pybullet_pile.py" "$parts" --frames 240 --substeps 4 --sleeping $padding 2>&1 | grep -v '^pybullet build time')
+      printf '%s\n' "${padding:+  (--padded-as-ours) }$out"
+      line=$(printf '%s\n' "$out" | grep '^pybullet ms/frame')
+      peer+=("${line##* }")
+    done
+    ms=$(printf '%s\n' "${peer[@]}" | median)
+    if [ -z "$peer_ms" ] || [ "$(echo "$ms < $peer_ms" | bc -l)" = 1 ]; then peer_ms=$ms; fi
   done
-  peer_ms=$(printf '%s\n' "${peer[@]}" | median)
   printf '  %d pieces: ours %.1f ms a frame, pybullet %.1f ms a frame, ratio %.2f (target <= 0.5)\n' \
     "$n" "$ours_ms" "$peer_ms" "$(echo "$ours_ms / $peer_ms" | bc -l)"
   if [ "$n" = 1000 ]; then

@@ -169,6 +169,9 @@ def main():
     ap.add_argument("--fps", type=float, default=60)
     ap.add_argument("--iterations", type=int, default=20)
     ap.add_argument("--sleeping", action="store_true", help="Bullet's deactivation on (ours has none)")
+    ap.add_argument("--padded-as-ours", action="store_true",
+                    help="contactBreakingThreshold 1%% of the largest piece's angular motion disc, the broadphase "
+                         "padding ours uses (pybullet's contacts then start at that fraction of a piece's size too)")
     ap.add_argument("--track-rest", metavar="CSV", help="only the at-rest check of our track")
     args = ap.parse_args()
     if args.track_rest:
@@ -180,6 +183,18 @@ def main():
 
     parts = read_glb(args.parts)
     dt = 1.0 / (args.fps * args.substeps)
+    breaking = 0.02
+    if args.padded_as_ours:
+        # Bullet's angular motion disc: the distance to the centre of the shape's box
+        # (in its principal frame, margin included) plus that box's half diagonal.
+        discs = []
+        for _, _, positions, _, _, inertia in parts:
+            _, axes = np.linalg.eigh(0.5 * (inertia + inertia.T))
+            local = positions @ axes
+            margin = 0.005 * float(np.linalg.norm(positions, axis=1).max())
+            lo, hi = local.min(axis=0) - margin, local.max(axis=0) + margin
+            discs.append(np.linalg.norm((hi + lo) / 2) + np.linalg.norm((hi - lo) / 2))
+        breaking = 0.01 * max(discs)
     p.connect(p.DIRECT)
     p.setGravity(0, -9.81, 0)
     p.setPhysicsEngineParameter(
@@ -187,7 +202,7 @@ def main():
         erp=0.2, contactERP=0.2, frictionERP=0.2, globalCFM=0, contactSlop=0,
         warmStartingFactor=0.85, solverResidualThreshold=0, minimumSolverIslandSize=128,
         useSplitImpulse=1, splitImpulsePenetrationThreshold=-0.04, restitutionVelocityThreshold=0.2,
-        enableConeFriction=1, enableSAT=0, contactBreakingThreshold=0.02, deterministicOverlappingPairs=0)
+        enableConeFriction=1, enableSAT=0, contactBreakingThreshold=breaking, deterministicOverlappingPairs=0)
     flags = p.URDF_ENABLE_SLEEPING if args.sleeping else 0
 
     ground_shape = p.createCollisionShape(p.GEOM_PLANE, planeNormal=[0, 1, 0])

@@ -267,18 +267,24 @@ TEST(SimulateCli, TheGluedWallLosesItsBlastedCornerAndKeepsTheRest) {
   EXPECT_TRUE(PassesGltfValidator(dir + "/out.glb"));
   const auto track = track_translations(dir + "/track.csv");
   ASSERT_EQ(track.size(), 60u);
-  int far_end = 0, blasted = 0;
+  int blasted = 0;
+  std::vector<const std::vector<std::array<double, 3>>*> far_end;
   for (const auto& [node, frames] : track) {
     ASSERT_EQ(frames.size(), 90u) << node;
     EXPECT_LT(distance(frames[0], frames[14]), 0.005) << node << " moved before the blast: the glue holds the wall up";
     const double x = frames[0][0], moved = distance(frames[0], frames.back());
     if (x > 0.3) {
-      ++far_end;
-      EXPECT_LT(moved, 0.01) << node << " on the far side moved";
+      far_end.push_back(&frames);
+      // The blast rocks what is left of the wall (one glued body) by a few cm.
+      EXPECT_LT(moved, 0.03) << node << " on the far side did not stay standing where it was";
     }
     if (x < -0.5 && moved > 0.2) ++blasted;
   }
-  EXPECT_GT(far_end, 10);
+  EXPECT_GT(far_end.size(), 10u);
+  for (const auto* a : far_end)
+    for (const auto* b : far_end)
+      EXPECT_NEAR(distance(a->back(), b->back()), distance(a->front(), b->front()), 1e-3)
+          << "the far side is still glued: its pieces keep their distances";
   EXPECT_GE(blasted, 3) << "pieces at the blasted corner broke away";
   EXPECT_NE(read_text(dir + "/out.glb").find("\"collider_000\""), std::string::npos) << "the floor is in the file";
   CliRun blender = run_tool("blender", {"-b", "--factory-startup", "--python", SHARDKIT_BLENDER_CHECK, "--",

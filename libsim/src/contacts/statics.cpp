@@ -35,12 +35,12 @@ bool smooth_internal_edges(btManifoldPoint& point, const btCollisionObjectWrappe
 
 void ContactWorld::add_plane(Vec3 point, Vec3 normal, Surface surface) {
   const btVector3 n = bt(normal).normalized();
-  impl_->add_static(std::make_unique<btStaticPlaneShape>(n, n.dot(bt(point))), btTransform::getIdentity(), surface);
+  impl_->add_static(std::make_unique<RelativeBreaking<btStaticPlaneShape>>(n, n.dot(bt(point))), btTransform::getIdentity(), surface);
 }
 
 void ContactWorld::add_box(Vec3 lo, Vec3 hi, Surface surface) {
   const btVector3 half = (bt(hi) - bt(lo)) * 0.5;
-  auto box = std::make_unique<btBoxShape>(half);
+  auto box = std::make_unique<RelativeBreaking<btBoxShape>>(half);
   box->setMargin(margin_for(half[half.minAxis()]));
   btTransform where = btTransform::getIdentity();
   where.setOrigin((bt(hi) + bt(lo)) * 0.5);
@@ -50,12 +50,12 @@ void ContactWorld::add_box(Vec3 lo, Vec3 hi, Surface surface) {
 void ContactWorld::add_sphere(Vec3 centre, double radius, Surface surface) {
   btTransform where = btTransform::getIdentity();
   where.setOrigin(bt(centre));
-  impl_->add_static(std::make_unique<btSphereShape>(radius), where, surface);
+  impl_->add_static(std::make_unique<RelativeBreaking<btSphereShape>>(radius), where, surface);
 }
 
 void ContactWorld::add_cylinder(Vec3 base, Vec3 axis, double radius, Surface surface) {
   const double half_height = 0.5 * length(axis);
-  auto cylinder = std::make_unique<btCylinderShape>(btVector3(radius, half_height, radius));
+  auto cylinder = std::make_unique<RelativeBreaking<btCylinderShape>>(btVector3(radius, half_height, radius));
   cylinder->setMargin(margin_for(std::min(radius, half_height)));
   impl_->add_static(std::move(cylinder), btTransform(y_onto(bt(axis)), bt(base + axis * 0.5)), surface);
 }
@@ -63,7 +63,7 @@ void ContactWorld::add_cylinder(Vec3 base, Vec3 axis, double radius, Surface sur
 void ContactWorld::add_cone(Vec3 apex, Vec3 axis, double radius, Surface surface) {
   // Bullet's cone has its apex up (+y) and its centre halfway along the height.
   const double height = length(axis);
-  auto cone = std::make_unique<btConeShape>(radius, height);
+  auto cone = std::make_unique<RelativeBreaking<btConeShape>>(radius, height);
   cone->setMargin(margin_for(std::min(radius, height)) * 0.1);  // a cone's margin is added outside it
   impl_->add_static(std::move(cone), btTransform(y_onto(bt(axis * -1.0)), bt(apex + axis * 0.5)), surface);
 }
@@ -81,7 +81,7 @@ void ContactWorld::add_triangles(const std::vector<Vec3>& positions,
   auto mesh = std::make_unique<btTriangleIndexVertexArray>(
       static_cast<int>(triangles.size()), indices.data(), static_cast<int>(3 * sizeof(int)),
       static_cast<int>(positions.size()), vertices.data(), static_cast<int>(3 * sizeof(btScalar)));
-  auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
+  auto shape = std::make_unique<RelativeBreaking<btBvhTriangleMeshShape>>(mesh.get(), true);
   btBvhTriangleMeshShape* raw = shape.get();
   m.static_meshes.push_back(std::move(mesh));
   m.add_static(std::move(shape), btTransform::getIdentity(), surface);

@@ -20,6 +20,17 @@ inline btQuaternion bt(const Quat& q) { return {q.x, q.y, q.z, q.w}; }
 inline Quat ours(const btQuaternion& q) { return {q.x(), q.y(), q.z(), q.w()}; }
 inline btMatrix3x3 bt(const Mat3& m) { return {m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]}; }
 
+// A shape that keeps a contact point while its distance is under 2% of the shape's
+// size (its angular motion disc), Bullet's relative rule, whatever the global factor:
+// that factor also pads every broadphase box, and set_contact_distance sets it from
+// the pieces' size rather than Bullet's fixed 0.02 units.
+template <class Shape>
+class RelativeBreaking final : public Shape {
+ public:
+  using Shape::Shape;
+  btScalar getContactBreakingThreshold(btScalar) const override { return this->getAngularMotionDisc() * 0.02; }
+};
+
 struct ContactWorld::Impl {
   explicit Impl(const ContactSettings& s) : settings(s), dispatcher(&configuration, s.threads) {}
 
@@ -78,6 +89,8 @@ struct ContactWorld::Impl {
 
   // Bodies for every piece, clusters along intact bonds (before the first step).
   void build_bodies();
+  // The broadphase padding from the pieces' size (RelativeBreaking).
+  void set_contact_distance();
   // The living pieces of `members` (ascending) grouped by the intact bonds between
   // them, in the order of each group's lowest piece.
   [[nodiscard]] std::vector<std::vector<std::size_t>> glued_components(const std::vector<std::size_t>& members) const;
