@@ -215,8 +215,10 @@ std::string render_usage() {
        render --compare A.exr B.exr [--max-rmse X] [--max-diff Y] [--max-pixels N] [--diff OUT.exr]
 
 Renders the parts of SCENE.glb (from fracture or simulate) through OpenGL, one EXR
-per frame of its animation: R, G, B, A (half, linear, premultiplied), Z (distance
-from the camera), N.X, N.Y, N.Z (world normals, half) and id (part node index + 1).
+per frame of its animation: R, G, B, A (half, linear, premultiplied), Z (float,
+depth along the camera's viewing axis; +inf for background), N.X, N.Y, N.Z (world
+normals, half) and id (uint: the glTF node index of the part or scenery node seen;
+0 for background).
 
 Options:
   -o, --output PATTERN    EXR file names: %d, %04d or #### is the frame number

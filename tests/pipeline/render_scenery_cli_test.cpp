@@ -140,9 +140,9 @@ TEST(RenderScenery, FloorReceivesTheSharpShadowOfThePartAndCarriesItsId) {
   EXPECT_LE(penumbra.size(), 3u);
   EXPECT_LT(f.red({2.9, 0, 0}), lit * 0.1f);
   EXPECT_GT(f.red({3.1, 0, 0}), lit * 0.9f);
-  // Depth and normals of the floor: straight down, 8 away at the centre's pixels.
+  // Depth and normals of the floor: straight down, 8 away along the viewing axis.
   const std::size_t i = f.at(lit_front);
-  EXPECT_NEAR(f.image.depth[i], std::sqrt(64.0 + 4.0), 0.02);
+  EXPECT_NEAR(f.image.depth[i], 8.0, 0.02) << "planar Z: the whole floor is 8 away";
   EXPECT_NEAR(f.image.normal[3 * i + 1], 1.0, 1e-3);
 }
 

@@ -71,7 +71,8 @@ TEST(Renderer, SilhouetteMatchesUnderMsaaAndIdAgreesWithDepth) {
   EXPECT_NEAR(coverage, expected, expected * 0.01);
 }
 
-// A plane facing the camera: Z is the distance along each pixel's ray, normal +z.
+// A plane facing the camera: Z is depth along the viewing axis (camera-space z, as
+// Nuke's ZDefocus takes it), the same for every pixel; normal +z.
 TEST(Renderer, PlaneFacingTheCamera) {
   const int size = 128;
   auto renderer = make_renderer(square(size, 1));
@@ -82,15 +83,33 @@ TEST(Renderer, PlaneFacingTheCamera) {
   Result<FrameImage> image = renderer->render(0, camera_on_z(d, fov));
   ASSERT_TRUE(image.ok()) << image.error().message;
   EXPECT_EQ(count_ids(*image, 1), std::size_t(size * size));
-  const double t = std::tan(fov / 2);
   for (int y = 0; y < size; y += 7)
     for (int x = 0; x < size; x += 5) {
       const std::size_t i = pixel(*image, x, y);
-      const double px = ((x + 0.5) / size * 2 - 1) * t * d, py = (1 - (y + 0.5) / size * 2) * t * d;
-      EXPECT_NEAR(image->depth[i], std::sqrt(d * d + px * px + py * py), 2e-4 * d);
+      EXPECT_NEAR(image->depth[i], d, 2e-4 * d) << "pixel " << x << ", " << y;
       EXPECT_NEAR(image->normal[i * 3 + 2], 1.0, 1e-5);
     }
-  EXPECT_NEAR(image->depth[pixel(*image, size / 2, size / 2)], d, 1e-3);
+}
+
+// A plane through the origin tilted by a about x, seen from (0, 0, d): the ray through
+// a pixel at height y' = ndc.y tan(fov/2) meets it at camera-space depth
+// d cos a / (cos a + y' sin a) (its top leans towards the camera).
+TEST(Renderer, PlanarZOfATiltedPlane) {
+  const int size = 96;
+  auto renderer = make_renderer(square(size, 1));  // one sample: Z at the pixel centre
+  ASSERT_TRUE(renderer);
+  const double a = 0.5, c = std::cos(a), s = std::sin(a);
+  Mesh plane = cube_mesh({-10, -10, -0.2}, {10, 10, 0});
+  for (Vec3& p : plane.positions) p = Vec3{p.x, c * p.y - s * p.z, s * p.y + c * p.z};
+  ASSERT_TRUE(renderer->load(scene_of({make_part(plane, {0, 0, 0}, "part_000")}), {}).ok());
+  const double d = 3, fov = 0.9, t = std::tan(fov / 2);
+  Result<FrameImage> image = renderer->render(0, camera_on_z(d, fov));
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  for (int y = 1; y < size; y += 6)
+    for (int x = 2; x < size; x += 9) {
+      const double yv = (1 - (y + 0.5) / size * 2) * t;
+      EXPECT_NEAR(image->depth[pixel(*image, x, y)], d * c / (c + yv * s), 5e-4 * d) << "pixel " << x << ", " << y;
+    }
 }
 
 RenderInput two_cubes() {
@@ -364,7 +383,7 @@ TEST(Renderer, SceneryHasItsOwnMaterialsTexturesIdsAndShadows) {
   EXPECT_EQ(count_ids(*image, 0), 0u) << "the wall fills the background";
   EXPECT_GT(image->rgba[centre * 4], 4 * image->rgba[centre * 4 + 1]) << "the part is red";
   EXPECT_GT(image->rgba[corner * 4 + 1], 4 * image->rgba[corner * 4]) << "the wall is green";
-  EXPECT_NEAR(image->depth[corner], std::sqrt(36.0 + 2 * std::pow(6 * std::tan(0.45) * 29.5 / 32, 2)), 0.02);
+  EXPECT_NEAR(image->depth[corner], 6.0, 0.02) << "the wall's camera-space depth";
   EXPECT_NEAR(image->normal[corner * 3 + 2], 1.0, 1e-3);
 
   // A roof (double-sided, no normals) over the part, seen from the side.

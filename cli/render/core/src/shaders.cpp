@@ -181,7 +181,8 @@ void main() {
   const float infinity = uintBitsToFloat(0x7f800000u);
   bool part = picked != 0u;
   o_id = picked;
-  o_normal_z = part ? vec4(normal_of(pick), length(view_ray(pick)) * view_depth(pick))
+  // Z is depth along the viewing axis (camera-space z), as compositors take it.
+  o_normal_z = part ? vec4(normal_of(pick), view_depth(pick))
                     : vec4(0.0, 0.0, 0.0, infinity);
   gl_FragDepth = part ? FETCH(g_depth, pick).r : 0.0;  // reversed: 0 is far
 }

@@ -17,7 +17,7 @@ namespace shardkit {
 struct FrameImage {
   int width = 0, height = 0;
   std::vector<float> rgba;          // linear, premultiplied alpha: R, G, B, A (written as half)
-  std::vector<float> depth;         // Z: distance from the camera centre (world units); +inf for background
+  std::vector<float> depth;         // Z: depth along the viewing axis (camera-space z, world units); +inf for background
   std::vector<float> normal;        // N.X, N.Y, N.Z: world-space unit normals; 0 for background
   std::vector<std::uint32_t> id;    // id: part node index + 1, 0 for background (written as uint)
   // Standard and custom EXR attributes.
