@@ -25,6 +25,7 @@ ChannelView view(const FrameImage& diff, const std::string& channel) {
     return {diff.rgba.data(), nullptr, 4, kRgba.find(channel)};
   if (channel == "Z") return {diff.depth.data(), nullptr, 1, 0};
   if (channel.rfind("N.", 0) == 0) return {diff.normal.data(), nullptr, 3, std::size_t(channel[2] - 'X')};
+  if (channel.rfind("P.", 0) == 0) return {diff.position.data(), nullptr, 3, std::size_t(channel[2] - 'X')};
   return {nullptr, diff.id.data(), 1, 0};
 }
 

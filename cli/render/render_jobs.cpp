@@ -53,6 +53,7 @@ Status write_frame(const FrameJobs& work, FrameImage& image, const std::string& 
   if (!work.aovs.rgba) colour.swap(image.rgba);
   if (!work.aovs.z) image.depth.clear();
   if (!work.aovs.n) image.normal.clear();
+  if (!work.aovs.p) image.position.clear();
   if (!work.aovs.id) image.id.clear();
   if (Status s = make_parent(path); !s) return s;
   io::OutputSet files;
@@ -138,6 +139,7 @@ Result<FrameJobsReport> render_frame_jobs(const FrameJobs& work) {
   plan.settings.color = work.aovs.rgba || work.png;
   plan.settings.depth = work.aovs.z;
   plan.settings.normal = work.aovs.n;
+  plan.settings.position = work.aovs.p;
   plan.settings.id = work.aovs.id;
   share_rasteriser_threads(work.raster_threads);
   if (jobs == 1) {

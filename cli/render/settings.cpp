@@ -65,7 +65,7 @@ Result<double> parse_fov(const std::string& text) {
 }
 
 Result<AovSelection> parse_aovs(const std::string& text) {
-  AovSelection a{false, false, false, false};
+  AovSelection a{false, false, false, false, false};
   std::size_t start = 0;
   while (start <= text.size()) {
     std::size_t comma = std::min(text.find(',', start), text.size());
@@ -73,8 +73,9 @@ Result<AovSelection> parse_aovs(const std::string& text) {
     if (item == "rgba") a.rgba = true;
     else if (item == "z") a.z = true;
     else if (item == "n") a.n = true;
+    else if (item == "p") a.p = true;
     else if (item == "id") a.id = true;
-    else return input_error("--aov: unknown channel group '" + item + "' (choose from rgba,z,n,id)");
+    else return input_error("--aov: unknown channel group '" + item + "' (choose from rgba,z,n,p,id)");
     start = comma + 1;
   }
   return a;
@@ -86,9 +87,11 @@ Result<std::vector<std::string>> channels_named(const std::string& name, const s
   if (name == "rgba") return std::vector<std::string>{"R", "G", "B", "A"};
   if (name == "z") return std::vector<std::string>{"Z"};
   if (name == "n") return std::vector<std::string>{"N.X", "N.Y", "N.Z"};
-  for (const char* c : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "id"})
+  if (name == "p") return std::vector<std::string>{"P.X", "P.Y", "P.Z"};
+  for (const char* c : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z", "id"})
     if (name == c) return std::vector<std::string>{c};
-  return input_error(what + ": unknown channel '" + name + "' (R, G, B, A, Z, N.X, N.Y, N.Z, id, or rgba, z, n)");
+  return input_error(what + ": unknown channel '" + name +
+                     "' (R, G, B, A, Z, N.X, N.Y, N.Z, P.X, P.Y, P.Z, id, or rgba, z, n, p)");
 }
 
 // "[CHANNEL=]VALUE" for --max-rmse, --max-diff and --max-pixels.
@@ -217,8 +220,8 @@ std::string render_usage() {
 Renders the parts of SCENE.glb (from fracture or simulate) through OpenGL, one EXR
 per frame of its animation: R, G, B, A (half, linear, premultiplied), Z (float,
 depth along the camera's viewing axis; +inf for background), N.X, N.Y, N.Z (world
-normals, half) and id (uint: the glTF node index of the part or scenery node seen;
-0 for background).
+normals, half), id (uint: the glTF node index of the part or scenery node seen; 0
+for background) and, with --aov p, P.X, P.Y, P.Z (world position, float).
 
 Options:
   -o, --output PATTERN    EXR file names: %d, %04d or #### is the frame number
@@ -232,7 +235,8 @@ Options:
   --eye X,Y,Z --target X,Y,Z
                           a camera at eye looking at target, +y up
   --fov DEG               vertical field of view for --eye or the automatic camera (default 45)
-  --aov LIST              channel groups to write: rgba,z,n,id (default all)
+  --aov LIST              channel groups to write: rgba,z,n,p,id (default
+                          rgba,z,n,id: p, world positions, only when asked for)
   --png                   also an 8-bit sRGB PNG preview beside each EXR
   --jobs N                frames rendered at once, each job with its own GL context
                           (default 0: chosen from --threads, see docs/render.md); the
@@ -253,7 +257,7 @@ Compare mode prints one line per channel: channel, rmse, max abs diff, differing
 pixels. A channel is within tolerance when at most --max-pixels pixels (a count, or
 N%) differ by more than --max-diff, and the rmse of the others is at most --max-rmse.
 Each takes [CHANNEL=]VALUE, CHANNEL an EXR channel (R, Z, N.X, id, ...) or a group
-(rgba, z, n); every default is 0, an exact match. --diff OUT.exr writes |A - B|.
+(rgba, z, n, p); every default is 0, an exact match. --diff OUT.exr writes |A - B|.
 Exit 1 when a channel is beyond its tolerance.
 Exit codes: 0 success, 1 internal error (or images beyond tolerance), 2 usage or input
 error, 3 out of memory.

@@ -16,9 +16,11 @@
 
 namespace shardkit::cli {
 
-// The EXR channel groups --aov picks.
+// The EXR channel groups --aov picks. P is written only when asked for: three float
+// channels of world positions compress poorly and nearly double a 1080p frame's EXR
+// time (docs/render.md).
 struct AovSelection {
-  bool rgba = true, z = true, n = true, id = true;
+  bool rgba = true, z = true, n = true, p = false, id = true;
 };
 
 // How far apart two images may be in one EXR channel (R, G, B, A, Z, N.X, N.Y, N.Z,

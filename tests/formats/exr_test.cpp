@@ -35,6 +35,7 @@ FrameImage make_frame() {
     im.rgba.insert(im.rgba.end(), {0.1f * i, 1.0f / 3.0f, 2.5f + i, i % 2 ? 1.0f : 0.0f});
     im.depth.push_back(i == 5 ? kInf : 1.0f / 7.0f + i);
     im.normal.insert(im.normal.end(), {0.6f, -0.8f, 1e-8f * i});
+    im.position.insert(im.position.end(), {1.0f / 3.0f + i, -1e7f * i, 1e-30f * i});
     im.id.push_back(i == 5 ? 0u : 0xFFFFFFF0u + i);
   }
   im.world_to_camera = {1, 0, 0, 0.5, 0, 0, -1, 2, 0, 1, 0, -3, 0, 0, 0, 1};
@@ -68,6 +69,7 @@ TEST(Exr, RoundTripIsBitExactWithHalfColourAndNormals) {
     EXPECT_EQ(back.normal[i], half_of(im.normal[i])) << i;
     EXPECT_NEAR(back.normal[i], im.normal[i], 2.5e-4) << i;  // what exr.h promises
   }
+  EXPECT_EQ(back.position, im.position) << "P is float: exact";
   EXPECT_EQ(back.id, im.id);
   EXPECT_EQ(back.world_to_camera, im.world_to_camera);
   EXPECT_EQ(back.world_to_ndc, im.world_to_ndc);
@@ -80,10 +82,12 @@ TEST(Exr, OnlyPresentChannelsAreWritten) {
   FrameImage im = make_frame();
   im.normal.clear();
   im.rgba.clear();
+  im.position.clear();
   ASSERT_TRUE(write_exr(im, dir + "/z_id.exr").ok());
   const FrameImage back = read_back(dir + "/z_id.exr");
   EXPECT_TRUE(back.rgba.empty());
   EXPECT_TRUE(back.normal.empty());
+  EXPECT_TRUE(back.position.empty());
   EXPECT_EQ(back.depth, im.depth);
   EXPECT_EQ(back.id, im.id);
 }
@@ -108,7 +112,7 @@ TEST(Exr, ExrheaderListsChannelsAndAttributes) {
   const auto bytes = test::parts::read_file(dir + "/header.txt");
   const std::string text(bytes.begin(), bytes.end());
   for (const char* s : {"A, 16-bit floating-point", "B, 16-bit floating-point", "N.X, 16-bit floating-point",
-                        "Z, 32-bit floating-point", "id, 32-bit unsigned integer", "zip, multi-scanline",
+                        "P.X, 32-bit floating-point", "P.Z, 32-bit floating-point", "Z, 32-bit floating-point", "id, 32-bit unsigned integer", "zip, multi-scanline",
                         "frame (type int): 42", "software (type string): \"shardkit render 0.1.0\"",
                         "worldToCamera (type m44f)", "worldToNDC (type m44f)", "    0.5 2 -3 1)"}) {
     EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;

@@ -150,8 +150,22 @@ TEST(RenderCli, AovChoosesTheChannels) {
   ASSERT_EQ(run_render(tiny({ring_parts(), "-o", dir + "/a.exr", "--aov", "rgba,id"})).exit_code, 0);
   // A preview is still possible when the EXR has no colour.
   ASSERT_EQ(run_render(tiny({ring_parts(), "-o", dir + "/b.exr", "--aov", "z", "--png"})).exit_code, 0);
+  ASSERT_EQ(run_render(tiny({ring_parts(), "-o", dir + "/c.exr", "--aov", "p,id"})).exit_code, 0);
+  ASSERT_EQ(run_render(tiny({ring_parts(), "-o", dir + "/all.exr"})).exit_code, 0);
   Result<FrameImage> a = io::read_exr(dir + "/a.exr"), b = io::read_exr(dir + "/b.exr");
-  ASSERT_TRUE(a.ok() && b.ok());
+  Result<FrameImage> c = io::read_exr(dir + "/c.exr"), all = io::read_exr(dir + "/all.exr");
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok() && all.ok());
+  EXPECT_TRUE(all->position.empty()) << "P only when asked for";
+  EXPECT_FALSE(all->rgba.empty() || all->depth.empty() || all->normal.empty() || all->id.empty());
+  ASSERT_EQ(c->position.size(), c->id.size() * 3);
+  EXPECT_TRUE(c->depth.empty());
+  int seen = 0;
+  for (std::size_t i = 0; i < c->id.size(); ++i) {
+    const Vec3 p{c->position[i * 3], c->position[i * 3 + 1], c->position[i * 3 + 2]};
+    if (c->id[i] == 0) EXPECT_EQ(length(p), 0.0) << i;
+    else seen += length(p) > 0.1;
+  }
+  EXPECT_GT(seen, 20) << "the ring's pixels have their world positions";
   EXPECT_FALSE(a->rgba.empty());
   EXPECT_TRUE(a->depth.empty());
   EXPECT_TRUE(a->normal.empty());
@@ -249,7 +263,7 @@ TEST(RenderCli, BadRequestsAreOneLineExitTwoAndWriteNothing) {
       {{"--samples", "3"}, "--samples: must be 1, 2, 4, 8 or 16, got 3\n"},
       {{"--samples", "8"}, "--samples 8: the software device (llvmpipe) has at most 4 samples; 8 and 16 need --device gpu\n"},
       {{"--samples", "16"}, "--samples 16: the software device (llvmpipe) has at most 4 samples; 8 and 16 need --device gpu\n"},
-      {{"--aov", "rgba,alpha"}, "--aov: unknown channel group 'alpha' (choose from rgba,z,n,id)\n"},
+      {{"--aov", "rgba,alpha"}, "--aov: unknown channel group 'alpha' (choose from rgba,z,n,p,id)\n"},
       {{"--eye", "0,0,6"}, "--eye and --target go together\n"},
       {{"--device", "tpu"}, "--device: 'tpu' is not software or gpu\n"},
       {{"--max-rmse", "1"}, "--max-rmse is for --compare (see render --help)\n"},
@@ -341,17 +355,18 @@ TEST(RenderCli, CompareExitCodes) {
   CliRun bad_channel = run_render({"--compare", dir + "/0040.exr", dir + "/0041.exr", "--max-rmse", "Q=1"});
   EXPECT_EQ(bad_channel.exit_code, 2);
   EXPECT_EQ(bad_channel.err,
-            "render: --max-rmse: unknown channel 'Q' (R, G, B, A, Z, N.X, N.Y, N.Z, id, or rgba, z, n)\n");
+            "render: --max-rmse: unknown channel 'Q' (R, G, B, A, Z, N.X, N.Y, N.Z, P.X, P.Y, P.Z, id, or rgba, z, n, p)\n");
 }
 
 // The goldens (tests/goldens/README.md): the same llvmpipe build renders them
 // exactly; the tolerance covers other Mesa versions. Colour may drift a little
-// everywhere; Z and N must match except where an edge pixel picks another surface
+// everywhere; Z, N and P must match except where an edge pixel picks another surface
 // (at most 1% of the pixels), and so must id.
 const std::vector<std::string> kGoldenTolerance = {
     "--max-rmse", "rgba=2e-3", "--max-diff", "rgba=0.05", "--max-pixels", "rgba=0.5%",
     "--max-rmse", "z=1e-3",    "--max-diff", "z=1e-3",    "--max-pixels", "z=1%",
     "--max-rmse", "n=1e-3",    "--max-diff", "n=1e-3",    "--max-pixels", "n=1%",
+    "--max-rmse", "p=1e-3",    "--max-diff", "p=1e-3",    "--max-pixels", "p=1%",
     "--max-diff", "id=0",      "--max-pixels", "id=1%"};
 
 void expect_matches_golden(const std::string& fresh, const std::string& golden) {

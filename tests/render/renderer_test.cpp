@@ -91,6 +91,37 @@ TEST(Renderer, PlaneFacingTheCamera) {
     }
 }
 
+// P is the surface point each pixel sees: on a unit sphere at the origin |P| = 1, P
+// lies on the pixel's view ray at depth Z, and the background's P is 0.
+TEST(Renderer, PositionsLieOnTheSurfaceAndOnTheViewRay) {
+  const int size = 64;
+  auto renderer = make_renderer(square(size, 4));
+  ASSERT_TRUE(renderer);
+  ASSERT_TRUE(renderer->load(unit_sphere_scene(), {}).ok());
+  const double d = 3;
+  Result<FrameImage> image = renderer->render(0, camera_on_z(d, 0.9));
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  ASSERT_EQ(image->position.size(), std::size_t(size * size * 3));
+  int on_sphere = 0;
+  for (std::size_t i = 0; i < image->id.size(); ++i) {
+    const Vec3 p{image->position[i * 3], image->position[i * 3 + 1], image->position[i * 3 + 2]};
+    if (image->id[i] == 0) {
+      EXPECT_EQ(length(p), 0.0) << i;
+      continue;
+    }
+    ++on_sphere;
+    // Z from the pixel's picked sample, P on the ray through its centre: off the
+    // surface by at most the sphere's slope times a sample's offset.
+    EXPECT_NEAR(length(p), 1.0, 0.02) << i;
+    EXPECT_NEAR(d - p.z, image->depth[i], 1e-5) << "P's camera-space depth is Z";
+    const int x = int(i % size), y = int(i / size);
+    const double t = std::tan(0.45), along = image->depth[i];
+    EXPECT_NEAR(p.x, ((x + 0.5) / size * 2 - 1) * t * along, 1e-4) << i;
+    EXPECT_NEAR(p.y, (1 - (y + 0.5) / size * 2) * t * along, 1e-4) << i;
+  }
+  EXPECT_GT(on_sphere, size * size / 4);
+}
+
 // A plane through the origin tilted by a about x, seen from (0, 0, d): the ray through
 // a pixel at height y' = ndc.y tan(fov/2) meets it at camera-space depth
 // d cos a / (cos a + y' sin a) (its top leans towards the camera).

@@ -38,6 +38,7 @@ namespace {
 
 constexpr const char* kRgba[4] = {"R", "G", "B", "A"};
 constexpr const char* kNormal[3] = {"N.X", "N.Y", "N.Z"};
+constexpr const char* kPosition[3] = {"P.X", "P.Y", "P.Z"};
 constexpr std::int64_t kMaxPixels = std::int64_t{1} << 28;  // 16k x 16k: beyond that, a bad header
 
 
@@ -70,11 +71,11 @@ Status check_sizes(const FrameImage& im) {
   const std::size_t n = std::size_t(im.width) * std::size_t(im.height);
   const auto fits = [n](std::size_t size, std::size_t per_pixel) { return size == 0 || size == n * per_pixel; };
   if (!fits(im.rgba.size(), 4) || !fits(im.depth.size(), 1) || !fits(im.normal.size(), 3) ||
-      !fits(im.id.size(), 1)) {
+      !fits(im.position.size(), 3) || !fits(im.id.size(), 1)) {
     return internal_error("EXR frame: a channel array does not match " + std::to_string(im.width) +
                           "x" + std::to_string(im.height));
   }
-  if (im.rgba.empty() && im.depth.empty() && im.normal.empty() && im.id.empty()) {
+  if (im.rgba.empty() && im.depth.empty() && im.normal.empty() && im.position.empty() && im.id.empty()) {
     return internal_error("EXR frame has no channels");
   }
   return {};
@@ -139,6 +140,7 @@ std::vector<std::uint8_t> encode_unchecked(const FrameImage& im) {
     add_float_slices(header, fb, z, 1, mutable_data(im.depth), w);
   }
   if (!normal.empty()) add_half_slices(header, fb, kNormal, 3, normal.data(), w);
+  if (!im.position.empty()) add_float_slices(header, fb, kPosition, 3, mutable_data(im.position), w);
   if (!im.id.empty()) {
     header.channels().insert("id", Imf::Channel(Imf::UINT));
     fb.insert("id", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(mutable_data(im.id)),
@@ -224,6 +226,10 @@ Result<FrameImage> decode_unchecked(const std::vector<std::uint8_t>& bytes, cons
   if (has_any(channels, kNormal, 3)) {
     const float fill[3] = {0, 0, 0};
     read_float_group(fb, window, kNormal, 3, fill, im.normal, pixels);
+  }
+  if (has_any(channels, kPosition, 3)) {
+    const float fill[3] = {0, 0, 0};
+    read_float_group(fb, window, kPosition, 3, fill, im.position, pixels);
   }
   if (channels.findChannel("id")) {
     im.id.assign(pixels, 0);

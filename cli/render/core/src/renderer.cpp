@@ -108,7 +108,8 @@ struct Renderer::State {
   void draw_tiles(const std::vector<float>& tiles);
   void particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera, const Mat4& view_projection);
   void clear_gbuffer();
-  void read_back(FrameImage& image, const PixelRect& drawn);
+  void read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera);
+  void fill_positions(FrameImage& image, const PixelRect& drawn, const Camera& camera) const;
   Status render(int frame, const Camera& camera, FrameImage& image);
 };
 
@@ -417,11 +418,29 @@ void read_rect(const PixelRect& r, int w, GLenum format, GLenum type, int channe
 
 }  // namespace
 
+// P from Z: the point at camera-space depth Z on the view ray through each pixel's
+// centre (the rays the shading passes use, with framebuffer y down the picture).
+void Renderer::State::fill_positions(FrameImage& image, const PixelRect& drawn, const Camera& camera) const {
+  const CameraBasis b = basis(camera);
+  const double tan_half = std::tan(camera.yfov * 0.5), aspect = double(settings.width) / settings.height;
+  const Vec3 ray_x = b.right * (tan_half * aspect), ray_y = b.up * -tan_half;
+  const int w = targets->width, h = targets->height;
+  for (int y = drawn.y0; y < drawn.y1; ++y) {
+    const Vec3 row_ray = b.forward + ray_y * ((y + 0.5) / h * 2 - 1);
+    for (int x = drawn.x0; x < drawn.x1; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+      const double z = normal_z[i * 4 + 3];
+      const Vec3 p = std::isfinite(z) ? camera.eye + (row_ray + ray_x * ((x + 0.5) / w * 2 - 1)) * z : Vec3{};
+      image.position[i * 3] = float(p.x), image.position[i * 3 + 1] = float(p.y), image.position[i * 3 + 2] = float(p.z);
+    }
+  }
+}
+
 // Into `image`'s own vectors: resizing them to the size they had keeps their
 // memory, and a 1080p frame that allocated anew would spend tens of milliseconds
 // on page faults alone. Only `drawn` is read back (every target has the format it
 // is read in, so that is a plain copy); the rest is background, filled here.
-void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn) {
+void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera) {
   const int w = targets->width, h = targets->height;
   const std::size_t n = std::size_t(w) * std::size_t(h);
   image.width = w;
@@ -429,6 +448,7 @@ void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn) {
   image.rgba.resize(settings.color ? n * 4 : 0);
   image.depth.resize(settings.depth ? n : 0);
   image.normal.resize(settings.normal ? n * 3 : 0);
+  image.position.resize(settings.position ? n * 3 : 0);
   image.id.resize(settings.id ? n : 0);
   const auto& bg = settings.background;
   const float background[4] = {float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3])};
@@ -437,6 +457,7 @@ void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn) {
     if (settings.depth)
       std::fill(image.depth.begin() + begin, image.depth.begin() + end, std::numeric_limits<float>::infinity());
     if (settings.normal) std::fill(image.normal.begin() + begin * 3, image.normal.begin() + end * 3, 0.0f);
+    if (settings.position) std::fill(image.position.begin() + begin * 3, image.position.begin() + end * 3, 0.0f);
     if (settings.id) std::fill(image.id.begin() + begin, image.id.begin() + end, 0u);
   });
   if (drawn.empty()) return;
@@ -446,7 +467,7 @@ void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn) {
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     read_rect(drawn, w, GL_RGBA, GL_FLOAT, 4, image.rgba.data());
   }
-  if (settings.depth || settings.normal) {
+  if (settings.depth || settings.normal || settings.position) {
     normal_z.resize(n * 4);
     glReadBuffer(GL_COLOR_ATTACHMENT1);
     read_rect(drawn, w, GL_RGBA, GL_FLOAT, 4, normal_z.data());
@@ -458,6 +479,7 @@ void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn) {
         for (std::size_t i = row + drawn.x0; i < row + drawn.x1; ++i)
           for (int c = 0; c < 3; ++c) image.normal[i * 3 + c] = normal_z[i * 4 + c];
     }
+    if (settings.position) fill_positions(image, drawn, camera);
   }
   if (settings.id) {
     glReadBuffer(GL_COLOR_ATTACHMENT2);
@@ -516,7 +538,7 @@ Status Renderer::State::render(int frame, const Camera& camera, FrameImage& imag
   shading_pass(camera, lights, shadow_matrix, cover, drawn);
   particle_pass(sorted, camera, draw_view_projection);
   glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
-  read_back(image, drawn);
+  read_back(image, drawn, camera);
   if (glGetError() != GL_NO_ERROR) return internal_error("OpenGL: drawing frame " + std::to_string(frame) + " failed");
   image.frame = frame;
   image.world_to_camera = row_major(view);

@@ -32,6 +32,7 @@ struct ChannelView {
   const float* fb;
   const std::uint32_t* ua = nullptr;  // id only
   const std::uint32_t* ub = nullptr;
+  std::vector<float> FrameImage::*array = nullptr;  // where its difference goes (float channels)
 
   double diff(std::size_t i) const {
     if (ua) return ua[i] == ub[i] ? 0.0 : 1.0;
@@ -42,15 +43,19 @@ struct ChannelView {
 
 std::vector<ChannelView> channels(const FrameImage& a, const FrameImage& b) {
   std::vector<ChannelView> out;
+  auto group = [&](std::vector<float> FrameImage::*array, const char* const* names, int stride) {
+    const bool in_a = !(a.*array).empty(), in_b = !(b.*array).empty();
+    for (int c = 0; c < stride; ++c)
+      out.push_back({names[c], stride, c, in_a, in_b, (a.*array).data(), (b.*array).data(), nullptr, nullptr, array});
+  };
   const char* rgba[4] = {"R", "G", "B", "A"};
+  const char* z[1] = {"Z"};
   const char* normal[3] = {"N.X", "N.Y", "N.Z"};
-  for (int c = 0; c < 4; ++c) {
-    out.push_back({rgba[c], 4, c, !a.rgba.empty(), !b.rgba.empty(), a.rgba.data(), b.rgba.data()});
-  }
-  out.push_back({"Z", 1, 0, !a.depth.empty(), !b.depth.empty(), a.depth.data(), b.depth.data()});
-  for (int c = 0; c < 3; ++c) {
-    out.push_back({normal[c], 3, c, !a.normal.empty(), !b.normal.empty(), a.normal.data(), b.normal.data()});
-  }
+  const char* position[3] = {"P.X", "P.Y", "P.Z"};
+  group(&FrameImage::rgba, rgba, 4);
+  group(&FrameImage::depth, z, 1);
+  group(&FrameImage::normal, normal, 3);
+  group(&FrameImage::position, position, 3);
   out.push_back({"id", 1, 0, !a.id.empty(), !b.id.empty(), nullptr, nullptr, a.id.data(), b.id.data()});
   return out;
 }
@@ -64,7 +69,7 @@ bool arrays_fit(const FrameImage& im) {
   const std::size_t n = std::size_t(std::max(im.width, 0)) * std::size_t(std::max(im.height, 0));
   const auto fits = [n](std::size_t size, std::size_t k) { return size == 0 || size == n * k; };
   return fits(im.rgba.size(), 4) && fits(im.depth.size(), 1) && fits(im.normal.size(), 3) &&
-         fits(im.id.size(), 1);
+         fits(im.position.size(), 3) && fits(im.id.size(), 1);
 }
 
 ChannelDiff measure(const ChannelView& v, std::size_t pixels) {
@@ -124,19 +129,15 @@ FrameImage difference_image(const FrameImage& a, const FrameImage& b) {
     out.world_to_ndc = a.world_to_ndc;
     out.software = a.software;
     const std::size_t pixels = std::size_t(a.width) * std::size_t(a.height);
-    const bool rgba = !a.rgba.empty() && !b.rgba.empty(), depth = !a.depth.empty() && !b.depth.empty();
-    const bool normal = !a.normal.empty() && !b.normal.empty(), id = !a.id.empty() && !b.id.empty();
-    if (rgba) out.rgba.assign(pixels * 4, 0.0f);
-    if (depth) out.depth.assign(pixels, 0.0f);
-    if (normal) out.normal.assign(pixels * 3, 0.0f);
-    if (id) out.id.assign(pixels, 0);
     for (const ChannelView& v : channels(a, b)) {
       if (!v.in_a || !v.in_b) continue;
       if (v.ua) {
+        out.id.resize(pixels);
         for (std::size_t i = 0; i < pixels; ++i) out.id[i] = v.diff(i) == 0 ? 0u : 1u;
       } else {
-        float* target = v.stride == 4 ? out.rgba.data() : v.stride == 3 ? out.normal.data() : out.depth.data();
-        fill(v, pixels, target);
+        std::vector<float>& target = out.*v.array;
+        target.resize(pixels * std::size_t(v.stride));
+        fill(v, pixels, target.data());
       }
     }
   } catch (...) {

@@ -4,6 +4,7 @@
 // Channel layout (only the channels whose FrameImage arrays are non-empty):
 //   R, G, B, A      HALF   linear, premultiplied alpha (rgba)
 //   Z               FLOAT  depth along the viewing axis (camera-space z), +inf for background
+//   P.X, P.Y, P.Z   FLOAT  world position of the surface seen, 0 for background
 //   N.X, N.Y, N.Z   HALF   world-space normals (normal): 11 significant bits, an error
 //                          below 2.5e-4 per component, as Blender writes them by
 //                          default. FLOAT doubled the file and a third of its writing time.

@@ -5,8 +5,11 @@
 // AOVs of one FrameImage (row 0 at the top):
 //   rgba   linear, premultiplied; the background colour where nothing is drawn.
 //          With MSAA, the mean of the samples' shading (see shaders.cpp).
-//   depth  Z = |p - eye| in world units, +inf for background.
+//   depth  Z: depth along the viewing axis (camera-space z) in world units, +inf
+//          for background.
 //   normal world-space unit normals of the shading surface, 0 for background.
+//   position  P: the world point at depth Z on the ray through the pixel's centre
+//          (the surface seen), 0 for background.
 //   id     part index + 1 (the part's node index in shardkit files), 0 for background;
 //          scenery k gets parts + 1 + k (its node index too: scenery nodes follow
 //          the parts').
@@ -34,7 +37,7 @@ struct RenderSettings {
   int samples = 4;  // MSAA samples per pixel; 1 = none
   std::array<double, 4> background{0, 0, 0, 0};  // straight (not premultiplied) linear RGBA
   Device device = Device::Software;
-  bool color = true, depth = true, normal = true, id = true;  // which AOVs to read back
+  bool color = true, depth = true, normal = true, position = true, id = true;  // which AOVs to read back
 };
 
 // One GL context; not thread safe: use one Renderer per thread (each call makes
