@@ -119,6 +119,7 @@ Result<cli::FrameJobs> plan(const cli::RenderCommand& cmd, const RenderInput& in
   work.frames = std::move(*frames);
   work.pattern = *pattern;
   work.aovs = cmd.aovs;
+  work.compression = cmd.compression;
   work.png = cmd.png;
   const cli::JobPlan jobs = cli::plan_jobs(cmd.common.threads, cmd.jobs, work.frames.size());
   work.jobs = jobs.jobs;

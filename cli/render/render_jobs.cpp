@@ -57,7 +57,7 @@ Status write_frame(const FrameJobs& work, FrameImage& image, const std::string& 
   if (!work.aovs.id) image.id.clear();
   if (Status s = make_parent(path); !s) return s;
   io::OutputSet files;
-  if (Status s = io::write_exr(image, path, files); !s) return s;
+  if (Status s = io::write_exr(image, path, files, work.compression); !s) return s;
   if (work.png) {
     if (!work.aovs.rgba) image.rgba.swap(colour);
     if (Status s = io::write_png_preview(image, png_path_for(path), files); !s) return s;

@@ -25,6 +25,7 @@ struct FrameJobs {
   std::vector<int> frames;
   FramePattern pattern;
   AovSelection aovs;
+  io::ExrCompression compression = io::ExrCompression::Zip;
   bool png = false;
   unsigned jobs = 1;
   unsigned raster_threads = 0;  // llvmpipe threads a job, set through LP_NUM_THREADS (0 = Mesa's default)

@@ -13,7 +13,7 @@ namespace {
 // Options that only mean something in one of the two modes.
 const std::set<std::string> kCompareOnly{"--max-rmse", "--max-diff", "--max-pixels", "--diff"};
 const std::set<std::string> kRenderOnly{"-o",    "--output", "--frames", "--size",  "--samples", "--background",
-                                        "--camera", "--eye", "--target", "--fov",   "--aov",     "--png",
+                                        "--camera", "--eye", "--target", "--fov",   "--aov",     "--png",   "--compression",
                                         "--jobs",   "--device", "--seed",   "--threads"};
 
 Result<std::array<int, 2>> parse_size(const std::string& text) {
@@ -136,6 +136,11 @@ Status parse_option(ArgumentCursor& cursor, Parsed& p) {
   else if (arg == "--samples") return take([&](const std::string& v) { return store(parse_samples(v), cmd.samples); });
   else if (arg == "--fov") return take([&](const std::string& v) { return store(parse_fov(v), cmd.fov_degrees); });
   else if (arg == "--aov") return take([&](const std::string& v) { return store(parse_aovs(v), cmd.aovs); });
+  else if (arg == "--compression")
+    return take([&](const std::string& v) {
+      if (io::parse_exr_compression(v, cmd.compression)) return Status();
+      return Status(input_error("--compression: unknown compression '" + v + "' (choose from zip, zips, piz, rle, none, dwaa)"));
+    });
   else if (arg == "--background")
     return take([&](const std::string& v) { return store(parse_background(v), cmd.background); });
   else if (arg == "--size")
@@ -235,6 +240,9 @@ Options:
   --eye X,Y,Z --target X,Y,Z
                           a camera at eye looking at target, +y up
   --fov DEG               vertical field of view for --eye or the automatic camera (default 45)
+  --compression NAME      EXR compression: zip (default; lossless, zlib level 1),
+                          zips, piz, rle, none (lossless too) or dwaa (lossy on
+                          R, G, B, N.Y and P.Y); sizes and costs in docs/render.md
   --aov LIST              channel groups to write: rgba,z,n,p,id (default
                           rgba,z,n,id: p, world positions, only when asked for)
   --png                   also an 8-bit sRGB PNG preview beside each EXR

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "frame_pattern.h"
+#include "shardkit/io/exr.h"
 #include "shardkit/result.h"
 #include "shardkit/vec.h"
 #include "tool.h"
@@ -57,6 +58,7 @@ struct RenderCommand {
   std::optional<Vec3> eye, target;                // --eye / --target
   double fov_degrees = 45;                        // vertical
   AovSelection aovs;
+  io::ExrCompression compression = io::ExrCompression::Zip;
   bool png = false;
   unsigned jobs = 0;     // frames at once; 0 = chosen from --threads (render_jobs.h)
   bool gpu = false;

@@ -92,6 +92,40 @@ TEST(Exr, OnlyPresentChannelsAreWritten) {
   EXPECT_EQ(back.id, im.id);
 }
 
+// Every compression render offers reads back what was written, bit for bit, but DWAA,
+// which is lossy on R, G, B and on channels named *.Y (N.Y, P.Y: OpenEXR takes Y for
+// luminance), and exact on the rest.
+TEST(Exr, EveryLosslessCompressionRoundTripsExactly) {
+  FrameImage im = make_frame();
+  for (float& v : im.rgba) v = half_of(v);  // what a half channel can hold
+  for (float& v : im.normal) v = half_of(v);
+  for (const char* name : {"zip", "zips", "piz", "rle", "none", "dwaa"}) {
+    ExrCompression compression;
+    ASSERT_TRUE(parse_exr_compression(name, compression)) << name;
+    EXPECT_STREQ(exr_compression_name(compression), name);
+    Result<std::vector<std::uint8_t>> bytes = encode_exr(im, compression);
+    ASSERT_TRUE(bytes.ok()) << name;
+    Result<FrameImage> back = decode_exr(*bytes, name);
+    ASSERT_TRUE(back.ok()) << name;
+    EXPECT_EQ(back->depth, im.depth) << name;
+    EXPECT_EQ(back->id, im.id) << name;
+    for (std::size_t i = 3; i < im.rgba.size(); i += 4) EXPECT_EQ(back->rgba[i], im.rgba[i]) << name << ": alpha";
+    for (std::size_t i = 0; i < im.normal.size(); i += 3) {
+      for (std::size_t c : {0u, 2u}) {
+        EXPECT_EQ(back->normal[i + c], im.normal[i + c]) << name << ": N." << "XYZ"[c];
+        EXPECT_EQ(back->position[i + c], im.position[i + c]) << name << ": P." << "XYZ"[c];
+      }
+    }
+    if (std::string(name) == "dwaa") continue;
+    EXPECT_EQ(back->rgba, im.rgba) << name;
+    EXPECT_EQ(back->normal, im.normal) << name;
+    EXPECT_EQ(back->position, im.position) << name;
+  }
+  ExrCompression unused;
+  EXPECT_FALSE(parse_exr_compression("lzma", unused));
+  EXPECT_FALSE(parse_exr_compression("ZIP", unused));
+}
+
 TEST(Exr, SameFrameGivesSameBytes) {
   auto a = encode_exr(make_frame()), b = encode_exr(make_frame());
   ASSERT_TRUE(a.ok() && b.ok());

@@ -175,6 +175,29 @@ TEST(RenderCli, AovChoosesTheChannels) {
   EXPECT_TRUE(file_exists(dir + "/b.png"));
 }
 
+TEST(RenderCli, CompressionIsChosenAndKeepsTheBytesForAnyJobs) {
+  const std::string dir = test_output_dir("RenderCli.Compression");
+  auto frames = [&](const std::string& name, const std::string& compression, const std::string& jobs) {
+    CliRun run = run_render(tiny({ring_blast(), "-o", dir + "/" + name + "_%04d.exr", "--frames", "2-5",
+                                  "--compression", compression, "--jobs", jobs}));
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    std::string all;
+    for (int f = 2; f <= 5; ++f) all += read_text(dir + "/" + name + "_000" + std::to_string(f) + ".exr");
+    return all;
+  };
+  const std::string piz1 = frames("piz1", "piz", "1"), piz2 = frames("piz2", "piz", "2");
+  EXPECT_EQ(piz1, piz2) << "the same bytes for 1 and 2 jobs";
+  EXPECT_NE(piz1, frames("zip1", "zip", "1"));
+  Result<FrameImage> piz = io::read_exr(dir + "/piz1_0003.exr"), zip = io::read_exr(dir + "/zip1_0003.exr");
+  ASSERT_TRUE(piz.ok() && zip.ok());
+  EXPECT_EQ(piz->rgba, zip->rgba);
+  EXPECT_EQ(piz->depth, zip->depth);
+  EXPECT_EQ(piz->id, zip->id);
+  CliRun bad = run_render(tiny({ring_parts(), "-o", dir + "/x.exr", "--compression", "lzma"}));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "render: --compression: unknown compression 'lzma' (choose from zip, zips, piz, rle, none, dwaa)\n");
+}
+
 TEST(RenderCli, SceneCameraByName) {
   const std::string dir = test_output_dir("RenderCli.Camera");
   add_camera(ring_parts(), dir + "/with_camera.glb", "front", 6);

@@ -13,9 +13,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <iterator>
 #include <mutex>
 #include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Imath/half.h>
@@ -81,9 +83,15 @@ Status check_sizes(const FrameImage& im) {
   return {};
 }
 
-Imf::Header make_header(const FrameImage& im) {
+constexpr std::pair<ExrCompression, Imf::Compression> kCompressions[] = {
+    {ExrCompression::Zip, Imf::ZIP_COMPRESSION},   {ExrCompression::Zips, Imf::ZIPS_COMPRESSION},
+    {ExrCompression::Piz, Imf::PIZ_COMPRESSION},   {ExrCompression::Rle, Imf::RLE_COMPRESSION},
+    {ExrCompression::None, Imf::NO_COMPRESSION},   {ExrCompression::Dwaa, Imf::DWAA_COMPRESSION}};
+constexpr const char* kCompressionNames[] = {"zip", "zips", "piz", "rle", "none", "dwaa"};
+
+Imf::Header make_header(const FrameImage& im, ExrCompression compression) {
   Imf::Header header(im.width, im.height);
-  header.compression() = Imf::ZIP_COMPRESSION;
+  header.compression() = kCompressions[int(compression)].second;
   // zlib level 1, not OpenEXR's 4: a 1080p frame of every AOV takes about 100 ms
   // less to write and its file is 4% larger.
   header.zipCompressionLevel() = 1;
@@ -129,8 +137,8 @@ std::vector<std::uint16_t> to_halves(const std::vector<float>& values) {
   return out;
 }
 
-std::vector<std::uint8_t> encode_unchecked(const FrameImage& im) {
-  Imf::Header header = make_header(im);
+std::vector<std::uint8_t> encode_unchecked(const FrameImage& im, ExrCompression compression) {
+  Imf::Header header = make_header(im, compression);
   Imf::FrameBuffer fb;
   const int w = im.width;
   std::vector<std::uint16_t> rgba = to_halves(im.rgba), normal = to_halves(im.normal);
@@ -243,15 +251,23 @@ Result<FrameImage> decode_unchecked(const std::vector<std::uint8_t>& bytes, cons
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> encode_exr(const FrameImage& image) {
+bool parse_exr_compression(const std::string& name, ExrCompression& out) {
+  for (int i = 0; i < int(std::size(kCompressionNames)); ++i)
+    if (name == kCompressionNames[i]) return out = kCompressions[i].first, true;
+  return false;
+}
+
+const char* exr_compression_name(ExrCompression compression) { return kCompressionNames[int(compression)]; }
+
+Result<std::vector<std::uint8_t>> encode_exr(const FrameImage& image, ExrCompression compression) {
   return guard("EXR frame", "encoding", [&]() -> Result<std::vector<std::uint8_t>> {
     if (Status s = check_sizes(image); !s) return s.error();
-    return encode_unchecked(image);
+    return encode_unchecked(image, compression);
   });
 }
 
-Status write_exr(const FrameImage& image, const std::string& path, OutputSet& outputs) {
-  Result<std::vector<std::uint8_t>> bytes = encode_exr(image);
+Status write_exr(const FrameImage& image, const std::string& path, OutputSet& outputs, ExrCompression compression) {
+  Result<std::vector<std::uint8_t>> bytes = encode_exr(image, compression);
   if (!bytes) return Error{bytes.error().kind, path + ": " + bytes.error().message};
   return guard(path, "writing", [&] { return outputs.stage(path, *bytes); });
 }

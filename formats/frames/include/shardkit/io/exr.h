@@ -1,5 +1,5 @@
-// Render's frames as OpenEXR files (scanline, single part, ZIP compression at zlib
-// level 1).
+// Render's frames as OpenEXR files (scanline, single part; ZIP compression at zlib
+// level 1 unless ExrCompression says otherwise).
 //
 // Channel layout (only the channels whose FrameImage arrays are non-empty):
 //   R, G, B, A      HALF   linear, premultiplied alpha (rgba)
@@ -8,7 +8,7 @@
 //   N.X, N.Y, N.Z   HALF   world-space normals (normal): 11 significant bits, an error
 //                          below 2.5e-4 per component, as Blender writes them by
 //                          default. FLOAT doubled the file and a third of its writing time.
-//   id              UINT   part node index + 1, 0 for background (id)
+//   id              UINT   the glTF node index of the part seen, 0 for background (id)
 // Header attributes, besides OpenEXR's required ones:
 //   worldToCamera, worldToNDC  m44f  the standard attributes. OpenEXR's Imath uses
 //                                    row vectors (p' = p * M), so the file holds the
@@ -30,14 +30,24 @@
 
 namespace shardkit::io {
 
+// OpenEXR's compressions render offers. All are lossless but DWAA, which OpenEXR
+// makes lossy (a DCT) on R, G, B and on every channel named *.Y, taken for
+// luminance: N.Y and P.Y too. A, Z, id and the other N and P channels stay exact.
+enum class ExrCompression { Zip, Zips, Piz, Rle, None, Dwaa };
+
+// "zip", "zips", "piz", "rle", "none", "dwaa"; false for anything else.
+[[nodiscard]] bool parse_exr_compression(const std::string& name, ExrCompression& out);
+[[nodiscard]] const char* exr_compression_name(ExrCompression compression);
+
 // Serialises to memory. Internal error when the arrays do not match width * height or
 // no channel is present.
-Result<std::vector<std::uint8_t>> encode_exr(const FrameImage& image);
+Result<std::vector<std::uint8_t>> encode_exr(const FrameImage& image, ExrCompression compression = ExrCompression::Zip);
 
 // Writes whole or not at all (a temporary file renamed over `path`).
 Status write_exr(const FrameImage& image, const std::string& path);
 // The same as one file of a set: nothing reaches `path` before outputs.commit().
-Status write_exr(const FrameImage& image, const std::string& path, OutputSet& outputs);
+Status write_exr(const FrameImage& image, const std::string& path, OutputSet& outputs,
+                 ExrCompression compression = ExrCompression::Zip);
 
 // Reads the channels above back; a channel group missing from the file leaves its
 // array empty (a partial group is filled: R, G, B with 0, A with 1, N.* with 0). A
