@@ -338,7 +338,8 @@ TEST(RenderCli, EglStartFailureIsExitOneAndSaysWhatToInstall) {
 TEST(RenderCli, CompareExitCodes) {
   const std::string dir = test_output_dir("RenderCli.Compare");
   ASSERT_EQ(run_render(tiny({ring_blast(), "-o", dir + "/%04d.exr", "--frames", "40-41"})).exit_code, 0);
-  ASSERT_EQ(run_render({ring_blast(), "-o", dir + "/big.exr", "--frames", "40", "--size", "33x18", "-q"}).exit_code, 0);
+  CliRun big = run_render({ring_blast(), "-o", dir + "/big.exr", "--frames", "40", "--size", "33x18", "-q"});
+  ASSERT_EQ(big.exit_code, 0) << big.err;
 
   CliRun same = run_render({"--compare", dir + "/0040.exr", dir + "/0040.exr"});
   EXPECT_EQ(same.exit_code, 0) << same.err;
