@@ -46,12 +46,15 @@ demo: build
 	examples/demo.sh $(BUILD_DIR)
 
 # The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a build
-# folder of its own (docs/robustness.md).
+# folder of its own (docs/robustness.md). intercept_tls_get_addr=0: GCC 12's
+# LeakSanitizer otherwise crashes in its exit-time scan of a thread's dynamic TLS once
+# Mesa has unloaded a module that had some ("Tracer caught signal 11"; LLVM D147459).
+ASAN_OPTIONS_FOR_TESTS := detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0
 SANITIZE_DIR ?= build-sanitize
 sanitize: deps
 	@[ -f $(SANITIZE_DIR)/build.ninja ] || cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHARDKIT_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR)
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	ASAN_OPTIONS=$(ASAN_OPTIONS_FOR_TESTS) UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j2
 
 # The corpus sweep: every mesh in ../shared/data/meshes through the sanitizer build's

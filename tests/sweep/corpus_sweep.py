@@ -27,7 +27,8 @@ meshes_dir = root.parent / "shared" / "data" / "meshes"
 FORMATS = {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".drc"}
 SANITIZER_WORDS = ("runtime error:", "AddressSanitizer", "LeakSanitizer", "UndefinedBehaviorSanitizer",
                    "ThreadSanitizer")
-env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=1",
+# intercept_tls_get_addr=0: as `make sanitize` runs the suite (Makefile, docs/robustness.md).
+env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0",
            UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1")
 
 
