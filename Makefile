@@ -48,7 +48,7 @@ demo: build
 # The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer, in a build
 # folder of its own (docs/robustness.md). intercept_tls_get_addr=0: GCC 12's
 # LeakSanitizer otherwise crashes in its exit-time scan of a thread's dynamic TLS once
-# Mesa has unloaded a module that had some ("Tracer caught signal 11"; LLVM D147459).
+# Mesa has unloaded a module that had some ("Tracer caught signal 11").
 ASAN_OPTIONS_FOR_TESTS := detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0
 SANITIZE_DIR ?= build-sanitize
 sanitize: deps
