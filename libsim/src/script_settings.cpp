@@ -44,6 +44,15 @@ SourceState default_source() {
   return s;
 }
 
+// A number, or the word inf (infinity) as +inf, which a range check then refuses or
+// takes; false for anything else.
+bool number_or_infinity(const Item& item, double& value) {
+  const bool infinite = item.kind == ItemKind::Word && (item.word == "inf" || item.word == "infinity");
+  if (item.kind != ItemKind::Number && !infinite) return false;
+  value = infinite ? HUGE_VAL : item.number;
+  return true;
+}
+
 bool all_digits(std::string_view text) {
   if (text.empty()) return false;
   for (char c : text)
@@ -59,14 +68,14 @@ ScriptParser::Number ScriptParser::single_number(std::string_view keyword, const
   if (args.size() <= index) fail_at(key.offset, what);
   const Arg& arg = args[index];
   if (arg.named()) fail_at(arg.name_offset, what + ", written without a name");
-  bool infinite = arg.value.kind == ItemKind::Word && (arg.value.word == "inf" || arg.value.word == "infinity");
-  if (arg.value.kind != ItemKind::Number && !infinite)
+  double value = 0;
+  if (!number_or_infinity(arg.value, value))
     fail_at(arg.value.begin, std::string(keyword) + " expects a number, got " + binder().describe(arg.value));
   if (args.size() > count) {
     const Arg& extra = args[count];
     fail_at(extra.named() ? extra.name_offset : extra.value.begin, what);
   }
-  return {infinite ? HUGE_VAL : arg.value.number, &arg.value};
+  return {value, &arg.value};
 }
 
 std::uint64_t ScriptParser::whole_number(std::string_view what, const Item& item, std::uint64_t low,
@@ -135,9 +144,9 @@ void ScriptParser::contacts(const Token& key, const std::vector<Arg>& args) {
       o.sleeping = whole_number(what, arg.value, 0, 1) == 1;
       continue;
     }
-    if (arg.value.kind != ItemKind::Number)
+    double x = 0;
+    if (!number_or_infinity(arg.value, x))
       fail_at(arg.value.begin, what + " expects a number, got " + binder().describe(arg.value));
-    const double x = arg.value.number;
     const bool unit = k == 1;  // restitution is a fraction of the approach speed kept
     if (!(x >= 0) || std::isinf(x) || (unit && x > 1))
       fail_at(arg.value.begin, what + (unit ? " must be from 0 to 1, got " : " must be finite and >= 0, got ") +

@@ -152,6 +152,7 @@ TEST(PiecesSimulate, ContactsTakeTheirSettingsByName) {
             "test.txt:2:24: contacts: restitution must be from 0 to 1, got 2");
   EXPECT_EQ(parse_error("frames 1\ncontacts 1 glue=-1\n"), "test.txt:2:17: contacts: glue must be finite and >= 0, got -1");
   EXPECT_EQ(parse_error("frames 1\ncontacts 1 crush=-5\n"), "test.txt:2:18: contacts: crush must be finite and >= 0, got -5");
+  EXPECT_EQ(parse_error("frames 1\ncontacts 1 glue=inf\n"), "test.txt:2:17: contacts: glue must be finite and >= 0, got inf");
   EXPECT_EQ(parse_error("frames 1\ncontacts 1 frction=1\n"),
             "test.txt:2:12: contacts: unknown setting 'frction'; did you mean 'friction'?");
   EXPECT_EQ(parse_error("frames 1\ncontacts 1 sleep=2\n"),
