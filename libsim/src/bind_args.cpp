@@ -8,6 +8,11 @@
 #include "suggest.h"
 
 namespace shardkit::sim::detail {
+
+bool is_infinity_word(const Item& item) {
+  return item.kind == ItemKind::Word && (item.word == "inf" || item.word == "infinity");
+}
+
 namespace {
 
 const char* expected(ParamType type) {
@@ -21,7 +26,6 @@ const char* expected(ParamType type) {
 }
 
 bool is_word(const Item& item, std::string_view word) { return item.kind == ItemKind::Word && item.word == word; }
-bool is_infinity_word(const Item& item) { return is_word(item, "inf") || is_word(item, "infinity"); }
 bool is_flag_word(const Item& item) { return is_word(item, "true") || is_word(item, "false"); }
 bool is_domain_item(const Item& item) {
   return item.kind == ItemKind::Call || (item.kind == ItemKind::Word && !is_flag_word(item) && !is_infinity_word(item));

@@ -12,6 +12,9 @@
 
 namespace shardkit::sim::detail {
 
+// The words that stand for +inf where a number is taken: inf, infinity.
+[[nodiscard]] bool is_infinity_word(const Item& item);
+
 // Values in the catalogue's order, and where each was written (the call's name for a
 // default) so a range check can point at it.
 struct Bound {

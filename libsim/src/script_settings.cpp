@@ -47,7 +47,7 @@ SourceState default_source() {
 // A number, or the word inf (infinity) as +inf, which a range check then refuses or
 // takes; false for anything else.
 bool number_or_infinity(const Item& item, double& value) {
-  const bool infinite = item.kind == ItemKind::Word && (item.word == "inf" || item.word == "infinity");
+  const bool infinite = is_infinity_word(item);
   if (item.kind != ItemKind::Number && !infinite) return false;
   value = infinite ? HUGE_VAL : item.number;
   return true;

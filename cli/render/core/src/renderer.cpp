@@ -64,6 +64,21 @@ Mat4 top_row_first(const Mat4& view_projection) {
   return m;
 }
 
+
+// The world-space view ray through framebuffer point ndc (-1..1, y down the picture)
+// is forward + ndc.x * x + ndc.y * y, one unit long along the view direction: the
+// shading passes get these as uniforms, fill_positions uses them on the CPU.
+struct ViewRays {
+  Vec3 forward, x, y;
+};
+
+ViewRays view_rays(const Camera& camera, int width, int height) {
+  const CameraBasis b = basis(camera);
+  const double tan_half = std::tan(camera.yfov * 0.5);
+  const double aspect = double(width) / height;
+  return {b.forward, b.right * (tan_half * aspect), b.up * -tan_half};  // framebuffer y runs down the picture
+}
+
 }  // namespace
 
 // Everything a Renderer owns. Members are destroyed in reverse order: the GL
@@ -300,18 +315,16 @@ Status Renderer::State::use_lighting_program(const LightSet& lights) {
 
 // What both shading passes need to turn a sample's depth into a world position.
 void Renderer::State::set_view_uniforms(const Camera& camera) {
-  const CameraBasis b = basis(camera);
-  const double tan_half = std::tan(camera.yfov * 0.5);
-  const double aspect = double(settings.width) / settings.height;
+  const ViewRays rays = view_rays(camera, settings.width, settings.height);
   const std::array<double, 2> depth = depth_to_view(camera);
   for (GLuint p : {programs->resolve, programs->lighting}) {
     const std::vector<int>& order = targets->sample_order;
     glProgramUniform1iv(p, loc(p, "u_order"), GLsizei(order.size()), order.data());
     glProgramUniform2fv(p, loc(p, "u_sample_position"), GLsizei(order.size()), targets->sample_positions.data());
     glProgramUniform2f(p, loc(p, "u_viewport"), float(settings.width), float(settings.height));
-    set_vec3(p, "u_forward", b.forward);
-    set_vec3(p, "u_ray_x", b.right * (tan_half * aspect));
-    set_vec3(p, "u_ray_y", b.up * -tan_half);  // framebuffer y runs down the picture
+    set_vec3(p, "u_forward", rays.forward);
+    set_vec3(p, "u_ray_x", rays.x);
+    set_vec3(p, "u_ray_y", rays.y);
     glProgramUniform2f(p, loc(p, "u_depth_to_view"), float(depth[0]), float(depth[1]));
   }
 }
@@ -421,16 +434,14 @@ void read_rect(const PixelRect& r, int w, GLenum format, GLenum type, int channe
 // P from Z: the point at camera-space depth Z on the view ray through each pixel's
 // centre (the rays the shading passes use, with framebuffer y down the picture).
 void Renderer::State::fill_positions(FrameImage& image, const PixelRect& drawn, const Camera& camera) const {
-  const CameraBasis b = basis(camera);
-  const double tan_half = std::tan(camera.yfov * 0.5), aspect = double(settings.width) / settings.height;
-  const Vec3 ray_x = b.right * (tan_half * aspect), ray_y = b.up * -tan_half;
+  const ViewRays rays = view_rays(camera, settings.width, settings.height);
   const int w = targets->width, h = targets->height;
   for (int y = drawn.y0; y < drawn.y1; ++y) {
-    const Vec3 row_ray = b.forward + ray_y * ((y + 0.5) / h * 2 - 1);
+    const Vec3 row_ray = rays.forward + rays.y * ((y + 0.5) / h * 2 - 1);
     for (int x = drawn.x0; x < drawn.x1; ++x) {
       const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
       const double z = normal_z[i * 4 + 3];
-      const Vec3 p = std::isfinite(z) ? camera.eye + (row_ray + ray_x * ((x + 0.5) / w * 2 - 1)) * z : Vec3{};
+      const Vec3 p = std::isfinite(z) ? camera.eye + (row_ray + rays.x * ((x + 0.5) / w * 2 - 1)) * z : Vec3{};
       image.position[i * 3] = float(p.x), image.position[i * 3 + 1] = float(p.y), image.position[i * 3 + 2] = float(p.z);
     }
   }
