@@ -16,7 +16,7 @@ target_link_libraries(simulate PRIVATE shardkit_sim shardkit_import shardkit_int
 # --compare; the files directly in render/.
 find_package(Threads REQUIRED)
 add_executable(render render/main.cpp render/settings.cpp render/frame_pattern.cpp render/render_jobs.cpp
-                      render/compare.cpp)
+                      render/compare.cpp render/contact_sheet.cpp)
 target_include_directories(render PRIVATE render)
 target_link_libraries(render PRIVATE shardkit_render_core shardkit_image_compare shardkit_interchange
                                      shardkit_frames shardkit_files shardkit_cli_common shardkit_parallel
@@ -39,6 +39,7 @@ add_library(shardkit_render_core STATIC
   render/core/src/camera.cpp
   render/core/src/lights.cpp
   render/core/src/particles_gpu.cpp
+  render/core/src/frame_motion.cpp
   render/core/src/render_targets.cpp
   render/core/src/screen_tiles.cpp
   render/core/src/renderer.cpp)

@@ -20,12 +20,9 @@ struct ChannelView {
 };
 
 ChannelView view(const FrameImage& diff, const std::string& channel) {
-  static const std::string kRgba = "RGBA";
-  if (channel.size() == 1 && kRgba.find(channel) != std::string::npos)
-    return {diff.rgba.data(), nullptr, 4, kRgba.find(channel)};
-  if (channel == "Z") return {diff.depth.data(), nullptr, 1, 0};
-  if (channel.rfind("N.", 0) == 0) return {diff.normal.data(), nullptr, 3, std::size_t(channel[2] - 'X')};
-  if (channel.rfind("P.", 0) == 0) return {diff.position.data(), nullptr, 3, std::size_t(channel[2] - 'X')};
+  for (const FloatChannelGroup& g : kFloatChannelGroups)
+    for (int c = 0; c < g.components; ++c)
+      if (channel == g.names[c]) return {(diff.*g.array).data(), nullptr, std::size_t(g.components), std::size_t(c)};
   return {nullptr, diff.id.data(), 1, 0};
 }
 

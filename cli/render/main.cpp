@@ -38,6 +38,22 @@ Result<render::Camera> named_camera(const RenderInput& input, const std::string&
   return input_error("--camera " + name + ": no such camera; the scene has: " + names);
 }
 
+// A named camera the track animates (a script's moving camera): one per frame.
+std::vector<render::Camera> camera_path(const RenderInput& input, const std::string& name) {
+  std::vector<render::Camera> path;
+  for (const SceneCamera& c : input.cameras) {
+    if (c.name != name) continue;
+    for (std::size_t f = 0; f < c.track_position.size(); ++f) {
+      SceneCamera at = c;
+      at.position = c.track_position[f];
+      at.rotation = c.track_rotation[f];
+      path.push_back(render::scene_camera(at));
+    }
+    break;
+  }
+  return path;
+}
+
 // --eye/--target: near and far planes hug the animation's bounds, so depth
 // precision does not depend on a fixed range.
 render::Camera look_at_camera(const RenderInput& input, const cli::RenderCommand& cmd) {
@@ -82,6 +98,8 @@ render::RenderSettings renderer_settings(const cli::RenderCommand& cmd) {
   s.samples = cmd.samples;
   s.background = cmd.background;
   s.device = cmd.gpu ? render::Device::Gpu : render::Device::Software;
+  s.motion_blur = cmd.motion_blur;
+  s.motion_samples = cmd.motion_samples;
   return s;
 }
 
@@ -94,6 +112,7 @@ Status check_frames_spare_the_scene(const cli::RenderCommand& cmd, const cli::Fr
     outputs.push_back({"-o", exr});
     if (cmd.png) outputs.push_back({"--png", cli::png_path_for(exr)});
   }
+  if (!cmd.contact_sheet.empty()) outputs.push_back({"--contact-sheet", cmd.contact_sheet});
   return io::check_distinct_files(outputs, {{"SCENE", cmd.scene}});
 }
 
@@ -116,11 +135,13 @@ Result<cli::FrameJobs> plan(const cli::RenderCommand& cmd, const RenderInput& in
   work.textures = &textures;
   work.settings = renderer_settings(cmd);
   work.camera = *camera;
+  if (!cmd.camera.empty()) work.frame_cameras = camera_path(input, cmd.camera);
   work.frames = std::move(*frames);
   work.pattern = *pattern;
   work.aovs = cmd.aovs;
   work.compression = cmd.compression;
   work.png = cmd.png;
+  work.sheet_factor = cmd.contact_sheet.empty() ? 0 : cli::sheet_factor(cmd.width);
   const cli::JobPlan jobs = cli::plan_jobs(cmd.common.threads, cmd.jobs, work.frames.size());
   work.jobs = jobs.jobs;
   work.raster_threads = jobs.raster_threads;
@@ -143,9 +164,15 @@ int run_render(const cli::RenderCommand& cmd) {
   const std::size_t total = work->frames.size();
   work->on_frame = [&](std::size_t done) { bar.update(double(done) / double(total)); };
   start = now();
+  // Each job's writer thread compresses one frame while the job renders the next; the
+  // compression itself runs on OpenEXR's pool over the whole thread budget.
+  io::set_exr_threads(cmd.common.threads);
   Result<cli::FrameJobsReport> report = cli::render_frame_jobs(*work);
   bar.finish();
   if (!report) return cli::fail(report.error());
+  if (!cmd.contact_sheet.empty())
+    if (Status s = cli::write_contact_sheet(report->thumbnails, cmd.sheet_columns, cmd.contact_sheet); !s)
+      return cli::fail(s.error());
   if (!cmd.common.quiet())
     for (const std::string& w : report->warnings) cli::warn(cmd.scene + ": " + w);
   if (cmd.common.verbose()) {

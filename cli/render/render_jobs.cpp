@@ -1,5 +1,6 @@
 #include "render_jobs.h"
 
+#include <condition_variable>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -54,6 +55,7 @@ Status write_frame(const FrameJobs& work, FrameImage& image, const std::string& 
   if (!work.aovs.z) image.depth.clear();
   if (!work.aovs.n) image.normal.clear();
   if (!work.aovs.p) image.position.clear();
+  if (!work.aovs.v) image.motion.clear();
   if (!work.aovs.id) image.id.clear();
   if (Status s = make_parent(path); !s) return s;
   io::OutputSet files;
@@ -79,31 +81,110 @@ Result<std::unique_ptr<render::Renderer>> start_renderer(const FrameJobs& work, 
   return renderer;
 }
 
-// Frame k of the list: drawn, read back, written.
-// `image` is the job's, reused from frame to frame.
+// A job's EXR stage: frame k is encoded and written on this thread while the job
+// renders the next one. Two images take turns (one being written, one being drawn
+// into), so their memory is reused and a frame waits for one write at most.
+class FrameWriter {
+ public:
+  FrameWriter(const FrameJobs& work, Shared& shared) : work_(work), shared_(shared), thread_([this] { loop(); }) {}
+  ~FrameWriter() {
+    {
+      std::lock_guard lock(mutex_);
+      closing_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+  }
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  // Hands over frame k's image, once the write before it is done, and gives back that
+  // written image for the next frame to be drawn into.
+  void submit(std::size_t k, FrameImage& image) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return !pending_; });
+    std::swap(queued_, image);
+    index_ = k;
+    pending_ = true;
+    changed_.notify_all();
+  }
+
+ private:
+  // While pending_, the frame in queued_ is the writer's alone: submit waits for the
+  // write to finish before it touches queued_ again.
+  void loop() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      changed_.wait(lock, [this] { return pending_ || closing_; });
+      if (!pending_) return;
+      const std::size_t k = index_;
+      lock.unlock();
+      write(k);
+      lock.lock();
+      pending_ = false;
+      changed_.notify_all();
+    }
+  }
+
+  void write(std::size_t k) {
+    const SteadyTime start = now();
+    if (work_.sheet_factor > 0) {
+      Thumbnail t = thumbnail_of(queued_, work_.sheet_factor);
+      std::lock_guard lock(shared_.mutex);
+      shared_.report.thumbnails[k] = std::move(t);
+    }
+    // An exception must not leave the thread (that would end the process unreported).
+    Status s = guard("", "writing", [&] { return write_frame(work_, queued_, work_.pattern.format(work_.frames[k])); });
+    if (!s) return shared_.fail(k, s.error());
+    std::lock_guard lock(shared_.mutex);
+    shared_.report.write_ms += ms_since(start);
+    if (work_.on_frame) work_.on_frame(++shared_.done);
+  }
+
+  const FrameJobs& work_;
+  Shared& shared_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  FrameImage queued_;
+  std::size_t index_ = 0;
+  bool pending_ = false, closing_ = false;
+  std::thread thread_;  // last: it starts once the members it uses exist
+};
+
+// Frame k of the list, drawn and read back into `image` (the job's, reused from
+// frame to frame), then handed to the writer.
 Status render_one(const FrameJobs& work, render::Renderer& renderer, std::size_t k, Shared& shared,
-                  FrameImage& image) {
-  SteadyTime start = now();
-  if (Status s = renderer.render_into(work.frames[k], work.camera, image); !s) return s;
-  const double render_ms = ms_since(start);
+                  FrameImage& image, FrameWriter& writer) {
+  const SteadyTime start = now();
+  const int frame = work.frames[k];
+  const std::vector<render::Camera>& path = work.frame_cameras;
+  const render::CameraMotion* motion = nullptr;
+  render::CameraMotion around;
+  if (!path.empty()) {
+    const std::size_t f = std::min(std::size_t(frame), path.size() - 1);
+    around = {path[f > 0 ? f - 1 : 0], path[std::min(f + 1, path.size() - 1)]};
+    motion = &around;
+  }
+  const render::Camera& camera = path.empty() ? work.camera : path[std::min(std::size_t(frame), path.size() - 1)];
+  if (Status s = renderer.render_into(frame, camera, image, motion); !s) return s;
   image.software = work.software;
-  start = now();
-  if (Status s = write_frame(work, image, work.pattern.format(work.frames[k])); !s) return s;
-  std::lock_guard lock(shared.mutex);
-  shared.report.render_ms += render_ms;
-  shared.report.write_ms += ms_since(start);
-  if (work.on_frame) work.on_frame(++shared.done);
+  {
+    std::lock_guard lock(shared.mutex);
+    shared.report.render_ms += ms_since(start);
+  }
+  writer.submit(k, image);
   return {};
 }
 
-// One job: its own renderer, then frames job, job + N, job + 2N, ...
+// One job: its own renderer and writer, then frames job, job + N, job + 2N, ...
 void run_job(const FrameJobs& work, unsigned job, Shared& shared) {
   Result<std::unique_ptr<render::Renderer>> renderer = start_renderer(work, job, shared);
   if (!renderer) return shared.fail(job, renderer.error());
+  FrameWriter writer(work, shared);
   FrameImage image;
   for (std::size_t k = job; k < work.frames.size(); k += work.jobs) {
     if (shared.stopped_before(k)) return;
-    if (Status s = render_one(work, **renderer, k, shared, image); !s) return shared.fail(k, s.error());
+    if (Status s = render_one(work, **renderer, k, shared, image, writer); !s) return shared.fail(k, s.error());
   }
 }
 
@@ -135,11 +216,14 @@ Result<FrameJobsReport> render_frame_jobs(const FrameJobs& work) {
   const unsigned jobs = std::max(1u, std::min<unsigned>(work.jobs, unsigned(work.frames.size())));
   FrameJobs plan = work;
   plan.jobs = jobs;
-  // A PNG preview needs the colour even when --aov leaves it out of the EXR.
-  plan.settings.color = work.aovs.rgba || work.png;
+  // A PNG preview or a contact sheet needs the colour even when --aov leaves it out
+  // of the EXR.
+  plan.settings.color = work.aovs.rgba || work.png || work.sheet_factor > 0;
+  if (work.sheet_factor > 0) shared.report.thumbnails.resize(work.frames.size());
   plan.settings.depth = work.aovs.z;
   plan.settings.normal = work.aovs.n;
   plan.settings.position = work.aovs.p;
+  plan.settings.vectors = work.aovs.v;
   plan.settings.id = work.aovs.id;
   share_rasteriser_threads(work.raster_threads);
   if (jobs == 1) {

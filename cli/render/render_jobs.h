@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "contact_sheet.h"
 #include "frame_pattern.h"
 #include "settings.h"
 #include "shardkit/image.h"
@@ -22,11 +23,13 @@ struct FrameJobs {
   const std::vector<DecodedImage>* textures = nullptr;
   render::RenderSettings settings;
   render::Camera camera;
+  std::vector<render::Camera> frame_cameras;  // an animated camera: one per animation frame (else camera)
   std::vector<int> frames;
   FramePattern pattern;
   AovSelection aovs;
   io::ExrCompression compression = io::ExrCompression::Zip;
   bool png = false;
+  int sheet_factor = 0;  // > 0: keep each frame's thumbnail, shrunk by it, for --contact-sheet
   unsigned jobs = 1;
   unsigned raster_threads = 0;  // llvmpipe threads a job, set through LP_NUM_THREADS (0 = Mesa's default)
   std::string software;                            // FrameImage::software
@@ -39,6 +42,7 @@ struct FrameJobsReport {
   std::vector<std::string> warnings;  // the first job's, from loading the scene
   double render_ms = 0;   // summed over frames: draw, resolve, read back
   double write_ms = 0;    // summed over frames: EXR (and PNG) encode and write
+  std::vector<Thumbnail> thumbnails;  // with sheet_factor: one a frame, in the frame list's order
 };
 
 // How a thread budget is shared between frames at once (jobs) and llvmpipe's

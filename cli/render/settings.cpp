@@ -14,7 +14,8 @@ namespace {
 const std::set<std::string> kCompareOnly{"--max-rmse", "--max-diff", "--max-pixels", "--diff"};
 const std::set<std::string> kRenderOnly{"-o",    "--output", "--frames", "--size",  "--samples", "--background",
                                         "--camera", "--eye", "--target", "--fov",   "--aov",     "--png",   "--compression",
-                                        "--jobs",   "--device", "--seed",   "--threads"};
+                                        "--jobs",   "--device", "--seed",   "--threads", "--motion-blur", "--motion-samples",
+                                        "--contact-sheet", "--sheet-columns"};
 
 Result<std::array<int, 2>> parse_size(const std::string& text) {
   auto x = text.find('x');
@@ -58,6 +59,20 @@ Result<Vec3> parse_point(const std::string& text, const std::string& what) {
   return Vec3{(*v)[0], (*v)[1], (*v)[2]};
 }
 
+// A fraction of a frame: 0 < SHUTTER <= 1 (1 = the whole frame, as a 360-degree shutter).
+Result<double> parse_shutter(const std::string& text) {
+  Result<double> v = parse_number(text, "--motion-blur");
+  if (v && !(*v > 0 && *v <= 1)) return input_error("--motion-blur: the shutter must be in (0, 1] of a frame, got " + text);
+  return v;
+}
+
+Result<int> parse_motion_samples(const std::string& text) {
+  Result<unsigned> n = parse_unsigned<unsigned>(text, "--motion-samples");
+  if (n && (*n < 2 || *n > 256)) return input_error("--motion-samples: must be 2 to 256, got " + text);
+  if (!n) return n.error();
+  return int(*n);
+}
+
 Result<double> parse_fov(const std::string& text) {
   Result<double> v = parse_number(text, "--fov");
   if (v && !(*v > 0 && *v < 180)) return input_error("--fov: must be between 0 and 180 degrees, got " + text);
@@ -65,7 +80,7 @@ Result<double> parse_fov(const std::string& text) {
 }
 
 Result<AovSelection> parse_aovs(const std::string& text) {
-  AovSelection a{false, false, false, false, false};
+  AovSelection a{false, false, false, false, false, false};
   std::size_t start = 0;
   while (start <= text.size()) {
     std::size_t comma = std::min(text.find(',', start), text.size());
@@ -74,8 +89,9 @@ Result<AovSelection> parse_aovs(const std::string& text) {
     else if (item == "z") a.z = true;
     else if (item == "n") a.n = true;
     else if (item == "p") a.p = true;
+    else if (item == "v") a.v = true;
     else if (item == "id") a.id = true;
-    else return input_error("--aov: unknown channel group '" + item + "' (choose from rgba,z,n,p,id)");
+    else return input_error("--aov: unknown channel group '" + item + "' (choose from rgba,z,n,p,v,id)");
     start = comma + 1;
   }
   return a;
@@ -84,14 +100,18 @@ Result<AovSelection> parse_aovs(const std::string& text) {
 // The channels a --max-* prefix names: an EXR channel or an --aov group.
 Result<std::vector<std::string>> channels_named(const std::string& name, const std::string& what) {
   if (name.empty()) return std::vector<std::string>{""};
-  if (name == "rgba") return std::vector<std::string>{"R", "G", "B", "A"};
-  if (name == "z") return std::vector<std::string>{"Z"};
-  if (name == "n") return std::vector<std::string>{"N.X", "N.Y", "N.Z"};
-  if (name == "p") return std::vector<std::string>{"P.X", "P.Y", "P.Z"};
-  for (const char* c : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "P.X", "P.Y", "P.Z", "id"})
-    if (name == c) return std::vector<std::string>{c};
-  return input_error(what + ": unknown channel '" + name +
-                     "' (R, G, B, A, Z, N.X, N.Y, N.Z, P.X, P.Y, P.Z, id, or rgba, z, n, p)");
+  if (name == "id") return std::vector<std::string>{"id"};
+  std::string all;
+  for (const FloatChannelGroup& g : kFloatChannelGroups) {
+    if (name == g.aov) return std::vector<std::string>(g.names, g.names + g.components);
+    for (int c = 0; c < g.components; ++c) {
+      if (name == g.names[c]) return std::vector<std::string>{g.names[c]};
+      all += std::string(g.names[c]) + ", ";
+    }
+  }
+  std::string groups;
+  for (const FloatChannelGroup& g : kFloatChannelGroups) groups += std::string(groups.empty() ? "" : ", ") + g.aov;
+  return input_error(what + ": unknown channel '" + name + "' (" + all + "id, or " + groups + ")");
 }
 
 // "[CHANNEL=]VALUE" for --max-rmse, --max-diff and --max-pixels.
@@ -135,6 +155,18 @@ Status parse_option(ArgumentCursor& cursor, Parsed& p) {
   else if (arg == "--frames") return take([&](const std::string& v) { return store(parse_frame_range(v), cmd.frames); });
   else if (arg == "--samples") return take([&](const std::string& v) { return store(parse_samples(v), cmd.samples); });
   else if (arg == "--fov") return take([&](const std::string& v) { return store(parse_fov(v), cmd.fov_degrees); });
+  else if (arg == "--contact-sheet") return cursor.take_text(cmd.contact_sheet);
+  else if (arg == "--sheet-columns")
+    return take([&](const std::string& v) {
+      Status s = store(parse_unsigned<int>(v, arg), cmd.sheet_columns);
+      if (s && (cmd.sheet_columns < 1 || cmd.sheet_columns > 1024))
+        return Status(input_error("--sheet-columns: must be 1 to 1024, got " + v));
+      return s;
+    });
+  else if (arg == "--motion-blur")
+    return take([&](const std::string& v) { return store(parse_shutter(v), cmd.motion_blur); });
+  else if (arg == "--motion-samples")
+    return take([&](const std::string& v) { return store(parse_motion_samples(v), cmd.motion_samples); });
   else if (arg == "--aov") return take([&](const std::string& v) { return store(parse_aovs(v), cmd.aovs); });
   else if (arg == "--compression")
     return take([&](const std::string& v) {
@@ -197,6 +229,12 @@ Status check_render(Parsed& p) {
     return input_error("--samples " + std::to_string(cmd.samples) + ": the software device (llvmpipe) has at most " +
                        std::to_string(kSoftwareMaxSamples) + " samples; 8 and 16 need --device gpu");
   if (cmd.eye.has_value() != cmd.target.has_value()) return input_error("--eye and --target go together");
+  if (!cmd.contact_sheet.empty() && !ends_with_ignoring_case(cmd.contact_sheet, ".png"))
+    return input_error("--contact-sheet " + cmd.contact_sheet + ": the sheet must end in .png");
+  if (p.seen.count("--sheet-columns") && cmd.contact_sheet.empty())
+    return input_error("--sheet-columns needs --contact-sheet FILE.png");
+  if (p.seen.count("--motion-samples") && cmd.motion_blur == 0)
+    return input_error("--motion-samples needs --motion-blur SHUTTER");
   if (!cmd.camera.empty() && (cmd.eye || p.seen.count("--fov")))
     return input_error("--camera takes the glTF camera's own position and fov: leave out --eye, --target and --fov");
   if (cmd.eye && *cmd.eye == *cmd.target) return input_error("--eye and --target are the same point");
@@ -226,7 +264,10 @@ Renders the parts of SCENE.glb (from fracture or simulate) through OpenGL, one E
 per frame of its animation: R, G, B, A (half, linear, premultiplied), Z (float,
 depth along the camera's viewing axis; +inf for background), N.X, N.Y, N.Z (world
 normals, half), id (uint: the glTF node index of the part or scenery node seen; 0
-for background) and, with --aov p, P.X, P.Y, P.Z (world position, float).
+for background); with --aov p, P.X, P.Y, P.Z (world position, float); with --aov v,
+motion vectors in pixels a frame, x right and y up: Vector.X, .Y (from the previous
+frame) and .Z, .W (to the next), Blender's vector pass, with Nuke's forward.u/v
+(= Vector.Z/W) and backward.u/v (= -Vector.X/Y).
 
 Options:
   -o, --output PATTERN    EXR file names: %d, %04d or #### is the frame number
@@ -243,9 +284,18 @@ Options:
   --compression NAME      EXR compression: zip (default; lossless, zlib level 1),
                           zips, piz, rle, none (lossless too) or dwaa (lossy on
                           R, G, B, N.Y and P.Y); sizes and costs in docs/render.md
-  --aov LIST              channel groups to write: rgba,z,n,p,id (default
-                          rgba,z,n,id: p, world positions, only when asked for)
+  --aov LIST              channel groups to write: rgba,z,n,p,v,id (default
+                          rgba,z,n,id: p, world positions, and v, motion vectors,
+                          only when asked for)
+  --motion-blur SHUTTER   motion blur in the beauty: the mean of sub-frame renders
+                          over SHUTTER (0..1) of a frame, centred on it; the other
+                          AOVs stay the frame's own
+  --motion-samples N      sub-frame renders for --motion-blur, 2..256 (default 8)
   --png                   also an 8-bit sRGB PNG preview beside each EXR
+  --contact-sheet FILE    also one PNG of every rendered frame, shrunk by the smallest
+                          whole factor that makes it at most 320 pixels wide, in
+                          frame order, left to right and top to bottom
+  --sheet-columns N       frames a row of the contact sheet (default: ceil(sqrt(frames)))
   --jobs N                frames rendered at once, each job with its own GL context
                           (default 0: chosen from --threads, see docs/render.md); the
                           files are the same for every N
@@ -265,7 +315,7 @@ Compare mode prints one line per channel: channel, rmse, max abs diff, differing
 pixels. A channel is within tolerance when at most --max-pixels pixels (a count, or
 N%) differ by more than --max-diff, and the rmse of the others is at most --max-rmse.
 Each takes [CHANNEL=]VALUE, CHANNEL an EXR channel (R, Z, N.X, id, ...) or a group
-(rgba, z, n, p); every default is 0, an exact match. --diff OUT.exr writes |A - B|.
+(rgba, z, n, p, v); every default is 0, an exact match. --diff OUT.exr writes |A - B|.
 Exit 1 when a channel is beyond its tolerance.
 Exit codes: 0 success, 1 internal error (or images beyond tolerance), 2 usage or input
 error, 3 out of memory.

@@ -20,8 +20,10 @@ namespace shardkit::cli {
 // The EXR channel groups --aov picks. P is written only when asked for: three float
 // channels of world positions compress poorly and nearly double a 1080p frame's EXR
 // time (docs/render.md).
+// v (motion vectors) likewise: they need the previous and next frames' transforms,
+// and four more float channels.
 struct AovSelection {
-  bool rgba = true, z = true, n = true, p = false, id = true;
+  bool rgba = true, z = true, n = true, p = false, v = false, id = true;
 };
 
 // How far apart two images may be in one EXR channel (R, G, B, A, Z, N.X, N.Y, N.Z,
@@ -58,8 +60,12 @@ struct RenderCommand {
   std::optional<Vec3> eye, target;                // --eye / --target
   double fov_degrees = 45;                        // vertical
   AovSelection aovs;
+  double motion_blur = 0;  // --motion-blur SHUTTER: the open shutter as a fraction of a frame; 0 = none
+  int motion_samples = 8;  // --motion-samples N: sub-frame renders averaged into the beauty
   io::ExrCompression compression = io::ExrCompression::Zip;
   bool png = false;
+  std::string contact_sheet;  // --contact-sheet FILE.png: every frame shrunk into one PNG
+  int sheet_columns = 0;      // --sheet-columns N; 0 = ceil(sqrt(frames))
   unsigned jobs = 0;     // frames at once; 0 = chosen from --threads (render_jobs.h)
   bool gpu = false;
   std::optional<CompareCommand> compare;  // --compare A.exr B.exr: no rendering at all

@@ -8,7 +8,8 @@ prints the median time of N OffscreenRenderer.render() calls after one warm-up f
 
 pyrender's offscreen path draws into a 4x multisampled framebuffer (fixed: it has no
 setting for the sample count), blits it to a single-sample one and reads back 8-bit
-RGB and float depth, which it linearises with numpy. That is its fastest path: there
+RGB and float depth, which it linearises with numpy. On OSMesa, which has no
+framebuffer objects, it draws into the OSMesa buffer at one sample instead. That is its fastest path: there
 is no way to skip the depth read or the linearisation.
 
 The platform is PYOPENGL_PLATFORM: egl (the default here, headless) or osmesa.
@@ -57,6 +58,8 @@ def main():
     scene.add(pyrender.DirectionalLight(intensity=3.0), pose=pose)
     renderer = pyrender.OffscreenRenderer(width, height)
     renderer.render(scene)  # warm-up: uploads the meshes, compiles the shaders
+    # OSMesa has no framebuffer objects, so pyrender draws there at one sample.
+    samples = "1 sample" if os.environ["PYOPENGL_PLATFORM"] == "osmesa" else "4x MSAA"
     times = []
     for _ in range(args.runs):
         start = time.perf_counter()
@@ -65,7 +68,7 @@ def main():
     renderer.delete()
     covered = float((depth > 0).mean())
     print(f"pyrender {pyrender.__version__} ({os.environ['PYOPENGL_PLATFORM']}): {os.path.basename(args.scene)}: "
-          f"{len(loaded.geometry)} meshes, {triangles} triangles, {width}x{height}, 4x MSAA, {covered:.0%} of pixels covered")
+          f"{len(loaded.geometry)} meshes, {triangles} triangles, {width}x{height}, {samples}, {covered:.0%} of pixels covered")
     print(f"  render frame (draw, resolve, read back RGB + depth) median of {args.runs}: {statistics.median(times):.1f} ms")
 
 

@@ -1,12 +1,14 @@
-// Benchmark: one frame of render's GL renderer at 1920x1080, 4x MSAA, on two scenes:
+// Benchmark: one frame of render's GL renderer at 1920x1080 (4x MSAA unless --samples), on two scenes:
 //   torus    a 228,480-triangle torus cut by one plane: two closed halves, 236,288
 //            triangles with the caps;
 //   shards   a sphere cut by 15 planes into 201 parts (18,780 triangles).
 // Usage: render_bench [--runs N] [--size WxH] [--samples N] [--device software|gpu]
-//                     [--aov rgba,z] [--write DIR]
+//                     [--aov rgba,z|every] [--shading auto|deferred|forward] [--write DIR]
 // Prints, per scene, the median of N frames of Renderer::render (draw, MSAA resolve,
-// read back of every AOV, or of colour and depth only with --aov rgba,z, as pyrender
-// reads), and of render + EXR encode and atomic write. --write DIR
+// read back of render's default AOVs; of colour and depth only with --aov rgba,z, as
+// pyrender reads; of every AOV, P and vectors too, with --aov every), of render + EXR
+// encode and atomic write one after the other, and the mean cost of a frame when its
+// EXR is written while the next renders, as render's jobs do. --write DIR
 // also writes each scene as DIR/NAME.glb and its camera as DIR/NAME.camera (eye,
 // target, up, yfov, znear, zfar, one line) for the pyrender peer (pyrender_frame.py).
 #include <algorithm>
@@ -19,6 +21,8 @@
 #include "bench_shapes.h"
 #include "shardkit/fracture/fracture.h"
 #include "shardkit/io/exr.h"
+
+#include <future>
 #include "shardkit/io/write_gltf.h"
 #include "shardkit/render/camera.h"
 #include "shardkit/render/renderer.h"
@@ -80,12 +84,20 @@ double median(std::vector<double> v) {
 }
 
 
+// The AOV sets timed: render's default, pyrender's (colour and depth) and all of them.
+enum class Aovs { Default, RgbaZ, Every };
+
 struct Options {
   int runs = 15, width = 1920, height = 1080, samples = 4;
   render::Device device = render::Device::Software;
+  render::Shading shading = render::Shading::Automatic;
   std::string write_dir;
-  bool only_rgba_z = false;  // --aov rgba,z: what pyrender reads back (colour and depth)
+  Aovs aovs = Aovs::Default;
 };
+
+const char* aov_names(Aovs a) {
+  return a == Aovs::RgbaZ ? "R,G,B,A,Z" : a == Aovs::Every ? "R,G,B,A,Z,N,P,Vector,id" : "R,G,B,A,Z,N,id";
+}
 
 Status write_scene(const PartsScene& scene, const render::Camera& c, const std::string& dir, const std::string& name) {
   if (Status s = io::write_parts_scene(scene, dir + "/" + name + ".glb"); !s) return s;
@@ -108,7 +120,9 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
     if (Status s = write_scene(input.scene, camera, o.write_dir, name); !s) return s;
   render::RenderSettings settings;
   settings.width = o.width, settings.height = o.height, settings.samples = o.samples, settings.device = o.device;
-  settings.normal = settings.id = !o.only_rgba_z;
+  settings.shading = o.shading;
+  settings.normal = settings.id = o.aovs != Aovs::RgbaZ;
+  settings.position = settings.vectors = o.aovs == Aovs::Every;
   Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(settings);
   if (!renderer) return renderer.error();
   if (Status s = (*renderer)->load(input, {}); !s) return s;
@@ -124,18 +138,34 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
     frame_ms.push_back(frame);
     with_exr_ms.push_back(ms_since(start));
   }
-  std::printf("%s: %zu parts, %zu triangles, %dx%d, %d samples (%s)\n", name.c_str(), input.scene.parts.size(),
-              triangles, o.width, o.height, (*renderer)->samples(), (*renderer)->device_description().c_str());
-  std::printf("  render frame (draw, resolve, read back %s) median of %d: %.1f ms\n",
-              o.only_rgba_z ? "R,G,B,A,Z" : "R,G,B,A,Z,N,id", o.runs, median(frame_ms));
-  std::printf("  render frame + EXR written                           median of %d: %.1f ms\n", o.runs,
+  // As render runs a job: frame N's EXR written on another thread while N + 1 renders.
+  FrameImage images[2];
+  std::future<Status> writing;
+  const SteadyTime start = now();
+  for (int r = 0; r < o.runs; ++r) {
+    FrameImage& im = images[r % 2];
+    if (Status s = (*renderer)->render_into(0, camera, im); !s) return s;
+    if (writing.valid())
+      if (Status s = writing.get(); !s) return s;
+    writing = std::async(std::launch::async, [&im, &exr] { return io::write_exr(im, exr); });
+  }
+  if (Status s = writing.get(); !s) return s;
+  const double overlapped = ms_since(start) / o.runs;
+  const char* shading = (*renderer)->samples() == 1 && o.shading != render::Shading::Deferred ? "forward" : "deferred";
+  std::printf("%s: %zu parts, %zu triangles, %dx%d, %d samples, %s (%s)\n", name.c_str(), input.scene.parts.size(),
+              triangles, o.width, o.height, (*renderer)->samples(), shading, (*renderer)->device_description().c_str());
+  std::printf("  render frame (draw, resolve, read back %s) median of %d: %.1f ms\n", aov_names(o.aovs), o.runs,
+              median(frame_ms));
+  std::printf("  render frame + EXR written, one after the other       median of %d: %.1f ms\n", o.runs,
               median(with_exr_ms));
+  std::printf("  a frame with its EXR written while the next renders   mean of %d: %.1f ms\n", o.runs, overlapped);
   return {};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  io::set_exr_threads(0);  // every core, as render sets it
   Options o;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -144,7 +174,14 @@ int main(int argc, char** argv) {
     else if (a == "--samples" && i + 1 < argc) o.samples = std::atoi(argv[++i]);
     else if (a == "--device" && i + 1 < argc) o.device = std::string(argv[++i]) == "gpu" ? render::Device::Gpu : render::Device::Software;
     else if (a == "--write" && i + 1 < argc) o.write_dir = argv[++i];
-    else if (a == "--aov" && i + 1 < argc) o.only_rgba_z = std::string(argv[++i]) == "rgba,z";
+    else if (a == "--aov" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      o.aovs = v == "rgba,z" ? Aovs::RgbaZ : v == "every" ? Aovs::Every : Aovs::Default;
+    } else if (a == "--shading" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      o.shading = v == "forward" ? render::Shading::Forward : v == "deferred" ? render::Shading::Deferred
+                                                                               : render::Shading::Automatic;
+    }
     else return std::fprintf(stderr, "render_bench: unknown argument %s\n", a.c_str()), 2;
   }
   const Material clay{.name = "surface", .base_color = {0.8, 0.7, 0.5, 1}};

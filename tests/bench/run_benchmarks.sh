@@ -104,18 +104,35 @@ else
   echo "== contacts: skipped, $build/cli/simulate or fracture is not built (cmake --build $build --target fracture simulate)"
 fi
 
-# render: one 1920x1080 frame at 4x MSAA, ours and pyrender's on the same scenes and
-# cameras (render_bench writes them for the peer). pyrender runs headless on EGL.
+# render: one 1920x1080 frame, ours and pyrender's on the same scenes and cameras
+# (render_bench writes them for the peer): at 4x MSAA against pyrender on EGL, at one
+# sample against pyrender on OSMesa (no framebuffer objects there, so no MSAA), each
+# peer on its fastest path. Ours is timed with every AOV (P and vectors too) and with
+# the EXR written while the next frame renders, as `render` does.
 render_bench="$build/tests/render_bench"
+osmesa_venv="$build/bench-venv-osmesa"
 if [ -x "$render_bench" ]; then
   scenes="$build/render-bench-scenes"
   mkdir -p "$scenes"
+  if ! cmp -s "$here/requirements-osmesa.txt" "$osmesa_venv/.installed"; then
+    python3 -m venv "$osmesa_venv" && "$osmesa_venv/bin/pip" install -q -r "$here/requirements-osmesa.txt" &&
+      "$osmesa_venv/bin/pip" install -q --no-deps pyrender==0.1.45 &&
+      cp "$here/requirements-osmesa.txt" "$osmesa_venv/.installed"
+  fi
   echo "== render: 1920x1080, 4x MSAA, software OpenGL (llvmpipe)"
   "$render_bench" --runs 15 --write "$scenes"
+  "$render_bench" --runs 15 --aov every
   "$render_bench" --runs 15 --aov rgba,z
   for scene in torus shards; do
-    PYOPENGL_PLATFORM="${PYOPENGL_PLATFORM:-egl}" "$venv/bin/python" "$here/pyrender_frame.py" "$scenes/$scene.glb" --runs 15 ||
-      echo "== pyrender could not run on $scene (see the error above)"
+    PYOPENGL_PLATFORM=egl "$venv/bin/python" "$here/pyrender_frame.py" "$scenes/$scene.glb" --runs 15 ||
+      echo "== pyrender (EGL) could not run on $scene (see the error above)"
+  done
+  echo "== render: 1920x1080, one sample"
+  "$render_bench" --runs 15 --samples 1 --aov every
+  "$render_bench" --runs 15 --samples 1 --aov every --shading deferred
+  for scene in torus shards; do
+    PYOPENGL_PLATFORM=osmesa "$osmesa_venv/bin/python" "$here/pyrender_frame.py" "$scenes/$scene.glb" --runs 15 ||
+      echo "== pyrender (OSMesa) could not run on $scene (see the error above)"
   done
 else
   echo "== render: skipped, $render_bench is not built (cmake --build $build --target render_bench)"

@@ -10,6 +10,9 @@
 #include <vector>
 
 #include <Imath/half.h>
+#include <ImfFrameBuffer.h>
+#include <ImfInputFile.h>
+#include <ImfStdIO.h>
 #include <gtest/gtest.h>
 
 #include "gltf_validator.h"
@@ -36,6 +39,7 @@ FrameImage make_frame() {
     im.depth.push_back(i == 5 ? kInf : 1.0f / 7.0f + i);
     im.normal.insert(im.normal.end(), {0.6f, -0.8f, 1e-8f * i});
     im.position.insert(im.position.end(), {1.0f / 3.0f + i, -1e7f * i, 1e-30f * i});
+    im.motion.insert(im.motion.end(), {0.25f + i, -1.5f * i, 1.0f / 3.0f, -7.0f / 3.0f * i});
     im.id.push_back(i == 5 ? 0u : 0xFFFFFFF0u + i);
   }
   im.world_to_camera = {1, 0, 0, 0.5, 0, 0, -1, 2, 0, 1, 0, -3, 0, 0, 0, 1};
@@ -70,6 +74,7 @@ TEST(Exr, RoundTripIsBitExactWithHalfColourAndNormals) {
     EXPECT_NEAR(back.normal[i], im.normal[i], 2.5e-4) << i;  // what exr.h promises
   }
   EXPECT_EQ(back.position, im.position) << "P is float: exact";
+  EXPECT_EQ(back.motion, im.motion) << "vectors are float: exact";
   EXPECT_EQ(back.id, im.id);
   EXPECT_EQ(back.world_to_camera, im.world_to_camera);
   EXPECT_EQ(back.world_to_ndc, im.world_to_ndc);
@@ -83,18 +88,20 @@ TEST(Exr, OnlyPresentChannelsAreWritten) {
   im.normal.clear();
   im.rgba.clear();
   im.position.clear();
+  im.motion.clear();
   ASSERT_TRUE(write_exr(im, dir + "/z_id.exr").ok());
   const FrameImage back = read_back(dir + "/z_id.exr");
   EXPECT_TRUE(back.rgba.empty());
   EXPECT_TRUE(back.normal.empty());
   EXPECT_TRUE(back.position.empty());
+  EXPECT_TRUE(back.motion.empty());
   EXPECT_EQ(back.depth, im.depth);
   EXPECT_EQ(back.id, im.id);
 }
 
 // Every compression render offers reads back what was written, bit for bit, but DWAA,
-// which is lossy on R, G, B and on channels named *.Y (N.Y, P.Y: OpenEXR takes Y for
-// luminance), and exact on the rest.
+// which is lossy on R, G, B and on channels named *.Y (N.Y, P.Y, Vector.Y: OpenEXR
+// takes Y for luminance), and exact on the rest.
 TEST(Exr, EveryLosslessCompressionRoundTripsExactly) {
   FrameImage im = make_frame();
   for (float& v : im.rgba) v = half_of(v);  // what a half channel can hold
@@ -116,10 +123,13 @@ TEST(Exr, EveryLosslessCompressionRoundTripsExactly) {
         EXPECT_EQ(back->position[i + c], im.position[i + c]) << name << ": P." << "XYZ"[c];
       }
     }
+    for (std::size_t i = 0; i < im.motion.size(); i += 4)
+      for (std::size_t c : {0u, 2u, 3u}) EXPECT_EQ(back->motion[i + c], im.motion[i + c]) << name << ": Vector." << "XYZW"[c];
     if (std::string(name) == "dwaa") continue;
     EXPECT_EQ(back->rgba, im.rgba) << name;
     EXPECT_EQ(back->normal, im.normal) << name;
     EXPECT_EQ(back->position, im.position) << name;
+    EXPECT_EQ(back->motion, im.motion) << name;
   }
   ExrCompression unused;
   EXPECT_FALSE(parse_exr_compression("lzma", unused));
@@ -146,10 +156,39 @@ TEST(Exr, ExrheaderListsChannelsAndAttributes) {
   const auto bytes = test::parts::read_file(dir + "/header.txt");
   const std::string text(bytes.begin(), bytes.end());
   for (const char* s : {"A, 16-bit floating-point", "B, 16-bit floating-point", "N.X, 16-bit floating-point",
-                        "P.X, 32-bit floating-point", "P.Z, 32-bit floating-point", "Z, 32-bit floating-point", "id, 32-bit unsigned integer", "zip, multi-scanline",
+                        "P.X, 32-bit floating-point", "P.Z, 32-bit floating-point",
+                        "Vector.X, 32-bit floating-point", "Vector.W, 32-bit floating-point",
+                        "forward.u, 32-bit floating-point", "backward.v, 32-bit floating-point", "Z, 32-bit floating-point", "id, 32-bit unsigned integer", "zip, multi-scanline",
                         "frame (type int): 42", "software (type string): \"shardkit render 0.1.0\"",
                         "worldToCamera (type m44f)", "worldToNDC (type m44f)", "    0.5 2 -3 1)"}) {
     EXPECT_NE(text.find(s), std::string::npos) << s << "\n" << text;
+  }
+}
+
+// Nuke's layers beside Blender's Vector pass: forward = Vector.Z, W (to the next
+// frame), backward = -Vector.X, -Y (toward the previous one). Read with OpenEXR
+// itself, since read_exr takes the Vector channels only.
+TEST(Exr, NukeForwardAndBackwardChannelsMirrorTheVectorPass) {
+  const FrameImage im = make_frame();
+  Result<std::vector<std::uint8_t>> bytes = encode_exr(im);
+  ASSERT_TRUE(bytes.ok());
+  Imf::StdISStream in;
+  in.str(std::string(bytes->begin(), bytes->end()));
+  Imf::InputFile file(in);
+  const std::size_t n = 6;
+  std::vector<float> planes(4 * n);
+  Imf::FrameBuffer fb;
+  const char* names[4] = {"forward.u", "forward.v", "backward.u", "backward.v"};
+  for (int c = 0; c < 4; ++c)
+    fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes.data() + c * n), sizeof(float),
+                                   sizeof(float) * 3));
+  file.setFrameBuffer(fb);
+  file.readPixels(0, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(planes[i], im.motion[i * 4 + 2]) << i;
+    EXPECT_EQ(planes[n + i], im.motion[i * 4 + 3]) << i;
+    EXPECT_EQ(planes[2 * n + i], -im.motion[i * 4]) << i;
+    EXPECT_EQ(planes[3 * n + i], -im.motion[i * 4 + 1]) << i;
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "cli_runner.h"
 #include "gltf_validator.h"
+#include "shardkit/io/decode_image.h"
 #include "shardkit/io/exr.h"
 
 namespace shardkit::test {
@@ -175,6 +176,98 @@ TEST(RenderCli, AovChoosesTheChannels) {
   EXPECT_TRUE(file_exists(dir + "/b.png"));
 }
 
+// --aov v writes the motion of the blast's flying parts and smoke; --motion-blur
+// changes the beauty only, the same for any --jobs.
+TEST(RenderCli, MotionVectorsAndBlurOfTheBlast) {
+  const std::string dir = test_output_dir("RenderCli.Motion");
+  auto render = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args{ring_blast(), "-o", dir + "/" + name + "_%04d.exr", "--frames", "10-11", "--size",
+                                  "160x90", "--samples", "1", "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    CliRun run = run_render(args);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    Result<FrameImage> im = io::read_exr(dir + "/" + name + "_0010.exr");
+    EXPECT_TRUE(im.ok());
+    return im.ok() ? *im : FrameImage{};
+  };
+  const FrameImage plain = render("plain", {});
+  const FrameImage vectors = render("vectors", {"--aov", "rgba,z,v,id"});
+  const FrameImage blurred = render("blurred", {"--motion-blur", "0.5", "--motion-samples", "4"});
+  const FrameImage blurred2 = render("blurred2", {"--motion-blur", "0.5", "--motion-samples", "4", "--jobs", "2"});
+  EXPECT_TRUE(plain.motion.empty()) << "vectors only when asked for";
+  ASSERT_EQ(vectors.motion.size(), vectors.id.size() * 4);
+  EXPECT_EQ(vectors.rgba, plain.rgba) << "asking for vectors leaves the beauty alone";
+  int parts = 0, moving = 0, floor = 0, floor_moving = 0;
+  for (std::size_t i = 0; i < vectors.id.size(); ++i) {
+    const bool part = vectors.id[i] >= 1 && vectors.id[i] <= 8;  // the ring's 8 parts; 9 is the floor
+    const double speed = std::hypot(vectors.motion[i * 4 + 2], vectors.motion[i * 4 + 3]);
+    parts += part;
+    moving += part && speed > 0.05;
+    floor += vectors.id[i] == 9;
+    floor_moving += vectors.id[i] == 9 && speed != 0;
+  }
+  EXPECT_GT(parts, 20);
+  EXPECT_GT(moving, parts * 3 / 4) << "the blast's parts move on screen";
+  EXPECT_GT(floor, 1000);
+  EXPECT_LT(floor_moving, floor / 100) << "the scenery stands still (but for smoke puffs over it)";
+  EXPECT_NE(blurred.rgba, plain.rgba);
+  EXPECT_EQ(blurred.depth, plain.depth) << "Z and id from the frame's centre";
+  EXPECT_EQ(blurred.id, plain.id);
+  EXPECT_EQ(read_text(dir + "/blurred_0011.exr"), read_text(dir + "/blurred2_0011.exr"));
+}
+
+// --contact-sheet: the frames in list order, left to right then down, each tile the
+// frame's own preview (at 32x18 they are not shrunk), the same bytes for any --jobs.
+TEST(RenderCli, ContactSheetTilesTheFramesInOrder) {
+  const std::string dir = test_output_dir("RenderCli.Sheet");
+  auto sheet = [&](const std::string& name, const std::string& jobs, std::vector<std::string> extra) {
+    std::vector<std::string> args = tiny({ring_blast(), "-o", dir + "/" + name + "_%04d.exr", "--frames", "20-80:20",
+                                          "--png", "--contact-sheet", dir + "/" + name + ".png", "--jobs", jobs});
+    args.insert(args.end(), extra.begin(), extra.end());
+    CliRun run = run_render(args);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return read_text(dir + "/" + name + ".png");
+  };
+  auto decoded = [](const std::string& bytes) {
+    Image png{"", "image/png", std::vector<std::uint8_t>(bytes.begin(), bytes.end())};
+    Result<DecodedImage> d = io::decode_image(png);
+    EXPECT_TRUE(d.ok());
+    return d.ok() ? *d : DecodedImage{};
+  };
+  const std::string one = sheet("a", "1", {}), two = sheet("b", "2", {});
+  EXPECT_EQ(one, two) << "the same sheet for 1 and 2 jobs";
+  const DecodedImage s = decoded(one);
+  ASSERT_EQ(s.width, 64);  // 4 frames: 2 a row
+  ASSERT_EQ(s.height, 36);
+  const int frames[] = {20, 40, 60, 80};
+  for (int k = 0; k < 4; ++k) {
+    const DecodedImage f = decoded(read_text(dir + "/a_00" + std::to_string(frames[k]) + ".png"));
+    ASSERT_EQ(f.width, 32);
+    const int x0 = (k % 2) * 32, y0 = (k / 2) * 18;
+    int differ = 0;
+    for (int y = 0; y < 18; ++y)
+      for (int x = 0; x < 32; ++x)
+        for (int c = 0; c < 4; ++c)
+          differ += s.rgba[((std::size_t(y0 + y) * 64) + std::size_t(x0 + x)) * 4 + c] != f.rgba[(std::size_t(y) * 32 + x) * 4 + c];
+    EXPECT_EQ(differ, 0) << "tile " << k << " is frame " << frames[k];
+  }
+  const DecodedImage row = decoded(sheet("c", "1", {"--sheet-columns", "4"}));
+  EXPECT_EQ(row.width, 128);
+  EXPECT_EQ(row.height, 18);
+  // 700 pixels wide: shrunk 3 times (the least whole factor to at most 320), rounded up.
+  CliRun wide = run_render({ring_parts(), "-o", dir + "/w.exr", "--size", "700x20", "--samples", "1", "-q",
+                            "--contact-sheet", dir + "/w.png"});
+  ASSERT_EQ(wide.exit_code, 0) << wide.err;
+  const DecodedImage w = decoded(read_text(dir + "/w.png"));
+  EXPECT_EQ(w.width, 234);
+  EXPECT_EQ(w.height, 7);
+  CliRun jpg = run_render(tiny({ring_parts(), "-o", dir + "/x.exr", "--contact-sheet", dir + "/x.jpg"}));
+  EXPECT_EQ(jpg.exit_code, 2);
+  EXPECT_EQ(jpg.err, "render: --contact-sheet " + dir + "/x.jpg: the sheet must end in .png\n");
+  CliRun alone = run_render(tiny({ring_parts(), "-o", dir + "/x.exr", "--sheet-columns", "3"}));
+  EXPECT_EQ(alone.err, "render: --sheet-columns needs --contact-sheet FILE.png\n");
+}
+
 TEST(RenderCli, CompressionIsChosenAndKeepsTheBytesForAnyJobs) {
   const std::string dir = test_output_dir("RenderCli.Compression");
   auto frames = [&](const std::string& name, const std::string& compression, const std::string& jobs) {
@@ -286,8 +379,12 @@ TEST(RenderCli, BadRequestsAreOneLineExitTwoAndWriteNothing) {
       {{"--samples", "3"}, "--samples: must be 1, 2, 4, 8 or 16, got 3\n"},
       {{"--samples", "8"}, "--samples 8: the software device (llvmpipe) has at most 4 samples; 8 and 16 need --device gpu\n"},
       {{"--samples", "16"}, "--samples 16: the software device (llvmpipe) has at most 4 samples; 8 and 16 need --device gpu\n"},
-      {{"--aov", "rgba,alpha"}, "--aov: unknown channel group 'alpha' (choose from rgba,z,n,p,id)\n"},
+      {{"--aov", "rgba,alpha"}, "--aov: unknown channel group 'alpha' (choose from rgba,z,n,p,v,id)\n"},
       {{"--eye", "0,0,6"}, "--eye and --target go together\n"},
+      {{"--motion-blur", "0"}, "--motion-blur: the shutter must be in (0, 1] of a frame, got 0\n"},
+      {{"--motion-blur", "1.5"}, "--motion-blur: the shutter must be in (0, 1] of a frame, got 1.5\n"},
+      {{"--motion-blur", "0.5", "--motion-samples", "1"}, "--motion-samples: must be 2 to 256, got 1\n"},
+      {{"--motion-samples", "4"}, "--motion-samples needs --motion-blur SHUTTER\n"},
       {{"--device", "tpu"}, "--device: 'tpu' is not software or gpu\n"},
       {{"--max-rmse", "1"}, "--max-rmse is for --compare (see render --help)\n"},
   };
@@ -379,7 +476,7 @@ TEST(RenderCli, CompareExitCodes) {
   CliRun bad_channel = run_render({"--compare", dir + "/0040.exr", dir + "/0041.exr", "--max-rmse", "Q=1"});
   EXPECT_EQ(bad_channel.exit_code, 2);
   EXPECT_EQ(bad_channel.err,
-            "render: --max-rmse: unknown channel 'Q' (R, G, B, A, Z, N.X, N.Y, N.Z, P.X, P.Y, P.Z, id, or rgba, z, n, p)\n");
+            "render: --max-rmse: unknown channel 'Q' (R, G, B, A, Z, N.X, N.Y, N.Z, P.X, P.Y, P.Z, Vector.X, Vector.Y, Vector.Z, Vector.W, id, or rgba, z, n, p, v)\n");
 }
 
 // The goldens (tests/goldens/README.md): the same llvmpipe build renders them

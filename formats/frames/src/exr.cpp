@@ -10,12 +10,14 @@
 #include "exr_header.h"
 #include "half_floats.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <iterator>
 #include <mutex>
 #include <new>
+#include <thread>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +43,11 @@ namespace {
 constexpr const char* kRgba[4] = {"R", "G", "B", "A"};
 constexpr const char* kNormal[3] = {"N.X", "N.Y", "N.Z"};
 constexpr const char* kPosition[3] = {"P.X", "P.Y", "P.Z"};
+constexpr const char* kVector[4] = {"Vector.X", "Vector.Y", "Vector.Z", "Vector.W"};
+// Nuke's motion layers: forward is the Vector pass's Z, W (to the next frame), backward
+// its X, Y turned around (toward the previous frame).
+constexpr const char* kForward[2] = {"forward.u", "forward.v"};
+constexpr const char* kBackward[2] = {"backward.u", "backward.v"};
 constexpr std::int64_t kMaxPixels = std::int64_t{1} << 28;  // 16k x 16k: beyond that, a bad header
 
 
@@ -65,19 +72,29 @@ std::array<double, 16> from_imath(const Imath::M44f& m) {
 // ---------------------------------------------------------------------------------------
 // Writing.
 
+// OpenEXR's global thread pool, sized once: by set_exr_threads, or else `fallback`.
+int start_exr_threads(unsigned fallback) {
+  static std::once_flag pool;
+  static int size = 0;
+  std::call_once(pool, [fallback] {
+    size = int(std::max(1u, fallback));
+    Imf::setGlobalThreadCount(size);
+  });
+  return size;
+}
+
 Status check_sizes(const FrameImage& im) {
   if (im.width <= 0 || im.height <= 0 || std::int64_t(im.width) * im.height > kMaxPixels) {
     return internal_error("EXR frame has an invalid size " + std::to_string(im.width) + "x" +
                           std::to_string(im.height));
   }
-  const std::size_t n = std::size_t(im.width) * std::size_t(im.height);
-  const auto fits = [n](std::size_t size, std::size_t per_pixel) { return size == 0 || size == n * per_pixel; };
-  if (!fits(im.rgba.size(), 4) || !fits(im.depth.size(), 1) || !fits(im.normal.size(), 3) ||
-      !fits(im.position.size(), 3) || !fits(im.id.size(), 1)) {
+  if (!arrays_fit(im)) {
     return internal_error("EXR frame: a channel array does not match " + std::to_string(im.width) +
                           "x" + std::to_string(im.height));
   }
-  if (im.rgba.empty() && im.depth.empty() && im.normal.empty() && im.position.empty() && im.id.empty()) {
+  bool any = !im.id.empty();
+  for (const FloatChannelGroup& g : kFloatChannelGroups) any = any || !(im.*g.array).empty();
+  if (!any) {
     return internal_error("EXR frame has no channels");
   }
   return {};
@@ -105,8 +122,8 @@ Imf::Header make_header(const FrameImage& im, ExrCompression compression) {
 
 // One FLOAT channel and slice per component of an interleaved float array.
 void add_float_slices(Imf::Header& header, Imf::FrameBuffer& fb, const char* const* names,
-                      int components, float* data, int width) {
-  const std::size_t xs = sizeof(float) * components;
+                      int components, float* data, int width, int stride = 0) {
+  const std::size_t xs = sizeof(float) * (stride != 0 ? stride : components);
   for (int c = 0; c < components; ++c) {
     header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
     fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(data + c), xs, xs * width));
@@ -149,6 +166,17 @@ std::vector<std::uint8_t> encode_unchecked(const FrameImage& im, ExrCompression 
   }
   if (!normal.empty()) add_half_slices(header, fb, kNormal, 3, normal.data(), w);
   if (!im.position.empty()) add_float_slices(header, fb, kPosition, 3, mutable_data(im.position), w);
+  std::vector<float> backward;
+  if (!im.motion.empty()) {
+    add_float_slices(header, fb, kVector, 4, mutable_data(im.motion), w);
+    add_float_slices(header, fb, kForward, 2, mutable_data(im.motion) + 2, w, 4);
+    backward.resize(im.motion.size() / 2);
+    for (std::size_t i = 0; i < backward.size(); i += 2) {
+      backward[i] = -im.motion[2 * i];
+      backward[i + 1] = -im.motion[2 * i + 1];
+    }
+    add_float_slices(header, fb, kBackward, 2, backward.data(), w);
+  }
   if (!im.id.empty()) {
     header.channels().insert("id", Imf::Channel(Imf::UINT));
     fb.insert("id", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(mutable_data(im.id)),
@@ -156,11 +184,10 @@ std::vector<std::uint8_t> encode_unchecked(const FrameImage& im, ExrCompression 
   }
   Imf::StdOSStream out;
   {
-    // ZIP compresses each 16-line block on its own, so two threads write the same
-    // bytes as one; they halve the EXR's share of a frame.
-    static std::once_flag pool;
-    std::call_once(pool, [] { Imf::setGlobalThreadCount(2); });
-    Imf::OutputFile file(out, header, 2);
+    // Every compression works on blocks of lines on their own, so any number of
+    // threads writes the same bytes as one.
+    const int threads = start_exr_threads(2);
+    Imf::OutputFile file(out, header, threads);
     file.setFrameBuffer(fb);
     file.writePixels(im.height);
   }  // the destructor finishes the file (line offset table)
@@ -239,6 +266,10 @@ Result<FrameImage> decode_unchecked(const std::vector<std::uint8_t>& bytes, cons
     const float fill[3] = {0, 0, 0};
     read_float_group(fb, window, kPosition, 3, fill, im.position, pixels);
   }
+  if (has_any(channels, kVector, 4)) {  // forward and backward are copies of it
+    const float fill[4] = {0, 0, 0, 0};
+    read_float_group(fb, window, kVector, 4, fill, im.motion, pixels);
+  }
   if (channels.findChannel("id")) {
     im.id.assign(pixels, 0);
     fb.insert("id", Imf::Slice::Make(Imf::UINT, im.id.data(), window, sizeof(std::uint32_t),
@@ -250,6 +281,10 @@ Result<FrameImage> decode_unchecked(const std::vector<std::uint8_t>& bytes, cons
 }
 
 }  // namespace
+
+void set_exr_threads(unsigned threads) {
+  (void)start_exr_threads(threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency()));
+}
 
 bool parse_exr_compression(const std::string& name, ExrCompression& out) {
   for (int i = 0; i < int(std::size(kCompressionNames)); ++i)

@@ -17,10 +17,24 @@ struct ParticleInstance {
   float size;  // the billboard's side in world units
   float color[3];
   float alpha;
+  float vector[4];  // screen motion in pixels (FrameImage::motion), when asked for
 };
 
-// The particles of `frame` in draw order (farthest first along `forward`).
-std::vector<ParticleInstance> sorted_particles(const Track& track, int frame, Vec3 eye, Vec3 forward);
+// What the particles' motion vectors are measured with: the camera's (y-up) world
+// to clip transforms at the previous frame, this one and the next, and the image size.
+struct ParticleMotion {
+  Mat4 previous = identity_mat4(), now = identity_mat4(), next = identity_mat4();  // y-up world to clip
+  int width = 1, height = 1;
+};
+
+// The particles at `time` (frames) in draw order (farthest first along `forward`).
+// At a whole frame they are that frame's snapshot; between frames each particle
+// moves linearly to where the same id is at the next frame (along its velocity when
+// it is gone there), keeping its colour, size and alpha. With `motion`, each gets
+// its vector to the previous and next frames' positions of its id (along its
+// velocity where there is no such frame or id); otherwise the vector is 0.
+std::vector<ParticleInstance> sorted_particles(const Track& track, double time, Vec3 eye, Vec3 forward,
+                                               const ParticleMotion* motion = nullptr);
 
 class ParticlesGpu {
  public:

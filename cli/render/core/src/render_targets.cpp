@@ -10,7 +10,8 @@
 namespace shardkit::render {
 namespace {
 
-constexpr GLenum kDrawBuffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+constexpr GLenum kDrawBuffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                                   GL_COLOR_ATTACHMENT3};
 
 Status check_complete(GLuint fbo, const char* what) {
   const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER);
@@ -65,7 +66,12 @@ Status RenderTargets::create_frame() {
     glTextureStorage2D(t, 1, formats[i], width, height);
     glNamedFramebufferTexture(frame_fbo, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_STENCIL_ATTACHMENT, t, 0);
   }
-  glNamedFramebufferDrawBuffers(frame_fbo, 3, kDrawBuffers);
+  if (vectors) {
+    GLuint t = new_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(t, 1, GL_RGBA32F, width, height);
+    glNamedFramebufferTexture(frame_fbo, GL_COLOR_ATTACHMENT3, t, 0);
+  }
+  glNamedFramebufferDrawBuffers(frame_fbo, vectors ? 4 : 3, kDrawBuffers);
   return check_complete(frame_fbo, "frame");
 }
 
@@ -116,9 +122,10 @@ Status RenderTargets::create_shadow() {
   return check_complete(shadow_fbo, "shadow");
 }
 
-Status RenderTargets::create(int w, int h, int samples) {
+Status RenderTargets::create(int w, int h, int samples, bool with_vectors) {
   width = w;
   height = h;
+  vectors = with_vectors;
   if (Status s = create_frame(); !s) return s;
   if (Status s = create_shadow(); !s) return s;
   return create_gbuffer(samples);

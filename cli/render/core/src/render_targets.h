@@ -13,6 +13,7 @@
 //   attachment 0: colour, RGBA32F, linear premultiplied (float: read back as it is)
 //   attachment 1: normal + Z, RGBA32F (0 and +inf for background)
 //   attachment 2: id, R32UI (part index + 1, 0 for background)
+//   attachment 3, only with vectors: the Vector AOV, RGBA32F
 //   depth + stencil: DEPTH32F_STENCIL8, the reversed depth of the sample that gave id
 //          (particles test it) and stencil 1 where some sample shows a part (lighting
 //          tests it)
@@ -35,9 +36,10 @@ struct RenderTargets {
   RenderTargets& operator=(const RenderTargets&) = delete;
 
   // Needs a current context; samples is what was asked, samples_used what GL gave.
-  Status create(int width, int height, int samples);
+  Status create(int width, int height, int samples, bool vectors);
 
   int width = 0, height = 0, samples_used = 1;
+  bool vectors = false;                   // the frame has attachment 3
   std::vector<int> sample_order;          // sample indices, nearest the pixel centre first (vote ties)
   std::vector<float> sample_positions;    // x, y in the pixel per sample index
   unsigned gbuffer_fbo = 0, frame_fbo = 0;

@@ -9,6 +9,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "frame_motion.h"
 #include "lights.h"
 #include "particles_gpu.h"
 #include "render_targets.h"
@@ -19,23 +20,39 @@
 namespace shardkit::render {
 namespace {
 
+// Shading::Automatic lights as it draws at one sample below this many triangles for
+// each pixel of the image (see Renderer::State::forward).
+constexpr double kForwardTrianglesPerPixel = 0.05;
+
 struct Programs {
-  GLuint geometry = 0, geometry_textured = 0, shadow = 0, particles = 0, resolve = 0, lighting = 0;
+  GLuint geometry = 0, geometry_textured = 0, shadow = 0, particles = 0, particle_vectors = 0, resolve = 0,
+         lighting = 0, forward = 0, forward_textured = 0;
   GLuint tile_vao = 0, tile_buffer = 0;  // the shading pass's screen tiles
   std::size_t tile_capacity = 0;          // floats the buffer holds
+  GLuint motion_buffer = 0;               // the resolve's per-id motion matrices (binding 1)
+  std::size_t motion_capacity = 0;        // matrices it holds
   ~Programs() {
-    for (GLuint p : {geometry, geometry_textured, shadow, particles, resolve, lighting})
+    for (GLuint p : {geometry, geometry_textured, shadow, particles, particle_vectors, resolve, lighting, forward,
+                     forward_textured})
       if (p != 0) glDeleteProgram(p);
     if (tile_vao != 0) glDeleteVertexArrays(1, &tile_vao);
-    if (tile_buffer != 0) glDeleteBuffers(1, &tile_buffer);
+    for (GLuint b : {tile_buffer, motion_buffer})
+      if (b != 0) glDeleteBuffers(1, &b);
   }
 };
 
-std::array<float, 16> to_float(const Mat4& m) {
-  std::array<float, 16> f{};
-  for (int i = 0; i < 16; ++i) f[i] = float(m[i]);
-  return f;
-}
+
+// The AOVs one read-back copies out of the frame targets.
+struct ReadBack {
+  bool color = false, depth = false, normal = false, position = false, id = false, vectors = false;
+};
+
+// One frame's camera transforms.
+struct FrameView {
+  Mat4 view, view_projection;  // OpenGL's (y up, depth -1..1): the EXR's and the vectors'
+  Mat4 draw_view_projection;   // reversed depth, top row first: what is drawn with
+  Mat4 before, after;          // view_projection of the previous and next frames' cameras
+};
 
 GLint loc(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
 
@@ -90,16 +107,14 @@ struct Renderer::State {
   std::unique_ptr<Programs> programs;
   std::unique_ptr<SceneGpu> scene;
   std::unique_ptr<ParticlesGpu> particles;
-  // What load kept of the input: per part its piece track (or none) and rest pose.
-  std::vector<int> piece_of_part;
-  std::vector<Vec3> rest_translation;
-  std::size_t scenery_count = 0;    // drawn after the parts, never moved
+  PartAnimation animation;           // what load kept of the input: which track moves which part
   std::vector<Vec3> scenery_corners;  // of the scenery's box, for the shadow map's depth range
   Track track;
   std::vector<SceneLight> lights;
   Sphere bounds;
   bool loaded = false;
   std::vector<float> normal_z;  // read-back scratch, kept so that its pages stay mapped
+  FrameImage sub_frame;         // a motion-blur sample's colour, likewise
   std::vector<int> lighting_kinds;  // what programs->lighting was made for
   int lighting_shadow = -1;
 
@@ -111,21 +126,30 @@ struct Renderer::State {
     targets.reset();
   }
   Status init();
-  std::vector<std::array<float, 16>> models(int frame) const;
+  ReadBack aovs() const;
   void shadow_pass(const LightSet& lights, Mat4& shadow_matrix);
   void geometry_pass(const Mat4& view_projection);
+  void draw_materials(GLuint plain, GLuint textured);
   void shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
                     const TileCover& cover, const PixelRect& drawn);
   void clear_frame(const PixelRect& drawn);
   Status use_lighting_program(const LightSet& lights);
   void set_view_uniforms(const Camera& camera);
-  void set_lighting_uniforms(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix);
+  void set_lighting_uniforms(GLuint program, const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix);
+  bool forward() const;
+  void forward_pass(const Camera& camera, const FrameView& view, const LightSet& lights, const Mat4& shadow_matrix,
+                    const PixelRect& drawn);
   void draw_tiles(const std::vector<float>& tiles);
   void particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera, const Mat4& view_projection);
+  void particle_vector_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera,
+                            const Mat4& view_projection);
+  void set_motion(int frame, const std::vector<Mat4>& poses, const Camera& camera, const FrameView& view);
   void clear_gbuffer();
-  void read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera);
+  PixelRect draw(double time, const Camera& camera, const FrameView& view, const LightSet& lights, bool vectors);
+  void read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera, const ReadBack& what);
   void fill_positions(FrameImage& image, const PixelRect& drawn, const Camera& camera) const;
-  Status render(int frame, const Camera& camera, FrameImage& image);
+  void blur_beauty(int frame, const Camera& camera, const FrameView& view, const LightSet& lights, FrameImage& image);
+  Status render(int frame, const Camera& camera, FrameImage& image, const CameraMotion* motion);
 };
 
 namespace {
@@ -163,7 +187,8 @@ Status Renderer::State::init() {
     (textured ? programs->geometry_textured : programs->geometry) = *p;
   }
   const Spec specs[] = {{&programs->shadow, kShadowVertex, kShadowFragment, "shadow"},
-                        {&programs->particles, kParticleVertex, kParticleFragment, "particles"}};
+                        {&programs->particles, kParticleVertex, kParticleFragment, "particles"},
+                        {&programs->particle_vectors, kParticleVertex, kParticleVectorFragment, "particle vectors"}};
   for (const Spec& s : specs) {
     Result<GLuint> p = build_program(s.vs, s.fs, s.name);
     if (!p) return p.error();
@@ -174,8 +199,8 @@ Status Renderer::State::init() {
   glVertexArrayAttribFormat(programs->tile_vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
   glVertexArrayAttribBinding(programs->tile_vao, 0, 0);
   targets = std::make_unique<RenderTargets>();
-  if (Status s = targets->create(settings.width, settings.height, settings.samples); !s) return s;
-  Result<GLuint> resolve = build_resolve_program(targets->samples_used);
+  if (Status s = targets->create(settings.width, settings.height, settings.samples, settings.vectors); !s) return s;
+  Result<GLuint> resolve = build_resolve_program(targets->samples_used, settings.vectors);
   if (!resolve) return resolve.error();
   programs->resolve = *resolve;
   particles = std::make_unique<ParticlesGpu>();
@@ -185,19 +210,8 @@ Status Renderer::State::init() {
   return {};
 }
 
-std::vector<std::array<float, 16>> Renderer::State::models(int frame) const {
-  std::vector<std::array<float, 16>> out(piece_of_part.size() + scenery_count, to_float(identity_mat4()));
-  for (std::size_t p = 0; p < piece_of_part.size(); ++p) {
-    Vec3 t = rest_translation[p];
-    Quat q;
-    if (piece_of_part[p] >= 0) {
-      const PieceTrack& piece = track.pieces[std::size_t(piece_of_part[p])];
-      if (!piece.translation.empty()) t = piece.translation[std::min<std::size_t>(frame, piece.translation.size() - 1)];
-      if (!piece.rotation.empty()) q = piece.rotation[std::min<std::size_t>(frame, piece.rotation.size() - 1)];
-    }
-    out[p] = to_float(rigid_transform(t, q));
-  }
-  return out;
+ReadBack Renderer::State::aovs() const {
+  return {settings.color, settings.depth, settings.normal, settings.position, settings.id, settings.vectors};
 }
 
 // Orthographic depth map from the shadowed directional light, fitted to the whole
@@ -245,11 +259,16 @@ void Renderer::State::shadow_pass(const LightSet& lights, Mat4& shadow_matrix) {
 
 void Renderer::State::geometry_pass(const Mat4& view_projection) {
   for (GLuint p : {programs->geometry, programs->geometry_textured}) set_matrix(p, "u_view_projection", view_projection);
+  draw_materials(programs->geometry, programs->geometry_textured);
+}
+
+// Each material's triangles with `plain` or, when it has a base colour texture,
+// `textured`, its factors set and its faces culled unless double-sided.
+void Renderer::State::draw_materials(GLuint plain, GLuint textured) {
   glFrontFace(GL_CW);  // see top_row_first
-  for (std::size_t i = 0; i < scene->materials().size(); ++i) {
-    const GpuMaterial& m = scene->materials()[i];
+  for (const GpuMaterial& m : scene->materials()) {
     if (m.index_count == 0) continue;
-    const GLuint p = m.texture != 0 ? programs->geometry_textured : programs->geometry;
+    const GLuint p = m.texture != 0 ? textured : plain;
     glUseProgram(p);
     if (m.double_sided) glDisable(GL_CULL_FACE); else glEnable(GL_CULL_FACE);
     glProgramUniform4fv(p, loc(p, "u_base_color"), 1, m.base_color.data());
@@ -285,32 +304,72 @@ void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights,
   glDisable(GL_DEPTH_TEST);
   glStencilFunc(GL_EQUAL, 1, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  set_lighting_uniforms(camera, lights, shadow_matrix);
+  for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  set_lighting_uniforms(programs->lighting, camera, lights, shadow_matrix);
   glBindTextureUnit(1, targets->shadow_map);
   glUseProgram(programs->lighting);
   draw_tiles(tiles);
-  glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDisable(GL_STENCIL_TEST);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);  // for the particles: reversed depth
 }
 
-// The lighting program is compiled for the kinds of the lights and which one casts
-// the shadow; it is remade only when those change (a new scene's lights).
+// At one sample a pixel the parts can be lit as they are drawn (see renderer.h).
+// Automatic picks that where triangles are large on screen: measured at 1920x1080
+// (docs/performance.md), the forward pass was 10-40% faster on 18,780 triangles and
+// 15% slower on 236,288, whose triangles are a few pixels each (llvmpipe then shades
+// many part-empty blocks of pixels, where the deferred lighting shades whole ones).
+bool Renderer::State::forward() const {
+  if (targets->samples_used != 1 || settings.shading == Shading::Deferred) return false;
+  if (settings.shading == Shading::Forward) return true;
+  const double pixels = double(settings.width) * settings.height;
+  return double(scene->triangle_count()) < kForwardTrianglesPerPixel * pixels;
+}
+
+// The lighting programs are compiled for the kinds of the lights and which one casts
+// the shadow; they are remade only when those change (a new scene's lights).
 Status Renderer::State::use_lighting_program(const LightSet& lights) {
   const std::vector<int> kinds(lights.kind, lights.kind + lights.count);
   const int shadow = scene->triangle_count() > 0 ? lights.shadow : -1;
-  if (programs->lighting != 0 && kinds == lighting_kinds && shadow == lighting_shadow) return {};
-  Result<GLuint> program = build_lighting_program(targets->samples_used, kinds, shadow);
-  if (!program) return program.error();
-  if (programs->lighting != 0) glDeleteProgram(programs->lighting);
-  programs->lighting = *program;
+  const bool same_lights = programs->lighting != 0 && kinds == lighting_kinds && shadow == lighting_shadow;
+  if (same_lights && (!forward() || programs->forward != 0)) return {};
+  auto replace = [](GLuint& slot, Result<GLuint> program) -> Status {
+    if (!program) return program.error();
+    if (slot != 0) glDeleteProgram(slot);
+    slot = *program;
+    return {};
+  };
+  if (Status s = replace(programs->lighting, build_lighting_program(targets->samples_used, kinds, shadow)); !s) return s;
+  if (forward()) {
+    for (bool textured : {false, true}) {
+      GLuint& slot = textured ? programs->forward_textured : programs->forward;
+      if (Status s = replace(slot, build_forward_program(textured, settings.vectors, kinds, shadow)); !s) return s;
+    }
+  }
   lighting_kinds = kinds;
   lighting_shadow = shadow;
   return {};
+}
+
+// One sample a pixel: each material's parts drawn and lit straight into the frame
+// targets, with the depth test deciding what is seen (no G-buffer, no resolve).
+void Renderer::State::forward_pass(const Camera& camera, const FrameView& view, const LightSet& lights,
+                                   const Mat4& shadow_matrix, const PixelRect& drawn) {
+  clear_frame(drawn);
+  const ViewRays rays = view_rays(camera, settings.width, settings.height);
+  for (GLuint p : {programs->forward, programs->forward_textured}) {
+    set_lighting_uniforms(p, camera, lights, shadow_matrix);
+    set_matrix(p, "u_view_projection", view.draw_view_projection);
+    set_vec3(p, "u_forward", rays.forward);
+    set_matrix(p, "u_view_projection_now", view.view_projection);
+    glProgramUniform2f(p, loc(p, "u_viewport"), float(settings.width), float(settings.height));
+  }
+  glBindTextureUnit(1, targets->shadow_map);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GREATER);  // reversed depth
+  glDepthMask(GL_TRUE);
+  draw_materials(programs->forward, programs->forward_textured);
 }
 
 // What both shading passes need to turn a sample's depth into a world position.
@@ -329,8 +388,8 @@ void Renderer::State::set_view_uniforms(const Camera& camera) {
   }
 }
 
-void Renderer::State::set_lighting_uniforms(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix) {
-  const GLuint p = programs->lighting;
+void Renderer::State::set_lighting_uniforms(GLuint p, const Camera& camera, const LightSet& lights,
+                                            const Mat4& shadow_matrix) {
   const auto& bg = settings.background;
   glProgramUniform4f(p, loc(p, "u_background"), float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]),
                      float(bg[3]));
@@ -365,6 +424,10 @@ void Renderer::State::clear_frame(const PixelRect& drawn) {
   glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 0, color);
   glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 1, normal_z);
   glClearNamedFramebufferuiv(targets->frame_fbo, GL_COLOR, 2, zero_id);
+  if (targets->vectors) {
+    const GLfloat still[] = {0, 0, 0, 0};
+    glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 3, still);
+  }
   glClearNamedFramebufferfi(targets->frame_fbo, GL_DEPTH_STENCIL, 0, far_depth, 0);
   glDisable(GL_SCISSOR_TEST);
 }
@@ -393,16 +456,50 @@ void Renderer::State::particle_pass(const std::vector<ParticleInstance>& sorted,
   set_vec3(p, "u_right", b.right);
   set_vec3(p, "u_up", b.up);
   // Colour only: particles have no id, normal or Z, and never hide what is behind.
-  glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glDepthMask(GL_FALSE);
   glEnablei(GL_BLEND, 0);
   glBlendFunci(0, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   particles->draw(sorted);
   glDisablei(GL_BLEND, 0);
   glDepthMask(GL_TRUE);
-  glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glColorMaski(2, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+// The particles' vectors over the parts' ones, unblended (see kParticleVectorFragment).
+void Renderer::State::particle_vector_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera,
+                                           const Mat4& view_projection) {
+  if (sorted.empty()) return;
+  const CameraBasis b = basis(camera);
+  const GLuint p = programs->particle_vectors;
+  glUseProgram(p);
+  set_matrix(p, "u_view_projection", view_projection);
+  set_vec3(p, "u_right", b.right);
+  set_vec3(p, "u_up", b.up);
+  for (GLuint a : {0, 1, 2}) glColorMaski(a, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glDepthMask(GL_FALSE);
+  particles->draw(sorted);
+  glDepthMask(GL_TRUE);
+  for (GLuint a : {0, 1, 2}) glColorMaski(a, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+// The resolve's motion matrices for `frame`, whose poses are `poses`.
+void Renderer::State::set_motion(int frame, const std::vector<Mat4>& poses, const Camera& camera,
+                                 const FrameView& view) {
+  const std::vector<std::array<float, 16>> m =
+      motion_matrices(poses_at(track, animation, frame - 1), poses, poses_at(track, animation, frame + 1),
+                      view.before, view.after);
+  Programs& p = *programs;
+  if (m.size() > p.motion_capacity) {
+    if (p.motion_buffer != 0) glDeleteBuffers(1, &p.motion_buffer);
+    p.motion_capacity = m.size();
+    glCreateBuffers(1, &p.motion_buffer);
+    glNamedBufferStorage(p.motion_buffer, GLsizeiptr(m.size() * 64), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  }
+  glNamedBufferSubData(p.motion_buffer, 0, GLsizeiptr(m.size() * 64), m.data());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, p.motion_buffer);
+  set_matrix(p.resolve, "u_view_projection_now", view.view_projection);
+  set_vec3(p.resolve, "u_eye", camera.eye);
 }
 
 namespace {
@@ -451,50 +548,56 @@ void Renderer::State::fill_positions(FrameImage& image, const PixelRect& drawn, 
 // memory, and a 1080p frame that allocated anew would spend tens of milliseconds
 // on page faults alone. Only `drawn` is read back (every target has the format it
 // is read in, so that is a plain copy); the rest is background, filled here.
-void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera) {
+void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera, const ReadBack& what) {
   const int w = targets->width, h = targets->height;
   const std::size_t n = std::size_t(w) * std::size_t(h);
   image.width = w;
   image.height = h;
-  image.rgba.resize(settings.color ? n * 4 : 0);
-  image.depth.resize(settings.depth ? n : 0);
-  image.normal.resize(settings.normal ? n * 3 : 0);
-  image.position.resize(settings.position ? n * 3 : 0);
-  image.id.resize(settings.id ? n : 0);
+  image.rgba.resize(what.color ? n * 4 : 0);
+  image.depth.resize(what.depth ? n : 0);
+  image.normal.resize(what.normal ? n * 3 : 0);
+  image.position.resize(what.position ? n * 3 : 0);
+  image.id.resize(what.id ? n : 0);
+  image.motion.resize(what.vectors ? n * 4 : 0);
   const auto& bg = settings.background;
   const float background[4] = {float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3])};
   for_each_outside(drawn, w, h, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end && settings.color; ++i) std::copy(background, background + 4, &image.rgba[i * 4]);
-    if (settings.depth)
+    for (std::size_t i = begin; i < end && what.color; ++i) std::copy(background, background + 4, &image.rgba[i * 4]);
+    if (what.depth)
       std::fill(image.depth.begin() + begin, image.depth.begin() + end, std::numeric_limits<float>::infinity());
-    if (settings.normal) std::fill(image.normal.begin() + begin * 3, image.normal.begin() + end * 3, 0.0f);
-    if (settings.position) std::fill(image.position.begin() + begin * 3, image.position.begin() + end * 3, 0.0f);
-    if (settings.id) std::fill(image.id.begin() + begin, image.id.begin() + end, 0u);
+    if (what.normal) std::fill(image.normal.begin() + begin * 3, image.normal.begin() + end * 3, 0.0f);
+    if (what.position) std::fill(image.position.begin() + begin * 3, image.position.begin() + end * 3, 0.0f);
+    if (what.id) std::fill(image.id.begin() + begin, image.id.begin() + end, 0u);
+    if (what.vectors) std::fill(image.motion.begin() + begin * 4, image.motion.begin() + end * 4, 0.0f);
   });
   if (drawn.empty()) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, targets->frame_fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  if (settings.color) {
+  if (what.color) {
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     read_rect(drawn, w, GL_RGBA, GL_FLOAT, 4, image.rgba.data());
   }
-  if (settings.depth || settings.normal || settings.position) {
+  if (what.depth || what.normal || what.position) {
     normal_z.resize(n * 4);
     glReadBuffer(GL_COLOR_ATTACHMENT1);
     read_rect(drawn, w, GL_RGBA, GL_FLOAT, 4, normal_z.data());
     for (int y = drawn.y0; y < drawn.y1; ++y) {
       const std::size_t row = std::size_t(y) * std::size_t(w);
-      if (settings.depth)
+      if (what.depth)
         for (std::size_t i = row + drawn.x0; i < row + drawn.x1; ++i) image.depth[i] = normal_z[i * 4 + 3];
-      if (settings.normal)
+      if (what.normal)
         for (std::size_t i = row + drawn.x0; i < row + drawn.x1; ++i)
           for (int c = 0; c < 3; ++c) image.normal[i * 3 + c] = normal_z[i * 4 + c];
     }
-    if (settings.position) fill_positions(image, drawn, camera);
+    if (what.position) fill_positions(image, drawn, camera);
   }
-  if (settings.id) {
+  if (what.id) {
     glReadBuffer(GL_COLOR_ATTACHMENT2);
     read_rect(drawn, w, GL_RED_INTEGER, GL_UNSIGNED_INT, 1, image.id.data());
+  }
+  if (what.vectors) {
+    glReadBuffer(GL_COLOR_ATTACHMENT3);
+    read_rect(drawn, w, GL_RGBA, GL_FLOAT, 4, image.motion.data());
   }
 }
 
@@ -512,7 +615,72 @@ void Renderer::State::clear_gbuffer() {
   glDepthMask(GL_TRUE);
 }
 
-Status Renderer::State::render(int frame, const Camera& camera, FrameImage& image) {
+// Every pass for the scene at `time` (frames): shadow map, G-buffer, shading, particles.
+// Returns where anything was drawn; the frame targets hold the result.
+PixelRect Renderer::State::draw(double time, const Camera& camera, const FrameView& view, const LightSet& lights,
+                                bool vectors) {
+  const std::vector<Mat4> poses = poses_at(track, animation, time);
+  const std::vector<std::array<float, 16>> part_models = to_float(poses);
+  scene->set_models(part_models);
+  scene->bind();
+  Mat4 shadow_matrix = identity_mat4();
+  glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the shadow map's depth is not reversed
+  if (lights.shadow >= 0 && scene->triangle_count() > 0) shadow_pass(lights, shadow_matrix);
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // reversed depth from here on
+
+  const bool lit_as_drawn = forward();
+  if (!lit_as_drawn) {
+    clear_gbuffer();
+    scene->bind();
+    geometry_pass(view.draw_view_projection);
+    // llvmpipe rasterises what was drawn once it is flushed, on its own threads, while
+    // this one works out the tiles to shade.
+    glFlush();
+  } else {
+    glFlush();  // the shadow map rasterises while this thread works out the tiles
+  }
+  const TileCover cover =
+      covered_tiles(scene->screen_geometry(), part_models, view.draw_view_projection, settings.width, settings.height);
+  const ParticleMotion motion{view.before, view.view_projection, view.after, settings.width, settings.height};
+  const std::vector<ParticleInstance> sorted =
+      sorted_particles(track, time, camera.eye, basis(camera).forward, vectors ? &motion : nullptr);
+  // Where anything is drawn: particles can be anywhere.
+  const PixelRect drawn = sorted.empty() ? cover.bounds : PixelRect{0, 0, settings.width, settings.height};
+  if (vectors) set_motion(int(time), poses, camera, view);
+  if (lit_as_drawn) {
+    scene->bind();
+    forward_pass(camera, view, lights, shadow_matrix, drawn);
+  } else {
+    shading_pass(camera, lights, shadow_matrix, cover, drawn);
+  }
+  particle_pass(sorted, camera, view.draw_view_projection);
+  if (vectors) particle_vector_pass(sorted, camera, view.draw_view_projection);
+  glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+  return drawn;
+}
+
+// The beauty as the mean of the shutter's sub-frame renders (see renderer.h). A
+// sample that falls on the frame itself reuses its colour.
+void Renderer::State::blur_beauty(int frame, const Camera& camera, const FrameView& view, const LightSet& lights,
+                                  FrameImage& image) {
+  const int n = settings.motion_samples;
+  const double last = std::max(track.frames - 1, 0);
+  std::vector<float> sum(image.rgba.size(), 0.0f);
+  for (int i = 0; i < n; ++i) {
+    const double time = std::clamp(frame + settings.motion_blur * ((i + 0.5) / n - 0.5), 0.0, last);
+    const std::vector<float>* colour = &image.rgba;
+    if (time != frame) {
+      const PixelRect drawn = draw(time, camera, view, lights, false);
+      read_back(sub_frame, drawn, camera, ReadBack{.color = true});
+      colour = &sub_frame.rgba;
+    }
+    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += (*colour)[k];
+  }
+  const float scale = 1.0f / float(n);
+  for (std::size_t k = 0; k < sum.size(); ++k) image.rgba[k] = sum[k] * scale;
+}
+
+Status Renderer::State::render(int frame, const Camera& camera, FrameImage& image, const CameraMotion* motion) {
   if (!loaded) return internal_error("render() called before load()");
   const int frames = std::max(track.frames, 1);
   if (frame < 0 || frame >= frames)
@@ -520,40 +688,29 @@ Status Renderer::State::render(int frame, const Camera& camera, FrameImage& imag
   if (Status s = validate_camera(camera); !s) return s;
   if (Status s = context->make_current(); !s) return s;
   const double aspect = double(settings.width) / settings.height;
-  const Mat4 view = view_matrix(camera);
-  const Mat4 view_projection = multiply(projection_matrix(camera, aspect), view);
+  FrameView view;
+  view.view = view_matrix(camera);
+  view.view_projection = multiply(projection_matrix(camera, aspect), view.view);
   // Drawn with reversed depth and the top row first; the EXR's worldToNDC is
   // OpenGL's usual projection.
-  const Mat4 draw_view_projection = top_row_first(multiply(reversed_depth_projection(camera, aspect), view));
-  const std::vector<std::array<float, 16>> part_models = models(frame);
-  scene->set_models(part_models);
-  scene->bind();
+  view.draw_view_projection = top_row_first(multiply(reversed_depth_projection(camera, aspect), view.view));
+  view.before = view.after = view.view_projection;
+  if (motion) {
+    if (Status s = validate_camera(motion->previous); !s) return s;
+    if (Status s = validate_camera(motion->next); !s) return s;
+    view.before = multiply(projection_matrix(motion->previous, aspect), view_matrix(motion->previous));
+    view.after = multiply(projection_matrix(motion->next, aspect), view_matrix(motion->next));
+  }
   const LightSet lights = this->lights.empty() ? default_lights(camera) : scene_lights(this->lights);
   if (Status s = use_lighting_program(lights); !s) return s;
-  Mat4 shadow_matrix = identity_mat4();
-  glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the shadow map's depth is not reversed
-  if (lights.shadow >= 0 && scene->triangle_count() > 0) shadow_pass(lights, shadow_matrix);
-  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);  // reversed depth from here on
-
-  clear_gbuffer();
-  scene->bind();
-  geometry_pass(draw_view_projection);
-  // llvmpipe rasterises what was drawn once it is flushed, on its own threads, while
-  // this one works out the tiles to shade.
-  glFlush();
-  const TileCover cover =
-      covered_tiles(scene->screen_geometry(), part_models, draw_view_projection, settings.width, settings.height);
-  const std::vector<ParticleInstance> sorted = sorted_particles(track, frame, camera.eye, basis(camera).forward);
-  // Where anything is drawn: particles can be anywhere.
-  const PixelRect drawn = sorted.empty() ? cover.bounds : PixelRect{0, 0, settings.width, settings.height};
-  shading_pass(camera, lights, shadow_matrix, cover, drawn);
-  particle_pass(sorted, camera, draw_view_projection);
-  glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
-  read_back(image, drawn, camera);
+  const PixelRect drawn = draw(frame, camera, view, lights, settings.vectors);
+  read_back(image, drawn, camera, aovs());
+  const bool blurred = settings.motion_blur > 0 && track.frames > 1 && settings.color;
+  if (blurred) blur_beauty(frame, camera, view, lights, image);
   if (glGetError() != GL_NO_ERROR) return internal_error("OpenGL: drawing frame " + std::to_string(frame) + " failed");
   image.frame = frame;
-  image.world_to_camera = row_major(view);
-  image.world_to_ndc = row_major(view_projection);
+  image.world_to_camera = row_major(view.view);
+  image.world_to_ndc = row_major(view.view_projection);
   return {};
 }
 
@@ -579,17 +736,18 @@ Status Renderer::load(const RenderInput& input, const std::vector<DecodedImage>&
     if (Status c = s.context->make_current(); !c) return c;
     s.loaded = false;
     if (Status u = s.scene->upload(input.scene, textures); !u) return u;
-    s.piece_of_part.assign(input.scene.parts.size(), -1);
-    s.rest_translation.clear();
+    PartAnimation& a = s.animation;
+    a.piece_of_part.assign(input.scene.parts.size(), -1);
+    a.rest_translation.clear();
     std::unordered_map<std::string, int> piece_by_name;
     for (std::size_t k = 0; k < input.track.pieces.size(); ++k)
       piece_by_name.try_emplace(input.track.pieces[k].node, int(k));  // the first of a name wins
     for (std::size_t p = 0; p < input.scene.parts.size(); ++p) {
       const Part& part = input.scene.parts[p];
-      s.rest_translation.push_back(part.centre_of_mass);
-      if (auto it = piece_by_name.find(part.name); it != piece_by_name.end()) s.piece_of_part[p] = it->second;
+      a.rest_translation.push_back(part.centre_of_mass);
+      if (auto it = piece_by_name.find(part.name); it != piece_by_name.end()) a.piece_of_part[p] = it->second;
     }
-    s.scenery_count = input.scene.scenery.size();
+    a.scenery_count = input.scene.scenery.size();
     s.scenery_corners.clear();
     bool any = false;
     Vec3 lo, hi;
@@ -617,8 +775,9 @@ Result<FrameImage> Renderer::render(int frame, const Camera& camera) {
   return image;
 }
 
-Status Renderer::render_into(int frame, const Camera& camera, FrameImage& image) {
-  return guard("", "rendering frame " + std::to_string(frame), [&] { return state_->render(frame, camera, image); });
+Status Renderer::render_into(int frame, const Camera& camera, FrameImage& image, const CameraMotion* motion) {
+  return guard("", "rendering frame " + std::to_string(frame),
+               [&] { return state_->render(frame, camera, image, motion); });
 }
 
 const std::vector<std::string>& Renderer::warnings() const { return state_->scene->warnings(); }

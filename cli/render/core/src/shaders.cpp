@@ -9,8 +9,9 @@ namespace shardkit::render {
 
 // Vertex attributes: 0 position (part local), 1 normal (part local), 2 uv,
 // 3 part index. The parts' model matrices live in a storage buffer so that one
-// draw covers every part of a material.
-const char* const kSurfaceVertex = R"(#version 450 core
+// draw covers every part of a material. FORWARD (#defined in front, with the
+// #version) passes the world position on too, for the forward pass's lighting.
+const char* const kSurfaceVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
@@ -20,9 +21,15 @@ uniform mat4 u_view_projection;
 out vec3 v_normal;
 out vec2 v_uv;
 flat out uint v_id;
+#if FORWARD
+out vec3 v_world;
+#endif
 void main() {
   mat4 model = u_models[a_part];
   vec4 world = model * vec4(a_position, 1.0);
+#if FORWARD
+  v_world = world.xyz;
+#endif
   v_normal = mat3(model) * a_normal;  // rigid transforms: no inverse transpose needed
   v_uv = a_uv;
   v_id = a_part + 1u;
@@ -30,24 +37,45 @@ void main() {
 }
 )";
 
-// The geometry pass: what shading needs, per sample, into the G-buffer. It does no
-// lighting because llvmpipe's multisampled fragment path makes every shader
-// instruction several times dearer than its single-sampled one (measured: a GGX
-// evaluation costs 14x more at 4x MSAA). Lighting runs afterwards, once per pixel,
-// in the shading passes. TEXTURED is #defined (or not) in front of it: an
-// untextured material must not pay for a texture lookup it would skip, since
-// llvmpipe executes both sides of a branch.
-const char* const kGeometryFragment = R"(
+// What the geometry and the forward passes both read of a part's surface: its
+// interpolated attributes, its material, and from them the shading normal and the
+// base colour. TEXTURED is #defined (or not) in front of it: an untextured material
+// must not pay for a texture lookup it would skip, since llvmpipe executes both sides
+// of a branch.
+const char* const kSurfaceMaterial = R"(
 in vec3 v_normal;
 in vec2 v_uv;
 flat in uint v_id;
-layout(location = 0) out vec4 o_base;              // sqrt(base colour)
-layout(location = 1) out vec4 o_normal_material;   // octahedral normal in [0,1]^2, roughness, metallic
-layout(location = 2) out uint o_id;                // part index + 1
 layout(binding = 0) uniform sampler2D u_base_texture;
 uniform vec4 u_base_color;
 uniform float u_metallic;
 uniform float u_roughness;
+
+// Flipped on back faces, which only double-sided materials show.
+vec3 surface_normal() {
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  return n;
+}
+
+vec4 surface_base() {
+  vec4 base = u_base_color;
+#ifdef TEXTURED
+  base *= texture(u_base_texture, v_uv);
+#endif
+  return base;
+}
+)";
+
+// The geometry pass: what shading needs, per sample, into the G-buffer. It does no
+// lighting because llvmpipe's multisampled fragment path makes every shader
+// instruction several times dearer than its single-sampled one (measured: a GGX
+// evaluation costs 14x more at 4x MSAA). Lighting runs afterwards, once per pixel,
+// in the shading passes. kSurfaceMaterial comes in front of it.
+const char* const kGeometryFragment = R"(
+layout(location = 0) out vec4 o_base;              // sqrt(base colour)
+layout(location = 1) out vec4 o_normal_material;   // octahedral normal in [0,1]^2, roughness, metallic
+layout(location = 2) out uint o_id;                // part index + 1
 
 // Octahedral unit-vector encoding (Cigolle et al., "A Survey of Efficient
 // Representations for Independent Unit Vectors", JCGT 2014).
@@ -58,18 +86,66 @@ vec2 octahedral(vec3 n) {
 }
 
 void main() {
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;  // only double-sided materials reach here back facing
-  vec4 base = u_base_color;
-#ifdef TEXTURED
-  base *= texture(u_base_texture, v_uv);
-#endif
+  vec3 n = surface_normal();
+  vec4 base = surface_base();
   // 8 bits of sqrt(colour) keep dark colours about as well as sRGB's 8 bits do
   // (steps of 1.7% at 0.2), at a fraction of what GL's sRGB encoding costs per
   // sample, and RGB10_A2's packing costs 15% more than RGBA8's here.
   o_base = vec4(sqrt(max(base.rgb, 0.0)), 1.0);
   o_normal_material = vec4(octahedral(n), clamp(u_roughness, 0.0, 1.0), clamp(u_metallic, 0.0, 1.0));
   o_id = v_id;
+}
+)";
+
+// The Vector AOV's arithmetic, for the resolve and the forward passes (with VECTORS):
+// u_motion holds, per id, the transform from a world point now to clip space at the
+// previous frame and at the next one (frame_motion.h). Pixels are counted x right and
+// y up, as Blender's vector pass and Nuke's motion channels count them. u_viewport is
+// declared in front of it.
+const char* const kMotionVectors = R"(
+#if VECTORS
+layout(location = 3) out vec4 o_vector;
+layout(std430, binding = 1) readonly buffer Motion { mat4 u_motion[]; };
+uniform mat4 u_view_projection_now;  // world -> clip now, y up
+
+// Pixels from the bottom-left corner (for clip.w > 0: a half with a point behind the
+// camera is 0).
+vec2 raster(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * u_viewport; }
+
+vec4 motion_vector(uint id, vec3 point) {
+  vec4 world = vec4(point, 1.0);
+  vec4 clip_now = u_view_projection_now * world;
+  vec4 clip_before = u_motion[2u * id] * world, clip_after = u_motion[2u * id + 1u] * world;
+  vec2 now = raster(clip_now);
+  vec2 before = clip_before.w > 1e-9 ? raster(clip_before) : now;
+  vec2 after = clip_after.w > 1e-9 ? raster(clip_after) : now;
+  return clip_now.w > 1e-9 ? vec4(now - before, after - now) : vec4(0.0);
+}
+#endif
+)";
+
+// The one-sample forward pass: the same surface as kGeometryFragment, lit where it
+// is drawn, straight into the frame targets. In front of it: the lights' defines,
+// kLightingCommon (shade_surface), kSurfaceMaterial, u_viewport and kMotionVectors.
+const char* const kForwardFragment = R"(
+in vec3 v_world;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out vec4 o_normal_z;
+layout(location = 2) out uint o_id;
+uniform vec3 u_forward;  // the unit viewing direction: Z = dot(world - eye, it)
+
+void main() {
+  vec3 n = surface_normal();
+  vec4 base = surface_base();
+  vec3 ray = v_world - u_eye;
+  vec3 albedo = max(base.rgb, 0.0);
+  o_color = vec4(shade_surface(albedo, max(clamp(u_roughness, 0.0, 1.0), 0.03), clamp(u_metallic, 0.0, 1.0), v_world,
+                               n, ray), 1.0);
+  o_normal_z = vec4(n, dot(ray, u_forward));
+  o_id = v_id;
+#if VECTORS
+  o_vector = motion_vector(v_id, v_world);
+#endif
 }
 )";
 
@@ -170,9 +246,14 @@ vec3 normal_of(int s) {
 }
 )";
 
+// With VECTORS (the Vector AOV), also each pixel's screen motion, of the surface
+// point the picked sample sees (kMotionVectors comes in front of it).
 const char* const kResolveFragment = R"(
 layout(location = 1) out vec4 o_normal_z;
 layout(location = 2) out uint o_id;
+#if VECTORS
+uniform vec3 u_eye;
+#endif
 void main() {
   fetch_ids();
   if (!g_any_part) discard;
@@ -185,13 +266,16 @@ void main() {
   o_normal_z = part ? vec4(normal_of(pick), view_depth(pick))
                     : vec4(0.0, 0.0, 0.0, infinity);
   gl_FragDepth = part ? FETCH(g_depth, pick).r : 0.0;  // reversed: 0 is far
+#if VECTORS
+  o_vector = part ? motion_vector(picked, u_eye + view_ray(pick) * view_depth(pick)) : vec4(0.0);
+#endif
 }
 )";
 
-const char* const kLightingFragment = R"(
+// What both ways of lighting share: the lights, the shadow map and the BRDF.
+const char* const kLightingCommon = R"(
 #define MAX_LIGHTS 16
 layout(binding = 1) uniform sampler2DShadow u_shadow_map;
-layout(location = 0) out vec4 o_color;
 uniform vec4 u_background;  // premultiplied
 uniform vec3 u_eye;
 uniform vec3 u_ambient;
@@ -262,15 +346,8 @@ vec3 light_radiance(int kind, int i, vec3 world, out vec3 l) {
 // Cook-Torrance (GGX distribution, height-correlated Smith visibility, Schlick
 // Fresnel) plus Lambert, as glTF's metallic-roughness appendix gives it. Light
 // kinds: 0 directional, 1 point, 2 spot; u_light_radiance = colour * intensity.
-vec3 shade(int s) {
-  vec3 base = FETCH(g_base, s).rgb;
-  base *= base;
-  vec4 normal_material = FETCH(g_normal_material, s);
-  float roughness = max(normal_material.z, 0.03);
-  float metallic = normal_material.w;
-  vec3 ray = view_ray(s);
-  vec3 world = u_eye + ray * view_depth(s);
-  vec3 n = normal_of(s);
+// `ray` runs from the eye through the point, any length.
+vec3 shade_surface(vec3 base, float roughness, float metallic, vec3 world, vec3 n, vec3 ray) {
   vec3 v = -normalize(ray);
   vec3 diffuse = base * (1.0 - metallic);
   vec3 f0 = mix(vec3(0.04), base, metallic);
@@ -292,6 +369,19 @@ vec3 shade(int s) {
   }
   ALL_LIGHTS
   return color;
+}
+)";
+
+// The deferred lighting, per pixel over the stencilled tiles (see above).
+const char* const kLightingFragment = R"(
+layout(location = 0) out vec4 o_color;
+
+vec3 shade(int s) {
+  vec3 base = FETCH(g_base, s).rgb;
+  vec4 normal_material = FETCH(g_normal_material, s);
+  vec3 ray = view_ray(s);
+  return shade_surface(base * base, max(normal_material.z, 0.03), normal_material.w, u_eye + ray * view_depth(s),
+                       normal_of(s), ray);
 }
 
 void main() {
@@ -344,12 +434,15 @@ layout(location = 0) in vec3 a_centre;
 layout(location = 1) in float a_size;
 layout(location = 2) in vec3 a_color;
 layout(location = 3) in float a_alpha;
+layout(location = 4) in vec4 a_vector;
 uniform mat4 u_view_projection;
 uniform vec3 u_right;
 uniform vec3 u_up;
 out vec2 v_corner;
 out vec4 v_color;
+flat out vec4 v_vector;
 void main() {
+  v_vector = a_vector;
   vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1)) * 2.0 - 1.0;
   vec3 world = a_centre + (u_right * corner.x + u_up * corner.y) * (0.5 * a_size);
   v_corner = corner;
@@ -370,6 +463,23 @@ void main() {
   float soft = 1.0 - smoothstep(0.5, 1.0, r2);
   float a = v_color.a * soft;
   o_color = vec4(v_color.rgb * a, a);
+}
+)";
+
+// The particles' motion into the Vector AOV where a sprite is at least half opaque,
+// Blender's pass alpha threshold: drawn back to front, the nearest such particle's
+// vector is the one left. The same sprite shape as kParticleFragment.
+const char* const kParticleVectorFragment = R"(#version 450 core
+in vec2 v_corner;
+in vec4 v_color;
+flat in vec4 v_vector;
+layout(location = 3) out vec4 o_vector;
+void main() {
+  float r2 = dot(v_corner, v_corner);
+  if (r2 >= 1.0) discard;
+  float soft = 1.0 - smoothstep(0.5, 1.0, r2);
+  if (v_color.a * soft < 0.5) discard;
+  o_vector = v_vector;
 }
 )";
 
@@ -418,8 +528,9 @@ Result<unsigned> build_program(const char* vertex, const char* fragment, const s
 
 Result<unsigned> build_geometry_program(bool textured) {
   const std::string source = std::string("#version 450 core\n") + (textured ? "#define TEXTURED 1\n" : "") +
-                             kGeometryFragment;
-  return build_program(kSurfaceVertex, source.c_str(), textured ? "geometry (textured)" : "geometry");
+                             kSurfaceMaterial + kGeometryFragment;
+  const std::string vertex = std::string("#version 450 core\n#define FORWARD 0\n") + kSurfaceVertex;
+  return build_program(vertex.c_str(), source.c_str(), textured ? "geometry (textured)" : "geometry");
 }
 
 namespace {
@@ -430,17 +541,37 @@ std::string shading_head(int samples) {
 
 }  // namespace
 
-Result<unsigned> build_resolve_program(int samples) {
-  return build_program(kTileVertex, (shading_head(samples) + kResolveFragment).c_str(), "resolve");
+Result<unsigned> build_resolve_program(int samples, bool vectors) {
+  const std::string source =
+      shading_head(samples) + "#define VECTORS " + (vectors ? "1" : "0") + "\n" + kMotionVectors + kResolveFragment;
+  return build_program(kTileVertex, source.c_str(), "resolve");
 }
 
-Result<unsigned> build_lighting_program(int samples, const std::vector<int>& light_kinds, int shadow_light) {
+namespace {
+
+std::string light_defines(const std::vector<int>& light_kinds, int shadow_light) {
   std::string lights;
   for (std::size_t i = 0; i < light_kinds.size(); ++i)
     lights += " LIGHT(" + std::to_string(i) + ", " + std::to_string(light_kinds[i]) + ")";
-  const std::string defines =
-      "#define SHADOW_LIGHT " + std::to_string(shadow_light) + "\n#define ALL_LIGHTS" + lights + "\n";
-  return build_program(kTileVertex, (shading_head(samples) + defines + kLightingFragment).c_str(), "lighting");
+  return "#define SHADOW_LIGHT " + std::to_string(shadow_light) + "\n#define ALL_LIGHTS" + lights + "\n";
+}
+
+}  // namespace
+
+Result<unsigned> build_lighting_program(int samples, const std::vector<int>& light_kinds, int shadow_light) {
+  const std::string source =
+      shading_head(samples) + light_defines(light_kinds, shadow_light) + kLightingCommon + kLightingFragment;
+  return build_program(kTileVertex, source.c_str(), "lighting");
+}
+
+Result<unsigned> build_forward_program(bool textured, bool vectors, const std::vector<int>& light_kinds,
+                                       int shadow_light) {
+  const std::string head = std::string("#version 450 core\n") + (textured ? "#define TEXTURED 1\n" : "") +
+                           "#define VECTORS " + (vectors ? "1" : "0") + "\n";
+  const std::string source = head + light_defines(light_kinds, shadow_light) + kLightingCommon + kSurfaceMaterial +
+                             "uniform vec2 u_viewport;  // pixels\n" + kMotionVectors + kForwardFragment;
+  const std::string vertex = std::string("#version 450 core\n#define FORWARD 1\n") + kSurfaceVertex;
+  return build_program(vertex.c_str(), source.c_str(), textured ? "forward (textured)" : "forward");
 }
 
 }  // namespace shardkit::render

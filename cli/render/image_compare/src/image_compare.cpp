@@ -43,33 +43,18 @@ struct ChannelView {
 
 std::vector<ChannelView> channels(const FrameImage& a, const FrameImage& b) {
   std::vector<ChannelView> out;
-  auto group = [&](std::vector<float> FrameImage::*array, const char* const* names, int stride) {
-    const bool in_a = !(a.*array).empty(), in_b = !(b.*array).empty();
-    for (int c = 0; c < stride; ++c)
-      out.push_back({names[c], stride, c, in_a, in_b, (a.*array).data(), (b.*array).data(), nullptr, nullptr, array});
-  };
-  const char* rgba[4] = {"R", "G", "B", "A"};
-  const char* z[1] = {"Z"};
-  const char* normal[3] = {"N.X", "N.Y", "N.Z"};
-  const char* position[3] = {"P.X", "P.Y", "P.Z"};
-  group(&FrameImage::rgba, rgba, 4);
-  group(&FrameImage::depth, z, 1);
-  group(&FrameImage::normal, normal, 3);
-  group(&FrameImage::position, position, 3);
+  for (const FloatChannelGroup& g : kFloatChannelGroups) {
+    const bool in_a = !(a.*g.array).empty(), in_b = !(b.*g.array).empty();
+    for (int c = 0; c < g.components; ++c)
+      out.push_back({g.names[c], g.components, c, in_a, in_b, (a.*g.array).data(), (b.*g.array).data(), nullptr,
+                     nullptr, g.array});
+  }
   out.push_back({"id", 1, 0, !a.id.empty(), !b.id.empty(), nullptr, nullptr, a.id.data(), b.id.data()});
   return out;
 }
 
 std::string size_text(const FrameImage& im) {
   return std::to_string(im.width) + "x" + std::to_string(im.height);
-}
-
-// Arrays that do not match the size would be read out of bounds: refuse them.
-bool arrays_fit(const FrameImage& im) {
-  const std::size_t n = std::size_t(std::max(im.width, 0)) * std::size_t(std::max(im.height, 0));
-  const auto fits = [n](std::size_t size, std::size_t k) { return size == 0 || size == n * k; };
-  return fits(im.rgba.size(), 4) && fits(im.depth.size(), 1) && fits(im.normal.size(), 3) &&
-         fits(im.position.size(), 3) && fits(im.id.size(), 1);
 }
 
 ChannelDiff measure(const ChannelView& v, std::size_t pixels) {

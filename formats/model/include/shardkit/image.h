@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -13,14 +14,18 @@
 namespace shardkit {
 
 // Row 0 is the top of the image (EXR's and PNG's order). Arrays are width * height
-// (colour: 4 per pixel, normal and position: 3 per pixel); an empty array means the
-// AOV is off.
+// (colour and motion: 4 per pixel, normal and position: 3 per pixel); an empty array
+// means the AOV is off.
 struct FrameImage {
   int width = 0, height = 0;
   std::vector<float> rgba;          // linear, premultiplied alpha: R, G, B, A (written as half)
   std::vector<float> depth;         // Z: depth along the viewing axis (camera-space z, world units); +inf for background
   std::vector<float> normal;        // N.X, N.Y, N.Z: world-space unit normals; 0 for background
   std::vector<float> position;      // P.X, P.Y, P.Z: world position of the surface seen; 0 for background
+  // Vector.X, .Y, .Z, .W: screen motion in pixels a frame, x right and y up (Blender's
+  // vector pass): X, Y from the previous frame to this one, Z, W from this one to the
+  // next; 0 for background.
+  std::vector<float> motion;
   std::vector<std::uint32_t> id;    // id: the glTF node index of the part seen, 0 for background (written as uint)
   // Standard and custom EXR attributes.
   std::array<double, 16> world_to_camera{};  // row-major 4x4
@@ -28,6 +33,33 @@ struct FrameImage {
   int frame = 0;
   std::string software;                       // tool and version
 };
+
+// The float channel groups of a FrameImage, in the order they are written and
+// compared: the EXR channel names, the --aov name, the array and its stride. Every
+// reader, writer and comparison walks this one table.
+struct FloatChannelGroup {
+  const char* aov;
+  std::vector<float> FrameImage::*array;
+  int components;
+  const char* names[4];
+};
+inline constexpr FloatChannelGroup kFloatChannelGroups[] = {
+    {"rgba", &FrameImage::rgba, 4, {"R", "G", "B", "A"}},
+    {"z", &FrameImage::depth, 1, {"Z"}},
+    {"n", &FrameImage::normal, 3, {"N.X", "N.Y", "N.Z"}},
+    {"p", &FrameImage::position, 3, {"P.X", "P.Y", "P.Z"}},
+    {"v", &FrameImage::motion, 4, {"Vector.X", "Vector.Y", "Vector.Z", "Vector.W"}},
+};
+
+// Every array is empty or holds `components` values for each of width * height pixels.
+inline bool arrays_fit(const FrameImage& im) {
+  const std::size_t n = std::size_t(im.width > 0 ? im.width : 0) * std::size_t(im.height > 0 ? im.height : 0);
+  for (const FloatChannelGroup& g : kFloatChannelGroups) {
+    const std::size_t size = (im.*g.array).size();
+    if (size != 0 && size != n * std::size_t(g.components)) return false;
+  }
+  return im.id.empty() || im.id.size() == n;
+}
 
 // An image decoded for texturing: 8-bit RGBA, row 0 at the top.
 struct DecodedImage {

@@ -8,6 +8,12 @@
 //   N.X, N.Y, N.Z   HALF   world-space normals (normal): 11 significant bits, an error
 //                          below 2.5e-4 per component, as Blender writes them by
 //                          default. FLOAT doubled the file and a third of its writing time.
+//   Vector.X, .Y, .Z, .W  FLOAT  screen motion in pixels, x right, y up (motion):
+//                          X, Y from the previous frame, Z, W to the next, as
+//                          Blender's vector pass (a file of them reads as its
+//                          "Vector" pass). With them, for Nuke's VectorBlur:
+//   forward.u, forward.v    FLOAT  = Vector.Z, W (motion to the next frame)
+//   backward.u, backward.v  FLOAT  = -Vector.X, -Y (motion toward the previous frame)
 //   id              UINT   the glTF node index of the part seen, 0 for background (id)
 // Header attributes, besides OpenEXR's required ones:
 //   worldToCamera, worldToNDC  m44f  the standard attributes. OpenEXR's Imath uses
@@ -32,12 +38,17 @@ namespace shardkit::io {
 
 // OpenEXR's compressions render offers. All are lossless but DWAA, which OpenEXR
 // makes lossy (a DCT) on R, G, B and on every channel named *.Y, taken for
-// luminance: N.Y and P.Y too. A, Z, id and the other N and P channels stay exact.
+// luminance: N.Y, P.Y and Vector.Y too. A, Z, id and the other N and P channels stay exact.
 enum class ExrCompression { Zip, Zips, Piz, Rle, None, Dwaa };
 
 // "zip", "zips", "piz", "rle", "none", "dwaa"; false for anything else.
 [[nodiscard]] bool parse_exr_compression(const std::string& name, ExrCompression& out);
 [[nodiscard]] const char* exr_compression_name(ExrCompression compression);
+
+// The threads OpenEXR compresses a frame's blocks of lines on (0 = every hardware
+// thread). The first call wins, and it must come before the first encode_exr, which
+// otherwise starts two. The bytes are the same for any number.
+void set_exr_threads(unsigned threads);
 
 // Serialises to memory. Internal error when the arrays do not match width * height or
 // no channel is present.

@@ -13,10 +13,23 @@
 //   id     part index + 1 (the part's node index in shardkit files), 0 for background;
 //          scenery k gets parts + 1 + k (its node index too: scenery nodes follow
 //          the parts').
+//   motion the Vector AOV (FrameImage::motion): per pixel the screen motion, in
+//          pixels, of the surface point seen, from the previous frame of the baked
+//          animation and to the next one (the same point at the first and last
+//          frames: the track holds there), projected with the frame's camera, or
+//          with the previous and next frames' cameras when render_into is given
+//          them (a moving camera). Where a particle sprite is at least half opaque, the nearest such
+//          particle's motion (Blender's alpha threshold of 0.5).
 // With MSAA, id is the one covering most of the pixel's samples (ties to the sample
 // nearest the centre), and depth and normal come from that sample, so the three
 // describe the same surface and are never averaged.
-// Particles only touch rgba.
+// Particles only touch rgba and motion.
+//
+// With motion_blur > 0 the beauty (rgba) is the mean of motion_samples renders at
+// times spread evenly over the open shutter, centred on the frame (sample i at
+// frame + shutter * ((i + 0.5) / samples - 0.5), clamped to the track), the poses
+// interpolated as glTF LINEAR does, seen by the frame's camera (a moving camera's
+// own blur is not rendered); every other AOV is the frame's own.
 #pragma once
 
 #include <array>
@@ -32,12 +45,33 @@
 
 namespace shardkit::render {
 
+// How the parts are lit. Deferred: a G-buffer of every sample, then lighting once a
+// pixel over the tiles parts cover (what MSAA needs: see shaders.cpp). Forward, at
+// one sample only: each fragment lit as it is drawn, straight into the frame, which
+// skips the G-buffer and its resolve. Automatic: forward at one sample when the
+// scene has fewer triangles than 5% of the image's pixels (there it measured faster,
+// docs/performance.md), otherwise deferred. The two agree to rounding: forward lights
+// with the interpolated world point and full-precision base colour and normal, where
+// the deferred path rebuilds them from the G-buffer's depth, 8-bit sqrt colour and
+// 16-bit octahedral normal.
+enum class Shading { Automatic, Deferred, Forward };
+
 struct RenderSettings {
   int width = 1280, height = 720;
   int samples = 4;  // MSAA samples per pixel; 1 = none
   std::array<double, 4> background{0, 0, 0, 0};  // straight (not premultiplied) linear RGBA
   Device device = Device::Software;
   bool color = true, depth = true, normal = true, position = true, id = true;  // which AOVs to read back
+  bool vectors = false;     // the motion AOV: an extra target and shader work, so off unless asked
+  double motion_blur = 0;   // the open shutter, in frames (0..1); 0 = no motion blur
+  int motion_samples = 8;   // sub-frame renders averaged into the beauty
+  Shading shading = Shading::Automatic;  // Forward with samples > 1 is deferred
+};
+
+// Where a moving camera was at the previous frame and will be at the next, for the
+// motion AOV (the parts' motion is then measured with those cameras' projections).
+struct CameraMotion {
+  Camera previous, next;
 };
 
 // One GL context; not thread safe: use one Renderer per thread (each call makes
@@ -59,7 +93,7 @@ class Renderer {
   Result<FrameImage> render(int frame, const Camera& camera);
   // The same into `image`, reusing its vectors' memory: what a loop over frames
   // should call. On an error `image` is left unspecified.
-  Status render_into(int frame, const Camera& camera, FrameImage& image);
+  Status render_into(int frame, const Camera& camera, FrameImage& image, const CameraMotion* motion = nullptr);
 
   const std::vector<std::string>& warnings() const;   // from load
   const std::string& device_description() const;      // GL_RENDERER, GL_VERSION
