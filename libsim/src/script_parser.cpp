@@ -53,6 +53,7 @@ void ScriptParser::statement(const std::vector<Token>& tokens) {
   for (int g = 0; g < kGlobalCount; ++g)
     if (word == kGlobalNames[g]) return global(static_cast<Global>(g), tokens);
   if (word == "group") return open_group(tokens);
+  if (word == "camera") return camera(tokens);
   if (word == "end") return close(tokens);
   if (word == "source") return source(tokens);
   if (word == "at" || word == "during") return timed_block(tokens);
@@ -74,6 +75,7 @@ void ScriptParser::unknown_word(const Token& word) {
     for (std::string_view k : kGlobalNames) candidates.push_back(k);
     candidates.push_back("group");
     candidates.push_back("scenery");
+    candidates.push_back("camera");
   }
   std::string_view best = nearest_name(word.text, candidates);
   bool looks_like_action = (word.text[0] >= 'A' && word.text[0] <= 'Z') || find_action(best) != nullptr;

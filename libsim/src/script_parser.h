@@ -41,6 +41,11 @@ class ScriptParser {
   void global(Global which, const std::vector<Token>& tokens);
   void contacts(const Token& key, const std::vector<Arg>& args);
   void scenery(std::size_t keyword_end);
+  void camera(const std::vector<Token>& tokens);
+  // Which of `params` a name=value argument sets; fails with `unnamed` on a bare value,
+  // and with a did-you-mean on an unknown name.
+  std::size_t named_setting(std::string_view owner, const Arg& arg, const std::vector<ParamSpec>& params,
+                            const std::string& unnamed);
   void open_group(const std::vector<Token>& tokens);
   void group_setting(GroupSpec& group, const Arg& arg, bool& capacity_set);
   void close(const std::vector<Token>& tokens);

@@ -236,6 +236,64 @@ void ScriptParser::group_setting(GroupSpec& g, const Arg& arg, bool& capacity_se
   g.capacity = static_cast<std::size_t>(whole_number("capacity", arg.value, 1, kMaxCapacity));
 }
 
+std::size_t ScriptParser::named_setting(std::string_view owner, const Arg& arg, const std::vector<ParamSpec>& params,
+                                        const std::string& unnamed) {
+  if (!arg.named()) fail_at(arg.value.begin, unnamed);
+  std::size_t k = 0;
+  while (k < params.size() && arg.name != params[k].name) ++k;
+  if (k < params.size()) return k;
+  std::vector<std::string_view> names;
+  for (const ParamSpec& p : params) names.push_back(p.name);
+  fail_at(arg.name_offset, std::string(owner) + ": unknown setting " + quoted(arg.name) + did_you_mean(arg.name, names));
+}
+
+// `camera NAME key=value...` (script.h, CameraSpec).
+void ScriptParser::camera(const std::vector<Token>& tokens) {
+  const Token& key = tokens[0];
+  if (open_group_) fail_at(key.offset, "'camera' is a script setting; put it outside groups");
+  std::vector<Arg> args = parse_arguments(tokens, 1);
+  if (args.empty() || args[0].named() || args[0].value.kind != ItemKind::Word)
+    fail_at(args.empty() ? key.offset : args[0].named() ? args[0].name_offset : args[0].value.begin,
+            "camera needs a name, e.g. 'camera shot eye=(0, 2, 10) target=(0, 0, 0)'");
+  CameraSpec c;
+  c.name = std::string(args[0].value.word);
+  c.at = location(key.offset);
+  for (const CameraSpec& other : script_.cameras)
+    if (other.name == c.name)
+      fail_at(args[0].value.begin, "camera '" + c.name + "' is already defined on line " + std::to_string(other.at.line));
+  static const std::vector<ParamSpec> params = {
+      {"eye", ParamType::Vector},    {"target", ParamType::Vector}, {"up", ParamType::Vector},
+      {"fov", ParamType::Number},    {"near", ParamType::Number},   {"far", ParamType::Number},
+      {"velocity", ParamType::Vector}};
+  std::array<bool, 7> seen{};
+  Binder b = binder();
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const Arg& arg = args[i];
+    const std::size_t k = named_setting("camera", arg, params,
+                                        "camera takes name=value settings after its name (eye, target, up, fov, "
+                                        "near, far, velocity)");
+    if (seen[k]) fail_at(arg.name_offset, "camera: " + std::string(params[k].name) + " is given twice");
+    seen[k] = true;
+    const Value value = b.convert("camera", params[k], arg.value, true, false);
+    const std::string what = "camera: " + std::string(params[k].name);
+    if (const Vec3* v = std::get_if<Vec3>(&value)) {
+      if (!is_finite(*v)) fail_at(arg.value.begin, what + " must be finite");
+      (k == 0 ? c.eye : k == 1 ? c.target : k == 2 ? c.up : c.velocity) = *v;
+      continue;
+    }
+    const double x = std::get<double>(value);
+    if (k == 3 && !(x > 0 && x < 180)) fail_at(arg.value.begin, what + " must be between 0 and 180 degrees, got " + number_text(x));
+    if (k != 3 && (!(x > 0) || std::isinf(x))) fail_at(arg.value.begin, what + " must be finite and > 0, got " + number_text(x));
+    (k == 3 ? c.fov_degrees : k == 4 ? c.znear : c.zfar) = x;
+  }
+  if (!seen[0] || !seen[1]) fail_at(key.offset, "camera '" + c.name + "' needs eye= and target=");
+  if (length(c.target - c.eye) == 0) fail_at(key.offset, "camera '" + c.name + "': eye and target are the same point");
+  if (length(cross(c.target - c.eye, c.up)) < 1e-12 * length(c.target - c.eye) * length(c.up))
+    fail_at(key.offset, "camera '" + c.name + "': up is parallel to the view direction (or 0)");
+  if (!(c.zfar > c.znear)) fail_at(key.offset, "camera '" + c.name + "': far must be beyond near");
+  script_.cameras.push_back(std::move(c));
+}
+
 void ScriptParser::source(const std::vector<Token>& tokens) {
   const Token& key = tokens[0];
   if (!open_group_) fail_at(key.offset, "'source' goes inside a group");
@@ -245,17 +303,11 @@ void ScriptParser::source(const std::vector<Token>& tokens) {
   std::vector<Arg> args = parse_arguments(tokens, 1);
   if (args.empty()) fail_at(key.offset, "source needs settings, e.g. 'source velocity=(0, 1, 0) size=0.1'");
   const std::vector<ParamSpec>& params = source_params();
-  std::vector<std::string_view> names;
-  for (const ParamSpec& p : params) names.push_back(p.name);
   Binder b = binder();
   for (const Arg& arg : args) {
-    if (!arg.named())
-      fail_at(arg.value.begin, "source takes name=value settings only (velocity, rot_velocity, up, color, alpha, "
-                               "size, age, mass)");
-    std::size_t k = 0;
-    while (k < params.size() && arg.name != params[k].name) ++k;
-    if (k == params.size())
-      fail_at(arg.name_offset, "source: unknown setting " + quoted(arg.name) + did_you_mean(arg.name, names));
+    const std::size_t k = named_setting("source", arg, params,
+                                        "source takes name=value settings only (velocity, rot_velocity, up, color, "
+                                        "alpha, size, age, mass)");
     if (source_lines_[k])
       fail_at(arg.name_offset, "source: " + std::string(params[k].name) + " is already set on line " +
                                    std::to_string(source_lines_[k]));

@@ -1,9 +1,11 @@
 #include "shardkit/sim/simulate.h"
 
 #include <exception>
+#include <numbers>
 
 #include "parts_backend.h"
 #include "shardkit/guard.h"
+#include "shardkit/rotation.h"
 #include "shardkit/value_range.h"
 #include "simulation.h"
 
@@ -38,6 +40,30 @@ Status check_parts(const PartsScene& parts) {
   return {};
 }
 
+// The script's cameras at every frame: eye and target moved along the velocity for
+// the frame's time, the rotation that turns local -z to the target with local +y up.
+std::vector<CameraTrack> camera_tracks(const Script& script) {
+  std::vector<CameraTrack> out;
+  for (const CameraSpec& c : script.cameras) {
+    CameraTrack t;
+    t.name = c.name;
+    t.yfov = c.fov_degrees * std::numbers::pi / 180;
+    t.znear = c.znear;
+    t.zfar = c.zfar;
+    const Vec3 forward = normalized(c.target - c.eye);
+    const Vec3 right = normalized(cross(forward, c.up));
+    const Vec3 up = cross(right, forward);
+    const Mat4 axes{right.x, right.y, right.z, 0, up.x, up.y, up.z, 0, -forward.x, -forward.y, -forward.z, 0, 0, 0, 0, 1};
+    const Quat rotation = rotation_of(axes);
+    for (int frame = 0; frame < script.frames; ++frame) {
+      t.position.push_back(c.eye + c.velocity * (frame / script.fps));
+      t.rotation.push_back(rotation);
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
 Result<Simulated> run(const Script& script, const PartsScene* parts, const SimulateSettings& settings) {
   if (parts)
     if (Status s = check_parts(*parts); !s) return s.error();
@@ -67,6 +93,7 @@ Result<Simulated> run(const Script& script, const PartsScene* parts, const Simul
     if (settings.on_progress) settings.on_progress(frame + 1, script.frames);
   }
   if (parts) out.colliders = backend.colliders();
+  track.cameras = camera_tracks(script);
   return out;
 }
 

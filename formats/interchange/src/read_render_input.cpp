@@ -227,19 +227,23 @@ class AnimationReader {
   AnimationReader(const GltfDocument& doc, const PartsScene& scene, int root, Failure& failure)
       : doc_(doc), gltf_(doc.gltf), scene_(scene), root_(root), failure_(failure) {}
 
-  bool read(const tinygltf::Animation& anim, std::vector<PieceChannels>& out) {
+  // Channels of parts into `out`, of camera nodes (scene roots) into `cameras`.
+  bool read(const tinygltf::Animation& anim, std::vector<PieceChannels>& out, std::vector<PieceChannels>& cameras) {
     for (std::size_t i = 0; i < anim.channels.size(); ++i) {
-      if (!read_channel(i, anim, out)) return false;
+      if (!read_channel(i, anim, out, cameras)) return false;
     }
     return true;
   }
 
  private:
-  bool read_channel(std::size_t i, const tinygltf::Animation& anim, std::vector<PieceChannels>& out) {
+  bool read_channel(std::size_t i, const tinygltf::Animation& anim, std::vector<PieceChannels>& out,
+                    std::vector<PieceChannels>& cameras) {
     const tinygltf::AnimationChannel& ch = anim.channels[i];
     const std::string where = "animation 'simulate' channel " + std::to_string(i);
-    if (part_index(ch.target_node) < 0) {
-      return failure_.fail(where + " targets node " + std::to_string(ch.target_node) + ", which is not a part");
+    const bool camera = is_root_camera(ch.target_node);
+    if (part_index(ch.target_node) < 0 && !camera) {
+      return failure_.fail(where + " targets node " + std::to_string(ch.target_node) +
+                           ", which is not a part or a camera at the scene's root");
     }
     const bool is_t = ch.target_path == "translation";
     if (!is_t && ch.target_path != "rotation") {
@@ -266,7 +270,7 @@ class AnimationReader {
                          where + ": " + ch.target_path)) {
       return false;
     }
-    PieceChannels& piece = piece_for(ch.target_node, out);
+    PieceChannels& piece = piece_for(ch.target_node, camera ? cameras : out);
     std::optional<Channel>& slot = is_t ? piece.translation : piece.rotation;
     if (slot) return failure_.fail(where + " animates " + ch.target_path + " of that node a second time");
     slot = std::move(c);
@@ -278,6 +282,15 @@ class AnimationReader {
     const std::size_t bad = first_out_of_range(values, components, range);
     if (bad == values.size() / components) return true;
     return failure_.fail(what + " " + std::to_string(bad) + " " + range.says);
+  }
+
+  // A camera node among the scene's roots (where simulate writes a script's cameras):
+  // its local transform is its world one, so its animation is too.
+  bool is_root_camera(int node) const {
+    if (node < 0 || std::size_t(node) >= gltf_.nodes.size() || gltf_.nodes[node].camera < 0) return false;
+    if (gltf_.scenes.empty()) return false;
+    const std::vector<int>& roots = gltf_.scenes[scene_of(gltf_)].nodes;
+    return std::find(roots.begin(), roots.end(), node) != roots.end();
   }
 
   // Part i is the parts root's child i.
@@ -504,23 +517,53 @@ int root_of(const tinygltf::Model& gltf, const std::optional<int>& chosen) {
   return gltf.scenes[scene_of(gltf)].nodes[0];  // read_parts checked there is one
 }
 
-bool read_track(const GltfDocument& doc, const PartsScene& scene, int root, Track& track, Failure& failure) {
+// A camera node's channels at every frame; a missing one holds the node's own value.
+void resample_camera(const PieceChannels& p, const tinygltf::Node& node, int frames, SceneCamera& out) {
+  const Vec3 rest_t = node.translation.size() == 3 ? Vec3{node.translation[0], node.translation[1], node.translation[2]}
+                                                   : Vec3{};
+  const Quat rest_r = node.rotation.size() == 4
+                          ? Quat{node.rotation[0], node.rotation[1], node.rotation[2], node.rotation[3]}
+                          : Quat{};
+  for (long i = 0; i < frames; ++i) {
+    std::size_t a = 0, b = 0;
+    double s = 0;
+    Vec3 t = rest_t;
+    Quat r = rest_r;
+    if (p.translation) {
+      locate(*p.translation, i, a, b, s);
+      t = s == 0 ? vec3_at(*p.translation, a) : lerp(vec3_at(*p.translation, a), vec3_at(*p.translation, b), s);
+    }
+    if (p.rotation) {
+      locate(*p.rotation, i, a, b, s);
+      r = normalized(slerp_acos(quat_at(*p.rotation, a), quat_at(*p.rotation, b), s));
+    }
+    out.track_position.push_back(t);
+    out.track_rotation.push_back(r);
+  }
+}
+
+bool read_track(const GltfDocument& doc, const PartsScene& scene, int root, Track& track,
+                std::vector<PieceChannels>& cameras, Failure& failure) {
   std::optional<int> frames;
   const Json* ext = member(doc.json, "extensions");
   const Json* particles = ext ? member(*ext, "SHARDKIT_particles") : nullptr;
   if (particles && !ParticleReader(doc.gltf, failure).read(*particles, track, frames)) return false;
   std::vector<PieceChannels> pieces;
   if (const tinygltf::Animation* anim = simulate_animation(doc.gltf)) {
-    if (!AnimationReader(doc, scene, root, failure).read(*anim, pieces)) return false;
+    if (!AnimationReader(doc, scene, root, failure).read(*anim, pieces, cameras)) return false;
   }
-  if (!particles && !pieces.empty()) track.fps = inferred_fps(pieces);
+  std::vector<PieceChannels> all = pieces;
+  all.insert(all.end(), cameras.begin(), cameras.end());
+  if (!particles && !all.empty()) track.fps = inferred_fps(all);
   long last = -1;
-  for (PieceChannels& p : pieces) {
-    const std::string& name = doc.gltf.nodes[p.node].name;
-    for (std::optional<Channel>* c : {&p.translation, &p.rotation}) {
-      if (!*c) continue;
-      if (!key_frames(**c, track.fps, name, failure)) return false;
-      last = std::max(last, (*c)->frames.back());
+  for (std::vector<PieceChannels>* list : {&pieces, &cameras}) {
+    for (PieceChannels& p : *list) {
+      const std::string& name = doc.gltf.nodes[p.node].name;
+      for (std::optional<Channel>* c : {&p.translation, &p.rotation}) {
+        if (!*c) continue;
+        if (!key_frames(**c, track.fps, name, failure)) return false;
+        last = std::max(last, (*c)->frames.back());
+      }
     }
   }
   if (frames && last >= *frames) {
@@ -544,10 +587,17 @@ Result<RenderInput> read_checked(const std::vector<std::uint8_t>& bytes, const s
   Failure failure;
   std::optional<int> root;
   RenderInput out;
+  std::vector<PieceChannels> cameras;
   if (!parts_root(doc, root, failure) || !detail::read_parts_document(doc, root, out.scene, failure) ||
-      !read_track(doc, out.scene, root_of(doc.gltf, root), out.track, failure) ||
+      !read_track(doc, out.scene, root_of(doc.gltf, root), out.track, cameras, failure) ||
       !RigReader(doc, out, failure).read()) {
     return input_error(name + ": " + failure.message);
+  }
+  // RigReader gave the cameras in node order, and a node has at most one camera.
+  for (const PieceChannels& c : cameras) {
+    std::size_t k = 0;
+    for (std::size_t node = 0; node < std::size_t(c.node); ++node) k += doc.gltf.nodes[node].camera >= 0;
+    if (k < out.cameras.size()) resample_camera(c, doc.gltf.nodes[c.node], std::max(out.track.frames, 1), out.cameras[k]);
   }
   return out;
 }

@@ -138,7 +138,7 @@ class AnimationBuilder {
       : scene_(scene), track_(track), buffer_(buffer), accessors_(accessors) {}
 
   Status build(double tolerance, Json& gltf) {
-    if (track_.frames == 0 || track_.pieces.empty()) return {};
+    if (track_.frames == 0 || (track_.pieces.empty() && track_.cameras.empty())) return {};
     if (Status s = make_frame_times(); !s) return s;
     std::map<std::string, int> used;  // node name -> index into track.pieces
     for (const PieceTrack& piece : track_.pieces) {
@@ -146,6 +146,9 @@ class AnimationBuilder {
       if (!node) return node.error();
       if (Status s = add_piece(piece, *node, tolerance); !s) return s;
     }
+    for (const CameraTrack& camera : track_.cameras)
+      if (Status s = add_camera(camera, tolerance, gltf); !s) return s;
+    if (channels_.empty()) return {};
     gltf["animations"] = Json::array({Json{{"name", "simulate"},
                                            {"channels", std::move(channels_)},
                                            {"samplers", std::move(samplers_)}}});
@@ -201,6 +204,40 @@ class AnimationBuilder {
     add_channel(node, "translation", t_keys, t_out, "VEC3");
     add_channel(node, "rotation", r_keys, r_out, "VEC4");
     return {};
+  }
+
+  // A script's camera: a glTF perspective camera on a node of its own, a second scene
+  // root (a camera rig), posed at frame 0 and animated like a piece when it moves.
+  Status add_camera(const CameraTrack& camera, double tolerance, Json& gltf) {
+    if (camera.position.empty() || camera.position.size() != camera.rotation.size())
+      return internal_error("camera '" + camera.name + "': its track has no frames or mismatched keys");
+    if (!fits_float(camera.yfov) || !fits_float(camera.znear) || !fits_float(camera.zfar))
+      return internal_error("camera '" + camera.name + "': its lens does not fit a float");
+    // One key at a time: Json keeps its keys in order (a vector), so adding one moves
+    // the others, and a reference into it would dangle.
+    if (!gltf.contains("cameras")) gltf["cameras"] = Json::array();
+    gltf["cameras"].push_back(Json{{"name", camera.name},
+                                   {"type", "perspective"},
+                                   {"perspective", Json{{"yfov", camera.yfov}, {"znear", camera.znear}, {"zfar", camera.zfar}}}});
+    const std::size_t camera_index = gltf["cameras"].size() - 1;
+    const Vec3 p = camera.position[0];
+    const Quat q = camera.rotation[0];
+    std::vector<float> t, r;
+    if (!push_floats(t, {p.x, p.y, p.z})) return internal_error("camera '" + camera.name + "': position does not fit a float");
+    push_floats(r, {q.x, q.y, q.z, q.w});
+    // After the root, the parts and the scenery (write_gltf.cpp splices these in last).
+    if (!gltf.contains("nodes")) gltf["nodes"] = Json::array();
+    const int node = 1 + int(scene_.parts.size()) + int(scene_.scenery.size()) + int(gltf["nodes"].size());
+    gltf["nodes"].push_back(Json{{"name", camera.name},
+                                 {"camera", camera_index},
+                                 {"translation", Json::array({t[0], t[1], t[2]})},
+                                 {"rotation", Json::array({r[0], r[1], r[2], r[3]})}});
+    gltf["scenes"][0]["nodes"].push_back(node);
+    bool moves = false;
+    for (std::size_t i = 1; i < camera.position.size(); ++i)
+      moves = moves || camera.position[i] != p || !(camera.rotation[i] == q);
+    if (!moves) return {};
+    return add_piece(PieceTrack{camera.name, camera.position, camera.rotation}, node, tolerance);
   }
 
   void add_channel(int node, const char* path, const std::vector<std::uint32_t>& keys,

@@ -832,6 +832,13 @@ Result<Document> build_document(const PartsScene& scene, const std::string& tool
   if (extend) {
     if (Status s = extend(gltf, buffer, accessors); !s) return s.error();
   }
+  // Nodes an extension adds (camera rigs) go after the scenery's, spliced in with
+  // them: the skeleton keeps no "nodes" of its own.
+  if (gltf.contains("nodes")) {
+    for (const Json& node : gltf["nodes"])
+      doc.scenery.nodes += (doc.scenery.nodes.empty() ? "" : ",") + node.dump(-1, ' ', false, Json::error_handler_t::replace);
+    gltf.erase("nodes");
+  }
   // The buffer's length is a multiple of 4, so the GLB chunk carries no extra padding.
   buffer.bytes.resize((buffer.bytes.size() + 3) & ~std::size_t{3}, 0);
   return doc;

@@ -17,6 +17,10 @@ struct SceneCamera {
   Quat rotation;           // world; looks down its local -z, up is local +y (glTF)
   double yfov = 0.8;       // radians
   double znear = 0.01, zfar = 1000;  // zfar 0 = infinite
+  // Per frame of the track when the node is animated (a script's moving camera; the
+  // node is a scene root), else empty; position and rotation are then frame 0's.
+  std::vector<Vec3> track_position;
+  std::vector<Quat> track_rotation;
 };
 
 struct SceneLight {  // KHR_lights_punctual

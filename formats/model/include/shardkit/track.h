@@ -31,11 +31,22 @@ struct ParticleTrack {
   std::vector<ParticleSnapshot> frames;  // one per frame
 };
 
+// A script's camera over all frames: its node's world translation and rotation (it
+// looks down its local -z, local +y up, as glTF cameras do) and its lens.
+struct CameraTrack {
+  std::string name;
+  double yfov = 0.785398;  // radians
+  double znear = 0.1, zfar = 1000;
+  std::vector<Vec3> position;
+  std::vector<Quat> rotation;
+};
+
 struct Track {
   double fps = 30;
   int frames = 0;
   std::vector<PieceTrack> pieces;
   std::vector<ParticleTrack> groups;
+  std::vector<CameraTrack> cameras;
 };
 
 }  // namespace shardkit

@@ -109,6 +109,19 @@ struct SceneryFile {
   SourceLocation at;
 };
 
+// `camera NAME eye=(x,y,z) target=(x,y,z) [up=] [fov=DEG] [near=] [far=] [velocity=]`:
+// a perspective camera the output carries as a glTF camera node (docs/script.md,
+// "Cameras"). With a velocity, eye and target travel together along it (a dolly), and
+// the node is animated.
+struct CameraSpec {
+  std::string name;
+  Vec3 eye, target{0, 0, -1}, up{0, 1, 0};
+  double fov_degrees = 45;         // vertical
+  double znear = 0.1, zfar = 1000;
+  Vec3 velocity;                   // units a second
+  SourceLocation at;
+};
+
 struct Script {
   double fps = 30;              // output frames per second
   int frames = 0;               // frames to write (frame 0 is the initial state); from `frames` or `duration`
@@ -117,6 +130,7 @@ struct Script {
   bool contacts = false;        // `contacts 1`: pieces collide with each other and their Bounce domains
   ContactOptions contact;       // the rest of the `contacts` line
   std::vector<SceneryFile> scenery;
+  std::vector<CameraSpec> cameras;
   std::vector<GroupSpec> groups;
   SourceLocation at;            // the script's file (no line): where errors of the whole script point
 
