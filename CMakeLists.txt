@@ -66,6 +66,7 @@ add_subdirectory(formats)
 add_subdirectory(libfracture)
 add_subdirectory(libsim)
 add_subdirectory(cli)
+add_subdirectory(examples)
 
 if(SHARDKIT_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -4,13 +4,14 @@
 BUILD_DIR ?= build
 CMAKE_FLAGS ?=
 # The one list of Debian packages the project needs to build, test, run its demo and
-# its benchmarks (python3-venv holds the peers: trimesh, numpy, pyrender; openexr has
-# exrheader, which a test reads our EXR headers back with).
+# its benchmarks (python3-venv holds the peers: trimesh, numpy, pyrender; libosmesa6 is
+# pyrender's one-sample path; openexr has exrheader, which a test reads our EXR
+# headers back with; slurm-wlm and munge run the job-array test on a local Slurm).
 DEBIAN_PACKAGES := build-essential cmake ninja-build pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
   libdraco-dev libtinyobjloader-dev libopenexr-dev openexr libtbb-dev libbullet-dev libbullet-extras-dev libgtest-dev libgmock-dev \
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri \
-  blender python3-numpy python3-venv
+  blender python3-numpy python3-venv libosmesa6 slurm-wlm munge
 # Node runs the glTF-Validator. Debian's nodejs and npm are installed only when no
 # node/npm is on the PATH (a machine may have its own Node, which Debian's npm would
 # conflict with).

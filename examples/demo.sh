@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The default demo: break the bundled ring with three planes, throw the parts with a
-# blast that trails smoke, and say what came out.
+# blast that trails smoke; then the shot so far (examples/Makefile): the ring in glued
+# pieces over the seed's terrain. Says what came out.
 # Usage: examples/demo.sh [BUILD_DIR]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -46,7 +47,16 @@ console.log(`  smoke track: ${process.argv[2]} (${smoke} particle rows)`);
 render="$build/cli/render"
 mkdir -p "$out/frames"
 "$render" "$out/ring_blast.glb" -o "$out/frames/ring_blast_%04d.exr" --frames 0-119:10 --size 640x360 --png \
-  --eye 10,6,14 --target 0,-1,0 -q
+  --eye 10,6,14 --target 0,-1,0 --contact-sheet "$out/contact_sheet.png" -q
 echo "render: $out/ring_blast.glb: frames 0-110, every 10th, at 640x360, 4x MSAA (software OpenGL)"
+echo "  contact sheet of the 12 frames: $out/contact_sheet.png"
 echo "  EXR frames (R,G,B,A, Z, N.X,N.Y,N.Z, id): $out/frames/ring_blast_0000.exr ... ring_blast_0110.exr"
 echo "  PNG previews: $out/frames/ring_blast_0000.png ... ring_blast_0110.png"
+
+# The shot so far (examples/Makefile): the ring, broken into 24 glued pieces, falls on
+# the seed's fault-line terrain, a blast breaks it, a camera from the script follows.
+make --no-print-directory -C "$here" -j2 BUILD="$(cd "$build" && pwd)" OUT="$(pwd)/out/shot" > /dev/null
+echo "shot: out/shot/shot.glb: the ring in 24 glued Voronoi pieces over fault-line terrain, 3 s, camera 'follow'"
+echo "  terrain: out/shot/terrain.glb (65 x 65 points, 800 faults); script: out/shot/shot.txt"
+echo "  frames: out/shot/frames/0000.exr ... 0087.exr (every 3rd, 640x360, with PNG previews)"
+echo "  contact sheet: out/shot/contact_sheet.png"

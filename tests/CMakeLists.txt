@@ -29,6 +29,7 @@ shardkit_test_binary(formats_tests formats shardkit_import shardkit_interchange 
                      shardkit_gltf_io)
 if(TARGET formats_tests)
   target_include_directories(formats_tests PRIVATE ${CMAKE_SOURCE_DIR}/formats/frames/src)  # half_floats.h
+  target_link_libraries(formats_tests PRIVATE OpenEXR::OpenEXR)  # reads Nuke's motion channels directly
 endif()
 shardkit_test_binary(fracture_tests fracture shardkit_fracture shardkit_parallel)
 if(TARGET fracture_tests)
@@ -50,12 +51,17 @@ if(TARGET pipeline_tests)
     SHARDKIT_GOLDENS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
     SHARDKIT_BLENDER_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_check.py"
     SHARDKIT_BLENDER_HIERARCHY="${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_hierarchy.py"
-    SHARDKIT_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
-  add_dependencies(pipeline_tests fracture simulate render)
+    SHARDKIT_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
+    SHARDKIT_BUILD_DIR="${CMAKE_BINARY_DIR}"
+    SHARDKIT_MAKE_TERRAIN_EXE="$<TARGET_FILE:make_terrain>")
+  add_dependencies(pipeline_tests fracture simulate render make_terrain)
 endif()
 
 # Committed digests of every library call's output (Box2D-style determinism check).
 shardkit_test_binary(digest_tests digests shardkit_fracture shardkit_sim shardkit_interchange shardkit_render_core)
+
+# The seed's shot (examples/shot): terrain and level files.
+shardkit_test_binary(shot_tests shot shardkit_shot shardkit_import shardkit_interchange)
 
 # Benchmarks: built by `make bench`, never timed in tests.
 add_executable(write_bench EXCLUDE_FROM_ALL bench/write_bench.cpp)

@@ -1,9 +1,10 @@
 """Imports a GLB in Blender and compares part world transforms with a track file.
 
 Run as: blender -b --factory-startup --python blender_check.py -- OUT.glb TRACK.csv FPS FRAME [FRAME ...]
-Prints one line per compared (frame, node) that differs by more than 1e-4 and a
-summary "compared N transforms, M mismatches"; exits 1 when M > 0 or nothing was
-compared, 0 otherwise.
+Prints one line per compared (frame, node) that differs by more than 1e-4, each
+camera's position at each frame ("camera NAME frame F: x y z", glTF axes), each
+scenery mesh, and a summary "compared N transforms, M mismatches"; exits 1 when M > 0
+or nothing was compared, 0 otherwise.
 """
 import csv
 import sys
@@ -50,6 +51,14 @@ def main():
             if dt > TOLERANCE or dq > TOLERANCE:
                 mismatches += 1
                 print(f"MISMATCH frame {frame} {node}: translation off by {dt:.3g}, rotation by {dq:.3g}")
+    # Cameras (a script's `camera`), where they are at each frame, back in glTF's axes.
+    for obj in sorted(bpy.data.objects, key=lambda o: o.name):
+        if obj.type != "CAMERA":
+            continue
+        for frame in frames:
+            bpy.context.scene.frame_set(frame)
+            t = (c.inverted() @ obj.matrix_world @ c).to_translation()
+            print(f"camera {obj.name} frame {frame}: {t.x:.4f} {t.y:.4f} {t.z:.4f}")
     # Static scenery (simulate's scenery files and Bounce domains) comes in as meshes.
     for obj in sorted(bpy.data.objects, key=lambda o: o.name):
         if obj.type == "MESH" and (obj.name.startswith("collider_") or obj.name.startswith("scenery_")):
