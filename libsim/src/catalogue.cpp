@@ -80,7 +80,7 @@ const std::vector<DomainInfo>& domain_catalogue() {
       {D::Sphere, "Sphere", {vector("center"), number("outer_radius"), number("inner_radius", 0.0)}},
       {D::Blob, "Blob", {vector("center"), number("sigma")}},
       {D::Union, "Union", {}},
-      {D::Pieces, "Pieces", {number("min_speed", 0.0)}},
+      {D::Pieces, "Pieces", {number("min_speed", 0.0), flag("intact", true)}},
   };
   return table;
 }

@@ -128,7 +128,7 @@ void read_geometry(Domain& d, ArgReader& r) {
       d.r_out = r.number("sigma");
       break;
     case K::Union: break;  // members, not parameters
-    case K::Pieces: d.r_out = r.number("min_speed"); break;
+    case K::Pieces: d.pieces = {.min_speed = r.number("min_speed"), .intact = r.flag("intact")}; break;
   }
 }
 
@@ -258,7 +258,7 @@ bool Domain::contains(Vec3 p, Draws& draws) const {
         if (m.contains(p, draws)) return true;
       return false;
     case K::Pieces:
-      return backend->surface_contains(r_out, p);
+      return backend->surface_contains(pieces, p);
   }
   return false;
 }
@@ -324,7 +324,7 @@ Vec3 Domain::generate(Draws& draws) const {
     }
     case K::Pieces: {
       Vec3 out;
-      if (backend->surface_generate(r_out, draws, out)) return out;
+      if (backend->surface_generate(pieces, draws, out)) return out;
       break;
     }
   }
@@ -361,7 +361,7 @@ double Domain::size() const {
       return total;
     }
     case K::Pieces:
-      return backend->surface_size(r_out);
+      return backend->surface_size(pieces);
   }
   return 0;
 }

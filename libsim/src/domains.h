@@ -34,7 +34,8 @@ struct Domain {
   // Triangle: the 2x2 Gram matrix's inverse for barycentric coordinates.
   double g_uu = 0, g_uv = 0, g_vv = 0, inv_det = 0;
   std::vector<Domain> members;              // Union
-  const PiecesBackend* backend = nullptr;   // Pieces (min_speed in r_out)
+  const PiecesBackend* backend = nullptr;   // Pieces
+  PiecesFilter pieces;                      // Pieces: which of them
 
   // Reads the spec by name, checks its ranges (check_ranges.h); errors are
   // "FILE:LINE:COL: Domain: message" at spec.at.

@@ -71,6 +71,7 @@ PartsBackend::PartsBackend(const PartsScene& scene, const ContactOptions* contac
     for (const Part::Neighbour& n : listed || derived.empty() ? scene.parts[i].neighbours : derived[i])
       if (static_cast<std::size_t>(n.part) > i) contacts_->add_bond(i, static_cast<std::size_t>(n.part), n.area);
   for (const Scenery& s : scene.scenery) contacts_->add_triangles(s.mesh.positions, s.mesh.triangles, {}, true);
+  start_clusters_ = contacts_->cluster_sizes();
 }
 
 Status PartsBackend::init_group(ParticleGroup& g) {
@@ -228,23 +229,32 @@ void PartsBackend::sync_from(const ParticleGroup& g) {
   }
 }
 
-double PartsBackend::surface_size(double min_speed) const {
+bool PartsBackend::in_whole_cluster(std::size_t i) const {
+  return contacts_ && start_clusters_[i] > 1 && contacts_->cluster_size(i) == start_clusters_[i];
+}
+
+bool PartsBackend::qualifies(std::size_t i, const PiecesFilter& which) const {
+  const Body& b = bodies_[i];
+  return b.alive && length(b.state.velocity) > which.min_speed && !b.shape.cumulative_area.empty() &&
+         (which.intact || !in_whole_cluster(i));
+}
+
+double PartsBackend::surface_size(const PiecesFilter& which) const {
   double area = 0;
-  for (const Body& b : bodies_)
-    if (b.alive && length(b.state.velocity) > min_speed && !b.shape.cumulative_area.empty())
-      area += b.shape.cumulative_area.back();
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+    if (qualifies(i, which)) area += bodies_[i].shape.cumulative_area.back();
   return area;
 }
 
-bool PartsBackend::surface_generate(double min_speed, Draws& draws, Vec3& out) const {
-  const double total = surface_size(min_speed);
+bool PartsBackend::surface_generate(const PiecesFilter& which, Draws& draws, Vec3& out) const {
+  const double total = surface_size(which);
   if (total <= 0) return false;
   double target = draws.uniform() * total;
   const Body* chosen = nullptr;
-  for (const Body& b : bodies_) {
-    if (!b.alive || !(length(b.state.velocity) > min_speed) || b.shape.cumulative_area.empty()) continue;
-    chosen = &b;  // the last qualifying one takes what rounding leaves over
-    const double area = b.shape.cumulative_area.back();
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (!qualifies(i, which)) continue;
+    chosen = &bodies_[i];  // the last qualifying one takes what rounding leaves over
+    const double area = chosen->shape.cumulative_area.back();
     if (target < area) break;
     target -= area;
   }
@@ -253,7 +263,7 @@ bool PartsBackend::surface_generate(double min_speed, Draws& draws, Vec3& out) c
   return true;
 }
 
-bool PartsBackend::surface_contains(double, Vec3) const { return false; }
+bool PartsBackend::surface_contains(const PiecesFilter&, Vec3) const { return false; }
 
 void PartsBackend::snapshot_into(Track& track) const {
   if (track.pieces.empty())

@@ -32,9 +32,9 @@ class PartsBackend final : public PiecesBackend {
   void sink(ParticleGroup& pieces, const SinkParams& p, const StepContext& ctx,
             std::vector<std::uint8_t>& dead) override;
   void move(ParticleGroup& pieces, const MoveParams& p, const StepContext& ctx) override;
-  double surface_size(double min_speed) const override;
-  bool surface_generate(double min_speed, Draws& draws, Vec3& out) const override;
-  bool surface_contains(double min_speed, Vec3 p) const override;
+  double surface_size(const PiecesFilter& which) const override;
+  bool surface_generate(const PiecesFilter& which, Draws& draws, Vec3& out) const override;
+  bool surface_contains(const PiecesFilter& which, Vec3 p) const override;
 
   // Every part's current transform appended as one frame (parts that were sunk stay
   // where they went).
@@ -53,12 +53,17 @@ class PartsBackend final : public PiecesBackend {
     bool alive = true;
   };
   RigidState read(const ParticleGroup& g, std::size_t i) const;
+  // Whether body i is one a Pieces domain with this filter means.
+  bool qualifies(std::size_t i, const PiecesFilter& which) const;
+  // Whether piece i is still glued into the whole cluster it started in (of two or more).
+  bool in_whole_cluster(std::size_t i) const;
   void write(ParticleGroup& g, std::size_t i, const RigidState& s);
 
   std::vector<std::string> names_;
   std::vector<Body> bodies_;  // by part index = particle id
   std::size_t extra_base_ = 0;  // first of the 7 extra arrays: px py pz qx qy qz qw
   std::unique_ptr<ContactWorld> contacts_;
+  std::vector<std::size_t> start_clusters_;  // each piece's cluster size before the first step
   std::vector<std::uint64_t> colliders_added_;  // (group, action) of the Bounces met, in order
   std::vector<Domain> collider_domains_;         // their domains
   Vec3 scene_centre_;

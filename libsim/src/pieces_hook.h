@@ -49,6 +49,14 @@ struct StepContext {
   ActionKey key() const { return ActionKey::make(seed, group, step, action); }
 };
 
+// Which pieces a Pieces domain means: those faster than min_speed; with intact false,
+// not those still glued into the whole cluster they started in (an unbroken ship
+// flying past), only free pieces and those of a cluster something broke off.
+struct PiecesFilter {
+  double min_speed = 0;
+  bool intact = true;
+};
+
 class PiecesBackend {
  public:
   virtual ~PiecesBackend() = default;
@@ -65,12 +73,12 @@ class PiecesBackend {
                     std::vector<std::uint8_t>& dead) = 0;
   virtual void move(ParticleGroup& pieces, const MoveParams& p, const StepContext& ctx) = 0;
 
-  // The Pieces(min_speed) domain. size: its weight in a Union (e.g. the surface area
-  // of the pieces faster than min_speed). generate: false when no piece qualifies
+  // The Pieces(min_speed, intact) domain. size: its weight in a Union (e.g. the
+  // surface area of the pieces that qualify). generate: false when no piece qualifies
   // (a Source then emits nothing for that draw).
-  virtual double surface_size(double min_speed) const = 0;
-  virtual bool surface_generate(double min_speed, Draws& draws, Vec3& out) const = 0;
-  virtual bool surface_contains(double min_speed, Vec3 p) const = 0;
+  virtual double surface_size(const PiecesFilter& which) const = 0;
+  virtual bool surface_generate(const PiecesFilter& which, Draws& draws, Vec3& out) const = 0;
+  virtual bool surface_contains(const PiecesFilter& which, Vec3 p) const = 0;
 };
 
 }  // namespace shardkit::sim::detail

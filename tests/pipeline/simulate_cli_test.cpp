@@ -281,9 +281,13 @@ TEST(SimulateCli, TheGluedWallLosesItsBlastedCornerAndKeepsTheRest) {
     if (x < -0.5 && moved > 0.2) ++blasted;
   }
   EXPECT_GT(far_end.size(), 10u);
+  // Glued, they keep their distances. 3 mm, not 1: a bottom piece there can be crushed
+  // loose by the rocking and settle a millimetre or two off (2.3 mm since pieces
+  // released from a cluster no longer hop off the floor with the whole wall's
+  // support impulse, glue.cpp); a broken bond there would show centimetres.
   for (const auto* a : far_end)
     for (const auto* b : far_end)
-      EXPECT_NEAR(distance(a->back(), b->back()), distance(a->front(), b->front()), 1e-3)
+      EXPECT_NEAR(distance(a->back(), b->back()), distance(a->front(), b->front()), 3e-3)
           << "the far side is still glued: its pieces keep their distances";
   EXPECT_GE(blasted, 3) << "pieces at the blasted corner broke away";
   EXPECT_NE(read_text(dir + "/out.glb").find("\"collider_000\""), std::string::npos) << "the floor is in the file";

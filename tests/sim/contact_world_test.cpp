@@ -408,6 +408,28 @@ TEST(ContactWorld, AStatueLandingOnItsBaseIsCrushedThereOnlyAboveItsCrushStrengt
   }
 }
 
+// A sliver glued under a cluster 15,000 times its mass takes the whole landing: the
+// solver's impulse for the cluster, over the sliver's mass, would send it off at
+// thousands of units a second once its bond breaks. A collision with a heavier body
+// sends a light one off at most twice as fast (a ball off a bat), and so does ours.
+TEST(ContactWorld, ASliverBrokenOffALandingClusterLeavesNoFasterThanTwiceTheLanding) {
+  ContactSettings settings;
+  settings.glue_strength = 100;
+  ContactWorld world(settings);
+  world.add_plane({0, 0, 0}, {0, 1, 0});
+  const double landing = 5;
+  world.add_piece(box_shape(0.5), at({0, 0.59, 0}, {0, -landing, 0}));
+  world.add_piece(box_shape(0.02), at({0.3, 0.07, 0.3}, {0, -landing, 0}));
+  world.add_bond(0, 1, 0.0016);
+  double fastest = 0;
+  for (int k = 0; k < 60; ++k) {
+    step_with_gravity(world, 1);
+    fastest = std::max(fastest, speed(world.state(1)));
+  }
+  EXPECT_FALSE(world.same_cluster(0, 1)) << "the landing broke the bond";
+  EXPECT_LE(fastest, 2 * (landing + 0.25 * kG)) << "the sliver left at " << fastest;
+}
+
 TEST(ContactWorld, GlueAndConvexPartsGiveTheSameBitsEachRun) {
   auto run = [] {
     ContactSettings settings;

@@ -299,5 +299,81 @@ TEST(PiecesSimulate, NonFiniteOrHugePartValuesAreInputErrors) {
   EXPECT_EQ(error_of(centre), "part 'part_000': centre of mass is NaN, infinite or beyond 1e18");
 }
 
+// The smoke of the seed's shot: a Pieces source emits only on pieces faster than its
+// min_speed. A box at rest and one flying at 4 units a second: every puff (born at
+// rest, so it stays where it was born) lies on the flying box's path, none on the
+// resting box.
+TEST(PiecesSimulate, SmokeComesOnlyFromFlyingPieces) {
+  PartsScene parts;
+  parts.parts.push_back(box_part("part_000", {0, 0.2, 0}, 0.2, 0.2, 0.2, 1));
+  parts.parts.push_back(box_part("part_001", {3, 1, 0}, 0.2, 0.2, 0.2, 1));
+  // dt = 1/240: a Jet of 960 for one step is 4 units a second.
+  Track t = run(R"(fps 30
+duration 1
+substeps 8
+group pieces
+  at 0
+    Jet Box((2, 0, -1), (4, 2, 1)) Point((960, 0, 0))
+  end
+  Move
+end
+group smoke
+  Source 2000 Pieces(1.0)
+  Move
+end
+)", parts);
+  ASSERT_EQ(t.groups.size(), 1u);
+  const ParticleSnapshot& last = t.groups[0].frames.back();
+  ASSERT_GT(last.position.size(), 1000u);
+  for (const Vec3& p : last.position) {
+    EXPECT_GT(length(p - Vec3{0, 0.2, 0}), 2.5) << "a puff on the resting box";
+    EXPECT_NEAR(p.y, 1, 0.2 + 1e-6) << "a puff off the flying box's path";
+  }
+}
+
+// Pieces(min_speed, false): only pieces that have broken loose smoke, not an unbroken
+// glued cluster flying past (a ship before it is hit). Two glued boxes fly at 4 units
+// a second; a blast beside one at 0.5 s breaks their bond: no smoke before it, smoke
+// after. With intact=true (the default) they smoke from the start.
+TEST(PiecesSimulate, AnUnbrokenClusterDoesNotSmokeUntilItBreaks) {
+  PartsScene parts;
+  parts.parts.push_back(box_part("part_000", {-0.2, 1, 0}, 0.2, 0.2, 0.2, 1));
+  parts.parts.push_back(box_part("part_001", {0.2, 1, 0}, 0.2, 0.2, 0.2, 1));
+  parts.parts[0].neighbours = {{1, 0.16}};
+  parts.parts[1].neighbours = {{0, 0.16}};
+  auto script = [](const char* intact) {
+    return std::string(R"(fps 30
+duration 1
+substeps 8
+contacts 1 glue=1
+group pieces
+  at 0
+    Jet Box((-1, 0, -1), (1, 2, 1)) Point((0, 0, -960))
+  end
+  at 0.5
+    Explosion center=(0.7, 1, -2) magnitude=1000 sigma=0.3
+  end
+  Move
+end
+group smoke
+  Source 2000 Pieces(1.0, )") + intact + ")\n  Move\nend\n";
+  };
+  for (const char* intact : {"false", "true"}) {
+    Track t = run(script(intact), parts);
+    ASSERT_EQ(t.groups.size(), 1u);
+    ASSERT_EQ(t.frames, 30);
+    const std::size_t before = t.groups[0].frames[14].position.size();  // t = 0.467 s
+    const std::size_t after = t.groups[0].frames.back().position.size();
+    const double gap = length(t.pieces[1].translation.back() - t.pieces[0].translation.back());
+    EXPECT_GT(gap, 0.6) << "the blast broke the bond";
+    if (std::string(intact) == "false") {
+      EXPECT_EQ(before, 0u) << "the unbroken pair smoked";
+      EXPECT_GT(after, 500u) << "its broken pieces do smoke";
+    } else {
+      EXPECT_GT(before, 500u) << "intact=true: every fast piece smokes";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace shardkit::sim

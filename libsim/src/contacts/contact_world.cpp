@@ -412,9 +412,17 @@ bool ContactWorld::asleep(std::size_t piece) const {
 std::size_t ContactWorld::piece_count() const { return impl_->pieces.size(); }
 
 std::size_t ContactWorld::cluster_size(std::size_t piece) const {
-  if (!impl_->built) impl_->build_bodies();
+  if (!impl_->built) return cluster_sizes()[piece];  // asking does not make the bodies
   const int body = impl_->pieces[piece].body;
   return body < 0 ? 0 : impl_->bodies[body].members.size();
+}
+
+std::vector<std::size_t> ContactWorld::cluster_sizes() const {
+  std::vector<std::size_t> all(impl_->pieces.size()), sizes(impl_->pieces.size(), 0);
+  std::iota(all.begin(), all.end(), 0);
+  for (const auto& members : impl_->glued_components(all))
+    for (std::size_t i : members) sizes[i] = members.size();
+  return sizes;
 }
 
 bool ContactWorld::same_cluster(std::size_t a, std::size_t b) const {

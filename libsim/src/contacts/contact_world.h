@@ -92,6 +92,9 @@ class ContactWorld {
   [[nodiscard]] std::size_t piece_count() const;
   // Pieces glued to this one now (this one included): 1 for a free piece.
   [[nodiscard]] std::size_t cluster_size(std::size_t piece) const;
+  // Every piece's cluster_size by the intact bonds (0 for a removed piece); before the
+  // first step too, without making the bodies.
+  [[nodiscard]] std::vector<std::size_t> cluster_sizes() const;
   [[nodiscard]] std::size_t bonds_left() const;
   // Whether two living pieces ride one body (glued, directly or through others).
   [[nodiscard]] bool same_cluster(std::size_t a, std::size_t b) const;

@@ -10,7 +10,7 @@
 // breaks when its share exceeds crush strength * area * dt, so a dropped cluster
 // cracks where it lands, where the ground's impulse comes in. Pieces whose
 // bonds broke leave with the velocity they would have had on their own (v - J_held/m),
-// so the momentum of the cluster is shared out, not made. In the spirit of the stress
+// at most twice as fast as they or the cluster were going. In the spirit of the stress
 // estimates of NVIDIA Blast and Bullet's fracture demo, much simplified.
 #include <algorithm>
 
@@ -48,6 +48,10 @@ std::vector<btVector3> cluster_impulses(btCollisionDispatcher& dispatcher,
 }
 
 }  // namespace
+
+// A light piece struck by a heavier body leaves at most at twice that body's speed
+// plus its own (a ball off a bat): the most a released piece may speed up.
+constexpr double kMostSpeedUp = 2;
 
 void ContactWorld::Impl::break_bonds(double dt) {
   const double strength = settings.glue_strength;
@@ -103,8 +107,16 @@ void ContactWorld::Impl::break_bonds(double dt) {
       }
     }
     if (!broke) continue;
+    // Each piece leaves with the velocity it would have had on its own, v - J_held / m
+    // (the actions' velocity and its own contacts' impulse over its mass), but never
+    // more than twice as fast as it came into the step or as the cluster moves where
+    // it is: the contacts' impulse was the solver's for the whole cluster, and a sliver
+    // that a cluster thousands of times its mass landed through left at thousands of
+    // times the landing speed (10^6 units a second, seen in the shot).
     for (std::size_t i : body.members) {
-      states[i].velocity = ours(bt(states[i].velocity) - held[i] / pieces[i].mass);
+      const btVector3 after = bt(states[i].velocity), alone = after - held[i] / pieces[i].mass;
+      const double fastest = kMostSpeedUp * std::max(pieces[i].action_v.length(), after.length());
+      states[i].velocity = ours(alone.length() <= fastest ? alone : alone * (fastest / alone.length()));
     }
     split(static_cast<int>(index), states);
   }
