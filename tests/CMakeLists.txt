@@ -53,15 +53,17 @@ if(TARGET pipeline_tests)
     SHARDKIT_BLENDER_HIERARCHY="${CMAKE_CURRENT_SOURCE_DIR}/tools/blender_hierarchy.py"
     SHARDKIT_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
     SHARDKIT_BUILD_DIR="${CMAKE_BINARY_DIR}"
-    SHARDKIT_MAKE_TERRAIN_EXE="$<TARGET_FILE:make_terrain>")
-  add_dependencies(pipeline_tests fracture simulate render make_terrain)
+    SHARDKIT_MAKE_TERRAIN_EXE="$<TARGET_FILE:make_terrain>"
+    SHARDKIT_LEVEL_TO_SHOT_EXE="$<TARGET_FILE:level_to_shot>")
+  add_dependencies(pipeline_tests fracture simulate render make_terrain level_to_shot)
 endif()
 
 # Committed digests of every library call's output (Box2D-style determinism check).
 shardkit_test_binary(digest_tests digests shardkit_fracture shardkit_sim shardkit_interchange shardkit_render_core)
 
-# The seed's shot (examples/shot): terrain and level files.
-shardkit_test_binary(shot_tests shot shardkit_shot shardkit_import shardkit_interchange)
+# The seed's shot (examples/shot): terrain, level files, ships and the converter (whose
+# scripts the tests parse with libsim's own parser).
+shardkit_test_binary(shot_tests shot shardkit_shot shardkit_import shardkit_interchange shardkit_sim)
 
 # Benchmarks: built by `make bench`, never timed in tests.
 add_executable(write_bench EXCLUDE_FROM_ALL bench/write_bench.cpp)

@@ -38,11 +38,11 @@ TEST(Slurm, AJobArrayOfFrameChunksEqualsOneRun) {
   ASSERT_EQ(jobs.exit_code, 0) << jobs.out << jobs.err;
 
   // One run: every frame the chunks cover, in one render.
-  CliRun one = run_render({dir + "/farm/shot.glb", "-o", dir + "/one/%04d.exr", "--frames", "0-87:3", "--camera",
-                           "follow", "--size", "160x90", "--samples", "4", "-q"});
+  CliRun one = run_render({dir + "/farm/shot.glb", "-o", dir + "/one/%04d.exr", "--frames", "0-147:3", "--camera",
+                           "game", "--size", "160x90", "--samples", "4", "-q"});
   ASSERT_EQ(one.exit_code, 0) << one.err;
   int compared = 0;
-  for (int frame = 0; frame <= 87; frame += 3) {
+  for (int frame = 0; frame <= 147; frame += 3) {
     char name[16];
     std::snprintf(name, sizeof name, "/%04d.exr", frame);
     const std::string farm = dir + "/farm/frames" + name, alone = dir + "/one" + name;
@@ -50,7 +50,7 @@ TEST(Slurm, AJobArrayOfFrameChunksEqualsOneRun) {
     EXPECT_TRUE(read_text(farm) == read_text(alone)) << "frame " << frame << " differs from the one-run render";
     ++compared;
   }
-  EXPECT_EQ(compared, 30);
+  EXPECT_EQ(compared, 50);
 }
 
 }  // namespace
