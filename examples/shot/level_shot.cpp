@@ -152,10 +152,8 @@ std::string ship_actions(const ShipPlan& ship, const ShotSettings& s) {
 }
 
 std::string script_of(const ShotPlan& plan, const ShotSettings& s, const std::string& source) {
-  double far = 0;
   Vec3 target{0, 0, 0};
   for (const ShipPlan& ship : plan.ships) {
-    far = std::max(far, length(ship.start - s.eye + Vec3{0, 0, s.scroll * ship.launch}));
     target = target + (ship.hit_point + Vec3{0, 0, s.scroll * ship.hit}) * (1.0 / double(plan.ships.size()));
   }
   std::string out;
@@ -166,10 +164,8 @@ std::string script_of(const ShotPlan& plan, const ShotSettings& s, const std::st
          "\nseed " + std::to_string(s.seed) + "\n";
   out += "contacts 1 friction=0.6 restitution=0.1 glue=400\n";
   out += "scenery " + s.terrain + "\n";
-  // The far plane just past the furthest ship at its launch: a ship appears when it
-  // flies in, not while it waits further on.
   out += "camera game eye=" + vec(s.eye) + " target=" + vec(target) + " fov=" + number(s.fov) +
-         " far=" + number(far + 8) + " velocity=" + vec({0, 0, -s.scroll}) + "\n\n";
+         " velocity=" + vec({0, 0, -s.scroll}) + "\n\n";
   out += "group pieces\n  Gravity " + vec({0, -kGravity, 0}) +
          "\n  # Until its hit a ship's own Jet holds it up against Gravity.\n";
   for (const ShipPlan& ship : plan.ships) out += ship_actions(ship, s);
