@@ -105,13 +105,14 @@ void add_seeds(const ShipPlan& ship, std::size_t ship_index, std::uint64_t seed,
 }
 
 // Every ship's mesh moved to its start, its hull material by type and one canopy.
-Model fleet_of(const std::vector<ShipPlan>& ships) {
+Model fleet_of(const std::vector<ShipPlan>& ships, const std::vector<Model>& models) {
   Model fleet;
   fleet.name = "fleet";
   std::vector<int> hull_of_type(3, -1);
   int canopy = -1;
-  for (const ShipPlan& ship : ships) {
-    const Model m = ship_model(ship.type);
+  for (std::size_t k = 0; k < ships.size(); ++k) {
+    const ShipPlan& ship = ships[k];
+    const Model& m = models[k];
     int& hull = hull_of_type[int(ship.type)];
     if (hull < 0) hull = int(fleet.materials.size()), fleet.materials.push_back(m.materials[0]);
     if (canopy < 0) canopy = int(fleet.materials.size()), fleet.materials.push_back(m.materials[1]);
@@ -197,13 +198,15 @@ Result<ShotPlan> plan_shot(const std::vector<Level>& levels, const ShotSettings&
   Result<std::vector<Launch>> ls = launches(levels, settings);
   if (!ls) return ls.error();
   ShotPlan plan;
+  std::vector<Model> models;  // one a ship, for its size and then the fleet
   for (std::size_t i = 0; i < ls->size(); ++i) {
     const Launch& l = (*ls)[i];
-    plan.ships.push_back(plan_ship(l, ship_model(l.enemy.type).mesh, settings, i));
+    models.push_back(ship_model(l.enemy.type));
+    plan.ships.push_back(plan_ship(l, models.back().mesh, settings, i));
     add_seeds(plan.ships.back(), i, settings.seed, plan.seeds);
     plan.duration = std::max(plan.duration, plan.ships.back().hit + settings.settle);
   }
-  plan.fleet = fleet_of(plan.ships);
+  plan.fleet = fleet_of(plan.ships, models);
   plan.script = script_of(plan, settings, source);
   return plan;
 }

@@ -43,7 +43,7 @@ Options:
   --seed N            the seeds' and the script's random seed (default 1)
   --scroll S          units a second the terrain scrolls toward the camera (default 4)
   --hit-after S       seconds from a ship's launch to its hit (default 1.5)
-  --settle S          seconds the shot runs on after the last hit (default 1.5)
+  --settle S          seconds the shot runs on after the last hit (default 2)
   --time-unit S       seconds a level time unit (default 0.01: `normal` is 1 s)
   --terrain NAME      the scenery file the script names (default terrain.glb)
   -q, -v              quiet / verbose

@@ -140,6 +140,8 @@ struct Renderer::State {
   void forward_pass(const Camera& camera, const FrameView& view, const LightSet& lights, const Mat4& shadow_matrix,
                     const PixelRect& drawn);
   void draw_tiles(const std::vector<float>& tiles);
+  // Binds a sprite program (particles, particle_vectors) with the camera's billboard axes.
+  void use_sprite_program(GLuint program, const Camera& camera, const Mat4& view_projection);
   void particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera, const Mat4& view_projection);
   void particle_vector_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera,
                             const Mat4& view_projection);
@@ -446,15 +448,18 @@ void Renderer::State::draw_tiles(const std::vector<float>& tiles) {
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(tiles.size() / 2));
 }
 
+void Renderer::State::use_sprite_program(GLuint program, const Camera& camera, const Mat4& view_projection) {
+  const CameraBasis b = basis(camera);
+  glUseProgram(program);
+  set_matrix(program, "u_view_projection", view_projection);
+  set_vec3(program, "u_right", b.right);
+  set_vec3(program, "u_up", b.up);
+}
+
 void Renderer::State::particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera,
                                     const Mat4& view_projection) {
   if (sorted.empty()) return;
-  const CameraBasis b = basis(camera);
-  const GLuint p = programs->particles;
-  glUseProgram(p);
-  set_matrix(p, "u_view_projection", view_projection);
-  set_vec3(p, "u_right", b.right);
-  set_vec3(p, "u_up", b.up);
+  use_sprite_program(programs->particles, camera, view_projection);
   // Colour only: particles have no id, normal or Z, and never hide what is behind.
   for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glDepthMask(GL_FALSE);
@@ -470,12 +475,7 @@ void Renderer::State::particle_pass(const std::vector<ParticleInstance>& sorted,
 void Renderer::State::particle_vector_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera,
                                            const Mat4& view_projection) {
   if (sorted.empty()) return;
-  const CameraBasis b = basis(camera);
-  const GLuint p = programs->particle_vectors;
-  glUseProgram(p);
-  set_matrix(p, "u_view_projection", view_projection);
-  set_vec3(p, "u_right", b.right);
-  set_vec3(p, "u_up", b.up);
+  use_sprite_program(programs->particle_vectors, camera, view_projection);
   for (GLuint a : {0, 1, 2}) glColorMaski(a, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glDepthMask(GL_FALSE);
   particles->draw(sorted);
