@@ -46,7 +46,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_library(HACD_LIBRARY NAMES HACD-float64 REQUIRED)
 find_path(HACD_INCLUDE_DIR hacdHACD.h PATH_SUFFIXES bullet/HACD REQUIRED)
 add_library(shardkit_sim_contacts OBJECT src/contacts/contact_world.cpp src/contacts/statics.cpp
-  src/contacts/glue.cpp src/contacts/convex_parts.cpp src/contacts/parallel_dispatch.cpp)
+  src/contacts/glue.cpp src/contacts/resting.cpp src/contacts/convex_parts.cpp src/contacts/parallel_dispatch.cpp)
 target_include_directories(shardkit_sim_contacts PRIVATE src)
 target_include_directories(shardkit_sim_contacts SYSTEM PRIVATE ${HACD_INCLUDE_DIR})
 target_compile_definitions(shardkit_sim_contacts PRIVATE BT_USE_DOUBLE_PRECISION)

@@ -131,6 +131,64 @@ TEST(ContactWorld, PiecesAtRestFallAsleepAndAnImpulseWakesThem) {
   EXPECT_GT(world.state(0).position.y, resting.position.y);
 }
 
+// Bullet sleeps a body only with its whole island, the bodies its broadphase boxes
+// link. Box 0 rests on the ground; box 1 hovers diagonally beside it, turned 45
+// degrees, near enough that their boxes overlap (one island) but 4 cm from touching,
+// and bobs up and down forever. Box 2 is held 3 m up until `drop` steps, then falls.
+void step_beside_a_bobbing_box(ContactWorld& world, int steps, int& clock, int drop) {
+  for (int k = 0; k < steps; ++k, ++clock) {
+    for (std::size_t i : {0, 2}) {
+      const RigidState s = world.state(i);
+      world.set_velocities(i, i == 2 && clock < drop ? Vec3{} : s.velocity + Vec3{0, -kG * kDt, 0},
+                           s.angular_velocity);
+    }
+    world.set_velocities(1, {0, (clock / 12) % 2 ? -1.0 : 1.0, 0}, {});
+    world.step(kDt);
+  }
+}
+
+TEST(ContactWorld, APieceAtRestSleepsWhileItsIslandStillMoves) {
+  ContactWorld world;
+  world.add_plane({0, 0, 0}, {0, 1, 0});
+  world.add_piece(box_shape(0.1), at({0, 0.1, 0}));
+  RigidState bobbing = at({0.2, 0.25, 0.2});
+  bobbing.orientation = {0, std::sin(M_PI / 8), 0, std::cos(M_PI / 8)};
+  world.add_piece(box_shape(0.1), bobbing);
+  world.add_piece(box_shape(0.1), at({0, 3, 0}));
+  const int drop = 2 * 240;
+  int clock = 0;
+  step_beside_a_bobbing_box(world, 240, clock, drop);
+  EXPECT_TRUE(world.asleep(0)) << "still for a second and touching nothing that moves";
+  EXPECT_FALSE(world.asleep(1));
+  const RigidState resting = world.state(0);
+  step_beside_a_bobbing_box(world, 240, clock, drop);
+  EXPECT_TRUE(world.asleep(0));
+  EXPECT_EQ(world.state(0).position, resting.position);
+  EXPECT_NEAR(resting.position.y, 0.1, 0.002);
+  // Box 2 lands on it at 7 m/s: that wakes it, and the two come to rest in a column.
+  bool woke = false;
+  for (int k = 0; k < 3 * 240; ++k) {
+    step_beside_a_bobbing_box(world, 1, clock, drop);
+    woke = woke || !world.asleep(0);
+  }
+  EXPECT_TRUE(woke) << "a moving box landing on a resting one wakes it";
+  EXPECT_NEAR(world.state(0).position.y, 0.1, 0.002);
+  EXPECT_NEAR(world.state(2).position.y, 0.3, 0.004) << "the dropped box stands on it";
+  EXPECT_TRUE(world.asleep(0) && world.asleep(2)) << "and both rest again";
+}
+
+TEST(ContactWorld, WhatRestsOnARemovedPieceFalls) {
+  ContactWorld world;
+  world.add_plane({0, 0, 0}, {0, 1, 0});
+  world.add_piece(box_shape(0.1), at({0, 0.1, 0}));
+  world.add_piece(box_shape(0.1), at({0, 0.3, 0}));
+  step_with_gravity(world, 3 * 240);
+  ASSERT_TRUE(world.asleep(0) && world.asleep(1));
+  world.remove_piece(0);  // what KillOld or Sink does
+  step_with_gravity(world, 240);
+  EXPECT_NEAR(world.state(1).position.y, 0.1, 0.002) << "the upper box fell to the ground";
+}
+
 TEST(ContactWorld, AStackComesToRestWithoutJitterAndWithinOnePercentOverlap) {
   ContactWorld world;
   world.add_plane({0, 0, 0}, {0, 1, 0});

@@ -92,6 +92,9 @@ void ContactWorld::Impl::add_static(std::unique_ptr<btCollisionShape> shape, con
   };
   object->setFriction(own(surface.friction, settings.friction));
   object->setRestitution(own(surface.restitution, settings.restitution));
+  // Asleep, as Bullet makes a static rigid body: the narrow phase skips its pairs with
+  // sleeping pieces (a resting pile on the ground costs nothing), never those with awake ones.
+  object->setActivationState(ISLAND_SLEEPING);
   world.addCollisionObject(object.get());
   static_shapes.push_back(std::move(shape));
   statics.push_back(std::move(object));
@@ -297,6 +300,7 @@ void ContactWorld::Impl::make_body(const std::vector<std::size_t>& members, cons
 
 void ContactWorld::Impl::drop_body(int index) {
   Body& body = bodies[index];
+  if (body.rigid) wake_neighbours(index);  // what rested on it falls
   if (body.rigid && body.rigid->isInWorld()) world.removeRigidBody(body.rigid.get());
   body.rigid.reset();
   body.compound.reset();
@@ -365,7 +369,7 @@ void ContactWorld::Impl::push_velocities() {
     rigid.setAngularVelocity(w);
     // Only a sleeper is woken: activate() also restarts the time an awake body has
     // been still, and a resting body gets Gravity's pull every step.
-    if (sleeping) rigid.activate();
+    if (sleeping) wake(body);
   }
 }
 
@@ -374,6 +378,7 @@ void ContactWorld::step(double dt) {
   impl_->push_velocities();
   impl_->world.stepSimulation(dt, 0, dt);
   if (!impl_->bonds.empty()) impl_->break_bonds(dt);
+  impl_->note_motion();
   for (std::size_t i = 0; i < impl_->pieces.size(); ++i) {
     Impl::Piece& p = impl_->pieces[i];
     if (p.body < 0) continue;

@@ -6,7 +6,9 @@
 #include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "contacts/contact_world.h"
@@ -31,15 +33,31 @@ class RelativeBreaking final : public Shape {
   btScalar getContactBreakingThreshold(btScalar) const override { return this->getAngularMotionDisc() * 0.02; }
 };
 
+// Bullet's world with a hook between the narrow phase and the islands: the one place
+// in a step where the contacts are known and the solver has not yet run.
+class RestingWorld final : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+  std::function<void()> before_islands;
+
+ protected:
+  void calculateSimulationIslands() override {
+    if (before_islands) before_islands();
+    btDiscreteDynamicsWorld::calculateSimulationIslands();
+  }
+};
+
 struct ContactWorld::Impl {
-  explicit Impl(const ContactSettings& s) : settings(s), dispatcher(&configuration, s.threads) {}
+  explicit Impl(const ContactSettings& s) : settings(s), dispatcher(&configuration, s.threads) {
+    world.before_islands = [this] { rest_in_parts(); };
+  }
 
   ContactSettings settings;
   btDefaultCollisionConfiguration configuration;
   ParallelDispatcher dispatcher;
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+  RestingWorld world{&dispatcher, &broadphase, &solver, &configuration};
 
   struct Piece {
     double mass = 1;
@@ -66,6 +84,12 @@ struct ContactWorld::Impl {
     std::vector<std::size_t> members;           // pieces, ascending
     std::vector<std::size_t> child_piece;       // compound child -> piece
     btVector3 last_action_dv{0, 0, 0};          // what the actions changed last step
+    // At rest on its own (resting.cpp): held still as a static body, its mass and
+    // principal moments kept here until it wakes.
+    bool resting = false;
+    bool moving = true;  // above its sleeping thresholds at the end of the last step
+    btScalar rest_mass = 0;
+    btVector3 rest_moments{0, 0, 0};
   };
   struct Bond {
     std::size_t a = 0, b = 0;
@@ -97,6 +121,18 @@ struct ContactWorld::Impl {
   // A body for `members` (ascending, alive) from their current world states.
   void make_body(const std::vector<std::size_t>& members, const std::vector<RigidState>& states);
   void drop_body(int body);
+  // Sleeping in parts (resting.cpp), before each step's islands: a body that has been
+  // still for kRestAfter seconds and touches nothing that moves rests, however large
+  // its island; a resting body that something moving touches wakes.
+  void rest_in_parts();
+  void rest(Body& body);
+  // A sleeping body (resting, or asleep with its island) back to moving.
+  void wake(Body& body);
+  // Wakes every sleeping body touching `body` (before it leaves the world).
+  void wake_neighbours(int body);
+  // After a step: which bodies ended it moving (what wakes a resting body they touch).
+  void note_motion();
+  std::vector<std::pair<int, int>> touching;  // scratch: bodies in contact
   [[nodiscard]] RigidState piece_state(std::size_t piece) const;
   // The actions' velocities into each body that they changed.
   void push_velocities();
