@@ -281,7 +281,7 @@ Options:
   --eye X,Y,Z --target X,Y,Z
                           a camera at eye looking at target, +y up
   --fov DEG               vertical field of view for --eye or the automatic camera (default 45)
-  --compression NAME      EXR compression: zip (default; lossless, zlib level 1),
+  --compression NAME      EXR compression: zip (default; lossless, deflate level 1),
                           zips, piz, rle, none (lossless too) or dwaa (lossy on
                           R, G, B, N.Y and P.Y); sizes and costs in docs/render.md
   --aov LIST              channel groups to write: rgba,z,n,p,v,id (default

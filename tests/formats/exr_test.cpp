@@ -20,6 +20,8 @@
 #include "shardkit/io/decode_image.h"
 #include "shardkit/io/exr.h"
 #include "shardkit/io/png_preview.h"
+#include "exr_channels.h"  // white-box: the ZIP writer itself
+#include "exr_zip.h"
 
 namespace shardkit::io {
 namespace {
@@ -134,6 +136,47 @@ TEST(Exr, EveryLosslessCompressionRoundTripsExactly) {
   ExrCompression unused;
   EXPECT_FALSE(parse_exr_compression("lzma", unused));
   EXPECT_FALSE(parse_exr_compression("ZIP", unused));
+}
+
+// A frame large enough for deflate to shrink its blocks (the 3x2 one's are stored as
+// they are): smooth ramps, an odd width, and a last ZIP block of 5 lines.
+FrameImage make_large_frame() {
+  FrameImage im;
+  im.width = 67;
+  im.height = 37;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const float u = float(x) / 66, v = float(y) / 36;
+      im.rgba.insert(im.rgba.end(), {half_of(u), half_of(v), half_of(u * v), 1.0f});
+      im.depth.push_back(x == y ? kInf : 3 + u + v);
+      im.normal.insert(im.normal.end(), {half_of(u - 0.5f), half_of(0.5f), half_of(v - 0.5f)});
+      im.position.insert(im.position.end(), {u * 10, v * -3, u * v});
+      im.motion.insert(im.motion.end(), {u, -v, 2 * u, 0.5f});
+      im.id.push_back(std::uint32_t(1 + x / 9 + 8 * (y / 9)));
+    }
+  im.frame = 7;
+  return im;
+}
+
+TEST(Exr, ZipBlocksAreDeflatedAndReadBackExactlyWithAnyThreadCount) {
+  const FrameImage im = make_large_frame();
+  const std::size_t raw = std::size_t(im.width) * im.height * (4 * 2 + 4 + 3 * 2 + 3 * 4 + 8 * 4 + 4);
+  for (bool one_line : {false, true}) {
+    const char* name = one_line ? "zips" : "zip";
+    const detail::ExrChannels channels = detail::frame_channels(im);
+    const std::vector<std::uint8_t> one = detail::encode_zip_exr(im, channels, one_line, 1);
+    EXPECT_EQ(detail::encode_zip_exr(im, channels, one_line, 3), one) << name << ": the same bytes on 3 threads";
+    EXPECT_LT(one.size(), raw / 2) << name << ": its blocks were deflated";
+    Result<FrameImage> back = decode_exr(one, name);  // OpenEXR's own reader
+    ASSERT_TRUE(back.ok()) << name << ": " << (back.ok() ? "" : back.error().message);
+    EXPECT_EQ(back->rgba, im.rgba) << name;
+    EXPECT_EQ(back->depth, im.depth) << name;
+    EXPECT_EQ(back->normal, im.normal) << name;
+    EXPECT_EQ(back->position, im.position) << name;
+    EXPECT_EQ(back->motion, im.motion) << name;
+    EXPECT_EQ(back->id, im.id) << name;
+    EXPECT_EQ(back->frame, 7);
+  }
 }
 
 TEST(Exr, SameFrameGivesSameBytes) {

@@ -7,7 +7,9 @@
 #include "shardkit/io/exr.h"
 #include "shardkit/guard.h"
 
+#include "exr_channels.h"
 #include "exr_header.h"
+#include "exr_zip.h"
 #include "half_floats.h"
 
 #include <algorithm>
@@ -109,41 +111,13 @@ constexpr const char* kCompressionNames[] = {"zip", "zips", "piz", "rle", "none"
 Imf::Header make_header(const FrameImage& im, ExrCompression compression) {
   Imf::Header header(im.width, im.height);
   header.compression() = kCompressions[int(compression)].second;
-  // zlib level 1, not OpenEXR's 4: a 1080p frame of every AOV takes about 100 ms
-  // less to write and its file is 4% larger.
-  header.zipCompressionLevel() = 1;
+  // (ZIP and ZIPS are written by exr_zip.cpp, at deflate level 1.)
   header.lineOrder() = Imf::INCREASING_Y;
   Imf::addWorldToCamera(header, to_imath(im.world_to_camera));
   Imf::addWorldToNDC(header, to_imath(im.world_to_ndc));
   header.insert("frame", Imf::IntAttribute(im.frame));
   header.insert("software", Imf::StringAttribute(im.software));
   return header;
-}
-
-// One FLOAT channel and slice per component of an interleaved float array.
-void add_float_slices(Imf::Header& header, Imf::FrameBuffer& fb, const char* const* names,
-                      int components, float* data, int width, int stride = 0) {
-  const std::size_t xs = sizeof(float) * (stride != 0 ? stride : components);
-  for (int c = 0; c < components; ++c) {
-    header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
-    fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(data + c), xs, xs * width));
-  }
-}
-
-// OpenEXR's Slice takes a mutable pointer even for writing; nothing is written to it.
-template <class T>
-T* mutable_data(const std::vector<T>& v) {
-  return const_cast<T*>(v.data());
-}
-
-// One HALF channel and slice per component of an interleaved half array.
-void add_half_slices(Imf::Header& header, Imf::FrameBuffer& fb, const char* const* names, int components,
-                     std::uint16_t* data, int width) {
-  const std::size_t xs = sizeof(std::uint16_t) * components;
-  for (int c = 0; c < components; ++c) {
-    header.channels().insert(names[c], Imf::Channel(Imf::HALF));
-    fb.insert(names[c], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(data + c), xs, xs * width));
-  }
 }
 
 // OpenEXR converts pixel types when reading only: half channels are rounded here
@@ -154,39 +128,65 @@ std::vector<std::uint16_t> to_halves(const std::vector<float>& values) {
   return out;
 }
 
-std::vector<std::uint8_t> encode_unchecked(const FrameImage& im, ExrCompression compression) {
-  Imf::Header header = make_header(im, compression);
-  Imf::FrameBuffer fb;
-  const int w = im.width;
-  std::vector<std::uint16_t> rgba = to_halves(im.rgba), normal = to_halves(im.normal);
-  if (!rgba.empty()) add_half_slices(header, fb, kRgba, 4, rgba.data(), w);
+}  // namespace
+
+detail::ExrChannels detail::frame_channels(const FrameImage& im) {
+  ExrChannels out;
+  auto bytes = [](const auto* p) { return reinterpret_cast<const std::uint8_t*>(p); };
+  auto add = [&](const char* const* names, int components, ExrSample sample, const std::uint8_t* first,
+                 std::size_t pixel_stride) {
+    for (int c = 0; c < components; ++c)
+      out.list.push_back({names[c], sample, first + c * sample_bytes(sample), pixel_stride});
+  };
+  out.rgba = to_halves(im.rgba);
+  out.normal = to_halves(im.normal);
+  if (!out.rgba.empty()) add(kRgba, 4, ExrSample::Half, bytes(out.rgba.data()), 4 * sizeof(std::uint16_t));
   if (!im.depth.empty()) {
-    const char* z[1] = {"Z"};
-    add_float_slices(header, fb, z, 1, mutable_data(im.depth), w);
+    static constexpr const char* z[1] = {"Z"};
+    add(z, 1, ExrSample::Float, bytes(im.depth.data()), sizeof(float));
   }
-  if (!normal.empty()) add_half_slices(header, fb, kNormal, 3, normal.data(), w);
-  if (!im.position.empty()) add_float_slices(header, fb, kPosition, 3, mutable_data(im.position), w);
-  std::vector<float> backward;
+  if (!out.normal.empty()) add(kNormal, 3, ExrSample::Half, bytes(out.normal.data()), 3 * sizeof(std::uint16_t));
+  if (!im.position.empty()) add(kPosition, 3, ExrSample::Float, bytes(im.position.data()), 3 * sizeof(float));
   if (!im.motion.empty()) {
-    add_float_slices(header, fb, kVector, 4, mutable_data(im.motion), w);
-    add_float_slices(header, fb, kForward, 2, mutable_data(im.motion) + 2, w, 4);
-    backward.resize(im.motion.size() / 2);
-    for (std::size_t i = 0; i < backward.size(); i += 2) {
-      backward[i] = -im.motion[2 * i];
-      backward[i + 1] = -im.motion[2 * i + 1];
+    add(kVector, 4, ExrSample::Float, bytes(im.motion.data()), 4 * sizeof(float));
+    add(kForward, 2, ExrSample::Float, bytes(im.motion.data() + 2), 4 * sizeof(float));
+    out.backward.resize(im.motion.size() / 2);
+    for (std::size_t i = 0; i < out.backward.size(); i += 2) {
+      out.backward[i] = -im.motion[2 * i];
+      out.backward[i + 1] = -im.motion[2 * i + 1];
     }
-    add_float_slices(header, fb, kBackward, 2, backward.data(), w);
+    add(kBackward, 2, ExrSample::Float, bytes(out.backward.data()), 2 * sizeof(float));
   }
   if (!im.id.empty()) {
-    header.channels().insert("id", Imf::Channel(Imf::UINT));
-    fb.insert("id", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(mutable_data(im.id)),
-                               sizeof(std::uint32_t), sizeof(std::uint32_t) * w));
+    static constexpr const char* id[1] = {"id"};
+    add(id, 1, ExrSample::Uint, bytes(im.id.data()), sizeof(std::uint32_t));
+  }
+  return out;
+}
+
+namespace {
+
+Imf::PixelType imf_type(detail::ExrSample s) {
+  return s == detail::ExrSample::Half ? Imf::HALF : s == detail::ExrSample::Float ? Imf::FLOAT : Imf::UINT;
+}
+
+std::vector<std::uint8_t> encode_unchecked(const FrameImage& im, ExrCompression compression) {
+  const int threads = start_exr_threads(2);
+  const detail::ExrChannels channels = detail::frame_channels(im);
+  if (compression == ExrCompression::Zip || compression == ExrCompression::Zips)
+    return detail::encode_zip_exr(im, channels, compression == ExrCompression::Zips, unsigned(threads));
+  Imf::Header header = make_header(im, compression);
+  Imf::FrameBuffer fb;
+  for (const detail::ExrChannel& c : channels.list) {
+    header.channels().insert(c.name, Imf::Channel(imf_type(c.sample)));
+    // OpenEXR's Slice takes a mutable pointer even for writing; nothing is written to it.
+    char* first = const_cast<char*>(reinterpret_cast<const char*>(c.first));
+    fb.insert(c.name, Imf::Slice(imf_type(c.sample), first, c.pixel_stride, c.pixel_stride * std::size_t(im.width)));
   }
   Imf::StdOSStream out;
   {
     // Every compression works on blocks of lines on their own, so any number of
     // threads writes the same bytes as one.
-    const int threads = start_exr_threads(2);
     Imf::OutputFile file(out, header, threads);
     file.setFrameBuffer(fb);
     file.writePixels(im.height);
