@@ -56,11 +56,8 @@ constexpr std::int64_t kMaxPixels = std::int64_t{1} << 28;  // 16k x 16k: beyond
 // FrameImage matrices are column-vector (p' = M p), row-major; Imath's are row-vector
 // (p' = p M), so the same transform is the transpose.
 Imath::M44f to_imath(const std::array<double, 16>& m) {
-  Imath::M44f out;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) out[i][j] = static_cast<float>(m[j * 4 + i]);
-  }
-  return out;
+  const std::array<float, 16> f = detail::file_matrix(m);
+  return Imath::M44f(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8], f[9], f[10], f[11], f[12], f[13], f[14], f[15]);
 }
 
 std::array<double, 16> from_imath(const Imath::M44f& m) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -32,5 +33,14 @@ struct ExrChannels {
 };
 
 [[nodiscard]] ExrChannels frame_channels(const FrameImage& image);
+
+// FrameImage matrices are column-vector (p' = M p), row-major; the file's are Imath's
+// row-vector ones (p' = p M), so it holds the transpose, row-major, in float.
+[[nodiscard]] inline std::array<float, 16> file_matrix(const std::array<double, 16>& m) {
+  std::array<float, 16> out{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) out[i * 4 + j] = static_cast<float>(m[j * 4 + i]);
+  return out;
+}
 
 }  // namespace shardkit::io::detail

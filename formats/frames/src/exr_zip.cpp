@@ -55,12 +55,10 @@ exr_pixel_type_t core_type(ExrSample s) {
   return s == ExrSample::Half ? EXR_PIXEL_HALF : s == ExrSample::Float ? EXR_PIXEL_FLOAT : EXR_PIXEL_UINT;
 }
 
-// FrameImage matrices are column-vector, row-major; the file's are Imath's row-vector
-// ones, so it holds the transpose (as exr.cpp's to_imath).
-exr_attr_m44f_t file_matrix(const std::array<double, 16>& m) {
+exr_attr_m44f_t core_matrix(const std::array<double, 16>& m) {
+  const std::array<float, 16> f = file_matrix(m);
   exr_attr_m44f_t out;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) out.m[i * 4 + j] = static_cast<float>(m[j * 4 + i]);
+  std::copy(f.begin(), f.end(), out.m);
   return out;
 }
 
@@ -84,15 +82,14 @@ void pack(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y
 // OpenEXR's ZIP predictor: the even bytes first, then the odd ones, each stored as its
 // difference from the byte before it in that order, plus 128. Written in one pass: the
 // byte before an even byte 2k is 2k - 2, before odd byte 2k + 1 it is 2k - 1, and
-// before the first odd byte it is the last even one.
+// before the first odd byte it is the last even one. n is even and at least 2 (every
+// sample is 2 or 4 bytes).
 void reorder_and_predict(const std::uint8_t* raw, std::size_t n, std::uint8_t* out) {
-  const std::size_t evens = (n + 1) / 2, odds = n / 2;
+  const std::size_t half = n / 2;
   out[0] = raw[0];
-  for (std::size_t k = 1; k < evens; ++k) out[k] = static_cast<std::uint8_t>(raw[2 * k] - raw[2 * k - 2] + 128);
-  if (odds == 0) return;
-  out[evens] = static_cast<std::uint8_t>(raw[1] - raw[2 * evens - 2] + 128);
-  for (std::size_t k = 1; k < odds; ++k)
-    out[evens + k] = static_cast<std::uint8_t>(raw[2 * k + 1] - raw[2 * k - 1] + 128);
+  for (std::size_t k = 1; k < half; ++k) out[k] = static_cast<std::uint8_t>(raw[2 * k] - raw[2 * k - 2] + 128);
+  out[half] = static_cast<std::uint8_t>(raw[1] - raw[n - 2] + 128);
+  for (std::size_t k = 1; k < half; ++k) out[half + k] = static_cast<std::uint8_t>(raw[2 * k + 1] - raw[2 * k - 1] + 128);
 }
 
 struct Compressor {
@@ -113,8 +110,7 @@ struct BlockEncoder {
     if (packed.size() < n) packed.resize(n), predicted.resize(n), deflated.resize(n);
     pack(sorted, width, y0, y1, packed.data());
     reorder_and_predict(packed.data(), n, predicted.data());
-    const std::size_t size =
-        n > 1 ? libdeflate_zlib_compress(compressor.c, predicted.data(), n, deflated.data(), n - 1) : 0;
+    const std::size_t size = libdeflate_zlib_compress(compressor.c, predicted.data(), n, deflated.data(), n - 1);
     if (size == 0) return {packed.begin(), packed.begin() + std::ptrdiff_t(n)};  // would not shrink
     return {deflated.begin(), deflated.begin() + std::ptrdiff_t(size)};
   }
@@ -139,7 +135,7 @@ std::vector<std::uint8_t> encode_zip_exr(const FrameImage& im, const ExrChannels
         "set its required attributes");
   for (const ExrChannel& c : channels.list)
     check(exr_add_channel(f, part, c.name, core_type(c.sample), EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1), "add a channel");
-  const exr_attr_m44f_t to_camera = file_matrix(im.world_to_camera), to_ndc = file_matrix(im.world_to_ndc);
+  const exr_attr_m44f_t to_camera = core_matrix(im.world_to_camera), to_ndc = core_matrix(im.world_to_ndc);
   check(exr_attr_set_m44f(f, part, "worldToCamera", &to_camera), "set worldToCamera");
   check(exr_attr_set_m44f(f, part, "worldToNDC", &to_ndc), "set worldToNDC");
   check(exr_attr_set_int(f, part, "frame", im.frame), "set frame");

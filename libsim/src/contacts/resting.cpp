@@ -24,19 +24,15 @@ namespace {
 // body still wakes at a touch, so holding it sooner costs no stacking.
 constexpr double kRestAfter = 0.5;
 
+// The body a contact's object is, by Bullet's user index (make_body sets it); -1 for a
+// static collider's object, which carries none.
+int body_of(const btCollisionObject* object) { return object->getUserIndex(); }
+
 }  // namespace
 
 void ContactWorld::Impl::rest_in_parts() {
   if (!settings.sleeping) return;
-  // Each manifold with points between two pieces' bodies, by body index; a static
-  // collider's object carries no body index.
-  auto body_of = [&](const btCollisionObject* object) -> int {
-    const int index = object->getUserIndex();
-    return index >= 0 && index < static_cast<int>(bodies.size()) && bodies[index].rigid &&
-                   bodies[index].rigid.get() == object
-               ? index
-               : -1;
-  };
+  // Each manifold with points between two pieces' bodies, by body index.
   auto sleeping = [&](int b) { return bodies[b].rigid->getActivationState() == ISLAND_SLEEPING; };
   auto still = [&](int b) { return sleeping(b) || bodies[b].rigid->getDeactivationTime() >= kRestAfter; };
   touching.clear();
@@ -97,10 +93,8 @@ void ContactWorld::Impl::wake_neighbours(int index) {
   for (int i = 0, n = dispatcher.getNumManifolds(); i < n; ++i) {
     const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
     if (m->getNumContacts() == 0 || (m->getBody0() != gone && m->getBody1() != gone)) continue;
-    const btCollisionObject* other = m->getBody0() == gone ? m->getBody1() : m->getBody0();
-    const int b = other->getUserIndex();
-    if (b < 0 || b >= static_cast<int>(bodies.size()) || bodies[b].rigid.get() != other) continue;
-    if (bodies[b].rigid->getActivationState() == ISLAND_SLEEPING) wake(bodies[b]);
+    const int b = body_of(m->getBody0() == gone ? m->getBody1() : m->getBody0());
+    if (b >= 0 && bodies[b].rigid->getActivationState() == ISLAND_SLEEPING) wake(bodies[b]);
   }
 }
 
