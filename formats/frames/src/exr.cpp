@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 #include <iterator>
 #include <mutex>
@@ -117,48 +118,77 @@ Imf::Header make_header(const FrameImage& im, ExrCompression compression) {
   return header;
 }
 
-// OpenEXR converts pixel types when reading only: half channels are rounded here
-// (round to nearest even, as Imath does) and written from half buffers.
-std::vector<std::uint16_t> to_halves(const std::vector<float>& values) {
-  std::vector<std::uint16_t> out(values.size());
-  floats_to_halves(values.data(), values.size(), out.data());
-  return out;
-}
-
 }  // namespace
 
 detail::ExrChannels detail::frame_channels(const FrameImage& im) {
   ExrChannels out;
-  auto bytes = [](const auto* p) { return reinterpret_cast<const std::uint8_t*>(p); };
-  auto add = [&](const char* const* names, int components, ExrSample sample, const std::uint8_t* first,
-                 std::size_t pixel_stride) {
+  auto add = [&](const char* const* names, int components, ExrSample sample, const float* first, int pixel_floats,
+                 ExrSource source = ExrSource::Stored) {
     for (int c = 0; c < components; ++c)
-      out.list.push_back({names[c], sample, first + c * sample_bytes(sample), pixel_stride});
+      out.list.push_back({names[c], sample, reinterpret_cast<const std::uint8_t*>(first + c),
+                          std::size_t(pixel_floats) * sizeof(float), source});
   };
-  out.rgba = to_halves(im.rgba);
-  out.normal = to_halves(im.normal);
-  if (!out.rgba.empty()) add(kRgba, 4, ExrSample::Half, bytes(out.rgba.data()), 4 * sizeof(std::uint16_t));
+  if (!im.rgba.empty()) add(kRgba, 4, ExrSample::Half, im.rgba.data(), 4, ExrSource::Halved);
   if (!im.depth.empty()) {
     static constexpr const char* z[1] = {"Z"};
-    add(z, 1, ExrSample::Float, bytes(im.depth.data()), sizeof(float));
+    add(z, 1, ExrSample::Float, im.depth.data(), 1);
   }
-  if (!out.normal.empty()) add(kNormal, 3, ExrSample::Half, bytes(out.normal.data()), 3 * sizeof(std::uint16_t));
-  if (!im.position.empty()) add(kPosition, 3, ExrSample::Float, bytes(im.position.data()), 3 * sizeof(float));
+  if (!im.normal.empty()) add(kNormal, 3, ExrSample::Half, im.normal.data(), 3, ExrSource::Halved);
+  if (!im.position.empty()) add(kPosition, 3, ExrSample::Float, im.position.data(), 3);
   if (!im.motion.empty()) {
-    add(kVector, 4, ExrSample::Float, bytes(im.motion.data()), 4 * sizeof(float));
-    add(kForward, 2, ExrSample::Float, bytes(im.motion.data() + 2), 4 * sizeof(float));
-    out.backward.resize(im.motion.size() / 2);
-    for (std::size_t i = 0; i < out.backward.size(); i += 2) {
-      out.backward[i] = -im.motion[2 * i];
-      out.backward[i + 1] = -im.motion[2 * i + 1];
-    }
-    add(kBackward, 2, ExrSample::Float, bytes(out.backward.data()), 2 * sizeof(float));
+    add(kVector, 4, ExrSample::Float, im.motion.data(), 4);
+    add(kForward, 2, ExrSample::Float, im.motion.data() + 2, 4);
+    add(kBackward, 2, ExrSample::Float, im.motion.data(), 4, ExrSource::Negated);
   }
   if (!im.id.empty()) {
     static constexpr const char* id[1] = {"id"};
-    add(id, 1, ExrSample::Uint, bytes(im.id.data()), sizeof(std::uint32_t));
+    out.list.push_back({id[0], ExrSample::Uint, reinterpret_cast<const std::uint8_t*>(im.id.data()),
+                        sizeof(std::uint32_t)});
   }
   return out;
+}
+
+void detail::file_line(const ExrChannel& c, int width, int y, std::uint8_t* out) {
+  const std::uint8_t* from = c.first + std::size_t(y) * std::size_t(width) * c.pixel_stride;
+  const std::size_t stride = c.pixel_stride;
+  switch (c.source) {
+    case ExrSource::Stored:
+      if (c.sample == ExrSample::Half)
+        for (int x = 0; x < width; ++x, from += stride, out += 2) std::memcpy(out, from, 2);
+      else
+        for (int x = 0; x < width; ++x, from += stride, out += 4) std::memcpy(out, from, 4);
+      return;
+    case ExrSource::Halved: {
+      // Gathered into the line's own bytes first: floats_to_halves wants them side by
+      // side, and a line of halves is half as long as its floats.
+      thread_local std::vector<float> floats;
+      floats.resize(std::size_t(width));
+      for (int x = 0; x < width; ++x, from += stride) std::memcpy(&floats[std::size_t(x)], from, 4);
+      thread_local std::vector<std::uint16_t> halves;
+      halves.resize(std::size_t(width));
+      floats_to_halves(floats.data(), floats.size(), halves.data());
+      std::memcpy(out, halves.data(), halves.size() * 2);
+      return;
+    }
+    case ExrSource::Negated:
+      for (int x = 0; x < width; ++x, from += stride, out += 4) {
+        std::uint32_t bits;
+        std::memcpy(&bits, from, 4);
+        bits ^= 0x80000000u;  // IEEE negation is the sign bit alone, for every value
+        std::memcpy(out, &bits, 4);
+      }
+      return;
+  }
+}
+
+void detail::stored_samples(ExrChannels& channels, int width, int height) {
+  for (ExrChannel& c : channels.list) {
+    if (c.source == ExrSource::Stored) continue;
+    const std::size_t line = sample_bytes(c.sample) * std::size_t(width);
+    std::vector<std::uint8_t>& samples = channels.stored.emplace_back(line * std::size_t(height));
+    for (int y = 0; y < height; ++y) file_line(c, width, y, samples.data() + std::size_t(y) * line);
+    c = {c.name, c.sample, samples.data(), sample_bytes(c.sample)};
+  }
 }
 
 namespace {
@@ -169,9 +199,10 @@ Imf::PixelType imf_type(detail::ExrSample s) {
 
 std::vector<std::uint8_t> encode_unchecked(const FrameImage& im, ExrCompression compression) {
   const int threads = start_exr_threads(2);
-  const detail::ExrChannels channels = detail::frame_channels(im);
+  detail::ExrChannels channels = detail::frame_channels(im);
   if (compression == ExrCompression::Zip || compression == ExrCompression::Zips)
     return detail::encode_zip_exr(im, channels, compression == ExrCompression::Zips, unsigned(threads));
+  detail::stored_samples(channels, im.width, im.height);
   Imf::Header header = make_header(im, compression);
   Imf::FrameBuffer fb;
   for (const detail::ExrChannel& c : channels.list) {

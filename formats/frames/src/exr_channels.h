@@ -14,25 +14,40 @@ namespace shardkit::io::detail {
 
 enum class ExrSample { Half, Float, Uint };  // 2, 4 and 4 bytes a sample
 
+// How a channel's file samples come from its source samples.
+enum class ExrSource {
+  Stored,   // as they are: the source has the file's sample type
+  Halved,   // float source, rounded to half (the file's sample is Half)
+  Negated,  // float source, negated (Nuke's backward layer from the Vector pass)
+};
+
 struct ExrChannel {
   const char* name;
-  ExrSample sample;
-  const std::uint8_t* first;  // pixel (0, 0); rows follow one another
-  std::size_t pixel_stride;   // bytes from a pixel to the next
+  ExrSample sample;           // in the file
+  const std::uint8_t* first;  // the source's pixel (0, 0); rows follow one another
+  std::size_t pixel_stride;   // bytes from a source pixel to the next
+  ExrSource source = ExrSource::Stored;
 };
 
 [[nodiscard]] inline std::size_t sample_bytes(ExrSample s) { return s == ExrSample::Half ? 2 : 4; }
 
 // The frame's channels in the order they are added (each writer sorts them by name, as
-// OpenEXR stores them). The half and derived arrays live here; the rest point into
-// the FrameImage, which must outlive this.
+// OpenEXR stores them), pointing into the FrameImage, which must outlive this. Colour
+// and normals are Halved, Nuke's backward layer Negated: the ZIP writer converts them
+// line by line as it packs its blocks, in parallel and with no frame-sized copy.
 struct ExrChannels {
   std::vector<ExrChannel> list;
-  std::vector<std::uint16_t> rgba, normal;  // rounded to half
-  std::vector<float> backward;              // Nuke's backward.u/v: -Vector.X, -Vector.Y
+  std::vector<std::vector<std::uint8_t>> stored;  // what stored_samples made
 };
 
 [[nodiscard]] ExrChannels frame_channels(const FrameImage& image);
+
+// Line y of a channel as the file stores it (width samples, little-endian) into out.
+void file_line(const ExrChannel& channel, int width, int y, std::uint8_t* out);
+
+// Every channel made Stored (its file samples computed into channels.stored), for a
+// writer that takes samples as they are (OpenEXR's C++ library).
+void stored_samples(ExrChannels& channels, int width, int height);
 
 // FrameImage matrices are column-vector (p' = M p), row-major; the file's are Imath's
 // row-vector ones (p' = p M), so it holds the transpose, row-major, in float.

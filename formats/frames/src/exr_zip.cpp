@@ -1,24 +1,26 @@
-// ZIP and ZIPS frames through OpenEXR's core API, deflated by libdeflate.
+// ZIP and ZIPS frames through OpenEXR's core API, deflated by ISA-L's igzip.
 //
-// Why not OpenEXR's own ZIP: Debian 12's OpenEXR 3.1 deflates with zlib, and at level 1
-// on these blocks libdeflate 1.14 does the same deflate 1.8 times as fast with a
-// slightly smaller output (docs/performance.md); OpenEXR 3.2 moved its ZIP to libdeflate
-// for that reason. A ZIP block is OpenEXR's format (its file-layout document and
-// ImfZip.cpp): the block's lines packed line by line, channel by channel in name order,
-// little-endian; the bytes split into the even ones, then the odd ones; each byte then
-// replaced by its difference from the one before, plus 128; then zlib-wrapped deflate.
-// A block that would not shrink is stored packed, which readers recognise by its size.
-// OpenEXR's core writes the header, the blocks and the offset table.
+// Why not OpenEXR's own ZIP: Debian 12's OpenEXR 3.1 deflates with zlib at about 300 MB/s
+// on these blocks, whatever they hold; a frame with every AOV is 137 MB before
+// compression, so the deflate alone was most of a frame. ISA-L's level 1 (Intel's
+// hand-vectorised deflate) runs at several GB/s on runs of equal bytes (the background,
+// after the predictor) and about 1 GB/s on noise, for files 1.5 to 6% larger than
+// zlib's and libdeflate's level 1 (docs/performance.md). A ZIP block is OpenEXR's format
+// (its file-layout document and ImfZip.cpp): the block's lines packed line by line,
+// channel by channel in name order, little-endian; the bytes split into the even ones,
+// then the odd ones; each byte then replaced by its difference from the one before,
+// plus 128; then zlib-wrapped deflate. A block that would not shrink is stored packed,
+// which readers recognise by its size. OpenEXR's core writes the header, the blocks and
+// the offset table.
 #include "exr_zip.h"
 
-#include <libdeflate.h>
+#include <isa-l/igzip_lib.h>
 #include <openexr.h>
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cstring>
-#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -62,59 +64,76 @@ exr_attr_m44f_t core_matrix(const std::array<double, 16>& m) {
   return out;
 }
 
-// One line of a channel: `width` samples of N bytes, `stride` bytes apart.
-template <std::size_t N>
-std::uint8_t* gather(const std::uint8_t* from, std::size_t stride, int width, std::uint8_t* out) {
-  for (int x = 0; x < width; ++x, out += N, from += stride) std::memcpy(out, from, N);
-  return out;
-}
-
-// Lines [y0, y1) as OpenEXR stores them: line by line, channel by channel.
-void pack(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1, std::uint8_t* out) {
+// A block's bytes as the predictor reads them: its lines packed as OpenEXR stores them
+// (line by line, channel by channel; file_line converts what needs it), split into the
+// even bytes (`even`) and the odd ones (`odd`) as each line is packed, so the block is
+// never stored unsplit. `line` is scratch for one channel's line.
+void pack_split(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1, std::uint8_t* line,
+                std::uint8_t* even, std::uint8_t* odd) {
   for (int y = y0; y < y1; ++y)
     for (const ExrChannel* c : sorted) {
-      const std::uint8_t* from = c->first + std::size_t(y) * std::size_t(width) * c->pixel_stride;
-      out = c->sample == ExrSample::Half ? gather<2>(from, c->pixel_stride, width, out)
-                                         : gather<4>(from, c->pixel_stride, width, out);
+      file_line(*c, width, y, line);
+      const std::size_t pairs = sample_bytes(c->sample) / 2 * std::size_t(width);
+      for (std::size_t k = 0; k < pairs; ++k) even[k] = line[2 * k], odd[k] = line[2 * k + 1];
+      even += pairs, odd += pairs;
     }
 }
 
-// OpenEXR's ZIP predictor: the even bytes first, then the odd ones, each stored as its
-// difference from the byte before it in that order, plus 128. Written in one pass: the
-// byte before an even byte 2k is 2k - 2, before odd byte 2k + 1 it is 2k - 1, and
-// before the first odd byte it is the last even one. n is even and at least 2 (every
-// sample is 2 or 4 bytes).
-void reorder_and_predict(const std::uint8_t* raw, std::size_t n, std::uint8_t* out) {
-  const std::size_t half = n / 2;
-  out[0] = raw[0];
-  for (std::size_t k = 1; k < half; ++k) out[k] = static_cast<std::uint8_t>(raw[2 * k] - raw[2 * k - 2] + 128);
-  out[half] = static_cast<std::uint8_t>(raw[1] - raw[n - 2] + 128);
-  for (std::size_t k = 1; k < half; ++k) out[half + k] = static_cast<std::uint8_t>(raw[2 * k + 1] - raw[2 * k - 1] + 128);
+// OpenEXR's ZIP predictor over the split bytes: each byte after the first stored as its
+// difference from the one before it, plus 128 (the first odd byte follows the last even
+// one). A loop the compiler vectorises.
+void predict(const std::uint8_t* split, std::size_t n, std::uint8_t* out) {
+  out[0] = split[0];
+  for (std::size_t k = 1; k < n; ++k) out[k] = static_cast<std::uint8_t>(split[k] - split[k - 1] + 128);
 }
 
-struct Compressor {
-  libdeflate_compressor* c = libdeflate_alloc_compressor(1);  // level 1, as the C++ path's zlib
-  ~Compressor() { libdeflate_free_compressor(c); }
-};
-
-// One block's file bytes: packed, then deflated unless that would not shrink it. The
-// scratch buffers are the caller's, reused from block to block.
-struct BlockEncoder {
-  Compressor compressor;
-  std::vector<std::uint8_t> packed, predicted, deflated;
-
+// One block's file bytes: packed, then deflated unless that would not shrink it. Each
+// thread keeps one (see encoder_of_this_thread), so its buffers are allocated and their
+// pages mapped once, not for every block.
+class BlockEncoder {
+ public:
   std::vector<std::uint8_t> encode(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1) {
     std::size_t line = 0;
     for (const ExrChannel* c : sorted) line += sample_bytes(c->sample) * std::size_t(width);
     const std::size_t n = line * std::size_t(y1 - y0);
-    if (packed.size() < n) packed.resize(n), predicted.resize(n), deflated.resize(n);
-    pack(sorted, width, y0, y1, packed.data());
-    reorder_and_predict(packed.data(), n, predicted.data());
-    const std::size_t size = libdeflate_zlib_compress(compressor.c, predicted.data(), n, deflated.data(), n - 1);
-    if (size == 0) return {packed.begin(), packed.begin() + std::ptrdiff_t(n)};  // would not shrink
-    return {deflated.begin(), deflated.begin() + std::ptrdiff_t(size)};
+    if (split_.size() < n) split_.resize(n), predicted_.resize(n), deflated_.resize(n);
+    line_.resize(4 * std::size_t(width));
+    pack_split(sorted, width, y0, y1, line_.data(), split_.data(), split_.data() + n / 2);
+    predict(split_.data(), n, predicted_.data());
+    if (const std::size_t size = deflate(n); size > 0)
+      return {deflated_.begin(), deflated_.begin() + std::ptrdiff_t(size)};
+    std::vector<std::uint8_t> packed(n);  // would not shrink: stored as packed, unsplit
+    for (std::size_t k = 0; k < n / 2; ++k) packed[2 * k] = split_[k], packed[2 * k + 1] = split_[n / 2 + k];
+    return packed;
+  }
+
+ private:
+  std::vector<std::uint8_t> line_, split_, predicted_, deflated_;
+  std::vector<std::uint8_t> level_buffer_ = std::vector<std::uint8_t>(ISAL_DEF_LVL1_DEFAULT);
+
+  // The zlib stream of predicted_[0, n) into deflated_ when it is shorter than n; else 0.
+  std::size_t deflate(std::size_t n) {
+    isal_zstream s;
+    isal_deflate_stateless_init(&s);
+    s.level = 1;  // ISA-L's fastest with a match finder (level 0 finds fewer matches, no faster here)
+    s.level_buf = level_buffer_.data();
+    s.level_buf_size = static_cast<std::uint32_t>(level_buffer_.size());
+    s.gzip_flag = IGZIP_ZLIB;
+    s.next_in = predicted_.data();
+    s.avail_in = static_cast<std::uint32_t>(n);
+    s.next_out = deflated_.data();
+    s.avail_out = static_cast<std::uint32_t>(n - 1);
+    s.end_of_stream = 1;
+    s.flush = NO_FLUSH;
+    if (isal_deflate_stateless(&s) != COMP_OK) return 0;  // STATELESS_OVERFLOW: it would not shrink
+    return s.total_out;
   }
 };
+
+BlockEncoder& encoder_of_this_thread() {
+  thread_local BlockEncoder encoder;
+  return encoder;
+}
 
 }  // namespace
 
@@ -158,8 +177,7 @@ std::vector<std::uint8_t> encode_zip_exr(const FrameImage& im, const ExrChannels
   const std::size_t blocks = (std::size_t(im.height) + lines - 1) / lines;
   std::vector<std::vector<std::uint8_t>> encoded(blocks);
   Parallel(threads).for_blocks(blocks, one_line ? 64 : 4, [&](std::size_t begin, std::size_t end) {
-    BlockEncoder encoder;
-    if (!encoder.compressor.c) throw std::bad_alloc();
+    BlockEncoder& encoder = encoder_of_this_thread();
     for (std::size_t b = begin; b < end; ++b) {
       const int y0 = int(b) * lines, y1 = std::min(im.height, y0 + lines);
       encoded[b] = encoder.encode(sorted, im.width, y0, y1);

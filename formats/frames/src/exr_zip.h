@@ -1,5 +1,5 @@
 // ZIP and ZIPS frames written through OpenEXR's core API, each block of lines deflated
-// by libdeflate on the parallel layer (exr_zip.cpp says why).
+// by ISA-L on the parallel layer (exr_zip.cpp says why).
 #pragma once
 
 #include <cstdint>

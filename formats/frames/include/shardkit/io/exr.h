@@ -1,5 +1,5 @@
 // Render's frames as OpenEXR files (scanline, single part; ZIP compression, deflate
-// level 1 by libdeflate, unless ExrCompression says otherwise).
+// level 1 by ISA-L, unless ExrCompression says otherwise).
 //
 // Channel layout (only the channels whose FrameImage arrays are non-empty):
 //   R, G, B, A      HALF   linear, premultiplied alpha (rgba)
