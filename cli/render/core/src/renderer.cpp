@@ -29,13 +29,15 @@ struct Programs {
          lighting = 0, forward = 0, forward_textured = 0;
   GLuint tile_vao = 0, tile_buffer = 0;  // the shading pass's screen tiles
   std::size_t tile_capacity = 0;          // floats the buffer holds
-  GLuint motion_buffer = 0;               // the resolve's per-id motion matrices (binding 1)
+  GLuint motion_buffer = 0;               // the resolve's per-id motion matrices
+  GLuint motion_texture = 0;              // the same as a buffer texture (unit 6)
   std::size_t motion_capacity = 0;        // matrices it holds
   ~Programs() {
     for (GLuint p : {geometry, geometry_textured, shadow, particles, particle_vectors, resolve, lighting, forward,
                      forward_textured})
       if (p != 0) glDeleteProgram(p);
     if (tile_vao != 0) glDeleteVertexArrays(1, &tile_vao);
+    if (motion_texture != 0) glDeleteTextures(1, &motion_texture);
     for (GLuint b : {tile_buffer, motion_buffer})
       if (b != 0) glDeleteBuffers(1, &b);
   }
@@ -495,9 +497,12 @@ void Renderer::State::set_motion(int frame, const std::vector<Mat4>& poses, cons
     p.motion_capacity = m.size();
     glCreateBuffers(1, &p.motion_buffer);
     glNamedBufferStorage(p.motion_buffer, GLsizeiptr(m.size() * 64), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    if (p.motion_texture != 0) glDeleteTextures(1, &p.motion_texture);
+    glCreateTextures(GL_TEXTURE_BUFFER, 1, &p.motion_texture);
+    glTextureBuffer(p.motion_texture, GL_RGBA32F, p.motion_buffer);
   }
   glNamedBufferSubData(p.motion_buffer, 0, GLsizeiptr(m.size() * 64), m.data());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, p.motion_buffer);
+  glBindTextureUnit(6, p.motion_texture);
   set_matrix(p.resolve, "u_view_projection_now", view.view_projection);
   set_vec3(p.resolve, "u_eye", camera.eye);
 }

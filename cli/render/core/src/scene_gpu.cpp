@@ -123,7 +123,8 @@ void SceneGpu::release() {
   const GLuint buffers[] = {vertices_, indices_, models_};
   glDeleteBuffers(3, buffers);
   if (vao_ != 0) glDeleteVertexArrays(1, &vao_);
-  vao_ = vertices_ = indices_ = models_ = 0;
+  if (models_texture_ != 0) glDeleteTextures(1, &models_texture_);
+  vao_ = vertices_ = indices_ = models_ = models_texture_ = 0;
   materials_.clear();
   screen_geometry_ = {};
   warnings_.clear();
@@ -231,6 +232,8 @@ Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>
   // No data is copied here, so a padded size reads nothing: empty buffers still need storage.
   glNamedBufferStorage(models_, std::max<GLsizeiptr>(GLsizeiptr(part_count_ * 64), kEmptyBufferBytes), nullptr,
                        GL_DYNAMIC_STORAGE_BIT);
+  glCreateTextures(GL_TEXTURE_BUFFER, 1, &models_texture_);
+  glTextureBuffer(models_texture_, GL_RGBA32F, models_);
   glVertexArrayVertexBuffer(vao_, 0, vertices_, 0, sizeof(Vertex));
   glVertexArrayElementBuffer(vao_, indices_);
   set_attribute(vao_, 0, 3, offsetof(Vertex, position));
@@ -250,7 +253,7 @@ void SceneGpu::set_models(const std::vector<std::array<float, 16>>& models) {
 
 void SceneGpu::bind() const {
   glBindVertexArray(vao_);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, models_);
+  glBindTextureUnit(7, models_texture_);
 }
 
 void SceneGpu::draw(const GpuMaterial& m) const { draw_range(m.first_index, m.index_count); }

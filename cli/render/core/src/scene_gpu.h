@@ -72,6 +72,7 @@ class SceneGpu {
   unsigned texture_for(int image, const std::vector<DecodedImage>& textures);
 
   unsigned vao_ = 0, vertices_ = 0, indices_ = 0, models_ = 0;
+  unsigned models_texture_ = 0;  // models_ as a buffer texture, a matrix column a texel (unit 7)
   std::vector<unsigned> textures_;  // by image index, 0 = not uploaded
   std::vector<GpuMaterial> materials_;
   ScreenGeometry screen_geometry_;
