@@ -159,15 +159,15 @@ void detail::file_line(const ExrChannel& c, int width, int y, std::uint8_t* out)
         for (int x = 0; x < width; ++x, from += stride, out += 4) std::memcpy(out, from, 4);
       return;
     case ExrSource::Halved: {
-      // Gathered into the line's own bytes first: floats_to_halves wants them side by
-      // side, and a line of halves is half as long as its floats.
-      thread_local std::vector<float> floats;
-      floats.resize(std::size_t(width));
-      for (int x = 0; x < width; ++x, from += stride) std::memcpy(&floats[std::size_t(x)], from, 4);
-      thread_local std::vector<std::uint16_t> halves;
-      halves.resize(std::size_t(width));
-      floats_to_halves(floats.data(), floats.size(), halves.data());
-      std::memcpy(out, halves.data(), halves.size() * 2);
+      // Gathered side by side first, as floats_to_halves takes them (scratch of this
+      // thread's, its pointer held outside the loop).
+      thread_local std::vector<float> scratch;
+      scratch.resize(std::size_t(width) * 3 / 2 + 1);
+      float* floats = scratch.data();
+      for (int x = 0; x < width; ++x, from += stride) std::memcpy(floats + x, from, 4);
+      auto* halves = reinterpret_cast<std::uint16_t*>(floats + width);  // width halves fit in width / 2 + 1 floats
+      floats_to_halves(floats, std::size_t(width), halves);
+      std::memcpy(out, halves, std::size_t(width) * 2);
       return;
     }
     case ExrSource::Negated:

@@ -64,28 +64,44 @@ exr_attr_m44f_t core_matrix(const std::array<double, 16>& m) {
   return out;
 }
 
-// A block's bytes as the predictor reads them: its lines packed as OpenEXR stores them
-// (line by line, channel by channel; file_line converts what needs it), split into the
-// even bytes (`even`) and the odd ones (`odd`) as each line is packed, so the block is
-// never stored unsplit. `line` is scratch for one channel's line.
-void pack_split(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1, std::uint8_t* line,
-                std::uint8_t* even, std::uint8_t* odd) {
+// Lines [y0, y1) as OpenEXR stores them: line by line, channel by channel (file_line
+// converts what needs it). `line` is scratch for one channel's line.
+void pack(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1, std::uint8_t* line,
+          std::uint8_t* out) {
   for (int y = y0; y < y1; ++y)
     for (const ExrChannel* c : sorted) {
       file_line(*c, width, y, line);
-      const std::size_t pairs = sample_bytes(c->sample) / 2 * std::size_t(width);
-      for (std::size_t k = 0; k < pairs; ++k) even[k] = line[2 * k], odd[k] = line[2 * k + 1];
-      even += pairs, odd += pairs;
+      const std::size_t bytes = sample_bytes(c->sample) * std::size_t(width);
+      std::memcpy(out, line, bytes);
+      out += bytes;
     }
 }
 
-// OpenEXR's ZIP predictor over the split bytes: each byte after the first stored as its
-// difference from the one before it, plus 128 (the first odd byte follows the last even
-// one). A loop the compiler vectorises.
-void predict(const std::uint8_t* split, std::size_t n, std::uint8_t* out) {
-  out[0] = split[0];
-  for (std::size_t k = 1; k < n; ++k) out[k] = static_cast<std::uint8_t>(split[k] - split[k - 1] + 128);
-}
+// What OpenEXR's ZIP deflates, made as the block's lines are packed: the packed bytes
+// split into the even ones (to `even`), then the odd ones (to `odd`, right after the
+// last even one), each stored as its difference from the byte before it in that order,
+// plus 128. Every sample is 2 or 4 bytes, so a line's byte 2k is even and 2k + 1 odd.
+// The first byte has nothing before it: a `before` of 128 stores it as it is. The
+// byte before the first odd one is the last even one, known at the end: the caller
+// sets that one (see encode).
+struct PredictedHalves {
+  std::uint8_t* even;
+  std::uint8_t* odd;
+  std::uint8_t even_before = 128, odd_before = 0;
+
+  // One line of `bytes` packed bytes (an even number), in a loop the compiler vectorises.
+  void add(const std::uint8_t* line, std::size_t bytes) {
+    const std::size_t pairs = bytes / 2;
+    even[0] = static_cast<std::uint8_t>(line[0] - even_before + 128);
+    odd[0] = static_cast<std::uint8_t>(line[1] - odd_before + 128);
+    for (std::size_t k = 1; k < pairs; ++k) {
+      even[k] = static_cast<std::uint8_t>(line[2 * k] - line[2 * k - 2] + 128);
+      odd[k] = static_cast<std::uint8_t>(line[2 * k + 1] - line[2 * k - 1] + 128);
+    }
+    even_before = line[bytes - 2], odd_before = line[bytes - 1];
+    even += pairs, odd += pairs;
+  }
+};
 
 // One block's file bytes: packed, then deflated unless that would not shrink it. Each
 // thread keeps one (see encoder_of_this_thread), so its buffers are allocated and their
@@ -96,19 +112,26 @@ class BlockEncoder {
     std::size_t line = 0;
     for (const ExrChannel* c : sorted) line += sample_bytes(c->sample) * std::size_t(width);
     const std::size_t n = line * std::size_t(y1 - y0);
-    if (split_.size() < n) split_.resize(n), predicted_.resize(n), deflated_.resize(n);
+    if (predicted_.size() < n) predicted_.resize(n), deflated_.resize(n);
     line_.resize(4 * std::size_t(width));
-    pack_split(sorted, width, y0, y1, line_.data(), split_.data(), split_.data() + n / 2);
-    predict(split_.data(), n, predicted_.data());
+    PredictedHalves halves{predicted_.data(), predicted_.data() + n / 2};
+    for (int y = y0; y < y1; ++y)
+      for (const ExrChannel* c : sorted) {
+        file_line(*c, width, y, line_.data());
+        halves.add(line_.data(), sample_bytes(c->sample) * std::size_t(width));
+      }
+    // The first odd byte's prediction, from the last even byte (halves.even_before).
+    file_line(*sorted.front(), width, y0, line_.data());
+    predicted_[n / 2] = static_cast<std::uint8_t>(line_[1] - halves.even_before + 128);
     if (const std::size_t size = deflate(n); size > 0)
       return {deflated_.begin(), deflated_.begin() + std::ptrdiff_t(size)};
-    std::vector<std::uint8_t> packed(n);  // would not shrink: stored as packed, unsplit
-    for (std::size_t k = 0; k < n / 2; ++k) packed[2 * k] = split_[k], packed[2 * k + 1] = split_[n / 2 + k];
+    std::vector<std::uint8_t> packed(n);  // would not shrink: stored packed
+    pack(sorted, width, y0, y1, line_.data(), packed.data());
     return packed;
   }
 
  private:
-  std::vector<std::uint8_t> line_, split_, predicted_, deflated_;
+  std::vector<std::uint8_t> line_, predicted_, deflated_;
   std::vector<std::uint8_t> level_buffer_ = std::vector<std::uint8_t>(ISAL_DEF_LVL1_DEFAULT);
 
   // The zlib stream of predicted_[0, n) into deflated_ when it is shorter than n; else 0.
