@@ -33,7 +33,7 @@ constexpr const char* kTrackDigest = "fnv1a64:39217daa942570b3";
 // llvmpipe's pixels depend on Mesa's version and on the vector width LLVM picks for
 // the CPU, so the render digest holds only on the renderer it was taken on.
 constexpr const char* kRenderer = "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6";
-constexpr const char* kRenderDigest = "fnv1a64:c528a9faa5ff047b";
+constexpr const char* kRenderDigest = "fnv1a64:84526a60183c6b43";
 
 std::vector<std::uint8_t> as_bytes(const std::string& text) { return {text.begin(), text.end()}; }
 

@@ -77,8 +77,8 @@ Status RenderTargets::create_frame() {
 
 Status RenderTargets::create_gbuffer(int samples) {
   glCreateFramebuffers(1, &gbuffer_fbo);
-  const GLenum formats[] = {GL_RGBA8, GL_RGBA16, GL_R32UI, GL_DEPTH_COMPONENT32F};
-  for (int i = 0; i < 4; ++i) {
+  const GLenum formats[] = {GL_RGBA32UI, GL_DEPTH_COMPONENT32F};
+  for (int i = 0; i < 2; ++i) {
     GLuint t = new_texture(samples > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D);
     if (samples > 1) glTextureStorage2DMultisample(t, samples, formats[i], width, height, GL_TRUE);
     else glTextureStorage2D(t, 1, formats[i], width, height);
@@ -89,9 +89,9 @@ Status RenderTargets::create_gbuffer(int samples) {
       glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     }
     gbuffer[i] = t;
-    glNamedFramebufferTexture(gbuffer_fbo, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_ATTACHMENT, t, 0);
+    glNamedFramebufferTexture(gbuffer_fbo, i == 0 ? GL_COLOR_ATTACHMENT0 : GL_DEPTH_ATTACHMENT, t, 0);
   }
-  glNamedFramebufferDrawBuffers(gbuffer_fbo, 3, kDrawBuffers);
+  glNamedFramebufferDrawBuffers(gbuffer_fbo, 1, kDrawBuffers);
   if (Status s = check_complete(gbuffer_fbo, samples > 1 ? "multisampled G-buffer" : "G-buffer"); !s) return s;
   GLint used = 1;
   if (samples > 1) glGetTextureLevelParameteriv(gbuffer[0], 0, GL_TEXTURE_SAMPLES, &used);

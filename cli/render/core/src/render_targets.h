@@ -43,7 +43,7 @@ struct RenderTargets {
   std::vector<int> sample_order;          // sample indices, nearest the pixel centre first (vote ties)
   std::vector<float> sample_positions;    // x, y in the pixel per sample index
   unsigned gbuffer_fbo = 0, frame_fbo = 0;
-  unsigned gbuffer[4] = {};               // base, normal + material, id, depth
+  unsigned gbuffer[2] = {};               // the packed surface (RGBA32UI, see kGeometryFragment), depth
   unsigned shadow_fbo = 0, shadow_map = 0;
 
  private:

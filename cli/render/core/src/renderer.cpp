@@ -293,7 +293,7 @@ void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights,
   const std::vector<float>& tiles = cover.triangles;
   if (tiles.empty()) return;
   set_view_uniforms(camera);
-  for (int i = 0; i < 4; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
+  for (int i = 0; i < 2; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_ALWAYS);  // the resolve writes the depth particles are tested against
   glDepthMask(GL_TRUE);
@@ -567,7 +567,10 @@ void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn, const
   const auto& bg = settings.background;
   const float background[4] = {float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3])};
   for_each_outside(drawn, w, h, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end && what.color; ++i) std::copy(background, background + 4, &image.rgba[i * 4]);
+    if (what.color) {
+      float* rgba = image.rgba.data() + begin * 4;  // a plain loop the compiler vectorises
+      for (std::size_t i = 0; i < (end - begin) * 4; ++i) rgba[i] = background[i % 4];
+    }
     if (what.depth)
       std::fill(image.depth.begin() + begin, image.depth.begin() + end, std::numeric_limits<float>::infinity());
     if (what.normal) std::fill(image.normal.begin() + begin * 3, image.normal.begin() + end * 3, 0.0f);
@@ -606,14 +609,13 @@ void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn, const
   }
 }
 
-// id 0 and depth 0 (far, reversed). Base colour and normal + material are read
-// only where a part was drawn (id != 0), so they are not cleared.
+// Depth 0 (far, reversed) only: a sample still at depth 0 is one no part was drawn
+// on, which the shading passes read as id 0 (fetch_ids), so the packed surface is
+// never cleared (at 4x MSAA that clear would write 16 bytes a sample).
 void Renderer::State::clear_gbuffer() {
   glBindFramebuffer(GL_FRAMEBUFFER, targets->gbuffer_fbo);
   glViewport(0, 0, settings.width, settings.height);
-  const GLuint zero_id[] = {0, 0, 0, 0};
   const GLfloat far_depth = 0.0f;  // reversed depth
-  glClearNamedFramebufferuiv(targets->gbuffer_fbo, GL_COLOR, 2, zero_id);
   glClearNamedFramebufferfv(targets->gbuffer_fbo, GL_DEPTH, 0, &far_depth);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);

@@ -78,10 +78,14 @@ vec4 surface_base() {
 // instruction several times dearer than its single-sampled one (measured: a GGX
 // evaluation costs 14x more at 4x MSAA). Lighting runs afterwards, once per pixel,
 // in the shading passes. kSurfaceMaterial comes in front of it.
+//
+// The G-buffer is one RGBA32UI texel a sample, packed here: x sqrt(base colour) as
+// unorm8 RGBA, y the octahedral normal as two unorm16, z roughness and metallic as
+// two unorm16, w the id (part index + 1). The same bits as the three attachments it
+// replaced (RGBA8, RGBA16, R32UI), in one: llvmpipe's cost at 4x MSAA goes with the
+// number of attachments a fragment writes and a sample read fetches.
 const char* const kGeometryFragment = R"(
-layout(location = 0) out vec4 o_base;              // sqrt(base colour)
-layout(location = 1) out vec4 o_normal_material;   // octahedral normal in [0,1]^2, roughness, metallic
-layout(location = 2) out uint o_id;                // part index + 1
+layout(location = 0) out uvec4 o_surface;
 
 // Octahedral unit-vector encoding (Cigolle et al., "A Survey of Efficient
 // Representations for Independent Unit Vectors", JCGT 2014).
@@ -97,9 +101,10 @@ void main() {
   // 8 bits of sqrt(colour) keep dark colours about as well as sRGB's 8 bits do
   // (steps of 1.7% at 0.2), at a fraction of what GL's sRGB encoding costs per
   // sample, and RGB10_A2's packing costs 15% more than RGBA8's here.
-  o_base = vec4(sqrt(max(base.rgb, 0.0)), 1.0);
-  o_normal_material = vec4(octahedral(n), clamp(u_roughness, 0.0, 1.0), clamp(u_metallic, 0.0, 1.0));
-  o_id = v_id;
+  o_surface.x = packUnorm4x8(vec4(sqrt(max(base.rgb, 0.0)), 1.0));
+  o_surface.y = packUnorm2x16(octahedral(n));
+  o_surface.z = packUnorm2x16(vec2(clamp(u_roughness, 0.0, 1.0), clamp(u_metallic, 0.0, 1.0)));
+  o_surface.w = v_id;
 }
 )";
 
@@ -197,10 +202,8 @@ const char* const kShadingCommon = R"(
 #define UGBUFFER usampler2D
 #define FETCH(t, s) texelFetch(t, g_pixel, 0)
 #endif
-layout(binding = 2) uniform GBUFFER g_base;
-layout(binding = 3) uniform GBUFFER g_normal_material;
-layout(binding = 4) uniform UGBUFFER g_id;
-layout(binding = 5) uniform GBUFFER g_depth;
+layout(binding = 2) uniform UGBUFFER g_surface;  // packed by kGeometryFragment
+layout(binding = 3) uniform GBUFFER g_depth;
 uniform int u_order[SAMPLES];
 uniform vec2 u_sample_position[SAMPLES];  // in the pixel, window coordinates
 uniform vec2 u_viewport;
@@ -218,7 +221,10 @@ void fetch_ids() {
   g_pixel = ivec2(gl_FragCoord.xy);
   g_any_part = false;
   for (int k = 0; k < SAMPLES; ++k) {
-    g_ids[k] = FETCH(g_id, u_order[k]).x;
+    // Depth 0 (far, reversed) is where no part was drawn: the depth test (GREATER)
+    // keeps nothing at 0, and the surface texel there is left from an earlier frame.
+    bool drawn = FETCH(g_depth, u_order[k]).r > 0.0;
+    g_ids[k] = drawn ? FETCH(g_surface, u_order[k]).w : 0u;
     g_any_part = g_any_part || g_ids[k] != 0u;
   }
 }
@@ -247,9 +253,12 @@ vec3 view_ray(int s) {
 // Sample s's view depth, from its reversed depth (see reversed_depth_projection).
 float view_depth(int s) { return u_depth_to_view.y / (FETCH(g_depth, s).r - u_depth_to_view.x); }
 
+// Sample s's octahedral normal, in [0,1]^2.
+vec2 encoded_normal(int s) { return unpackUnorm2x16(FETCH(g_surface, s).y); }
+
 // The inverse of the geometry pass's octahedral().
 vec3 normal_of(int s) {
-  vec2 e = FETCH(g_normal_material, s).xy * 2.0 - 1.0;
+  vec2 e = encoded_normal(s) * 2.0 - 1.0;
   vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
   float fold = max(-n.z, 0.0);
   n.xy += vec2(n.x >= 0.0 ? -fold : fold, n.y >= 0.0 ? -fold : fold);
@@ -388,18 +397,19 @@ const char* const kLightingFragment = R"(
 layout(location = 0) out vec4 o_color;
 
 vec3 shade(int s) {
-  vec3 base = FETCH(g_base, s).rgb;
-  vec4 normal_material = FETCH(g_normal_material, s);
+  uvec4 surface = FETCH(g_surface, s);
+  vec3 base = unpackUnorm4x8(surface.x).rgb;
+  vec2 material = unpackUnorm2x16(surface.z);  // roughness, metallic
   vec3 ray = view_ray(s);
-  return shade_surface(base * base, max(normal_material.z, 0.03), normal_material.w, u_eye + ray * view_depth(s),
-                       normal_of(s), ray);
+  return shade_surface(base * base, max(material.x, 0.03), material.y, u_eye + ray * view_depth(s), normal_of(s),
+                       ray);
 }
 
 void main() {
   fetch_ids();
   uint picked;
   int pick = picked_sample(picked);
-  vec2 normal = FETCH(g_normal_material, pick).xy;
+  vec2 normal = encoded_normal(pick);
   int count_a = 0, count_background = 0, b = pick;
   bool found_b = false;
   for (int k = 0; k < SAMPLES; ++k) {
@@ -407,7 +417,7 @@ void main() {
     bool background = g_ids[k] == 0u;
     // Encoded normals within 0.01 of each other: two degrees apart at most. A
     // smooth surface's triangles meet at smaller angles than that at 1080p.
-    vec2 d = abs(FETCH(g_normal_material, s).xy - normal);
+    vec2 d = abs(encoded_normal(s) - normal);
     bool same = !background && picked != 0u && g_ids[k] == picked && max(d.x, d.y) < 0.01;
     count_background += background ? 1 : 0;
     count_a += same ? 1 : 0;
