@@ -4,6 +4,7 @@
 //   shards   a sphere cut by 15 planes into 201 parts (18,780 triangles).
 // Usage: render_bench [--runs N] [--size WxH] [--samples N] [--device software|gpu]
 //                     [--aov rgba,z|every] [--shading auto|deferred|forward] [--write DIR]
+//                     [--scene torus|shards]   (one of them; both by default)
 // Prints, per scene, the median of N frames of Renderer::render (draw, MSAA resolve,
 // read back of render's default AOVs; of colour and depth only with --aov rgba,z, as
 // pyrender reads; of every AOV, P and vectors too, with --aov every), of render + EXR
@@ -91,7 +92,7 @@ struct Options {
   int runs = 15, width = 1920, height = 1080, samples = 4;
   render::Device device = render::Device::Software;
   render::Shading shading = render::Shading::Automatic;
-  std::string write_dir;
+  std::string write_dir, scene;  // scene: "" for both
   Aovs aovs = Aovs::Default;
 };
 
@@ -151,7 +152,7 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
   }
   if (Status s = writing.get(); !s) return s;
   const double overlapped = ms_since(start) / o.runs;
-  const char* shading = (*renderer)->samples() == 1 && o.shading != render::Shading::Deferred ? "forward" : "deferred";
+  const char* shading = (*renderer)->shading() == render::Shading::Forward ? "forward" : "deferred";
   std::printf("%s: %zu parts, %zu triangles, %dx%d, %d samples, %s (%s)\n", name.c_str(), input.scene.parts.size(),
               triangles, o.width, o.height, (*renderer)->samples(), shading, (*renderer)->device_description().c_str());
   std::printf("  render frame (draw, resolve, read back %s) median of %d: %.1f ms\n", aov_names(o.aovs), o.runs,
@@ -174,6 +175,7 @@ int main(int argc, char** argv) {
     else if (a == "--samples" && i + 1 < argc) o.samples = std::atoi(argv[++i]);
     else if (a == "--device" && i + 1 < argc) o.device = std::string(argv[++i]) == "gpu" ? render::Device::Gpu : render::Device::Software;
     else if (a == "--write" && i + 1 < argc) o.write_dir = argv[++i];
+    else if (a == "--scene" && i + 1 < argc) o.scene = argv[++i];
     else if (a == "--aov" && i + 1 < argc) {
       const std::string v = argv[++i];
       o.aovs = v == "rgba,z" ? Aovs::RgbaZ : v == "every" ? Aovs::Every : Aovs::Default;
@@ -190,7 +192,8 @@ int main(int argc, char** argv) {
   for (Result<PartsScene>* s : {&torus_parts, &shards})
     if (!*s) return std::fprintf(stderr, "render_bench: %s\n", s->error().message.c_str()), 1;
   for (auto& [name, scene] : {std::pair{"torus", &torus_parts}, std::pair{"shards", &shards}})
-    if (Status s = bench(name, std::move(**scene), o); !s)
-      return std::fprintf(stderr, "render_bench: %s\n", s.error().message.c_str()), 1;
+    if (o.scene.empty() || o.scene == name)
+      if (Status s = bench(name, std::move(**scene), o); !s)
+        return std::fprintf(stderr, "render_bench: %s\n", s.error().message.c_str()), 1;
   return 0;
 }

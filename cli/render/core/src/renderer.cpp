@@ -790,5 +790,6 @@ Status Renderer::render_into(int frame, const Camera& camera, FrameImage& image,
 const std::vector<std::string>& Renderer::warnings() const { return state_->scene->warnings(); }
 const std::string& Renderer::device_description() const { return state_->context->description(); }
 int Renderer::samples() const { return state_->targets->samples_used; }
+Shading Renderer::shading() const { return state_->forward() ? Shading::Forward : Shading::Deferred; }
 
 }  // namespace shardkit::render

@@ -98,6 +98,7 @@ class Renderer {
   const std::vector<std::string>& warnings() const;   // from load
   const std::string& device_description() const;      // GL_RENDERER, GL_VERSION
   int samples() const;                                // what GL gave (llvmpipe rounds up)
+  Shading shading() const;                            // Deferred or Forward: what Automatic picked for the loaded scene
 
   struct State;
 
