@@ -122,23 +122,26 @@ Imf::Header make_header(const FrameImage& im, ExrCompression compression) {
 
 detail::ExrChannels detail::frame_channels(const FrameImage& im) {
   ExrChannels out;
-  auto add = [&](const char* const* names, int components, ExrSample sample, const float* first, int pixel_floats,
-                 ExrSource source = ExrSource::Stored) {
-    for (int c = 0; c < components; ++c)
-      out.list.push_back({names[c], sample, reinterpret_cast<const std::uint8_t*>(first + c),
-                          std::size_t(pixel_floats) * sizeof(float), source});
+  // Channels names[0..n) from components first_component.. of `pixels`' pixel_floats-float pixels.
+  auto add = [&](const char* const* names, int n, ExrSample sample, const float* pixels, int pixel_floats,
+                 int first_component = 0, ExrSource source = ExrSource::Stored) {
+    for (int c = 0; c < n; ++c) {
+      const int component = first_component + c;
+      out.list.push_back({names[c], sample, reinterpret_cast<const std::uint8_t*>(pixels + component),
+                          std::size_t(pixel_floats) * sizeof(float), source, component});
+    }
   };
-  if (!im.rgba.empty()) add(kRgba, 4, ExrSample::Half, im.rgba.data(), 4, ExrSource::Halved);
+  if (!im.rgba.empty()) add(kRgba, 4, ExrSample::Half, im.rgba.data(), 4, 0, ExrSource::Halved);
   if (!im.depth.empty()) {
     static constexpr const char* z[1] = {"Z"};
     add(z, 1, ExrSample::Float, im.depth.data(), 1);
   }
-  if (!im.normal.empty()) add(kNormal, 3, ExrSample::Half, im.normal.data(), 3, ExrSource::Halved);
+  if (!im.normal.empty()) add(kNormal, 3, ExrSample::Half, im.normal.data(), 3, 0, ExrSource::Halved);
   if (!im.position.empty()) add(kPosition, 3, ExrSample::Float, im.position.data(), 3);
   if (!im.motion.empty()) {
     add(kVector, 4, ExrSample::Float, im.motion.data(), 4);
-    add(kForward, 2, ExrSample::Float, im.motion.data() + 2, 4);
-    add(kBackward, 2, ExrSample::Float, im.motion.data(), 4, ExrSource::Negated);
+    add(kForward, 2, ExrSample::Float, im.motion.data(), 4, 2);
+    add(kBackward, 2, ExrSample::Float, im.motion.data(), 4, 0, ExrSource::Negated);
   }
   if (!im.id.empty()) {
     static constexpr const char* id[1] = {"id"};

@@ -27,6 +27,7 @@ struct ExrChannel {
   const std::uint8_t* first;  // the source's pixel (0, 0); rows follow one another
   std::size_t pixel_stride;   // bytes from a source pixel to the next
   ExrSource source = ExrSource::Stored;
+  int component = 0;          // first - 4 * component is the source pixel's start (4-byte sources)
 };
 
 [[nodiscard]] inline std::size_t sample_bytes(ExrSample s) { return s == ExrSample::Half ? 2 : 4; }

@@ -24,6 +24,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "half_floats.h"
 #include "shardkit/parallel.h"
 
 namespace shardkit::io::detail {
@@ -103,6 +104,99 @@ struct PredictedHalves {
   }
 };
 
+// The 4-byte values of k-value pixels split into k planes of `width` (plane c holds
+// every pixel's value c): one pass over a line where gathering each channel on its own
+// would read it k times. K is a constant so that the loop unrolls and vectorises.
+template <int K>
+void deinterleave(const std::uint32_t* pixels, int width, std::uint32_t* planes) {
+  for (int x = 0; x < width; ++x)
+    for (int c = 0; c < K; ++c) planes[std::size_t(c) * std::size_t(width) + std::size_t(x)] = pixels[x * K + c];
+}
+
+void deinterleave(int k, const std::uint32_t* pixels, int width, std::uint32_t* planes) {
+  switch (k) {
+    case 2: return deinterleave<2>(pixels, width, planes);
+    case 3: return deinterleave<3>(pixels, width, planes);
+    case 4: return deinterleave<4>(pixels, width, planes);
+    default:
+      for (int x = 0; x < width; ++x)
+        for (int c = 0; c < k; ++c) planes[std::size_t(c) * std::size_t(width) + std::size_t(x)] = pixels[x * k + c];
+  }
+}
+
+// The channels' lines as a block packs them, each source's pixels split into planes
+// once a line (colour's four channels, P's three, the Vector pass's eight with Nuke's
+// layers) and each channel's file samples made from its plane. A channel whose
+// source is not 4-byte values goes through file_line.
+class LineSources {
+ public:
+  LineSources(const std::vector<const ExrChannel*>& sorted, int width) : width_(width) {
+    for (const ExrChannel* c : sorted) {
+      const bool planar = c->pixel_stride % 4 == 0 && (c->source != ExrSource::Stored || c->sample != ExrSample::Half);
+      const std::uint8_t* pixels = c->first - 4 * c->component;
+      auto same = [&](const Source& s) { return s.pixels == pixels; };
+      auto it = std::find_if(sources_.begin(), sources_.end(), same);
+      if (planar && it == sources_.end())
+        it = sources_.insert(sources_.end(), {pixels, int(c->pixel_stride / 4), {}, -1});
+      source_of_.push_back(planar ? int(it - sources_.begin()) : -1);
+    }
+    line_.resize(4 * std::size_t(width));
+  }
+
+  // Channel i's (in `sorted` order) line y, as the file stores it; valid until the next call.
+  const std::uint8_t* line(std::size_t i, const ExrChannel& c, int y) {
+    if (source_of_[i] < 0) {
+      file_line(c, width_, y, line_.data());
+      return line_.data();
+    }
+    const std::uint32_t* plane = planes(sources_[std::size_t(source_of_[i])], y) + std::size_t(c.component) * width_;
+    switch (c.source) {
+      case ExrSource::Stored:
+        return reinterpret_cast<const std::uint8_t*>(plane);
+      case ExrSource::Halved: {
+        std::uint16_t halves[kChunk];  // converted a chunk at a time, then copied out byte-wise
+        for (int x = 0; x < width_; x += kChunk) {
+          const int n = std::min(kChunk, width_ - x);
+          floats_to_halves(reinterpret_cast<const float*>(plane + x), std::size_t(n), halves);
+          std::memcpy(line_.data() + 2 * std::size_t(x), halves, 2 * std::size_t(n));
+        }
+        return line_.data();
+      }
+      case ExrSource::Negated:
+        for (int x = 0; x < width_; ++x) {
+          const std::uint32_t bits = plane[x] ^ 0x80000000u;  // IEEE negation is the sign bit alone
+          std::memcpy(line_.data() + 4 * std::size_t(x), &bits, 4);
+        }
+        return line_.data();
+    }
+    return nullptr;
+  }
+
+ private:
+  static constexpr int kChunk = 256;
+  struct Source {
+    const std::uint8_t* pixels;
+    int values;                           // 4-byte values a pixel
+    std::vector<std::uint32_t> planes;    // `values` planes of width
+    int line;                             // the line they hold, -1 none
+  };
+  int width_;
+  std::vector<Source> sources_;
+  std::vector<int> source_of_;  // per channel, index into sources_ or -1
+  std::vector<std::uint8_t> line_;
+
+  const std::uint32_t* planes(Source& s, int y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(s.pixels) + std::size_t(y) * width_ * s.values;
+    if (s.values == 1) return row;
+    if (s.line != y) {
+      s.planes.resize(std::size_t(s.values) * width_);
+      deinterleave(s.values, row, width_, s.planes.data());
+      s.line = y;
+    }
+    return s.planes.data();
+  }
+};
+
 // One block's file bytes: packed, then deflated unless that would not shrink it. Each
 // thread keeps one (see encoder_of_this_thread), so its buffers are allocated and their
 // pages mapped once, not for every block.
@@ -114,12 +208,11 @@ class BlockEncoder {
     const std::size_t n = line * std::size_t(y1 - y0);
     if (predicted_.size() < n) predicted_.resize(n), deflated_.resize(n);
     line_.resize(4 * std::size_t(width));
+    LineSources sources(sorted, width);
     PredictedHalves halves{predicted_.data(), predicted_.data() + n / 2};
     for (int y = y0; y < y1; ++y)
-      for (const ExrChannel* c : sorted) {
-        file_line(*c, width, y, line_.data());
-        halves.add(line_.data(), sample_bytes(c->sample) * std::size_t(width));
-      }
+      for (std::size_t i = 0; i < sorted.size(); ++i)
+        halves.add(sources.line(i, *sorted[i], y), sample_bytes(sorted[i]->sample) * std::size_t(width));
     // The first odd byte's prediction, from the last even byte (halves.even_before).
     file_line(*sorted.front(), width, y0, line_.data());
     predicted_[n / 2] = static_cast<std::uint8_t>(line_[1] - halves.even_before + 128);
