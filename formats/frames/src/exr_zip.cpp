@@ -1,11 +1,11 @@
 // ZIP and ZIPS frames through OpenEXR's core API, deflated by ISA-L's igzip.
 //
-// Why not OpenEXR's own ZIP: Debian 12's OpenEXR 3.1 deflates with zlib at about 300 MB/s
-// on these blocks, whatever they hold; a frame with every AOV is 137 MB before
-// compression, so the deflate alone was most of a frame. ISA-L's level 1 (Intel's
-// hand-vectorised deflate) runs at several GB/s on runs of equal bytes (the background,
-// after the predictor) and about 1 GB/s on noise, for files 1.5 to 6% larger than
-// zlib's and libdeflate's level 1 (docs/performance.md). A ZIP block is OpenEXR's format
+// Why not OpenEXR's own ZIP: Debian 12's OpenEXR 3.1 deflates with zlib, and zlib and
+// libdeflate at level 1 run at 0.1 to 0.6 GB/s on these blocks whatever they hold; a
+// 1080p frame with every AOV is 137 MB before compression, so the deflate was most of
+// a frame. ISA-L's level 1 (Intel's hand-vectorised deflate) runs at several GB/s on
+// runs of equal bytes (the background, after the predictor) and about 1 GB/s on
+// noise; its files are 1 to 17% larger than libdeflate's (docs/design.md). A ZIP block is OpenEXR's format
 // (its file-layout document and ImfZip.cpp): the block's lines packed line by line,
 // channel by channel in name order, little-endian; the bytes split into the even ones,
 // then the odd ones; each byte then replaced by its difference from the one before,
