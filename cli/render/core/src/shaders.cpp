@@ -214,23 +214,38 @@ uniform vec3 u_ray_x;
 uniform vec3 u_ray_y;
 uniform vec2 u_depth_to_view;  // reversed depth d -> view depth: y / (d - x)
 ivec2 g_pixel;
-uint g_ids[SAMPLES];  // in u_order
+// Each sample's G-buffer texel and reversed depth, fetched once, and its id, in
+// u_order. Later reads pick from these by a constant index in an unrolled loop
+// (`if (k == best) ...`), never by a varying one, which llvmpipe would do lane by lane.
+uvec4 g_surfaces[SAMPLES];
+float g_depths[SAMPLES];
+uint g_ids[SAMPLES];
 bool g_any_part;
+
+// One sample of the pixel: its index in the pattern, packed texel and reversed depth.
+struct Sample {
+  int index;
+  uvec4 surface;
+  float depth;
+};
 
 void fetch_ids() {
   g_pixel = ivec2(gl_FragCoord.xy);
   g_any_part = false;
   for (int k = 0; k < SAMPLES; ++k) {
+    g_depths[k] = FETCH(g_depth, u_order[k]).r;
+    g_surfaces[k] = FETCH(g_surface, u_order[k]);
     // Depth 0 (far, reversed) is where no part was drawn: the depth test (GREATER)
     // keeps nothing at 0, and the surface texel there is left from an earlier frame.
-    bool drawn = FETCH(g_depth, u_order[k]).r > 0.0;
-    g_ids[k] = drawn ? FETCH(g_surface, u_order[k]).w : 0u;
+    g_ids[k] = g_depths[k] > 0.0 ? g_surfaces[k].w : 0u;
     g_any_part = g_any_part || g_ids[k] != 0u;
   }
 }
 
-// The sample index that gives the pixel its id, and that id.
-int picked_sample(out uint picked) {
+Sample sample_at(int k) { return Sample(u_order[k], g_surfaces[k], g_depths[k]); }
+
+// The sample that gives the pixel its id, and that id.
+Sample picked_sample(out uint picked) {
   int best = 0, best_votes = 0;
   for (int k = 0; k < SAMPLES; ++k) {
     int votes = 0;
@@ -238,9 +253,9 @@ int picked_sample(out uint picked) {
     if (votes > best_votes) { best = k; best_votes = votes; }
   }
   picked = g_ids[0];
-  int pick = u_order[0];
+  Sample pick = sample_at(0);
   for (int k = 1; k < SAMPLES; ++k)
-    if (k == best) { picked = g_ids[k]; pick = u_order[k]; }
+    if (k == best) { picked = g_ids[k]; pick = sample_at(k); }
   return pick;
 }
 
@@ -250,15 +265,15 @@ vec3 view_ray(int s) {
   return u_forward + ndc.x * u_ray_x + ndc.y * u_ray_y;
 }
 
-// Sample s's view depth, from its reversed depth (see reversed_depth_projection).
-float view_depth(int s) { return u_depth_to_view.y / (FETCH(g_depth, s).r - u_depth_to_view.x); }
+// A sample's view depth, from its reversed depth (see reversed_depth_projection).
+float view_depth(Sample s) { return u_depth_to_view.y / (s.depth - u_depth_to_view.x); }
 
-// Sample s's octahedral normal, in [0,1]^2.
-vec2 encoded_normal(int s) { return unpackUnorm2x16(FETCH(g_surface, s).y); }
+// A packed texel's octahedral normal, in [0,1]^2.
+vec2 encoded_normal(uvec4 surface) { return unpackUnorm2x16(surface.y); }
 
 // The inverse of the geometry pass's octahedral().
-vec3 normal_of(int s) {
-  vec2 e = encoded_normal(s) * 2.0 - 1.0;
+vec3 normal_of(Sample s) {
+  vec2 e = encoded_normal(s.surface) * 2.0 - 1.0;
   vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
   float fold = max(-n.z, 0.0);
   n.xy += vec2(n.x >= 0.0 ? -fold : fold, n.y >= 0.0 ? -fold : fold);
@@ -278,16 +293,16 @@ void main() {
   fetch_ids();
   if (!g_any_part) discard;
   uint picked;
-  int pick = picked_sample(picked);
+  Sample pick = picked_sample(picked);
   const float infinity = uintBitsToFloat(0x7f800000u);
   bool part = picked != 0u;
   o_id = picked;
   // Z is depth along the viewing axis (camera-space z), as compositors take it.
   o_normal_z = part ? vec4(normal_of(pick), view_depth(pick))
                     : vec4(0.0, 0.0, 0.0, infinity);
-  gl_FragDepth = part ? FETCH(g_depth, pick).r : 0.0;  // reversed: 0 is far
+  gl_FragDepth = part ? pick.depth : 0.0;  // reversed: 0 is far
 #if VECTORS
-  o_vector = part ? motion_vector(picked, u_eye + view_ray(pick) * view_depth(pick)) : vec4(0.0);
+  o_vector = part ? motion_vector(picked, u_eye + view_ray(pick.index) * view_depth(pick)) : vec4(0.0);
 #endif
 }
 )";
@@ -396,11 +411,10 @@ vec3 shade_surface(vec3 base, float roughness, float metallic, vec3 world, vec3 
 const char* const kLightingFragment = R"(
 layout(location = 0) out vec4 o_color;
 
-vec3 shade(int s) {
-  uvec4 surface = FETCH(g_surface, s);
-  vec3 base = unpackUnorm4x8(surface.x).rgb;
-  vec2 material = unpackUnorm2x16(surface.z);  // roughness, metallic
-  vec3 ray = view_ray(s);
+vec3 shade(Sample s) {
+  vec3 base = unpackUnorm4x8(s.surface.x).rgb;
+  vec2 material = unpackUnorm2x16(s.surface.z);  // roughness, metallic
+  vec3 ray = view_ray(s.index);
   return shade_surface(base * base, max(material.x, 0.03), material.y, u_eye + ray * view_depth(s), normal_of(s),
                        ray);
 }
@@ -408,20 +422,20 @@ vec3 shade(int s) {
 void main() {
   fetch_ids();
   uint picked;
-  int pick = picked_sample(picked);
-  vec2 normal = encoded_normal(pick);
-  int count_a = 0, count_background = 0, b = pick;
+  Sample pick = picked_sample(picked);
+  vec2 normal = encoded_normal(pick.surface);
+  int count_a = 0, count_background = 0;
+  Sample b = pick;
   bool found_b = false;
   for (int k = 0; k < SAMPLES; ++k) {
-    int s = u_order[k];
     bool background = g_ids[k] == 0u;
     // Encoded normals within 0.01 of each other: two degrees apart at most. A
     // smooth surface's triangles meet at smaller angles than that at 1080p.
-    vec2 d = abs(encoded_normal(s) - normal);
+    vec2 d = abs(encoded_normal(g_surfaces[k]) - normal);
     bool same = !background && picked != 0u && g_ids[k] == picked && max(d.x, d.y) < 0.01;
     count_background += background ? 1 : 0;
     count_a += same ? 1 : 0;
-    if (!background && !same && !found_b) { b = s; found_b = true; }
+    if (!background && !same && !found_b) { b = sample_at(k); found_b = true; }
   }
   int count_b = SAMPLES - count_a - count_background;
   // The first shading is a's, or b's where a is the background. Loops do branch:
