@@ -98,7 +98,7 @@ fuzz: build
 	tests/fuzz/run_fuzzers.sh $(FUZZ_DIR) $(BUILD_DIR) $(FUZZ_OUT) $(FUZZ_TARGETS)
 
 bench: configure
-	cmake --build $(BUILD_DIR) --target fracture_bench write_bench particles_bench render_bench fracture simulate
+	cmake --build $(BUILD_DIR) --target fracture_bench write_bench particles_bench render_bench exr_bench fracture simulate
 	tests/bench/run_benchmarks.sh $(BUILD_DIR)
 
 clean:

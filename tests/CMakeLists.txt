@@ -81,6 +81,8 @@ if(TARGET render_core_tests)
   # sorted_particles); the rest include shardkit/render/ only.
   target_include_directories(render_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/render/core/src)
 endif()
+add_executable(exr_bench EXCLUDE_FROM_ALL bench/exr_bench.cpp)
+target_link_libraries(exr_bench PRIVATE shardkit_frames)
 add_executable(render_bench EXCLUDE_FROM_ALL bench/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE shardkit_render_core shardkit_fracture shardkit_interchange
                                            shardkit_frames)

@@ -121,7 +121,8 @@ if [ -x "$render_bench" ]; then
   fi
   echo "== render: 1920x1080, 4x MSAA, software OpenGL (llvmpipe)"
   "$render_bench" --runs 15 --write "$scenes"
-  "$render_bench" --runs 15 --aov every
+  "$render_bench" --runs 15 --aov every --write "$scenes"  # leaves its last frame's EXR for exr_bench
+  [ -x "$build/tests/exr_bench" ] && "$build/tests/exr_bench" "$scenes/render_bench_torus.exr" --runs 15
   "$render_bench" --runs 15 --aov rgba,z
   for scene in torus shards; do
     PYOPENGL_PLATFORM=egl "$venv/bin/python" "$here/pyrender_frame.py" "$scenes/$scene.glb" --runs 15 ||

@@ -151,37 +151,46 @@ detail::ExrChannels detail::frame_channels(const FrameImage& im) {
   return out;
 }
 
-void detail::file_line(const ExrChannel& c, int width, int y, std::uint8_t* out) {
-  const std::uint8_t* from = c.first + std::size_t(y) * std::size_t(width) * c.pixel_stride;
-  const std::size_t stride = c.pixel_stride;
-  switch (c.source) {
+const std::uint8_t* detail::file_samples(ExrSource source, const std::uint8_t* values, int width,
+                                         std::uint8_t* out) {
+  switch (source) {
     case ExrSource::Stored:
-      if (c.sample == ExrSample::Half)
-        for (int x = 0; x < width; ++x, from += stride, out += 2) std::memcpy(out, from, 2);
-      else
-        for (int x = 0; x < width; ++x, from += stride, out += 4) std::memcpy(out, from, 4);
-      return;
+      return values;
     case ExrSource::Halved: {
-      // Gathered side by side first, as floats_to_halves takes them (scratch of this
-      // thread's, its pointer held outside the loop).
-      thread_local std::vector<float> scratch;
-      scratch.resize(std::size_t(width) * 3 / 2 + 1);
-      float* floats = scratch.data();
-      for (int x = 0; x < width; ++x, from += stride) std::memcpy(floats + x, from, 4);
-      auto* halves = reinterpret_cast<std::uint16_t*>(floats + width);  // width halves fit in width / 2 + 1 floats
-      floats_to_halves(floats, std::size_t(width), halves);
-      std::memcpy(out, halves, std::size_t(width) * 2);
-      return;
+      constexpr int kChunk = 256;
+      std::uint16_t halves[kChunk];  // converted a chunk at a time: `out` need not be aligned
+      for (int x = 0; x < width; x += kChunk) {
+        const int n = std::min(kChunk, width - x);
+        floats_to_halves(reinterpret_cast<const float*>(values) + x, std::size_t(n), halves);
+        std::memcpy(out + 2 * std::size_t(x), halves, 2 * std::size_t(n));
+      }
+      return out;
     }
     case ExrSource::Negated:
-      for (int x = 0; x < width; ++x, from += stride, out += 4) {
+      for (int x = 0; x < width; ++x) {
         std::uint32_t bits;
-        std::memcpy(&bits, from, 4);
+        std::memcpy(&bits, values + 4 * std::size_t(x), 4);
         bits ^= 0x80000000u;  // IEEE negation is the sign bit alone, for every value
-        std::memcpy(out, &bits, 4);
+        std::memcpy(out + 4 * std::size_t(x), &bits, 4);
       }
-      return;
+      return out;
   }
+  return out;
+}
+
+void detail::file_line(const ExrChannel& c, int width, int y, std::uint8_t* out) {
+  const std::uint8_t* from = c.first + std::size_t(y) * std::size_t(width) * c.pixel_stride;
+  // The source samples gathered side by side: straight into `out` when they are the
+  // file's, else into this thread's scratch to be converted from.
+  const std::size_t bytes = c.source == ExrSource::Stored ? sample_bytes(c.sample) : 4;
+  thread_local std::vector<std::uint32_t> scratch;
+  std::uint8_t* gathered = out;
+  if (c.source != ExrSource::Stored) {
+    scratch.resize(std::size_t(width));
+    gathered = reinterpret_cast<std::uint8_t*>(scratch.data());
+  }
+  for (int x = 0; x < width; ++x, from += c.pixel_stride) std::memcpy(gathered + x * bytes, from, bytes);
+  if (c.source != ExrSource::Stored) (void)file_samples(c.source, gathered, width, out);
 }
 
 void detail::stored_samples(ExrChannels& channels, int width, int height) {

@@ -43,6 +43,12 @@ struct ExrChannels {
 
 [[nodiscard]] ExrChannels frame_channels(const FrameImage& image);
 
+// A channel's file samples from `width` of its source samples side by side (4-byte
+// aligned): the source itself for a Stored channel, else converted into `out`.
+// Returns where they are.
+[[nodiscard]] const std::uint8_t* file_samples(ExrSource source, const std::uint8_t* values, int width,
+                                               std::uint8_t* out);
+
 // Line y of a channel as the file stores it (width samples, little-endian) into out.
 void file_line(const ExrChannel& channel, int width, int y, std::uint8_t* out);
 

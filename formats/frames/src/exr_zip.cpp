@@ -5,11 +5,11 @@
 // 1080p frame with every AOV is 137 MB before compression, so the deflate was most of
 // a frame. ISA-L's level 1 (Intel's hand-vectorised deflate) runs at several GB/s on
 // runs of equal bytes (the background, after the predictor) and about 1 GB/s on
-// noise; its files are 1 to 17% larger than libdeflate's (docs/design.md). A ZIP block is OpenEXR's format
-// (its file-layout document and ImfZip.cpp): the block's lines packed line by line,
-// channel by channel in name order, little-endian; the bytes split into the even ones,
-// then the odd ones; each byte then replaced by its difference from the one before,
-// plus 128; then zlib-wrapped deflate. A block that would not shrink is stored packed,
+// noise; its files are 1 to 17% larger than libdeflate's (docs/design.md). A ZIP block
+// is OpenEXR's format (its file-layout document and ImfZip.cpp): the block's lines
+// packed line by line, channel by channel in name order, little-endian; the bytes split
+// into the even ones, then the odd ones; each byte then replaced by its difference from
+// the one before, plus 128; then zlib-wrapped deflate. A block that would not shrink is stored packed,
 // which readers recognise by its size. OpenEXR's core writes the header, the blocks and
 // the offset table.
 #include "exr_zip.h"
@@ -24,7 +24,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "half_floats.h"
 #include "shardkit/parallel.h"
 
 namespace shardkit::io::detail {
@@ -65,33 +64,21 @@ exr_attr_m44f_t core_matrix(const std::array<double, 16>& m) {
   return out;
 }
 
-// Lines [y0, y1) as OpenEXR stores them: line by line, channel by channel (file_line
-// converts what needs it). `line` is scratch for one channel's line.
-void pack(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1, std::uint8_t* line,
-          std::uint8_t* out) {
-  for (int y = y0; y < y1; ++y)
-    for (const ExrChannel* c : sorted) {
-      file_line(*c, width, y, line);
-      const std::size_t bytes = sample_bytes(c->sample) * std::size_t(width);
-      std::memcpy(out, line, bytes);
-      out += bytes;
-    }
-}
-
 // What OpenEXR's ZIP deflates, made as the block's lines are packed: the packed bytes
 // split into the even ones (to `even`), then the odd ones (to `odd`, right after the
 // last even one), each stored as its difference from the byte before it in that order,
 // plus 128. Every sample is 2 or 4 bytes, so a line's byte 2k is even and 2k + 1 odd.
 // The first byte has nothing before it: a `before` of 128 stores it as it is. The
-// byte before the first odd one is the last even one, known at the end: the caller
-// sets that one (see encode).
-struct PredictedHalves {
-  std::uint8_t* even;
-  std::uint8_t* odd;
-  std::uint8_t even_before = 128, odd_before = 0;
+// byte before the first odd one is the last even one, known once every line is in:
+// finish() predicts that one.
+class PredictedHalves {
+ public:
+  // Into out[0, n), n the block's byte count.
+  PredictedHalves(std::uint8_t* out, std::size_t n) : even(out), odd(out + n / 2), first_odd(out + n / 2) {}
 
   // One line of `bytes` packed bytes (an even number), in a loop the compiler vectorises.
   void add(const std::uint8_t* line, std::size_t bytes) {
+    if (odd == first_odd) first_odd_byte = line[1];
     const std::size_t pairs = bytes / 2;
     even[0] = static_cast<std::uint8_t>(line[0] - even_before + 128);
     odd[0] = static_cast<std::uint8_t>(line[1] - odd_before + 128);
@@ -102,25 +89,32 @@ struct PredictedHalves {
     even_before = line[bytes - 2], odd_before = line[bytes - 1];
     even += pairs, odd += pairs;
   }
+
+  void finish() { *first_odd = static_cast<std::uint8_t>(first_odd_byte - even_before + 128); }
+
+ private:
+  std::uint8_t* even;
+  std::uint8_t* odd;
+  std::uint8_t* const first_odd;
+  std::uint8_t even_before = 128, odd_before = 0, first_odd_byte = 0;
 };
 
 // The 4-byte values of k-value pixels split into k planes of `width` (plane c holds
 // every pixel's value c): one pass over a line where gathering each channel on its own
-// would read it k times. K is a constant so that the loop unrolls and vectorises.
-template <int K>
-void deinterleave(const std::uint32_t* pixels, int width, std::uint32_t* planes) {
+// would read it k times.
+[[gnu::always_inline]] inline void split_planes(int k, const std::uint32_t* pixels, int width,
+                                               std::uint32_t* planes) {
   for (int x = 0; x < width; ++x)
-    for (int c = 0; c < K; ++c) planes[std::size_t(c) * std::size_t(width) + std::size_t(x)] = pixels[x * K + c];
+    for (int c = 0; c < k; ++c) planes[std::size_t(c) * std::size_t(width) + std::size_t(x)] = pixels[x * k + c];
 }
 
+// The usual counts spelled out, so that each inlined copy has a constant k to unroll.
 void deinterleave(int k, const std::uint32_t* pixels, int width, std::uint32_t* planes) {
   switch (k) {
-    case 2: return deinterleave<2>(pixels, width, planes);
-    case 3: return deinterleave<3>(pixels, width, planes);
-    case 4: return deinterleave<4>(pixels, width, planes);
-    default:
-      for (int x = 0; x < width; ++x)
-        for (int c = 0; c < k; ++c) planes[std::size_t(c) * std::size_t(width) + std::size_t(x)] = pixels[x * k + c];
+    case 2: return split_planes(2, pixels, width, planes);
+    case 3: return split_planes(3, pixels, width, planes);
+    case 4: return split_planes(4, pixels, width, planes);
+    default: return split_planes(k, pixels, width, planes);
   }
 }
 
@@ -150,30 +144,10 @@ class LineSources {
       return line_.data();
     }
     const std::uint32_t* plane = planes(sources_[std::size_t(source_of_[i])], y) + std::size_t(c.component) * width_;
-    switch (c.source) {
-      case ExrSource::Stored:
-        return reinterpret_cast<const std::uint8_t*>(plane);
-      case ExrSource::Halved: {
-        std::uint16_t halves[kChunk];  // converted a chunk at a time, then copied out byte-wise
-        for (int x = 0; x < width_; x += kChunk) {
-          const int n = std::min(kChunk, width_ - x);
-          floats_to_halves(reinterpret_cast<const float*>(plane + x), std::size_t(n), halves);
-          std::memcpy(line_.data() + 2 * std::size_t(x), halves, 2 * std::size_t(n));
-        }
-        return line_.data();
-      }
-      case ExrSource::Negated:
-        for (int x = 0; x < width_; ++x) {
-          const std::uint32_t bits = plane[x] ^ 0x80000000u;  // IEEE negation is the sign bit alone
-          std::memcpy(line_.data() + 4 * std::size_t(x), &bits, 4);
-        }
-        return line_.data();
-    }
-    return nullptr;
+    return file_samples(c.source, reinterpret_cast<const std::uint8_t*>(plane), width_, line_.data());
   }
 
  private:
-  static constexpr int kChunk = 256;
   struct Source {
     const std::uint8_t* pixels;
     int values;                           // 4-byte values a pixel
@@ -207,24 +181,33 @@ class BlockEncoder {
     for (const ExrChannel* c : sorted) line += sample_bytes(c->sample) * std::size_t(width);
     const std::size_t n = line * std::size_t(y1 - y0);
     if (predicted_.size() < n) predicted_.resize(n), deflated_.resize(n);
-    line_.resize(4 * std::size_t(width));
     LineSources sources(sorted, width);
-    PredictedHalves halves{predicted_.data(), predicted_.data() + n / 2};
-    for (int y = y0; y < y1; ++y)
-      for (std::size_t i = 0; i < sorted.size(); ++i)
-        halves.add(sources.line(i, *sorted[i], y), sample_bytes(sorted[i]->sample) * std::size_t(width));
-    // The first odd byte's prediction, from the last even byte (halves.even_before).
-    file_line(*sorted.front(), width, y0, line_.data());
-    predicted_[n / 2] = static_cast<std::uint8_t>(line_[1] - halves.even_before + 128);
+    PredictedHalves halves(predicted_.data(), n);
+    for_each_line(sources, sorted, width, y0, y1, [&](const std::uint8_t* line, std::size_t bytes) {
+      halves.add(line, bytes);
+    });
+    halves.finish();
     if (const std::size_t size = deflate(n); size > 0)
       return {deflated_.begin(), deflated_.begin() + std::ptrdiff_t(size)};
-    std::vector<std::uint8_t> packed(n);  // would not shrink: stored packed
-    pack(sorted, width, y0, y1, line_.data(), packed.data());
+    std::vector<std::uint8_t> packed;  // would not shrink: stored packed
+    packed.reserve(n);
+    for_each_line(sources, sorted, width, y0, y1, [&](const std::uint8_t* line, std::size_t bytes) {
+      packed.insert(packed.end(), line, line + bytes);
+    });
     return packed;
   }
 
  private:
-  std::vector<std::uint8_t> line_, predicted_, deflated_;
+  std::vector<std::uint8_t> predicted_, deflated_;
+
+  // take(line, bytes) for each channel's line of [y0, y1), in the file's order.
+  template <class Take>
+  static void for_each_line(LineSources& sources, const std::vector<const ExrChannel*>& sorted, int width, int y0,
+                            int y1, Take take) {
+    for (int y = y0; y < y1; ++y)
+      for (std::size_t i = 0; i < sorted.size(); ++i)
+        take(sources.line(i, *sorted[i], y), sample_bytes(sorted[i]->sample) * std::size_t(width));
+  }
   std::vector<std::uint8_t> level_buffer_ = std::vector<std::uint8_t>(ISAL_DEF_LVL1_DEFAULT);
 
   // The zlib stream of predicted_[0, n) into deflated_ when it is shorter than n; else 0.

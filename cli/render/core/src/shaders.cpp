@@ -7,15 +7,24 @@
 
 namespace shardkit::render {
 
+// Matrix i of a buffer texture of mat4s, a column a texel: how the parts' model
+// matrices (per vertex) and the motion matrices (per pixel) are read. A buffer texture,
+// not a storage buffer: llvmpipe (Mesa 22.3) loads from a storage buffer at an index
+// that varies from lane to lane far more slowly than it fetches texels. Measured on the
+// benchmark's torus at 1080p, one sample: its shadow pass 55 -> 22 ms, its G-buffer
+// pass 70 -> 37, the resolve with motion vectors 60 -> 17. A string literal, so that the
+// sources below take it in by concatenation.
+#define SHARDKIT_GLSL_BUFFER_MATRIX                                                  \
+  "mat4 buffer_matrix(samplerBuffer b, int i) {\n"                                  \
+  "  return mat4(texelFetch(b, 4 * i), texelFetch(b, 4 * i + 1), texelFetch(b, 4 * i + 2),\n" \
+  "              texelFetch(b, 4 * i + 3));\n"                                      \
+  "}\n"
+
 // Vertex attributes: 0 position (part local), 1 normal (part local), 2 uv,
 // 3 part index. The parts' model matrices live in a buffer texture so that one
-// draw covers every part of a material. A buffer texture, not a storage buffer:
-// llvmpipe (Mesa 22.3) loads from a storage buffer at an index that varies from lane
-// to lane far more slowly than it fetches texels. Measured on the benchmark's torus at
-// 1080p, one sample: its shadow pass 55 -> 22 ms, its G-buffer pass 70 -> 37, and the
-// resolve's motion matrices (kMotionVectors, the same change) 60 -> 17. FORWARD (#defined in front, with the
+// draw covers every part of a material. FORWARD (#defined in front, with the
 // #version) passes the world position on too, for the forward pass's lighting.
-const char* const kSurfaceVertex = R"(
+const char* const kSurfaceVertex = SHARDKIT_GLSL_BUFFER_MATRIX R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
@@ -29,9 +38,7 @@ flat out uint v_id;
 out vec3 v_world;
 #endif
 void main() {
-  int m = 4 * int(a_part);
-  mat4 model = mat4(texelFetch(u_models, m), texelFetch(u_models, m + 1), texelFetch(u_models, m + 2),
-                    texelFetch(u_models, m + 3));
+  mat4 model = buffer_matrix(u_models, int(a_part));
   vec4 world = model * vec4(a_position, 1.0);
 #if FORWARD
   v_world = world.xyz;
@@ -115,14 +122,10 @@ void main() {
 // declared in front of it.
 const char* const kMotionVectors = R"(
 #if VECTORS
+)" SHARDKIT_GLSL_BUFFER_MATRIX R"(
 layout(location = 3) out vec4 o_vector;
 layout(binding = 6) uniform samplerBuffer u_motion;  // per id two mat4, a column a texel
 uniform mat4 u_view_projection_now;  // world -> clip now, y up
-
-mat4 motion_matrix(int i) {
-  return mat4(texelFetch(u_motion, 4 * i), texelFetch(u_motion, 4 * i + 1), texelFetch(u_motion, 4 * i + 2),
-              texelFetch(u_motion, 4 * i + 3));
-}
 
 // Pixels from the bottom-left corner (for clip.w > 0: a half with a point behind the
 // camera is 0).
@@ -131,7 +134,8 @@ vec2 raster(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * u_viewport; }
 vec4 motion_vector(uint id, vec3 point) {
   vec4 world = vec4(point, 1.0);
   vec4 clip_now = u_view_projection_now * world;
-  vec4 clip_before = motion_matrix(2 * int(id)) * world, clip_after = motion_matrix(2 * int(id) + 1) * world;
+  vec4 clip_before = buffer_matrix(u_motion, 2 * int(id)) * world;
+  vec4 clip_after = buffer_matrix(u_motion, 2 * int(id) + 1) * world;
   vec2 now = raster(clip_now);
   vec2 before = clip_before.w > 1e-9 ? raster(clip_before) : now;
   vec2 after = clip_after.w > 1e-9 ? raster(clip_after) : now;
@@ -450,17 +454,12 @@ void main() {
 }
 )";
 
-const char* const kShadowVertex = R"(#version 450 core
+const char* const kShadowVertex = "#version 450 core\n" SHARDKIT_GLSL_BUFFER_MATRIX R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 3) in uint a_part;
 layout(binding = 7) uniform samplerBuffer u_models;
 uniform mat4 u_view_projection;
-void main() {
-  int m = 4 * int(a_part);
-  mat4 model = mat4(texelFetch(u_models, m), texelFetch(u_models, m + 1), texelFetch(u_models, m + 2),
-                    texelFetch(u_models, m + 3));
-  gl_Position = u_view_projection * (model * vec4(a_position, 1.0));
-}
+void main() { gl_Position = u_view_projection * (buffer_matrix(u_models, int(a_part)) * vec4(a_position, 1.0)); }
 )";
 
 const char* const kShadowFragment = R"(#version 450 core
