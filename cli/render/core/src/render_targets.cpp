@@ -60,11 +60,11 @@ unsigned RenderTargets::new_texture(unsigned target) {
 
 Status RenderTargets::create_frame() {
   glCreateFramebuffers(1, &frame_fbo);
-  const GLenum formats[] = {GL_RGBA32F, GL_RGBA32F, GL_R32UI, GL_DEPTH32F_STENCIL8};
+  const GLenum formats[] = {GL_RGBA32F, GL_RGBA32F, GL_R32UI, GL_DEPTH_COMPONENT32F};
   for (int i = 0; i < 4; ++i) {
     GLuint t = new_texture(GL_TEXTURE_2D);
     glTextureStorage2D(t, 1, formats[i], width, height);
-    glNamedFramebufferTexture(frame_fbo, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_STENCIL_ATTACHMENT, t, 0);
+    glNamedFramebufferTexture(frame_fbo, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_ATTACHMENT, t, 0);
   }
   if (vectors) {
     GLuint t = new_texture(GL_TEXTURE_2D);

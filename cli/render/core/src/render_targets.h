@@ -2,9 +2,8 @@
 //
 // The parts are drawn into the G-buffer (multisampled when samples > 1), with no
 // lighting, 16 bytes a sample (what the geometry pass costs grows with them):
-//   attachment 0: sqrt(base colour), RGBA8
-//   attachment 1: octahedral normal (xy, in [0,1]), roughness, metallic, RGBA16
-//   attachment 2: id, R32UI (part index + 1)
+//   attachment 0: the surface packed in RGBA32UI (sqrt(base colour), octahedral
+//          normal, roughness and metallic, id = part index + 1; see kGeometryFragment)
 //   depth: DEPTH_COMPONENT32F, reversed (1 at the near plane, 0 at the far one), which
 //          gives float depth a relative precision of 1e-7 at every distance: the
 //          shading passes compute Z and world positions from it.
@@ -14,9 +13,10 @@
 //   attachment 1: normal + Z, RGBA32F (0 and +inf for background)
 //   attachment 2: id, R32UI (part index + 1, 0 for background)
 //   attachment 3, only with vectors: the Vector AOV, RGBA32F
-//   depth + stencil: DEPTH32F_STENCIL8, the reversed depth of the sample that gave id
-//          (particles test it) and stencil 1 where some sample shows a part (lighting
-//          tests it)
+//   depth: DEPTH_COMPONENT32F, the reversed depth of the sample that gave id (particles
+//          test it)
+// None of them is cleared: the resolve (or, for the forward pass, a background pass)
+// writes every pixel of the rectangle anything is drawn in.
 // Plus the key light's shadow map (DEPTH_COMPONENT32F, compare mode for PCF).
 #pragma once
 

@@ -18,6 +18,7 @@
 #include "shardkit/guard.h"
 
 namespace shardkit::render {
+
 namespace {
 
 // Shading::Automatic lights as it draws at one sample below this many triangles for
@@ -26,7 +27,7 @@ constexpr double kForwardTrianglesPerPixel = 0.05;
 
 struct Programs {
   GLuint geometry = 0, geometry_textured = 0, shadow = 0, particles = 0, particle_vectors = 0, resolve = 0,
-         lighting = 0, forward = 0, forward_textured = 0;
+         lighting = 0, forward = 0, forward_textured = 0, background = 0;
   GLuint tile_vao = 0, tile_buffer = 0;  // the shading pass's screen tiles
   std::size_t tile_capacity = 0;          // floats the buffer holds
   GLuint motion_buffer = 0;               // the resolve's per-id motion matrices
@@ -34,7 +35,7 @@ struct Programs {
   std::size_t motion_capacity = 0;        // matrices it holds
   ~Programs() {
     for (GLuint p : {geometry, geometry_textured, shadow, particles, particle_vectors, resolve, lighting, forward,
-                     forward_textured})
+                     forward_textured, background})
       if (p != 0) glDeleteProgram(p);
     if (tile_vao != 0) glDeleteVertexArrays(1, &tile_vao);
     if (motion_texture != 0) glDeleteTextures(1, &motion_texture);
@@ -134,7 +135,8 @@ struct Renderer::State {
   void draw_materials(GLuint plain, GLuint textured);
   void shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
                     const TileCover& cover, const PixelRect& drawn);
-  void clear_frame(const PixelRect& drawn);
+  void background_pass(const PixelRect& drawn);
+  void set_background(GLuint program);
   Status use_lighting_program(const LightSet& lights);
   void set_view_uniforms(const Camera& camera);
   void set_lighting_uniforms(GLuint program, const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix);
@@ -207,6 +209,9 @@ Status Renderer::State::init() {
   Result<GLuint> resolve = build_resolve_program(targets->samples_used, settings.vectors);
   if (!resolve) return resolve.error();
   programs->resolve = *resolve;
+  Result<GLuint> background = build_background_program(settings.vectors);
+  if (!background) return background.error();
+  programs->background = *background;
   particles = std::make_unique<ParticlesGpu>();
   particles->create();
   scene = std::make_unique<SceneGpu>();
@@ -285,37 +290,32 @@ void Renderer::State::draw_materials(GLuint plain, GLuint textured) {
   glFrontFace(GL_CCW);
 }
 
-// The G-buffer into the frame targets: ids, normal + Z, depth and stencil, then
-// the lit colour where the stencil says a part is (see shaders.cpp).
+// The G-buffer into the frame targets over `drawn`: background colour, ids, normal +
+// Z and depth, then the lit colour on the tiles parts cover (see shaders.cpp).
 void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
                                    const TileCover& cover, const PixelRect& drawn) {
-  clear_frame(drawn);
-  const std::vector<float>& tiles = cover.triangles;
-  if (tiles.empty()) return;
+  if (drawn.empty()) return;
+  glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo);
+  glViewport(0, 0, settings.width, settings.height);
   set_view_uniforms(camera);
+  set_background(programs->resolve);
   for (int i = 0; i < 2; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_ALWAYS);  // the resolve writes the depth particles are tested against
   glDepthMask(GL_TRUE);
-  glEnable(GL_STENCIL_TEST);
-  glStencilFunc(GL_ALWAYS, 1, 0xff);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  glColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glUseProgram(programs->resolve);
-  draw_tiles(tiles);
-  glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  draw_tiles(rect_triangles(drawn, settings.width, settings.height));
 
-  glDisable(GL_DEPTH_TEST);
-  glStencilFunc(GL_EQUAL, 1, 0xff);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  set_lighting_uniforms(programs->lighting, camera, lights, shadow_matrix);
-  glBindTextureUnit(1, targets->shadow_map);
-  glUseProgram(programs->lighting);
-  draw_tiles(tiles);
-  for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glDisable(GL_STENCIL_TEST);
-  glEnable(GL_DEPTH_TEST);
+  if (!cover.triangles.empty()) {
+    glDisable(GL_DEPTH_TEST);
+    for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    set_lighting_uniforms(programs->lighting, camera, lights, shadow_matrix);
+    glBindTextureUnit(1, targets->shadow_map);
+    glUseProgram(programs->lighting);
+    draw_tiles(cover.triangles);
+    for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+  }
   glDepthFunc(GL_GREATER);  // for the particles: reversed depth
 }
 
@@ -360,7 +360,8 @@ Status Renderer::State::use_lighting_program(const LightSet& lights) {
 // targets, with the depth test deciding what is seen (no G-buffer, no resolve).
 void Renderer::State::forward_pass(const Camera& camera, const FrameView& view, const LightSet& lights,
                                    const Mat4& shadow_matrix, const PixelRect& drawn) {
-  clear_frame(drawn);
+  background_pass(drawn);
+  scene->bind();  // after the background's tiles
   const ViewRays rays = view_rays(camera, settings.width, settings.height);
   for (GLuint p : {programs->forward, programs->forward_textured}) {
     set_lighting_uniforms(p, camera, lights, shadow_matrix);
@@ -394,9 +395,7 @@ void Renderer::State::set_view_uniforms(const Camera& camera) {
 
 void Renderer::State::set_lighting_uniforms(GLuint p, const Camera& camera, const LightSet& lights,
                                             const Mat4& shadow_matrix) {
-  const auto& bg = settings.background;
-  glProgramUniform4f(p, loc(p, "u_background"), float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]),
-                     float(bg[3]));
+  set_background(p);
   set_vec3(p, "u_eye", camera.eye);
   set_vec3(p, "u_ambient", lights.ambient);
   glProgramUniform3fv(p, loc(p, "u_light_position"), kMaxLights, lights.position);
@@ -410,30 +409,25 @@ void Renderer::State::set_lighting_uniforms(GLuint p, const Camera& camera, cons
   glProgramUniform1f(p, loc(p, "u_shadow_bias"), float(4.0 * bounds.radius / kShadowMapSize));
 }
 
-// Background colour, normal 0 and Z +inf, id 0, depth 0 (far): what the shading pass
+// The premultiplied background colour, u_background.
+void Renderer::State::set_background(GLuint p) {
+  const auto& bg = settings.background;
+  glProgramUniform4f(p, loc(p, "u_background"), float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]),
+                     float(bg[3]));
+}
+
+// Background colour, normal 0 and Z +inf, id 0, depth 0 (far): what the forward pass
 // leaves where it draws nothing. Only inside `drawn`: read_back fills the rest.
-void Renderer::State::clear_frame(const PixelRect& drawn) {
+void Renderer::State::background_pass(const PixelRect& drawn) {
   if (drawn.empty()) return;
   glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo);
   glViewport(0, 0, settings.width, settings.height);
-  const auto& bg = settings.background;
-  const GLfloat color[] = {GLfloat(bg[0] * bg[3]), GLfloat(bg[1] * bg[3]), GLfloat(bg[2] * bg[3]), GLfloat(bg[3])};
-  const GLfloat normal_z[] = {0, 0, 0, std::numeric_limits<GLfloat>::infinity()};
-  const GLuint zero_id[] = {0, 0, 0, 0};
-  const GLfloat far_depth = 0.0f;  // reversed depth
+  set_background(programs->background);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
   glDepthMask(GL_TRUE);
-  glStencilMask(0xff);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(drawn.x0, drawn.y0, drawn.x1 - drawn.x0, drawn.y1 - drawn.y0);
-  glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 0, color);
-  glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 1, normal_z);
-  glClearNamedFramebufferuiv(targets->frame_fbo, GL_COLOR, 2, zero_id);
-  if (targets->vectors) {
-    const GLfloat still[] = {0, 0, 0, 0};
-    glClearNamedFramebufferfv(targets->frame_fbo, GL_COLOR, 3, still);
-  }
-  glClearNamedFramebufferfi(targets->frame_fbo, GL_DEPTH_STENCIL, 0, far_depth, 0);
-  glDisable(GL_SCISSOR_TEST);
+  glUseProgram(programs->background);
+  draw_tiles(rect_triangles(drawn, settings.width, settings.height));
 }
 
 void Renderer::State::draw_tiles(const std::vector<float>& tiles) {
@@ -655,7 +649,6 @@ PixelRect Renderer::State::draw(double time, const Camera& camera, const FrameVi
   const PixelRect drawn = sorted.empty() ? cover.bounds : PixelRect{0, 0, settings.width, settings.height};
   if (vectors) set_motion(int(time), poses, camera, view);
   if (lit_as_drawn) {
-    scene->bind();
     forward_pass(camera, view, lights, shadow_matrix, drawn);
   } else {
     shading_pass(camera, lights, shadow_matrix, cover, drawn);

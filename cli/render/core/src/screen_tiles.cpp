@@ -52,7 +52,21 @@ std::vector<Projected> project(const ScreenGeometry& g, const std::vector<std::a
   return out;
 }
 
+// Pixels [x0, x1) x [y0, y1) as two clip-space triangles onto `out`.
+void append_rect(std::vector<float>& out, int x0, int y0, int x1, int y1, int width, int height) {
+  const auto clip_x = [&](int px) { return float(std::min(px, width)) / float(width) * 2.0f - 1.0f; };
+  const auto clip_y = [&](int py) { return float(std::min(py, height)) / float(height) * 2.0f - 1.0f; };
+  const float cx0 = clip_x(x0), cx1 = clip_x(x1), cy0 = clip_y(y0), cy1 = clip_y(y1);
+  out.insert(out.end(), {cx0, cy0, cx1, cy0, cx1, cy1, cx0, cy0, cx1, cy1, cx0, cy1});
+}
+
 }  // namespace
+
+std::vector<float> rect_triangles(const PixelRect& r, int width, int height) {
+  std::vector<float> out;
+  if (!r.empty()) append_rect(out, r.x0, r.y0, r.x1, r.y1, width, height);
+  return out;
+}
 
 TileCover covered_tiles(const ScreenGeometry& geometry, const std::vector<std::array<float, 16>>& models,
                         const Mat4& view_projection, int width, int height) {
@@ -83,8 +97,6 @@ TileCover covered_tiles(const ScreenGeometry& geometry, const std::vector<std::a
   TileCover cover;
   PixelRect& b = cover.bounds;
   b = {width, height, 0, 0};
-  const auto clip_x = [&](int px) { return float(std::min(px, width)) / float(width) * 2.0f - 1.0f; };
-  const auto clip_y = [&](int py) { return float(std::min(py, height)) / float(height) * 2.0f - 1.0f; };
   for (int y = 0; y < tiles_y; ++y)
     for (int x = 0; x < tiles_x;) {
       if (!marked[std::size_t(y) * tiles_x + x]) {
@@ -93,9 +105,7 @@ TileCover covered_tiles(const ScreenGeometry& geometry, const std::vector<std::a
       }
       int end = x;
       while (end < tiles_x && marked[std::size_t(y) * tiles_x + end]) ++end;
-      const float x0 = clip_x(x * kTileSize), x1 = clip_x(end * kTileSize);
-      const float y0 = clip_y(y * kTileSize), y1 = clip_y((y + 1) * kTileSize);
-      cover.triangles.insert(cover.triangles.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+      append_rect(cover.triangles, x * kTileSize, y * kTileSize, end * kTileSize, (y + 1) * kTileSize, width, height);
       b = {std::min(b.x0, x * kTileSize), std::min(b.y0, y * kTileSize), std::max(b.x1, std::min(end * kTileSize, width)),
            std::max(b.y1, std::min((y + 1) * kTileSize, height))};
       x = end;

@@ -37,6 +37,10 @@ struct TileCover {
   PixelRect bounds;  // of those tiles, clamped to the framebuffer
 };
 
+// Rectangle r of a width x height framebuffer as two triangles in clip coordinates
+// (x, y pairs), the form TileCover::triangles has.
+std::vector<float> rect_triangles(const PixelRect& r, int width, int height);
+
 // `view_projection` is the one the geometry pass draws with, models[p] part p's
 // column-major model matrix. Conservative: a triangle that crosses the near plane
 // marks the whole screen.

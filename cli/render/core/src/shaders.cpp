@@ -175,19 +175,20 @@ layout(location = 0) in vec2 a_position;
 void main() { gl_Position = vec4(a_position, 0.0, 1.0); }
 )";
 
-// After the geometry pass, two passes over the screen tiles that parts may cover
-// turn the G-buffer into the single-sample frame (the rest of it keeps the
-// background it was cleared to).
+// After the geometry pass, two passes turn the G-buffer into the single-sample frame.
 //
-// 1. kResolveFragment, per pixel: id is the one that covers the most samples
-//    (background counts as id 0), ties going to the earlier sample in u_order
-//    (nearest the pixel centre first); normal, Z and depth come from the first such
-//    sample, so they all describe the same surface and foreground is never averaged
-//    with background. Pixels where no sample shows a part are discarded; the rest
-//    get stencil 1.
-// 2. kLightingFragment lights the stencilled pixels only. llvmpipe runs 8 pixels at a
-//    time and executes both sides of every branch under a mask, so an `if` skips
-//    nothing; its early stencil test does skip groups of 8 that are all background.
+// 1. kResolveFragment, per pixel of the rectangle anything is drawn in (it writes
+//    the background too, so the frame targets are never cleared: llvmpipe clears a
+//    part of a target as a draw of its own, one for each target): id is the one
+//    that covers the most samples (background counts as id 0), ties going to the
+//    earlier sample in u_order (nearest the pixel centre first); normal, Z and depth
+//    come from the first such sample, so they all describe the same surface and
+//    foreground is never averaged with background.
+// 2. kLightingFragment, over the screen tiles that parts may cover, lights the
+//    pixels where some sample shows a part and discards the rest. llvmpipe runs 8
+//    pixels at a time and executes both sides of every branch under a mask, so an
+//    `if` skips nothing; a discard by all 8 ends their shader, which skips the
+//    shading of groups of 8 that are all background.
 //    Surface a is the picked sample's (when it shows a part): the samples of the same
 //    part with (nearly) the same normal. Surface b is the first other
 //    sample that shows a part. Each is shaded once and weighted by the samples it
@@ -288,14 +289,16 @@ vec3 normal_of(Sample s) {
 // With VECTORS (the Vector AOV), also each pixel's screen motion, of the surface
 // point the picked sample sees (kMotionVectors comes in front of it).
 const char* const kResolveFragment = R"(
+layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal_z;
 layout(location = 2) out uint o_id;
+uniform vec4 u_background;  // premultiplied; kLightingFragment overwrites it where a part shows
 #if VECTORS
 uniform vec3 u_eye;
 #endif
 void main() {
   fetch_ids();
-  if (!g_any_part) discard;
+  o_color = u_background;
   uint picked;
   Sample pick = picked_sample(picked);
   const float infinity = uintBitsToFloat(0x7f800000u);
@@ -307,6 +310,28 @@ void main() {
   gl_FragDepth = part ? pick.depth : 0.0;  // reversed: 0 is far
 #if VECTORS
   o_vector = part ? motion_vector(picked, u_eye + view_ray(pick.index) * view_depth(pick)) : vec4(0.0);
+#endif
+}
+)";
+
+// What the forward pass leaves where it draws no part: the background colour,
+// normal 0 and Z +inf, id 0, vector 0, and depth 0 (far, reversed: the tile's own z).
+// One draw for every target, over the rectangle drawn in: llvmpipe clears a part of
+// a target as a draw of its own, one for each target.
+const char* const kBackgroundFragment = R"(
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out vec4 o_normal_z;
+layout(location = 2) out uint o_id;
+#if VECTORS
+layout(location = 3) out vec4 o_vector;
+#endif
+uniform vec4 u_background;  // premultiplied
+void main() {
+  o_color = u_background;
+  o_normal_z = vec4(0.0, 0.0, 0.0, uintBitsToFloat(0x7f800000u));
+  o_id = 0u;
+#if VECTORS
+  o_vector = vec4(0.0);
 #endif
 }
 )";
@@ -425,6 +450,7 @@ vec3 shade(Sample s) {
 
 void main() {
   fetch_ids();
+  if (!g_any_part) discard;  // the resolve left the background there
   uint picked;
   Sample pick = picked_sample(picked);
   vec2 normal = encoded_normal(pick.surface);
@@ -584,6 +610,12 @@ Result<unsigned> build_resolve_program(int samples, bool vectors) {
   const std::string source =
       shading_head(samples) + "#define VECTORS " + (vectors ? "1" : "0") + "\n" + kMotionVectors + kResolveFragment;
   return build_program(kTileVertex, source.c_str(), "resolve");
+}
+
+Result<unsigned> build_background_program(bool vectors) {
+  const std::string source = std::string("#version 450 core\n#define VECTORS ") + (vectors ? "1" : "0") + "\n" +
+                             kBackgroundFragment;
+  return build_program(kTileVertex, source.c_str(), "background");
 }
 
 namespace {

@@ -20,7 +20,8 @@ extern const char* const kParticleFragment;
 extern const char* const kParticleVectorFragment;  // particles' motion into the Vector AOV
 extern const char* const kTileVertex;        // screen tiles in clip coordinates
 extern const char* const kShadingCommon;     // G-buffer access and the id vote (no #version)
-extern const char* const kResolveFragment;   // G-buffer -> id, normal + Z, depth, stencil (and vectors)
+extern const char* const kResolveFragment;   // G-buffer -> background colour, id, normal + Z, depth (and vectors)
+extern const char* const kBackgroundFragment;  // the frame targets' background (with VECTORS)
 extern const char* const kLightingCommon;    // lights, shadow map, BRDF: shade_surface() (no #version)
 extern const char* const kLightingFragment;  // G-buffer -> lit, resolved colour
 extern const char* const kForwardFragment;   // one sample: parts lit as drawn, into the frame targets
@@ -36,6 +37,8 @@ Result<unsigned> build_geometry_program(bool textured);
 // 2 spot) in order, and the index of the one with the shadow map (-1 for none).
 // vectors: the resolve also writes the Vector AOV (frame attachment 3).
 Result<unsigned> build_resolve_program(int samples, bool vectors);
+// The forward pass's background over the frame targets (vectors: attachment 3 too).
+Result<unsigned> build_background_program(bool vectors);
 Result<unsigned> build_lighting_program(int samples, const std::vector<int>& light_kinds, int shadow_light);
 // The forward pass's program (one sample a pixel), for the same lights; vectors as
 // build_resolve_program's.
