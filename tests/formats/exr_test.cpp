@@ -179,6 +179,62 @@ TEST(Exr, ZipBlocksAreDeflatedAndReadBackExactlyWithAnyThreadCount) {
   }
 }
 
+// Background around content, as render's frames have it: lines of background only,
+// content at a line's first or last pixel, one odd pixel at either end, a background
+// that equals the content in some channels. The ZIP writer predicts the
+// copies a line starts and ends with without packing them (exr_zip.cpp's LineParts);
+// a wrong byte there would read back as a wrong value.
+FrameImage make_framed_frame(int width, int height) {
+  FrameImage im;
+  im.width = width;
+  im.height = height;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const bool inside = x >= 3 && x < width - 5 && y >= 2 && y < height - 3;
+      const bool odd = (y == 4 && x == 0) || (y == 5 && x == width - 1) || (y == 6 && x == 1) ||
+                       (y == 7 && x == width - 2) || (y == 8 && (x == 0 || x == width - 1));
+      if (!inside && !odd) {
+        im.rgba.insert(im.rgba.end(), {0.25f, 0.5f, 0.75f, 1.0f});
+        // render's background is 0 and +inf; values whose bytes all differ test more
+        im.depth.push_back(y % 2 ? kInf : 1.0f / 3.0f);
+        im.normal.insert(im.normal.end(), {0, half_of(0.3f), 0});
+        im.position.insert(im.position.end(), {0.1f, -2.5f, 1.0f / 3.0f});
+        im.motion.insert(im.motion.end(), {0, 1.7f, -1e-3f, 0});
+        im.id.push_back(0x01020304u);
+        continue;
+      }
+      const float u = float(x) / float(width), v = float(y) / float(height);
+      im.rgba.insert(im.rgba.end(), {half_of(u), 0.5f, half_of(v), 1.0f});  // G and A as the background's
+      im.depth.push_back(2 + u * v);
+      im.normal.insert(im.normal.end(), {half_of(u), half_of(-v), 0});
+      im.position.insert(im.position.end(), {u, v, 1.0f / 3.0f});
+      im.motion.insert(im.motion.end(), {u * 7, 0, -v, 0.125f});
+      im.id.push_back(std::uint32_t(1 + x % 3));
+    }
+  return im;
+}
+
+TEST(Exr, ZipRunsOfBackgroundReadBackExactly) {
+  for (const auto& [width, height] : {std::pair{67, 37}, std::pair{1, 20}, std::pair{9, 17}}) {
+    const FrameImage im = make_framed_frame(width, height);
+    for (bool one_line : {false, true}) {
+      const std::string name = std::string(one_line ? "zips " : "zip ") + std::to_string(width) + "x" +
+                               std::to_string(height);
+      const detail::ExrChannels channels = detail::frame_channels(im);
+      const std::vector<std::uint8_t> bytes = detail::encode_zip_exr(im, channels, one_line, 1);
+      EXPECT_EQ(detail::encode_zip_exr(im, channels, one_line, 3), bytes) << name;
+      Result<FrameImage> back = decode_exr(bytes, name);
+      ASSERT_TRUE(back.ok()) << name << ": " << (back.ok() ? "" : back.error().message);
+      EXPECT_EQ(back->rgba, im.rgba) << name;
+      EXPECT_EQ(back->depth, im.depth) << name;
+      EXPECT_EQ(back->normal, im.normal) << name;
+      EXPECT_EQ(back->position, im.position) << name;
+      EXPECT_EQ(back->motion, im.motion) << name;
+      EXPECT_EQ(back->id, im.id) << name;
+    }
+  }
+}
+
 TEST(Exr, SameFrameGivesSameBytes) {
   auto a = encode_exr(make_frame()), b = encode_exr(make_frame());
   ASSERT_TRUE(a.ok() && b.ok());

@@ -72,12 +72,18 @@ exr_attr_m44f_t core_matrix(const std::array<double, 16>& m) {
 // byte before the first odd one is the last even one, known once every line is in:
 // finish() predicts that one.
 class PredictedHalves {
+  static void fill_pairs(std::uint8_t* out, std::uint8_t a, std::uint8_t b, std::size_t pairs) {
+    for (std::size_t k = 0; k < pairs; ++k) out[2 * k] = a, out[2 * k + 1] = b;
+  }
+
  public:
   // Into out[0, n), n the block's byte count.
   PredictedHalves(std::uint8_t* out, std::size_t n) : even(out), odd(out + n / 2), first_odd(out + n / 2) {}
 
-  // One line of `bytes` packed bytes (an even number), in a loop the compiler vectorises.
+  // `bytes` packed bytes (an even number: a line, or a part of one), in a loop the
+  // compiler vectorises.
   void add(const std::uint8_t* line, std::size_t bytes) {
+    if (bytes == 0) return;
     if (odd == first_odd) first_odd_byte = line[1];
     const std::size_t pairs = bytes / 2;
     even[0] = static_cast<std::uint8_t>(line[0] - even_before + 128);
@@ -90,6 +96,24 @@ class PredictedHalves {
     even += pairs, odd += pairs;
   }
 
+  // `count` copies of one sample of `bytes` (2 or 4) bytes: the first as add() takes
+  // it, the rest a fill, since each of their bytes is predicted from the same byte of
+  // the copy before (for 4-byte samples the even and odd bytes alternate between the
+  // sample's two pairs).
+  void add_run(const std::uint8_t* sample, std::size_t bytes, std::size_t count) {
+    if (count == 0) return;
+    add(sample, bytes);
+    const std::size_t rest = (count - 1) * (bytes / 2);
+    if (bytes == 2) {
+      std::memset(even, 128, rest);
+      std::memset(odd, 128, rest);
+    } else {
+      fill_pairs(even, std::uint8_t(sample[0] - sample[2] + 128), std::uint8_t(sample[2] - sample[0] + 128), rest / 2);
+      fill_pairs(odd, std::uint8_t(sample[1] - sample[3] + 128), std::uint8_t(sample[3] - sample[1] + 128), rest / 2);
+    }
+    even += rest, odd += rest;
+  }
+
   void finish() { *first_odd = static_cast<std::uint8_t>(first_odd_byte - even_before + 128); }
 
  private:
@@ -99,29 +123,71 @@ class PredictedHalves {
   std::uint8_t even_before = 128, odd_before = 0, first_odd_byte = 0;
 };
 
-// The 4-byte values of k-value pixels split into k planes of `width` (plane c holds
-// every pixel's value c): one pass over a line where gathering each channel on its own
-// would read it k times.
-[[gnu::always_inline]] inline void split_planes(int k, const std::uint32_t* pixels, int width,
+// Pixels [first, end) of a row of k-value pixels (4-byte values) split into k planes
+// of `width` (plane c holds every pixel's value c): one pass over a line where
+// gathering each channel on its own would read it k times.
+[[gnu::always_inline]] inline void split_planes(int k, const std::uint32_t* row, int first, int end, int width,
                                                std::uint32_t* planes) {
-  for (int x = 0; x < width; ++x)
-    for (int c = 0; c < k; ++c) planes[std::size_t(c) * std::size_t(width) + std::size_t(x)] = pixels[x * k + c];
+  for (int x = first; x < end; ++x)
+    for (int c = 0; c < k; ++c) planes[std::size_t(c) * std::size_t(width) + std::size_t(x)] = row[x * k + c];
 }
 
 // The usual counts spelled out, so that each inlined copy has a constant k to unroll.
-void deinterleave(int k, const std::uint32_t* pixels, int width, std::uint32_t* planes) {
+void deinterleave(int k, const std::uint32_t* row, int first, int end, int width, std::uint32_t* planes) {
   switch (k) {
-    case 2: return split_planes(2, pixels, width, planes);
-    case 3: return split_planes(3, pixels, width, planes);
-    case 4: return split_planes(4, pixels, width, planes);
-    default: return split_planes(k, pixels, width, planes);
+    case 2: return split_planes(2, row, first, end, width, planes);
+    case 3: return split_planes(3, row, first, end, width, planes);
+    case 4: return split_planes(4, row, first, end, width, planes);
+    default: return split_planes(k, row, first, end, width, planes);
   }
 }
 
+constexpr std::size_t kScanChunk = 64;  // words compared by one memcmp, which runs at memory speed
+
+// How many pixels a row of `width` k-value pixels starts with that equal its first,
+// bit for bit (each word compared with the same word of the pixel before).
+int leading_copies(const std::uint32_t* row, int k, int width) {
+  const std::size_t words = std::size_t(width) * std::size_t(k), step = std::size_t(k);
+  std::size_t j = step;
+  while (j + kScanChunk <= words && std::memcmp(row + j, row + j - step, kScanChunk * 4) == 0) j += kScanChunk;
+  while (j < words && row[j] == row[j - step]) ++j;
+  return int(j / step);
+}
+
+// How many pixels the row ends with that equal its last, among those after the first
+// `lead` (which the last is not one of).
+int trailing_copies(const std::uint32_t* row, int k, int width, int lead) {
+  const std::size_t step = std::size_t(k), stop = std::size_t(lead) * step;
+  std::size_t i = std::size_t(width - 1) * step;  // words [i, end) are copies of the last pixel
+  while (i >= stop + kScanChunk && std::memcmp(row + i - kScanChunk, row + i - kScanChunk + step, kScanChunk * 4) == 0)
+    i -= kScanChunk;
+  while (i > stop && row[i - 1] == row[i - 1 + step]) --i;
+  return width - int((i + step - 1) / step);
+}
+
+// One channel's line as the file stores it, in three parts: `lead` copies of the
+// sample `head`, the `count` samples at `middle`, then `trail` copies of `tail`. The
+// copies are a frame's background as a rule, and the block encoder predicts them
+// without making them (PredictedHalves::add_run).
+struct LineParts {
+  std::array<std::uint8_t, 4> head{}, tail{};
+  int lead = 0, count = 0, trail = 0;
+  const std::uint8_t* middle = nullptr;
+
+  // The whole line onto `out`, for a block stored packed.
+  void append_to(std::vector<std::uint8_t>& out, std::size_t sample) const {
+    for (int x = 0; x < lead; ++x) out.insert(out.end(), head.begin(), head.begin() + std::ptrdiff_t(sample));
+    out.insert(out.end(), middle, middle + std::size_t(count) * sample);
+    for (int x = 0; x < trail; ++x) out.insert(out.end(), tail.begin(), tail.begin() + std::ptrdiff_t(sample));
+  }
+};
+
 // The channels' lines as a block packs them, each source's pixels split into planes
 // once a line (colour's four channels, P's three, the Vector pass's eight with Nuke's
-// layers) and each channel's file samples made from its plane. A channel whose
-// source is not 4-byte values goes through file_line.
+// layers) and each channel's file samples made from its plane. The pixels a source's
+// line starts and ends with that equal its first and its last are not split or
+// converted: they come back as runs (LineParts). A channel whose source is not 4-byte
+// values goes through file_line.
 class LineSources {
  public:
   LineSources(const std::vector<const ExrChannel*>& sorted, int width) : width_(width) {
@@ -130,29 +196,42 @@ class LineSources {
       const std::uint8_t* pixels = c->first - 4 * c->component;
       auto same = [&](const Source& s) { return s.pixels == pixels; };
       auto it = std::find_if(sources_.begin(), sources_.end(), same);
-      if (planar && it == sources_.end())
-        it = sources_.insert(sources_.end(), {pixels, int(c->pixel_stride / 4), {}, -1});
+      if (planar && it == sources_.end()) it = sources_.insert(sources_.end(), {pixels, int(c->pixel_stride / 4)});
       source_of_.push_back(planar ? int(it - sources_.begin()) : -1);
     }
     line_.resize(4 * std::size_t(width));
   }
 
   // Channel i's (in `sorted` order) line y, as the file stores it; valid until the next call.
-  const std::uint8_t* line(std::size_t i, const ExrChannel& c, int y) {
+  LineParts line(std::size_t i, const ExrChannel& c, int y) {
+    LineParts p;
     if (source_of_[i] < 0) {
       file_line(c, width_, y, line_.data());
-      return line_.data();
+      p.count = width_, p.middle = line_.data();
+      return p;
     }
-    const std::uint32_t* plane = planes(sources_[std::size_t(source_of_[i])], y) + std::size_t(c.component) * width_;
-    return file_samples(c.source, reinterpret_cast<const std::uint8_t*>(plane), width_, line_.data());
+    Source& s = sources_[std::size_t(source_of_[i])];
+    const std::uint32_t* plane = planes(s, y) + std::size_t(c.component) * width_;
+    p.lead = s.lead, p.trail = s.trail, p.count = width_ - s.lead - s.trail;
+    const std::size_t bytes = sample_bytes(c.sample);
+    auto one_sample = [&](int x, std::array<std::uint8_t, 4>& out) {
+      const auto* value = reinterpret_cast<const std::uint8_t*>(s.row + std::size_t(x) * s.values + c.component);
+      std::memcpy(out.data(), file_samples(c.source, value, 1, out.data()), bytes);
+    };
+    if (p.lead > 0) one_sample(0, p.head);
+    if (p.trail > 0) one_sample(width_ - 1, p.tail);
+    p.middle = file_samples(c.source, reinterpret_cast<const std::uint8_t*>(plane + p.lead), p.count, line_.data());
+    return p;
   }
 
  private:
   struct Source {
     const std::uint8_t* pixels;
     int values;                           // 4-byte values a pixel
-    std::vector<std::uint32_t> planes;    // `values` planes of width
-    int line;                             // the line they hold, -1 none
+    std::vector<std::uint32_t> planes{};  // `values` planes of width, made between lead and trail
+    int line = -1;                        // the line they hold, -1 none
+    const std::uint32_t* row = nullptr;   // that line's pixels
+    int lead = 0, trail = 0;              // its first and last pixels' copies at either end
   };
   int width_;
   std::vector<Source> sources_;
@@ -160,14 +239,17 @@ class LineSources {
   std::vector<std::uint8_t> line_;
 
   const std::uint32_t* planes(Source& s, int y) {
-    const auto* row = reinterpret_cast<const std::uint32_t*>(s.pixels) + std::size_t(y) * width_ * s.values;
-    if (s.values == 1) return row;
     if (s.line != y) {
-      s.planes.resize(std::size_t(s.values) * width_);
-      deinterleave(s.values, row, width_, s.planes.data());
       s.line = y;
+      s.row = reinterpret_cast<const std::uint32_t*>(s.pixels) + std::size_t(y) * width_ * s.values;
+      s.lead = leading_copies(s.row, s.values, width_);
+      s.trail = s.lead < width_ ? trailing_copies(s.row, s.values, width_, s.lead) : 0;
+      if (s.values > 1) {
+        s.planes.resize(std::size_t(s.values) * width_);
+        deinterleave(s.values, s.row, s.lead, width_ - s.trail, width_, s.planes.data());
+      }
     }
-    return s.planes.data();
+    return s.values > 1 ? s.planes.data() : s.row;
   }
 };
 
@@ -183,30 +265,30 @@ class BlockEncoder {
     if (predicted_.size() < n) predicted_.resize(n), deflated_.resize(n);
     LineSources sources(sorted, width);
     PredictedHalves halves(predicted_.data(), n);
-    for_each_line(sources, sorted, width, y0, y1, [&](const std::uint8_t* line, std::size_t bytes) {
-      halves.add(line, bytes);
+    for_each_line(sources, sorted, y0, y1, [&](const LineParts& p, std::size_t sample) {
+      halves.add_run(p.head.data(), sample, std::size_t(p.lead));
+      halves.add(p.middle, std::size_t(p.count) * sample);
+      halves.add_run(p.tail.data(), sample, std::size_t(p.trail));
     });
     halves.finish();
     if (const std::size_t size = deflate(n); size > 0)
       return {deflated_.begin(), deflated_.begin() + std::ptrdiff_t(size)};
     std::vector<std::uint8_t> packed;  // would not shrink: stored packed
     packed.reserve(n);
-    for_each_line(sources, sorted, width, y0, y1, [&](const std::uint8_t* line, std::size_t bytes) {
-      packed.insert(packed.end(), line, line + bytes);
-    });
+    for_each_line(sources, sorted, y0, y1,
+                  [&](const LineParts& p, std::size_t sample) { p.append_to(packed, sample); });
     return packed;
   }
 
  private:
   std::vector<std::uint8_t> predicted_, deflated_;
 
-  // take(line, bytes) for each channel's line of [y0, y1), in the file's order.
+  // take(parts, sample bytes) for each channel's line of [y0, y1), in the file's order.
   template <class Take>
-  static void for_each_line(LineSources& sources, const std::vector<const ExrChannel*>& sorted, int width, int y0,
-                            int y1, Take take) {
+  static void for_each_line(LineSources& sources, const std::vector<const ExrChannel*>& sorted, int y0, int y1,
+                            Take take) {
     for (int y = y0; y < y1; ++y)
-      for (std::size_t i = 0; i < sorted.size(); ++i)
-        take(sources.line(i, *sorted[i], y), sample_bytes(sorted[i]->sample) * std::size_t(width));
+      for (std::size_t i = 0; i < sorted.size(); ++i) take(sources.line(i, *sorted[i], y), sample_bytes(sorted[i]->sample));
   }
   std::vector<std::uint8_t> level_buffer_ = std::vector<std::uint8_t>(ISAL_DEF_LVL1_DEFAULT);
 
