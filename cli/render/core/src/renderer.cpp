@@ -30,6 +30,7 @@ struct Programs {
          lighting = 0, forward = 0, forward_textured = 0, background = 0;
   GLuint tile_vao = 0, tile_buffer = 0;  // the shading pass's screen tiles
   std::size_t tile_capacity = 0;          // floats the buffer holds
+  std::vector<std::pair<GLint, GLsizei>> tile_lists;  // first vertex and count of each list uploaded
   GLuint motion_buffer = 0;               // the resolve's per-id motion matrices
   GLuint motion_texture = 0;              // the same as a buffer texture (unit 6)
   std::size_t motion_capacity = 0;        // matrices it holds
@@ -143,7 +144,8 @@ struct Renderer::State {
   bool forward() const;
   void forward_pass(const Camera& camera, const FrameView& view, const LightSet& lights, const Mat4& shadow_matrix,
                     const PixelRect& drawn);
-  void draw_tiles(const std::vector<float>& tiles);
+  void upload_tiles(std::initializer_list<const std::vector<float>*> lists);
+  void draw_tiles(std::size_t list);
   // Binds a sprite program (particles, particle_vectors) with the camera's billboard axes.
   void use_sprite_program(GLuint program, const Camera& camera, const Mat4& view_projection);
   void particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera, const Mat4& view_projection);
@@ -290,29 +292,36 @@ void Renderer::State::draw_materials(GLuint plain, GLuint textured) {
   glFrontFace(GL_CCW);
 }
 
-// The G-buffer into the frame targets over `drawn`: background colour, ids, normal +
-// Z and depth, then the lit colour on the tiles parts cover (see shaders.cpp).
+// The G-buffer into the frame targets over `drawn`: background where no part can be,
+// then on the tiles parts cover the resolve (background colour, ids, normal + Z and
+// depth) and the lit colour (see shaders.cpp).
 void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
                                    const TileCover& cover, const PixelRect& drawn) {
   if (drawn.empty()) return;
   glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo);
   glViewport(0, 0, settings.width, settings.height);
-  set_view_uniforms(camera);
-  set_background(programs->resolve);
-  for (int i = 0; i < 2; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_ALWAYS);  // the resolve writes the depth particles are tested against
+  glDepthFunc(GL_ALWAYS);  // both write the depth particles are tested against
   glDepthMask(GL_TRUE);
-  glUseProgram(programs->resolve);
-  draw_tiles(rect_triangles(drawn, settings.width, settings.height));
-
+  const std::vector<float> background = uncovered_triangles(cover, drawn, settings.width, settings.height);
+  upload_tiles({&background, &cover.triangles});
+  if (!background.empty()) {
+    set_background(programs->background);
+    glUseProgram(programs->background);
+    draw_tiles(0);
+  }
   if (!cover.triangles.empty()) {
+    set_view_uniforms(camera);
+    set_background(programs->resolve);
+    for (int i = 0; i < 2; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
+    glUseProgram(programs->resolve);
+    draw_tiles(1);
     glDisable(GL_DEPTH_TEST);
     for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     set_lighting_uniforms(programs->lighting, camera, lights, shadow_matrix);
     glBindTextureUnit(1, targets->shadow_map);
     glUseProgram(programs->lighting);
-    draw_tiles(cover.triangles);
+    draw_tiles(1);
     for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glEnable(GL_DEPTH_TEST);
   }
@@ -427,21 +436,37 @@ void Renderer::State::background_pass(const PixelRect& drawn) {
   glDepthFunc(GL_ALWAYS);
   glDepthMask(GL_TRUE);
   glUseProgram(programs->background);
-  draw_tiles(rect_triangles(drawn, settings.width, settings.height));
+  const std::vector<float> rect = rect_triangles(drawn, settings.width, settings.height);
+  upload_tiles({&rect});
+  draw_tiles(0);
 }
 
-void Renderer::State::draw_tiles(const std::vector<float>& tiles) {
+// The frame's screen triangles (lists of clip-space x, y pairs), one list after
+// another, uploaded at once: writing the buffer while a draw of the frame still reads
+// it would make llvmpipe finish that draw first. draw_tiles(k) then draws list k.
+void Renderer::State::upload_tiles(std::initializer_list<const std::vector<float>*> lists) {
   Programs& p = *programs;
-  if (tiles.size() > p.tile_capacity) {
+  std::vector<float> all;
+  p.tile_lists.clear();
+  for (const std::vector<float>* list : lists) {
+    p.tile_lists.push_back({GLint(all.size() / 2), GLsizei(list->size() / 2)});
+    all.insert(all.end(), list->begin(), list->end());
+  }
+  if (all.size() > p.tile_capacity) {
     if (p.tile_buffer != 0) glDeleteBuffers(1, &p.tile_buffer);
-    p.tile_capacity = std::max<std::size_t>(tiles.size(), 4096);
+    p.tile_capacity = std::max<std::size_t>(all.size(), 4096);
     glCreateBuffers(1, &p.tile_buffer);
     glNamedBufferStorage(p.tile_buffer, GLsizeiptr(p.tile_capacity * sizeof(float)), nullptr, GL_DYNAMIC_STORAGE_BIT);
     glVertexArrayVertexBuffer(p.tile_vao, 0, p.tile_buffer, 0, 2 * sizeof(float));
   }
-  glNamedBufferSubData(p.tile_buffer, 0, GLsizeiptr(tiles.size() * sizeof(float)), tiles.data());
-  glBindVertexArray(p.tile_vao);
-  glDrawArrays(GL_TRIANGLES, 0, GLsizei(tiles.size() / 2));
+  if (!all.empty()) glNamedBufferSubData(p.tile_buffer, 0, GLsizeiptr(all.size() * sizeof(float)), all.data());
+}
+
+void Renderer::State::draw_tiles(std::size_t list) {
+  const auto [first, count] = programs->tile_lists[list];
+  if (count == 0) return;
+  glBindVertexArray(programs->tile_vao);
+  glDrawArrays(GL_TRIANGLES, first, count);
 }
 
 void Renderer::State::use_sprite_program(GLuint program, const Camera& camera, const Mat4& view_projection) {

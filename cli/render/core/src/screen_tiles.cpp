@@ -60,6 +60,23 @@ void append_rect(std::vector<float>& out, int x0, int y0, int x1, int y1, int wi
   out.insert(out.end(), {cx0, cy0, cx1, cy0, cx1, cy1, cx0, cy0, cx1, cy1, cx0, cy1});
 }
 
+// Each run of tiles in [tx0, tx1) x [ty0, ty1) whose mark is `value`, as two triangles onto `out`.
+void append_runs(std::vector<float>& out, const TileCover& cover, std::uint8_t value, int tx0, int ty0, int tx1,
+                 int ty1, int width, int height) {
+  for (int y = ty0; y < ty1; ++y)
+    for (int x = tx0; x < tx1;) {
+      auto marked = [&](int tx) { return cover.marked[std::size_t(y) * std::size_t(cover.tiles_x) + std::size_t(tx)]; };
+      if (marked(x) != value) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      while (end < tx1 && marked(end) == value) ++end;
+      append_rect(out, x * kTileSize, y * kTileSize, end * kTileSize, (y + 1) * kTileSize, width, height);
+      x = end;
+    }
+}
+
 }  // namespace
 
 std::vector<float> rect_triangles(const PixelRect& r, int width, int height) {
@@ -68,10 +85,19 @@ std::vector<float> rect_triangles(const PixelRect& r, int width, int height) {
   return out;
 }
 
+std::vector<float> uncovered_triangles(const TileCover& cover, const PixelRect& r, int width, int height) {
+  std::vector<float> out;
+  if (r.empty()) return out;
+  const int tx1 = std::min(cover.tiles_x, (r.x1 + kTileSize - 1) / kTileSize);
+  const int ty1 = std::min(cover.tiles_y, (r.y1 + kTileSize - 1) / kTileSize);
+  append_runs(out, cover, 0, r.x0 / kTileSize, r.y0 / kTileSize, tx1, ty1, width, height);
+  return out;
+}
+
 TileCover covered_tiles(const ScreenGeometry& geometry, const std::vector<std::array<float, 16>>& models,
                         const Mat4& view_projection, int width, int height) {
   const int tiles_x = (width + kTileSize - 1) / kTileSize, tiles_y = (height + kTileSize - 1) / kTileSize;
-  std::vector<std::uint8_t> marked(std::size_t(tiles_x) * tiles_y, 0);
+  std::vector<std::uint8_t> marked(std::size_t(tiles_x) * std::size_t(tiles_y), 0);
   const std::vector<Projected> v = project(geometry, part_transforms(models, view_projection), width, height);
   bool everything = false;
   for (std::size_t i = 0; i + 2 < geometry.indices.size() && !everything; i += 3) {
@@ -95,21 +121,16 @@ TileCover covered_tiles(const ScreenGeometry& geometry, const std::vector<std::a
   }
   if (everything) std::fill(marked.begin(), marked.end(), std::uint8_t(1));
   TileCover cover;
+  cover.tiles_x = tiles_x, cover.tiles_y = tiles_y;
+  cover.marked = std::move(marked);
+  append_runs(cover.triangles, cover, 1, 0, 0, tiles_x, tiles_y, width, height);
   PixelRect& b = cover.bounds;
   b = {width, height, 0, 0};
   for (int y = 0; y < tiles_y; ++y)
-    for (int x = 0; x < tiles_x;) {
-      if (!marked[std::size_t(y) * tiles_x + x]) {
-        ++x;
-        continue;
-      }
-      int end = x;
-      while (end < tiles_x && marked[std::size_t(y) * tiles_x + end]) ++end;
-      append_rect(cover.triangles, x * kTileSize, y * kTileSize, end * kTileSize, (y + 1) * kTileSize, width, height);
-      b = {std::min(b.x0, x * kTileSize), std::min(b.y0, y * kTileSize), std::max(b.x1, std::min(end * kTileSize, width)),
-           std::max(b.y1, std::min((y + 1) * kTileSize, height))};
-      x = end;
-    }
+    for (int x = 0; x < tiles_x; ++x)
+      if (cover.marked[std::size_t(y) * std::size_t(tiles_x) + std::size_t(x)])
+        b = {std::min(b.x0, x * kTileSize), std::min(b.y0, y * kTileSize),
+             std::max(b.x1, std::min((x + 1) * kTileSize, width)), std::max(b.y1, std::min((y + 1) * kTileSize, height))};
   if (cover.triangles.empty()) b = {};
   return cover;
 }

@@ -175,27 +175,29 @@ layout(location = 0) in vec2 a_position;
 void main() { gl_Position = vec4(a_position, 0.0, 1.0); }
 )";
 
-// After the geometry pass, two passes turn the G-buffer into the single-sample frame.
+// After the geometry pass, two passes over the screen tiles that parts may cover turn
+// the G-buffer into the single-sample frame; kBackgroundFragment writes the rest of
+// the rectangle anything is drawn in, so the frame targets are never cleared
+// (llvmpipe clears a part of a target as a draw of its own, one for each target).
 //
-// 1. kResolveFragment, per pixel of the rectangle anything is drawn in (it writes
-//    the background too, so the frame targets are never cleared: llvmpipe clears a
-//    part of a target as a draw of its own, one for each target): id is the one
-//    that covers the most samples (background counts as id 0), ties going to the
-//    earlier sample in u_order (nearest the pixel centre first); normal, Z and depth
-//    come from the first such sample, so they all describe the same surface and
+// 1. kResolveFragment, per pixel, the background too where no sample shows a part: id
+//    is the one that covers the most samples (background counts as id 0), ties going
+//    to the earlier sample in u_order (nearest the pixel centre first); normal, Z and
+//    depth come from the first such sample, so they all describe the same surface and
 //    foreground is never averaged with background.
-// 2. kLightingFragment, over the screen tiles that parts may cover, lights the
-//    pixels where some sample shows a part and discards the rest. llvmpipe runs 8
-//    pixels at a time and executes both sides of every branch under a mask, so an
-//    `if` skips nothing; a discard by all 8 ends their shader, which skips the
-//    shading of groups of 8 that are all background.
+// 2. kLightingFragment lights the pixels where some sample shows a part and discards
+//    the rest. llvmpipe runs 8 pixels at a time and executes both sides of every
+//    branch under a mask, so an `if` skips nothing; a discard by all 8 ends their
+//    shader, which skips the shading of groups of 8 that are all background. (Merged
+//    into one pass, or with the lighting in a loop that background pixels skip, the
+//    two cost more, measured: 87 ms against 79 single-threaded on the benchmark's torus.)
 //    Surface a is the picked sample's (when it shows a part): the samples of the same
 //    part with (nearly) the same normal. Surface b is the first other
 //    sample that shows a part. Each is shaded once and weighted by the samples it
 //    covers, background samples by the background colour: a box filter, like
 //    glBlitFramebuffer's resolve. A pixel inside one surface is shaded once, as MSAA
 //    does; a third surface in one pixel (where three meet) is counted to b.
-// SAMPLES is #defined in front of these sources (see build_shading_programs) so that
+// SAMPLES is #defined in front of these sources (see shading_head) so that
 // the sample loops unroll and the votes stay in registers.
 const char* const kShadingCommon = R"(
 #if SAMPLES > 1
@@ -314,10 +316,11 @@ void main() {
 }
 )";
 
-// What the forward pass leaves where it draws no part: the background colour,
-// normal 0 and Z +inf, id 0, vector 0, and depth 0 (far, reversed: the tile's own z).
-// One draw for every target, over the rectangle drawn in: llvmpipe clears a part of
-// a target as a draw of its own, one for each target.
+// What the frame targets hold where no part is: the background colour, normal 0 and
+// Z +inf, id 0, vector 0, and depth 0 (far, reversed: the tile's own z). Drawn where
+// the forward pass may draw and where the shading passes have no tile: one draw for
+// every target, where llvmpipe clears a part of a target as a draw of its own, one
+// for each target.
 const char* const kBackgroundFragment = R"(
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal_z;

@@ -37,7 +37,8 @@ Result<unsigned> build_geometry_program(bool textured);
 // 2 spot) in order, and the index of the one with the shadow map (-1 for none).
 // vectors: the resolve also writes the Vector AOV (frame attachment 3).
 Result<unsigned> build_resolve_program(int samples, bool vectors);
-// The forward pass's background over the frame targets (vectors: attachment 3 too).
+// The frame targets' background, for the forward pass and the tiles the shading passes
+// skip (vectors: attachment 3 too).
 Result<unsigned> build_background_program(bool vectors);
 Result<unsigned> build_lighting_program(int samples, const std::vector<int>& light_kinds, int shadow_light);
 // The forward pass's program (one sample a pixel), for the same lights; vectors as
