@@ -364,6 +364,9 @@ std::vector<std::uint8_t> encode_zip_exr(const FrameImage& im, const ExrChannels
       encoded[b] = encoder.encode(sorted, im.width, y0, y1);
     }
   });
+  std::size_t total = bytes.size() + 16 * blocks;  // each block's y and size, its offset-table entry
+  for (const std::vector<std::uint8_t>& block : encoded) total += block.size();
+  bytes.reserve(total);  // one allocation, not a copy each time the file outgrows it
   for (std::size_t b = 0; b < blocks; ++b)
     check(exr_write_scanline_chunk(f, part, int(b) * lines, encoded[b].data(), encoded[b].size()), "write a block");
   writer.context = nullptr;
