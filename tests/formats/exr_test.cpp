@@ -183,7 +183,10 @@ TEST(Exr, ZipBlocksAreDeflatedAndReadBackExactlyWithAnyThreadCount) {
 // content at a line's first or last pixel, one odd pixel at either end, a background
 // that equals the content in some channels. The ZIP writer predicts the
 // copies a line starts and ends with without packing them (exr_zip.cpp's LineParts);
-// a wrong byte there would read back as a wrong value.
+// a wrong byte there would read back as a wrong value. Its lines of background only,
+// at 1-line ZIPS blocks, are blocks of one pixel repeated, deflated once for each
+// distinct pixel (UniformBlocks): Z alternates between them, so a block handed the
+// wrong one's bytes would read back wrong too.
 FrameImage make_framed_frame(int width, int height) {
   FrameImage im;
   im.width = width;

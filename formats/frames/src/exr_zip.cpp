@@ -20,6 +20,8 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <list>
+#include <mutex>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -311,6 +313,50 @@ class BlockEncoder {
   }
 };
 
+// Whether lines [y0, y1) of every channel's source are one pixel repeated (as a
+// frame's background above and below what is drawn is); if so, `key` gets each
+// source's pixel, which with the line count decides the block's bytes.
+bool uniform_block(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1,
+                   std::vector<std::uint32_t>& key) {
+  key.clear();
+  std::vector<const std::uint8_t*> seen;
+  for (const ExrChannel* c : sorted) {
+    if (c->pixel_stride % 4 != 0 || (c->source == ExrSource::Stored && c->sample == ExrSample::Half)) return false;
+    const std::uint8_t* pixels = c->first - 4 * c->component;
+    if (std::find(seen.begin(), seen.end(), pixels) != seen.end()) continue;
+    seen.push_back(pixels);
+    const int k = int(c->pixel_stride / 4);
+    const std::size_t line_words = std::size_t(width) * std::size_t(k);
+    const auto* first = reinterpret_cast<const std::uint32_t*>(pixels) + std::size_t(y0) * line_words;
+    if (leading_copies(first, k, width) != width) return false;
+    for (int y = y0 + 1; y < y1; ++y)
+      if (std::memcmp(first + std::size_t(y - y0) * line_words, first, line_words * 4) != 0) return false;
+    key.insert(key.end(), first, first + k);
+  }
+  key.push_back(std::uint32_t(y1 - y0));
+  return true;
+}
+
+// The bytes of the uniform blocks of one frame met so far, by key (uniform_block):
+// each distinct one is deflated once, whichever thread meets it first.
+class UniformBlocks {
+ public:
+  const std::vector<std::uint8_t>* find(const std::vector<std::uint32_t>& key) {
+    std::lock_guard lock(mutex_);
+    for (const auto& [k, bytes] : blocks_)
+      if (k == key) return &bytes;
+    return nullptr;
+  }
+  void add(const std::vector<std::uint32_t>& key, const std::vector<std::uint8_t>& bytes) {
+    std::lock_guard lock(mutex_);
+    blocks_.emplace_back(key, bytes);  // a list: its elements stay where find() pointed
+  }
+
+ private:
+  std::mutex mutex_;
+  std::list<std::pair<std::vector<std::uint32_t>, std::vector<std::uint8_t>>> blocks_;
+};
+
 BlockEncoder& encoder_of_this_thread() {
   thread_local BlockEncoder encoder;
   return encoder;
@@ -357,11 +403,19 @@ std::vector<std::uint8_t> encode_zip_exr(const FrameImage& im, const ExrChannels
   const int lines = one_line ? 1 : 16;
   const std::size_t blocks = (std::size_t(im.height) + lines - 1) / lines;
   std::vector<std::vector<std::uint8_t>> encoded(blocks);
+  UniformBlocks uniform;
   Parallel(threads).for_blocks(blocks, one_line ? 64 : 4, [&](std::size_t begin, std::size_t end) {
     BlockEncoder& encoder = encoder_of_this_thread();
+    std::vector<std::uint32_t> key;
     for (std::size_t b = begin; b < end; ++b) {
       const int y0 = int(b) * lines, y1 = std::min(im.height, y0 + lines);
+      const bool is_uniform = uniform_block(sorted, im.width, y0, y1, key);
+      if (const std::vector<std::uint8_t>* same = is_uniform ? uniform.find(key) : nullptr) {
+        encoded[b] = *same;
+        continue;
+      }
       encoded[b] = encoder.encode(sorted, im.width, y0, y1);
+      if (is_uniform) uniform.add(key, encoded[b]);
     }
   });
   std::size_t total = bytes.size() + 16 * blocks;  // each block's y and size, its offset-table entry
