@@ -583,6 +583,9 @@ void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn, const
   image.position.resize(what.position ? n * 3 : 0);
   image.id.resize(what.id ? n : 0);
   image.motion.resize(what.vectors ? n * 4 : 0);
+  // llvmpipe rasterises the frame's last passes once they are flushed, on its own
+  // threads, while this one fills the background outside `drawn`.
+  glFlush();
   const auto& bg = settings.background;
   const float background[4] = {float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3])};
   for_each_outside(drawn, w, h, [&](std::size_t begin, std::size_t end) {
