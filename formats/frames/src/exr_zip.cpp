@@ -20,9 +20,9 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstring>
 #include <list>
 #include <mutex>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -167,6 +167,12 @@ int trailing_copies(const std::uint32_t* row, int k, int width, int lead) {
   return width - int((i + step - 1) / step);
 }
 
+// Whether a channel's source is 4-byte values, which LineSources splits into planes
+// (a Half source is one only the C++ writer's stored_samples makes).
+bool planar(const ExrChannel& c) {
+  return c.pixel_stride % 4 == 0 && (c.source != ExrSource::Stored || c.sample != ExrSample::Half);
+}
+
 // One channel's line as the file stores it, in three parts: `lead` copies of the
 // sample `head`, the `count` samples at `middle`, then `trail` copies of `tail`. The
 // copies are a frame's background as a rule, and the block encoder predicts them
@@ -194,12 +200,12 @@ class LineSources {
  public:
   LineSources(const std::vector<const ExrChannel*>& sorted, int width) : width_(width) {
     for (const ExrChannel* c : sorted) {
-      const bool planar = c->pixel_stride % 4 == 0 && (c->source != ExrSource::Stored || c->sample != ExrSample::Half);
+      const bool split = planar(*c);
       const std::uint8_t* pixels = c->first - 4 * c->component;
       auto same = [&](const Source& s) { return s.pixels == pixels; };
       auto it = std::find_if(sources_.begin(), sources_.end(), same);
-      if (planar && it == sources_.end()) it = sources_.insert(sources_.end(), {pixels, int(c->pixel_stride / 4)});
-      source_of_.push_back(planar ? int(it - sources_.begin()) : -1);
+      if (split && it == sources_.end()) it = sources_.insert(sources_.end(), {pixels, int(c->pixel_stride / 4)});
+      source_of_.push_back(split ? int(it - sources_.begin()) : -1);
     }
     line_.resize(4 * std::size_t(width));
   }
@@ -321,7 +327,7 @@ bool uniform_block(const std::vector<const ExrChannel*>& sorted, int width, int 
   key.clear();
   std::vector<const std::uint8_t*> seen;
   for (const ExrChannel* c : sorted) {
-    if (c->pixel_stride % 4 != 0 || (c->source == ExrSource::Stored && c->sample == ExrSample::Half)) return false;
+    if (!planar(*c)) return false;
     const std::uint8_t* pixels = c->first - 4 * c->component;
     if (std::find(seen.begin(), seen.end(), pixels) != seen.end()) continue;
     seen.push_back(pixels);
