@@ -1,6 +1,7 @@
 // Tests for the image files render writes and reads: EXR round trips (bit-exact, half
 // rounding for colour), the header attributes, atomic writes, errors; PNG previews
 // (sRGB, straight alpha, determinism) decoded back with stb through decode_image.
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -372,6 +373,48 @@ TEST(PngPreview, StraightAlphaSrgbDecodesBack) {
                                               0,   0, 0, 0,   255, 188, 0,   255};
   EXPECT_EQ(d->rgba, expected);
   EXPECT_EQ(*encode_png_preview(im), png.bytes);  // deterministic
+}
+
+// The preview converts through a table of the doubles where linear_to_srgb8 steps up
+// (table_srgb8), not the function. At each step, the least double that reaches it and
+// the one below must convert as the function converts them.
+TEST(PngPreview, TheTableStepsWhereTheTransferFunctionDoes) {
+  for (int k = 1; k < 256; ++k) {
+    std::uint64_t lo = 0, hi = std::bit_cast<std::uint64_t>(1.0);  // the test's own bisection
+    while (hi - lo > 1) {
+      const std::uint64_t mid = lo + (hi - lo) / 2;
+      (linear_to_srgb8(std::bit_cast<double>(mid)) >= k ? hi : lo) = mid;
+    }
+    for (std::uint64_t bits : {lo, hi, hi + 1}) {
+      const double v = std::bit_cast<double>(bits);
+      ASSERT_EQ(table_srgb8(v), linear_to_srgb8(v)) << "step " << k << ", linear " << v;
+    }
+  }
+  for (double v : {-1.0, 0.0, 1.0, 2.0, std::nan(""), 1e-300}) EXPECT_EQ(table_srgb8(v), linear_to_srgb8(v)) << v;
+}
+
+// Every pixel of a sweep through [0, 1], each step's value and its neighbours a float
+// apart among them, comes back from the PNG as the function gives it; the PNG's
+// deflate (ISA-L's) decodes with another library's inflate (stb's).
+TEST(PngPreview, EveryValueAsTheTransferFunctionGivesIt) {
+  std::vector<float> values;
+  for (int i = 0; i <= 4096; ++i) values.push_back(float(i) / 4096);
+  for (int k = 1; k < 256; ++k) {  // near each of the function's 255 steps, found by bisection
+    float lo = 0, hi = 1;
+    for (int it = 0; it < 40; ++it) (linear_to_srgb8((lo + hi) / 2) >= k ? hi : lo) = (lo + hi) / 2;
+    for (float v : {std::nextafter(hi, 0.0f), hi, std::nextafter(hi, 2.0f)}) values.push_back(v);
+  }
+  FrameImage im;
+  im.width = int(values.size());
+  im.height = 1;
+  for (float v : values) im.rgba.insert(im.rgba.end(), {v, v, v, 1.0f});
+  Result<std::vector<std::uint8_t>> png = encode_png_preview(im);
+  ASSERT_TRUE(png.ok());
+  Result<DecodedImage> d = decode_image(Image{"sweep", "image/png", *png});
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  ASSERT_EQ(d->rgba.size(), values.size() * 4);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    ASSERT_EQ(d->rgba[4 * i], linear_to_srgb8(values[i])) << "linear " << values[i];
 }
 
 TEST(PngPreview, NeedsColour) {

@@ -27,5 +27,8 @@ Status write_png_preview(const FrameImage& image, const std::string& path, Outpu
 
 // The 8-bit sRGB value of a linear value in [0, 1] (exposed for tests).
 std::uint8_t linear_to_srgb8(double linear);
+// The same value from a table of where it steps up, as the preview converts (exposed
+// for tests).
+std::uint8_t table_srgb8(double linear);
 
 }  // namespace shardkit::io
