@@ -178,7 +178,8 @@ void main() { gl_Position = vec4(a_position, 0.0, 1.0); }
 // After the geometry pass, two passes over the screen tiles that parts may cover turn
 // the G-buffer into the single-sample frame; kBackgroundFragment writes the rest of
 // the rectangle anything is drawn in, so the frame targets are never cleared
-// (llvmpipe clears a part of a target as a draw of its own, one for each target).
+// (llvmpipe clears whole targets only: Mesa clears a part of one as a draw of its
+// own, one for each target).
 //
 // 1. kResolveFragment, per pixel, the background too where no sample shows a part: id
 //    is the one that covers the most samples (background counts as id 0), ties going
@@ -319,8 +320,7 @@ void main() {
 // What the frame targets hold where no part is: the background colour, normal 0 and
 // Z +inf, id 0, vector 0, and depth 0 (far, reversed: the tile's own z). Drawn where
 // the forward pass may draw and where the shading passes have no tile: one draw for
-// every target, where llvmpipe clears a part of a target as a draw of its own, one
-// for each target.
+// every target, where clearing a part of them takes a draw for each (see above).
 const char* const kBackgroundFragment = R"(
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal_z;
