@@ -239,6 +239,25 @@ TEST(Exr, ZipRunsOfBackgroundReadBackExactly) {
   }
 }
 
+// isal_deflate_stateless_init leaves a field of the stream (hist_bits, the window) as
+// it was, and the ZIP writer once deflated with whatever its stack held there: frames
+// came out different after a PNG preview had run on the same thread (the sanitizer
+// build's Slurm and examples tests found it). Encoded on this thread over a stack
+// painted first with one pattern, then another, the bytes must be the same.
+[[gnu::noinline]] void paint_stack(std::uint16_t value) {
+  volatile std::uint16_t junk[128 * 1024];
+  for (std::size_t i = 0; i < 128 * 1024; ++i) junk[i] = value;
+}
+
+TEST(Exr, ZipBytesDoNotDependOnWhatTheStackHeld) {
+  const FrameImage im = make_large_frame();
+  const detail::ExrChannels channels = detail::frame_channels(im);
+  paint_stack(0x00);
+  const std::vector<std::uint8_t> clean = detail::encode_zip_exr(im, channels, false, 1);
+  paint_stack(9);  // a 512-byte window, had the writer left it to the stack
+  EXPECT_EQ(detail::encode_zip_exr(im, channels, false, 1), clean);
+}
+
 TEST(Exr, SameFrameGivesSameBytes) {
   auto a = encode_exr(make_frame()), b = encode_exr(make_frame());
   ASSERT_TRUE(a.ok() && b.ok());

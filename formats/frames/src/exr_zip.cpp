@@ -302,7 +302,7 @@ class BlockEncoder {
 
   // The zlib stream of predicted_[0, n) into deflated_ when it is shorter than n; else 0.
   std::size_t deflate(std::size_t n) {
-    isal_zstream s;
+    isal_zstream s{};  // every field zero first: isal_deflate_stateless_init leaves some as they were
     isal_deflate_stateless_init(&s);
     s.level = 1;  // ISA-L's fastest with a match finder (level 0 finds fewer matches, no faster here)
     s.level_buf = level_buffer_.data();

@@ -29,7 +29,7 @@ unsigned char* isal_zlib_compress(unsigned char* data, int data_len, int* out_le
   const std::size_t capacity = std::size_t(data_len) + std::size_t(data_len) / 8 + 1024;  // past deflate's worst case
   auto* out = static_cast<unsigned char*>(std::malloc(capacity));
   if (out == nullptr) return nullptr;
-  isal_zstream z;
+  isal_zstream z{};  // every field zero first, as in exr_zip.cpp
   isal_deflate_stateless_init(&z);
   z.level = 1;
   z.level_buf = level_buffer.data();
