@@ -9,6 +9,7 @@ add_library(shardkit_frames STATIC
   src/exr.cpp
   src/exr_header.cpp
   src/exr_zip.cpp
+  src/zlib_level1.cpp
   src/png_preview.cpp
   src/decode_image.cpp)
 target_include_directories(shardkit_frames PUBLIC include PRIVATE src)

@@ -159,6 +159,16 @@ FrameImage make_large_frame() {
   return im;
 }
 
+// Every channel of `back` bit for bit as `im`'s (the writers' lossless invariant).
+void expect_same_pixels(const FrameImage& back, const FrameImage& im, const std::string& name) {
+  EXPECT_EQ(back.rgba, im.rgba) << name;
+  EXPECT_EQ(back.depth, im.depth) << name;
+  EXPECT_EQ(back.normal, im.normal) << name;
+  EXPECT_EQ(back.position, im.position) << name;
+  EXPECT_EQ(back.motion, im.motion) << name;
+  EXPECT_EQ(back.id, im.id) << name;
+}
+
 TEST(Exr, ZipBlocksAreDeflatedAndReadBackExactlyWithAnyThreadCount) {
   const FrameImage im = make_large_frame();
   const std::size_t raw = std::size_t(im.width) * im.height * (4 * 2 + 4 + 3 * 2 + 3 * 4 + 8 * 4 + 4);
@@ -170,12 +180,7 @@ TEST(Exr, ZipBlocksAreDeflatedAndReadBackExactlyWithAnyThreadCount) {
     EXPECT_LT(one.size(), raw / 2) << name << ": its blocks were deflated";
     Result<FrameImage> back = decode_exr(one, name);  // OpenEXR's own reader
     ASSERT_TRUE(back.ok()) << name << ": " << (back.ok() ? "" : back.error().message);
-    EXPECT_EQ(back->rgba, im.rgba) << name;
-    EXPECT_EQ(back->depth, im.depth) << name;
-    EXPECT_EQ(back->normal, im.normal) << name;
-    EXPECT_EQ(back->position, im.position) << name;
-    EXPECT_EQ(back->motion, im.motion) << name;
-    EXPECT_EQ(back->id, im.id) << name;
+    expect_same_pixels(*back, im, name);
     EXPECT_EQ(back->frame, 7);
   }
 }
@@ -229,12 +234,7 @@ TEST(Exr, ZipRunsOfBackgroundReadBackExactly) {
       EXPECT_EQ(detail::encode_zip_exr(im, channels, one_line, 3), bytes) << name;
       Result<FrameImage> back = decode_exr(bytes, name);
       ASSERT_TRUE(back.ok()) << name << ": " << (back.ok() ? "" : back.error().message);
-      EXPECT_EQ(back->rgba, im.rgba) << name;
-      EXPECT_EQ(back->depth, im.depth) << name;
-      EXPECT_EQ(back->normal, im.normal) << name;
-      EXPECT_EQ(back->position, im.position) << name;
-      EXPECT_EQ(back->motion, im.motion) << name;
-      EXPECT_EQ(back->id, im.id) << name;
+      expect_same_pixels(*back, im, name);
     }
   }
 }

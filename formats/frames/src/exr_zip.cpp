@@ -14,7 +14,6 @@
 // the offset table.
 #include "exr_zip.h"
 
-#include <isa-l/igzip_lib.h>
 #include <openexr.h>
 
 #include <algorithm>
@@ -27,6 +26,7 @@
 #include <string>
 
 #include "shardkit/parallel.h"
+#include "zlib_level1.h"
 
 namespace shardkit::io::detail {
 namespace {
@@ -298,25 +298,10 @@ class BlockEncoder {
     for (int y = y0; y < y1; ++y)
       for (std::size_t i = 0; i < sorted.size(); ++i) take(sources.line(i, *sorted[i], y), sample_bytes(sorted[i]->sample));
   }
-  std::vector<std::uint8_t> level_buffer_ = std::vector<std::uint8_t>(ISAL_DEF_LVL1_DEFAULT);
+  std::vector<std::uint8_t> scratch_ = zlib_level1_scratch();
 
   // The zlib stream of predicted_[0, n) into deflated_ when it is shorter than n; else 0.
-  std::size_t deflate(std::size_t n) {
-    isal_zstream s{};  // every field zero first: isal_deflate_stateless_init leaves some as they were
-    isal_deflate_stateless_init(&s);
-    s.level = 1;  // ISA-L's fastest with a match finder (level 0 finds fewer matches, no faster here)
-    s.level_buf = level_buffer_.data();
-    s.level_buf_size = static_cast<std::uint32_t>(level_buffer_.size());
-    s.gzip_flag = IGZIP_ZLIB;
-    s.next_in = predicted_.data();
-    s.avail_in = static_cast<std::uint32_t>(n);
-    s.next_out = deflated_.data();
-    s.avail_out = static_cast<std::uint32_t>(n - 1);
-    s.end_of_stream = 1;
-    s.flush = NO_FLUSH;
-    if (isal_deflate_stateless(&s) != COMP_OK) return 0;  // STATELESS_OVERFLOW: it would not shrink
-    return s.total_out;
-  }
+  std::size_t deflate(std::size_t n) { return zlib_level1(predicted_.data(), n, deflated_.data(), n - 1, scratch_); }
 };
 
 // Whether lines [y0, y1) of every channel's source are one pixel repeated (as a

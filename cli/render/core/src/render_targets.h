@@ -15,8 +15,8 @@
 //   attachment 3, only with vectors: the Vector AOV, RGBA32F
 //   depth: DEPTH_COMPONENT32F, the reversed depth of the sample that gave id (particles
 //          test it)
-// None of them is cleared: the resolve (or, for the forward pass, a background pass)
-// writes every pixel of the rectangle anything is drawn in.
+// None of them is cleared: a background pass and the resolve (or the background pass
+// and the forward pass) write every pixel of the rectangle anything is drawn in.
 // Plus the key light's shadow map (DEPTH_COMPONENT32F, compare mode for PCF).
 #pragma once
 

@@ -18,7 +18,6 @@
 #include "shardkit/guard.h"
 
 namespace shardkit::render {
-
 namespace {
 
 // Shading::Automatic lights as it draws at one sample below this many triangles for
@@ -137,6 +136,8 @@ struct Renderer::State {
   void shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
                     const TileCover& cover, const PixelRect& drawn);
   void background_pass(const PixelRect& drawn);
+  void begin_frame_targets();
+  void draw_background(std::size_t list);
   void set_background(GLuint program);
   Status use_lighting_program(const LightSet& lights);
   void set_view_uniforms(const Camera& camera);
@@ -298,18 +299,10 @@ void Renderer::State::draw_materials(GLuint plain, GLuint textured) {
 void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
                                    const TileCover& cover, const PixelRect& drawn) {
   if (drawn.empty()) return;
-  glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo);
-  glViewport(0, 0, settings.width, settings.height);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_ALWAYS);  // both write the depth particles are tested against
-  glDepthMask(GL_TRUE);
+  begin_frame_targets();
   const std::vector<float> background = uncovered_triangles(cover, drawn, settings.width, settings.height);
   upload_tiles({&background, &cover.triangles});
-  if (!background.empty()) {
-    set_background(programs->background);
-    glUseProgram(programs->background);
-    draw_tiles(0);
-  }
+  draw_background(0);
   if (!cover.triangles.empty()) {
     set_view_uniforms(camera);
     set_background(programs->resolve);
@@ -429,16 +422,27 @@ void Renderer::State::set_background(GLuint p) {
 // leaves where it draws nothing. Only inside `drawn`: read_back fills the rest.
 void Renderer::State::background_pass(const PixelRect& drawn) {
   if (drawn.empty()) return;
+  begin_frame_targets();
+  const std::vector<float> rect = rect_triangles(drawn, settings.width, settings.height);
+  upload_tiles({&rect});
+  draw_background(0);
+}
+
+// The frame targets bound for the passes that write every pixel they draw, depth
+// included (the depth particles are tested against).
+void Renderer::State::begin_frame_targets() {
   glBindFramebuffer(GL_FRAMEBUFFER, targets->frame_fbo);
   glViewport(0, 0, settings.width, settings.height);
-  set_background(programs->background);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_ALWAYS);
   glDepthMask(GL_TRUE);
+}
+
+// The background over uploaded tile list `list` (see kBackgroundFragment).
+void Renderer::State::draw_background(std::size_t list) {
+  set_background(programs->background);
   glUseProgram(programs->background);
-  const std::vector<float> rect = rect_triangles(drawn, settings.width, settings.height);
-  upload_tiles({&rect});
-  draw_tiles(0);
+  draw_tiles(list);
 }
 
 // The frame's screen triangles (lists of clip-space x, y pairs), one list after
