@@ -312,24 +312,31 @@ TEST(Renderer, ParticleBillboardBlendsOverTheBackground) {
   EXPECT_EQ(image->rgba[corner * 4 + 2], 1.0f);
 }
 
+// Particles are depth-tested against the frame's depth: at 4x the resolve's, at one
+// sample the G-buffer's own (deferred) or the forward pass's.
 TEST(Renderer, ParticleBehindAnOpaquePartIsHidden) {
   RenderInput with = one_particle({0, 0, -1}, 1, {1, 0, 0});
   RenderInput wall = scene_of({make_part(cube_mesh({-2, -2, -0.2}, {2, 2, 0}), {0, 0, -0.1}, "part_000")});
   with.scene = wall.scene;
   RenderInput in_front = with;
   in_front.track.groups[0].frames[0].position[0] = {0, 0, 1};
-  auto renderer = make_renderer(square(100, 4));
-  ASSERT_TRUE(renderer);
-  ASSERT_TRUE(renderer->load(wall, {}).ok());
-  Result<FrameImage> plain = renderer->render(0, camera_on_z(5, 0.8));
-  ASSERT_TRUE(renderer->load(with, {}).ok());
-  Result<FrameImage> hidden = renderer->render(0, camera_on_z(5, 0.8));
-  ASSERT_TRUE(renderer->load(in_front, {}).ok());
-  Result<FrameImage> shown = renderer->render(0, camera_on_z(5, 0.8));
-  ASSERT_TRUE(plain.ok() && hidden.ok() && shown.ok());
-  EXPECT_EQ(plain->rgba, hidden->rgba);
-  EXPECT_NE(plain->rgba, shown->rgba);
-  EXPECT_EQ(plain->id, shown->id);  // particles never write id
+  for (auto [samples, shading] : {std::pair{4, Shading::Automatic}, std::pair{1, Shading::Deferred},
+                                  std::pair{1, Shading::Forward}}) {
+    RenderSettings settings = square(100, samples);
+    settings.shading = shading;
+    auto renderer = make_renderer(settings);
+    ASSERT_TRUE(renderer);
+    ASSERT_TRUE(renderer->load(wall, {}).ok());
+    Result<FrameImage> plain = renderer->render(0, camera_on_z(5, 0.8));
+    ASSERT_TRUE(renderer->load(with, {}).ok());
+    Result<FrameImage> hidden = renderer->render(0, camera_on_z(5, 0.8));
+    ASSERT_TRUE(renderer->load(in_front, {}).ok());
+    Result<FrameImage> shown = renderer->render(0, camera_on_z(5, 0.8));
+    ASSERT_TRUE(plain.ok() && hidden.ok() && shown.ok());
+    EXPECT_EQ(plain->rgba, hidden->rgba) << samples << " samples";
+    EXPECT_NE(plain->rgba, shown->rgba) << samples << " samples";
+    EXPECT_EQ(plain->id, shown->id);  // particles never write id
+  }
 }
 
 TEST(Renderer, SameInputsGiveTheSameBits) {

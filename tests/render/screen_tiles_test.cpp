@@ -69,29 +69,27 @@ TEST(ScreenTiles, ATriangleThroughTheEyePlaneMarksEverything) {
   EXPECT_EQ(cover.bounds.y1, 48);
 }
 
-// The shading pass writes the background on the uncovered tiles and resolves the
-// covered ones: together they must cover the rectangle drawn in once, every pixel,
-// whether it is the tiles' bounds or the whole frame (with particles), at a size that
-// is not a whole number of tiles.
-TEST(ScreenTiles, UncoveredAndCoveredTilesPartitionTheRectangle) {
+// The shading pass writes the background over the bounds (rect_triangles) and
+// lights the covered tiles: every covered pixel must lie inside the bounds, and the
+// bounds' rectangle cover them exactly, at a size that is not a whole number of tiles.
+TEST(ScreenTiles, TheBoundsHoldEveryCoveredTile) {
   const int w = 150, h = 90;
   ScreenGeometry g = one_triangle({-0.5f, -0.5f, 0}, {0, -0.5f, 0}, {-0.5f, 0, 0});
-  g.positions.insert(g.positions.end(), {{0.6f, 0.5f, 0}, {0.9f, 0.5f, 0}, {0.9f, 0.95f, 0}});
+  g.positions.insert(g.positions.end(), {{0.6f, 0.5f, 0}, {0.99f, 0.5f, 0}, {0.99f, 0.95f, 0}});
   g.vertex_part.insert(g.vertex_part.end(), {0, 0, 0});
   g.indices.insert(g.indices.end(), {3, 4, 5});
   const TileCover cover = covered_tiles(g, {kIdentity}, kClipIsPosition, w, h);
-  for (const PixelRect& r : {cover.bounds, PixelRect{0, 0, w, h}}) {
-    const std::vector<bool> covered = pixels_of(cover.triangles, w, h);
-    const std::vector<bool> uncovered = pixels_of(uncovered_triangles(cover, r, w, h), w, h);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const std::size_t i = std::size_t(y) * w + x;
-        const bool in_r = x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1;
-        if (in_r) EXPECT_NE(covered[i], uncovered[i]) << x << "," << y << " in " << r.x1 << "x" << r.y1;
-        else EXPECT_FALSE(uncovered[i]) << x << "," << y << " outside " << r.x1 << "x" << r.y1;
-      }
-  }
-  EXPECT_TRUE(uncovered_triangles(cover, PixelRect{}, w, h).empty());
+  EXPECT_EQ(cover.bounds.x1, w);  // the second triangle's tiles reach past the right edge
+  const std::vector<bool> covered = pixels_of(cover.triangles, w, h);
+  const std::vector<bool> in_rect = pixels_of(rect_triangles(cover.bounds, w, h), w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * w + x;
+      const PixelRect& r = cover.bounds;
+      EXPECT_EQ(in_rect[i], x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) << x << "," << y;
+      if (covered[i]) EXPECT_TRUE(in_rect[i]) << x << "," << y;
+    }
+  EXPECT_TRUE(rect_triangles(PixelRect{}, w, h).empty());
 }
 
 TEST(ScreenTiles, NothingToShadeWithoutTriangles) {

@@ -58,14 +58,20 @@ unsigned RenderTargets::new_texture(unsigned target) {
   return t;
 }
 
-Status RenderTargets::create_frame() {
+Status RenderTargets::create_frame(bool gbuffer_depth) {
   glCreateFramebuffers(1, &frame_fbo);
-  const GLenum formats[] = {GL_RGBA32F, GL_RGBA32F, GL_R32UI, GL_DEPTH_COMPONENT32F};
-  for (int i = 0; i < 4; ++i) {
+  const GLenum formats[] = {GL_RGBA32F, GL_RGBA32F, GL_R32UI};
+  for (int i = 0; i < 3; ++i) {
     GLuint t = new_texture(GL_TEXTURE_2D);
     glTextureStorage2D(t, 1, formats[i], width, height);
-    glNamedFramebufferTexture(frame_fbo, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_ATTACHMENT, t, 0);
+    glNamedFramebufferTexture(frame_fbo, GL_COLOR_ATTACHMENT0 + i, t, 0);
   }
+  GLuint depth = gbuffer[1];
+  if (!gbuffer_depth) {
+    depth = new_texture(GL_TEXTURE_2D);
+    glTextureStorage2D(depth, 1, GL_DEPTH_COMPONENT32F, width, height);
+  }
+  glNamedFramebufferTexture(frame_fbo, GL_DEPTH_ATTACHMENT, depth, 0);
   if (vectors) {
     GLuint t = new_texture(GL_TEXTURE_2D);
     glTextureStorage2D(t, 1, GL_RGBA32F, width, height);
@@ -126,9 +132,10 @@ Status RenderTargets::create(int w, int h, int samples, bool with_vectors) {
   width = w;
   height = h;
   vectors = with_vectors;
-  if (Status s = create_frame(); !s) return s;
-  if (Status s = create_shadow(); !s) return s;
-  return create_gbuffer(samples);
+  if (Status s = create_gbuffer(samples); !s) return s;
+  frame_shares_depth = samples <= 1;
+  if (Status s = create_frame(frame_shares_depth); !s) return s;
+  return create_shadow();
 }
 
 }  // namespace shardkit::render

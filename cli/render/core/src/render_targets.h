@@ -14,8 +14,9 @@
 //   attachment 2: id, R32UI (part index + 1, 0 for background)
 //   attachment 3, only with vectors: the Vector AOV, RGBA32F
 //   depth: DEPTH_COMPONENT32F, the reversed depth of the sample that gave id (particles
-//          test it)
-// None of them is cleared: a background pass and the resolve (or the background pass
+//          test it); at one sample the G-buffer's depth itself (frame_shares_depth),
+//          which the shading passes test against without writing
+// None of them is cleared: a background pass and the lighting (or the background pass
 // and the forward pass) write every pixel of the rectangle anything is drawn in.
 // Plus the key light's shadow map (DEPTH_COMPONENT32F, compare mode for PCF).
 #pragma once
@@ -40,6 +41,7 @@ struct RenderTargets {
 
   int width = 0, height = 0, samples_used = 1;
   bool vectors = false;                   // the frame has attachment 3
+  bool frame_shares_depth = false;        // one sample: the frame's depth is gbuffer[1] (see above)
   std::vector<int> sample_order;          // sample indices, nearest the pixel centre first (vote ties)
   std::vector<float> sample_positions;    // x, y in the pixel per sample index
   unsigned gbuffer_fbo = 0, frame_fbo = 0;
@@ -47,7 +49,7 @@ struct RenderTargets {
   unsigned shadow_fbo = 0, shadow_map = 0;
 
  private:
-  Status create_frame();
+  Status create_frame(bool gbuffer_depth);
   Status create_gbuffer(int samples);
   Status create_shadow();
   unsigned textures_[12] = {};

@@ -25,16 +25,16 @@ namespace {
 constexpr double kForwardTrianglesPerPixel = 0.05;
 
 struct Programs {
-  GLuint geometry = 0, geometry_textured = 0, shadow = 0, particles = 0, particle_vectors = 0, resolve = 0,
+  GLuint geometry = 0, geometry_textured = 0, shadow = 0, particles = 0, particle_vectors = 0,
          lighting = 0, forward = 0, forward_textured = 0, background = 0;
   GLuint tile_vao = 0, tile_buffer = 0;  // the shading pass's screen tiles
   std::size_t tile_capacity = 0;          // floats the buffer holds
   std::vector<std::pair<GLint, GLsizei>> tile_lists;  // first vertex and count of each list uploaded
-  GLuint motion_buffer = 0;               // the resolve's per-id motion matrices
+  GLuint motion_buffer = 0;               // the lighting's per-id motion matrices
   GLuint motion_texture = 0;              // the same as a buffer texture (unit 6)
   std::size_t motion_capacity = 0;        // matrices it holds
   ~Programs() {
-    for (GLuint p : {geometry, geometry_textured, shadow, particles, particle_vectors, resolve, lighting, forward,
+    for (GLuint p : {geometry, geometry_textured, shadow, particles, particle_vectors, lighting, forward,
                      forward_textured, background})
       if (p != 0) glDeleteProgram(p);
     if (tile_vao != 0) glDeleteVertexArrays(1, &tile_vao);
@@ -209,9 +209,6 @@ Status Renderer::State::init() {
   glVertexArrayAttribBinding(programs->tile_vao, 0, 0);
   targets = std::make_unique<RenderTargets>();
   if (Status s = targets->create(settings.width, settings.height, settings.samples, settings.vectors); !s) return s;
-  Result<GLuint> resolve = build_resolve_program(targets->samples_used, settings.vectors);
-  if (!resolve) return resolve.error();
-  programs->resolve = *resolve;
   Result<GLuint> background = build_background_program(settings.vectors);
   if (!background) return background.error();
   programs->background = *background;
@@ -293,31 +290,34 @@ void Renderer::State::draw_materials(GLuint plain, GLuint textured) {
   glFrontFace(GL_CCW);
 }
 
-// The G-buffer into the frame targets over `drawn`: background where no part can be,
-// then on the tiles parts cover the resolve (background colour, ids, normal + Z and
-// depth) and the lit colour (see shaders.cpp).
+// The G-buffer into the frame targets over `drawn`: the background where no sample
+// shows a part, then on the tiles parts cover the lit colour, ids, normal + Z, depth
+// and vectors (see shaders.cpp). At one sample the frame's depth is the G-buffer's,
+// which the depth test then reads instead of a stencil: the background's tiles (z 0)
+// pass only where it is 0 (no part), the lighting's only where it is not, and
+// neither writes it.
 void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix,
                                    const TileCover& cover, const PixelRect& drawn) {
   if (drawn.empty()) return;
   begin_frame_targets();
-  const std::vector<float> background = uncovered_triangles(cover, drawn, settings.width, settings.height);
-  upload_tiles({&background, &cover.triangles});
+  const std::vector<float> rect = rect_triangles(drawn, settings.width, settings.height);
+  upload_tiles({&rect, &cover.triangles});
+  const bool depth_tested = targets->frame_shares_depth;
+  if (depth_tested) {
+    glDepthMask(GL_FALSE);
+    glDepthFunc(GL_GEQUAL);  // the tiles' depth is 0: where the G-buffer's is too, no part
+  }
   draw_background(0);
   if (!cover.triangles.empty()) {
+    if (depth_tested) glDepthFunc(GL_LESS);
     set_view_uniforms(camera);
-    set_background(programs->resolve);
-    for (int i = 0; i < 2; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
-    glUseProgram(programs->resolve);
-    draw_tiles(1);
-    glDisable(GL_DEPTH_TEST);
-    for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     set_lighting_uniforms(programs->lighting, camera, lights, shadow_matrix);
+    for (int i = 0; i < 2; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
     glBindTextureUnit(1, targets->shadow_map);
     glUseProgram(programs->lighting);
     draw_tiles(1);
-    for (GLuint a : {1, 2, 3}) glColorMaski(a, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glEnable(GL_DEPTH_TEST);
   }
+  glDepthMask(GL_TRUE);
   glDepthFunc(GL_GREATER);  // for the particles: reversed depth
 }
 
@@ -346,7 +346,7 @@ Status Renderer::State::use_lighting_program(const LightSet& lights) {
     slot = *program;
     return {};
   };
-  if (Status s = replace(programs->lighting, build_lighting_program(targets->samples_used, kinds, shadow)); !s) return s;
+  if (Status s = replace(programs->lighting, build_lighting_program(targets->samples_used, settings.vectors, kinds, shadow)); !s) return s;
   if (forward()) {
     for (bool textured : {false, true}) {
       GLuint& slot = textured ? programs->forward_textured : programs->forward;
@@ -383,7 +383,8 @@ void Renderer::State::forward_pass(const Camera& camera, const FrameView& view, 
 void Renderer::State::set_view_uniforms(const Camera& camera) {
   const ViewRays rays = view_rays(camera, settings.width, settings.height);
   const std::array<double, 2> depth = depth_to_view(camera);
-  for (GLuint p : {programs->resolve, programs->lighting}) {
+  {
+    const GLuint p = programs->lighting;
     const std::vector<int>& order = targets->sample_order;
     glProgramUniform1iv(p, loc(p, "u_order"), GLsizei(order.size()), order.data());
     glProgramUniform2fv(p, loc(p, "u_sample_position"), GLsizei(order.size()), targets->sample_positions.data());
@@ -508,7 +509,7 @@ void Renderer::State::particle_vector_pass(const std::vector<ParticleInstance>& 
   for (GLuint a : {0, 1, 2}) glColorMaski(a, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-// The resolve's motion matrices for `frame`, whose poses are `poses`.
+// The lighting's motion matrices for `frame`, whose poses are `poses`.
 void Renderer::State::set_motion(int frame, const std::vector<Mat4>& poses, const Camera& camera,
                                  const FrameView& view) {
   const std::vector<std::array<float, 16>> m =
@@ -526,8 +527,7 @@ void Renderer::State::set_motion(int frame, const std::vector<Mat4>& poses, cons
   }
   glNamedBufferSubData(p.motion_buffer, 0, GLsizeiptr(m.size() * 64), m.data());
   glBindTextureUnit(6, p.motion_texture);
-  set_matrix(p.resolve, "u_view_projection_now", view.view_projection);
-  set_vec3(p.resolve, "u_eye", camera.eye);
+  set_matrix(p.lighting, "u_view_projection_now", view.view_projection);
 }
 
 namespace {

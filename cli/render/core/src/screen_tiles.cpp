@@ -60,18 +60,18 @@ void append_rect(std::vector<float>& out, int x0, int y0, int x1, int y1, int wi
   out.insert(out.end(), {cx0, cy0, cx1, cy0, cx1, cy1, cx0, cy0, cx1, cy1, cx0, cy1});
 }
 
-// Each run of tiles in [tx0, tx1) x [ty0, ty1) whose mark is `value`, as two triangles onto `out`.
-void append_runs(std::vector<float>& out, const TileCover& cover, std::uint8_t value, int tx0, int ty0, int tx1,
-                 int ty1, int width, int height) {
-  for (int y = ty0; y < ty1; ++y)
-    for (int x = tx0; x < tx1;) {
-      auto marked = [&](int tx) { return cover.marked[std::size_t(y) * std::size_t(cover.tiles_x) + std::size_t(tx)]; };
-      if (marked(x) != value) {
+// Each run of marked tiles of a tile row, as two triangles onto `out`.
+void append_runs(std::vector<float>& out, const std::vector<std::uint8_t>& marked, int tiles_x, int tiles_y,
+                 int width, int height) {
+  for (int y = 0; y < tiles_y; ++y)
+    for (int x = 0; x < tiles_x;) {
+      auto is_marked = [&](int tx) { return marked[std::size_t(y) * std::size_t(tiles_x) + std::size_t(tx)] != 0; };
+      if (!is_marked(x)) {
         ++x;
         continue;
       }
       int end = x;
-      while (end < tx1 && marked(end) == value) ++end;
+      while (end < tiles_x && is_marked(end)) ++end;
       append_rect(out, x * kTileSize, y * kTileSize, end * kTileSize, (y + 1) * kTileSize, width, height);
       x = end;
     }
@@ -82,15 +82,6 @@ void append_runs(std::vector<float>& out, const TileCover& cover, std::uint8_t v
 std::vector<float> rect_triangles(const PixelRect& r, int width, int height) {
   std::vector<float> out;
   if (!r.empty()) append_rect(out, r.x0, r.y0, r.x1, r.y1, width, height);
-  return out;
-}
-
-std::vector<float> uncovered_triangles(const TileCover& cover, const PixelRect& r, int width, int height) {
-  std::vector<float> out;
-  if (r.empty()) return out;
-  const int tx1 = std::min(cover.tiles_x, (r.x1 + kTileSize - 1) / kTileSize);
-  const int ty1 = std::min(cover.tiles_y, (r.y1 + kTileSize - 1) / kTileSize);
-  append_runs(out, cover, 0, r.x0 / kTileSize, r.y0 / kTileSize, tx1, ty1, width, height);
   return out;
 }
 
@@ -121,14 +112,12 @@ TileCover covered_tiles(const ScreenGeometry& geometry, const std::vector<std::a
   }
   if (everything) std::fill(marked.begin(), marked.end(), std::uint8_t(1));
   TileCover cover;
-  cover.tiles_x = tiles_x, cover.tiles_y = tiles_y;
-  cover.marked = std::move(marked);
-  append_runs(cover.triangles, cover, 1, 0, 0, tiles_x, tiles_y, width, height);
+  append_runs(cover.triangles, marked, tiles_x, tiles_y, width, height);
   PixelRect& b = cover.bounds;
   b = {width, height, 0, 0};
   for (int y = 0; y < tiles_y; ++y)
     for (int x = 0; x < tiles_x; ++x)
-      if (cover.marked[std::size_t(y) * std::size_t(tiles_x) + std::size_t(x)])
+      if (marked[std::size_t(y) * std::size_t(tiles_x) + std::size_t(x)])
         b = {std::min(b.x0, x * kTileSize), std::min(b.y0, y * kTileSize),
              std::max(b.x1, std::min((x + 1) * kTileSize, width)), std::max(b.y1, std::min((y + 1) * kTileSize, height))};
   if (cover.triangles.empty()) b = {};

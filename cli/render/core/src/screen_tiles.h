@@ -35,18 +35,11 @@ struct TileCover {
   // box touches, runs of them merged into one rectangle.
   std::vector<float> triangles;
   PixelRect bounds;  // of those tiles, clamped to the framebuffer
-  int tiles_x = 0, tiles_y = 0;
-  std::vector<std::uint8_t> marked;  // tiles_x * tiles_y, row by row: 1 for the tiles to shade
 };
 
 // Rectangle r of a width x height framebuffer as two triangles in clip coordinates
 // (x, y pairs), the form TileCover::triangles has.
 std::vector<float> rect_triangles(const PixelRect& r, int width, int height);
-
-// The tiles of `r` (tile-aligned, or ending at the framebuffer's edge) that `cover`
-// does not mark, as triangles in clip coordinates, runs of them merged as in
-// TileCover::triangles: where the shading pass has only background to write.
-std::vector<float> uncovered_triangles(const TileCover& cover, const PixelRect& r, int width, int height);
 
 // `view_projection` is the one the geometry pass draws with, models[p] part p's
 // column-major model matrix. Conservative: a triangle that crosses the near plane

@@ -115,7 +115,7 @@ void main() {
 }
 )";
 
-// The Vector AOV's arithmetic, for the resolve and the forward passes (with VECTORS):
+// The Vector AOV's arithmetic, for the lighting and the forward passes (with VECTORS):
 // u_motion holds, per id, the transform from a world point now to clip space at the
 // previous frame and at the next one (frame_motion.h). Pixels are counted x right and
 // y up, as Blender's vector pass and Nuke's motion channels count them. u_viewport is
@@ -175,23 +175,26 @@ layout(location = 0) in vec2 a_position;
 void main() { gl_Position = vec4(a_position, 0.0, 1.0); }
 )";
 
-// After the geometry pass, two passes over the screen tiles that parts may cover turn
-// the G-buffer into the single-sample frame; kBackgroundFragment writes the rest of
-// the rectangle anything is drawn in, so the frame targets are never cleared
-// (llvmpipe clears whole targets only: Mesa clears a part of one as a draw of its
-// own, one for each target).
+// After the geometry pass, two passes turn the G-buffer into the single-sample frame,
+// which is never cleared (llvmpipe clears whole targets only: Mesa clears a part of
+// one as a draw of its own, one for each target):
 //
-// 1. kResolveFragment, per pixel, the background too where no sample shows a part: id
-//    is the one that covers the most samples (background counts as id 0), ties going
-//    to the earlier sample in u_order (nearest the pixel centre first); normal, Z and
-//    depth come from the first such sample, so they all describe the same surface and
-//    foreground is never averaged with background.
-// 2. kLightingFragment lights the pixels where some sample shows a part and discards
-//    the rest. llvmpipe runs 8 pixels at a time and executes both sides of every
-//    branch under a mask, so an `if` skips nothing; a discard by all 8 ends their
-//    shader, which skips the shading of groups of 8 that are all background. (Merged
-//    into one pass, or with the lighting in a loop that background pixels skip, the
-//    two cost more, measured: 87 ms against 79 single-threaded on the benchmark's torus.)
+// 1. kBackgroundFragment writes every target's background value over the rectangle
+//    anything is drawn in: at one sample only where the G-buffer's depth (which is
+//    the frame's depth there) shows no part, by the depth test.
+// 2. kLightingFragment, over the screen tiles parts may cover, writes the pixels
+//    where some sample shows a part: at one sample the depth test passes those only;
+//    with more, the others are discarded. llvmpipe runs 8 pixels at a time and
+//    executes both sides of every branch under a mask, so an `if` skips nothing; a
+//    failed depth test or a discard of all 8 ends their shader, which skips the
+//    groups of 8 that are all background. Measured single-threaded on the benchmark's
+//    torus at 1080p against the resolve pass this replaced (which wrote the AOVs and
+//    the background over the tiles, the lighting then overwriting the colour): 4x,
+//    the shading passes 115 -> 97 ms; one sample, with the depth test, 93 -> 79.
+//    Id is the one that covers the most samples (background counts as id 0), ties
+//    going to the earlier sample in u_order (nearest the pixel centre first);
+//    normal, Z, depth and vector come from the first such sample, so they all
+//    describe the same surface and foreground is never averaged with background.
 //    Surface a is the picked sample's (when it shows a part): the samples of the same
 //    part with (nearly) the same normal. Surface b is the first other
 //    sample that shows a part. Each is shaded once and weighted by the samples it
@@ -289,38 +292,10 @@ vec3 normal_of(Sample s) {
 }
 )";
 
-// With VECTORS (the Vector AOV), also each pixel's screen motion, of the surface
-// point the picked sample sees (kMotionVectors comes in front of it).
-const char* const kResolveFragment = R"(
-layout(location = 0) out vec4 o_color;
-layout(location = 1) out vec4 o_normal_z;
-layout(location = 2) out uint o_id;
-uniform vec4 u_background;  // premultiplied; kLightingFragment overwrites it where a part shows
-#if VECTORS
-uniform vec3 u_eye;
-#endif
-void main() {
-  fetch_ids();
-  o_color = u_background;
-  uint picked;
-  Sample pick = picked_sample(picked);
-  const float infinity = uintBitsToFloat(0x7f800000u);
-  bool part = picked != 0u;
-  o_id = picked;
-  // Z is depth along the viewing axis (camera-space z), as compositors take it.
-  o_normal_z = part ? vec4(normal_of(pick), view_depth(pick))
-                    : vec4(0.0, 0.0, 0.0, infinity);
-  gl_FragDepth = part ? pick.depth : 0.0;  // reversed: 0 is far
-#if VECTORS
-  o_vector = part ? motion_vector(picked, u_eye + view_ray(pick.index) * view_depth(pick)) : vec4(0.0);
-#endif
-}
-)";
-
 // What the frame targets hold where no part is: the background colour, normal 0 and
 // Z +inf, id 0, vector 0, and depth 0 (far, reversed: the tile's own z). Drawn where
-// the forward pass may draw and where the shading passes have no tile: one draw for
-// every target, where clearing a part of them takes a draw for each (see above).
+// the forward pass or the shading passes draw: one draw for every target, where
+// clearing a part of them takes a draw for each (see above).
 const char* const kBackgroundFragment = R"(
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal_z;
@@ -439,9 +414,13 @@ vec3 shade_surface(vec3 base, float roughness, float metallic, vec3 world, vec3 
 }
 )";
 
-// The deferred lighting, per pixel over the stencilled tiles (see above).
+// The shading, per pixel over the tiles parts may cover (see above): the AOVs of the
+// picked sample and the lit colour. With VECTORS (the Vector AOV), also the screen
+// motion of the surface point the picked sample sees (kMotionVectors comes in front).
 const char* const kLightingFragment = R"(
 layout(location = 0) out vec4 o_color;
+layout(location = 1) out vec4 o_normal_z;
+layout(location = 2) out uint o_id;
 
 vec3 shade(Sample s) {
   vec3 base = unpackUnorm4x8(s.surface.x).rgb;
@@ -451,11 +430,30 @@ vec3 shade(Sample s) {
                        ray);
 }
 
+// Id, normal + Z, depth and vector of the picked sample; the background's values
+// where the background has the most samples.
+void write_aovs(uint picked, Sample pick) {
+  const float infinity = uintBitsToFloat(0x7f800000u);
+  bool part = picked != 0u;
+  o_id = picked;
+  // Z is depth along the viewing axis (camera-space z), as compositors take it.
+  o_normal_z = part ? vec4(normal_of(pick), view_depth(pick)) : vec4(0.0, 0.0, 0.0, infinity);
+#if SAMPLES > 1
+  gl_FragDepth = part ? pick.depth : 0.0;  // reversed: 0 is far
+#endif
+#if VECTORS
+  o_vector = part ? motion_vector(picked, u_eye + view_ray(pick.index) * view_depth(pick)) : vec4(0.0);
+#endif
+}
+
 void main() {
   fetch_ids();
-  if (!g_any_part) discard;  // the resolve left the background there
+#if SAMPLES > 1
+  if (!g_any_part) discard;  // the background pass wrote it
+#endif
   uint picked;
   Sample pick = picked_sample(picked);
+  write_aovs(picked, pick);
   vec2 normal = encoded_normal(pick.surface);
   int count_a = 0, count_background = 0;
   Sample b = pick;
@@ -609,12 +607,6 @@ std::string shading_head(int samples) {
 
 }  // namespace
 
-Result<unsigned> build_resolve_program(int samples, bool vectors) {
-  const std::string source =
-      shading_head(samples) + "#define VECTORS " + (vectors ? "1" : "0") + "\n" + kMotionVectors + kResolveFragment;
-  return build_program(kTileVertex, source.c_str(), "resolve");
-}
-
 Result<unsigned> build_background_program(bool vectors) {
   const std::string source = std::string("#version 450 core\n#define VECTORS ") + (vectors ? "1" : "0") + "\n" +
                              kBackgroundFragment;
@@ -632,9 +624,11 @@ std::string light_defines(const std::vector<int>& light_kinds, int shadow_light)
 
 }  // namespace
 
-Result<unsigned> build_lighting_program(int samples, const std::vector<int>& light_kinds, int shadow_light) {
-  const std::string source =
-      shading_head(samples) + light_defines(light_kinds, shadow_light) + kLightingCommon + kLightingFragment;
+Result<unsigned> build_lighting_program(int samples, bool vectors, const std::vector<int>& light_kinds,
+                                        int shadow_light) {
+  const std::string source = shading_head(samples) + "#define VECTORS " + (vectors ? "1" : "0") + "\n" +
+                             kMotionVectors + light_defines(light_kinds, shadow_light) + kLightingCommon +
+                             kLightingFragment;
   return build_program(kTileVertex, source.c_str(), "lighting");
 }
 

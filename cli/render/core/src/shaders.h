@@ -20,10 +20,9 @@ extern const char* const kParticleFragment;
 extern const char* const kParticleVectorFragment;  // particles' motion into the Vector AOV
 extern const char* const kTileVertex;        // screen tiles in clip coordinates
 extern const char* const kShadingCommon;     // G-buffer access and the id vote (no #version)
-extern const char* const kResolveFragment;   // G-buffer -> background colour, id, normal + Z, depth (and vectors)
 extern const char* const kBackgroundFragment;  // the frame targets' background (with VECTORS)
 extern const char* const kLightingCommon;    // lights, shadow map, BRDF: shade_surface() (no #version)
-extern const char* const kLightingFragment;  // G-buffer -> lit, resolved colour
+extern const char* const kLightingFragment;  // G-buffer -> lit, resolved colour, id, normal + Z, depth, vectors
 extern const char* const kForwardFragment;   // one sample: parts lit as drawn, into the frame targets
 extern const char* const kMotionVectors;     // the Vector AOV's arithmetic (with VECTORS)
 
@@ -32,17 +31,17 @@ Result<unsigned> build_program(const char* vertex, const char* fragment, const s
 // The geometry pass's program, with or without the base colour texture.
 Result<unsigned> build_geometry_program(bool textured);
 
-// The shading passes' programs for a G-buffer of `samples` samples per pixel. The
-// lighting one is made for one set of lights: their kinds (0 directional, 1 point,
-// 2 spot) in order, and the index of the one with the shadow map (-1 for none).
-// vectors: the resolve also writes the Vector AOV (frame attachment 3).
-Result<unsigned> build_resolve_program(int samples, bool vectors);
-// The frame targets' background, for the forward pass and the tiles the shading passes
-// skip (vectors: attachment 3 too).
+// The frame targets' background, for the rectangle the forward pass or the shading
+// passes draw in (vectors: attachment 3 too).
 Result<unsigned> build_background_program(bool vectors);
-Result<unsigned> build_lighting_program(int samples, const std::vector<int>& light_kinds, int shadow_light);
+// The shading pass's program for a G-buffer of `samples` samples per pixel, made for
+// one set of lights: their kinds (0 directional, 1 point, 2 spot) in order, and the
+// index of the one with the shadow map (-1 for none). vectors: it also writes the
+// Vector AOV (frame attachment 3).
+Result<unsigned> build_lighting_program(int samples, bool vectors, const std::vector<int>& light_kinds,
+                                        int shadow_light);
 // The forward pass's program (one sample a pixel), for the same lights; vectors as
-// build_resolve_program's.
+// build_lighting_program's.
 Result<unsigned> build_forward_program(bool textured, bool vectors, const std::vector<int>& light_kinds,
                                        int shadow_light);
 
