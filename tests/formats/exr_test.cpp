@@ -192,16 +192,17 @@ TEST(Exr, ZipBlocksAreDeflatedAndReadBackExactlyWithAnyThreadCount) {
 // a wrong byte there would read back as a wrong value. Its lines of background only,
 // at 1-line ZIPS blocks, are blocks of one pixel repeated, deflated once for each
 // distinct pixel (UniformBlocks): Z alternates between them, so a block handed the
-// wrong one's bytes would read back wrong too.
-FrameImage make_framed_frame(int width, int height) {
+// wrong one's bytes would read back wrong too. Without `odd_pixels`, every pixel
+// outside [3, width - 5) x [2, height - 3) is background.
+FrameImage make_framed_frame(int width, int height, bool odd_pixels = true) {
   FrameImage im;
   im.width = width;
   im.height = height;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       const bool inside = x >= 3 && x < width - 5 && y >= 2 && y < height - 3;
-      const bool odd = (y == 4 && x == 0) || (y == 5 && x == width - 1) || (y == 6 && x == 1) ||
-                       (y == 7 && x == width - 2) || (y == 8 && (x == 0 || x == width - 1));
+      const bool odd = odd_pixels && ((y == 4 && x == 0) || (y == 5 && x == width - 1) || (y == 6 && x == 1) ||
+                                      (y == 7 && x == width - 2) || (y == 8 && (x == 0 || x == width - 1)));
       if (!inside && !odd) {
         im.rgba.insert(im.rgba.end(), {0.25f, 0.5f, 0.75f, 1.0f});
         // render's background is 0 and +inf; values whose bytes all differ test more
@@ -235,6 +236,27 @@ TEST(Exr, ZipRunsOfBackgroundReadBackExactly) {
       Result<FrameImage> back = decode_exr(bytes, name);
       ASSERT_TRUE(back.ok()) << name << ": " << (back.ok() ? "" : back.error().message);
       expect_same_pixels(*back, im, name);
+    }
+  }
+}
+
+// Where FrameImage::background says the pixels are background, the ZIP writer takes
+// them as runs without comparing them: the bytes must be those it makes comparing
+// every pixel, with content on the rectangle's first and last columns and rows. A
+// rectangle one column too narrow must change them (so the hint is used at all).
+TEST(Exr, ZipBytesAreTheSameWhereTheBackgroundIsKnown) {
+  for (const auto& [width, height] : {std::pair{67, 37}, std::pair{9, 40}}) {
+    FrameImage im = make_framed_frame(width, height, false);
+    const detail::ExrChannels channels = detail::frame_channels(im);
+    for (bool one_line : {false, true}) {
+      const std::string name = std::string(one_line ? "zips " : "zip ") + std::to_string(width) + "x" +
+                               std::to_string(height);
+      im.background = {};
+      const std::vector<std::uint8_t> compared = detail::encode_zip_exr(im, channels, one_line, 1);
+      im.background = {true, 3, 2, width - 5, height - 3, {0.25f, 0.5f, 0.75f, 1.0f}};
+      EXPECT_EQ(detail::encode_zip_exr(im, channels, one_line, 2), compared) << name;
+      im.background.x1 -= 1;
+      EXPECT_NE(detail::encode_zip_exr(im, channels, one_line, 1), compared) << name << ": the hint unused";
     }
   }
 }

@@ -227,5 +227,40 @@ TEST(Shading, ForwardAndDeferredAgreeAtOneSample) {
   EXPECT_NE(forward.rgba, deferred.rgba) << "the two paths both ran: their rounding differs";
 }
 
+// A renderer handed back an image it filled writes only the background that moved
+// (FrameImage::background): each frame, into one image reused in any order, and into
+// an image another renderer filled with another background, must hold what a fresh
+// image gets, bit for bit, in every array.
+TEST(ReusedImages, HoldWhatFreshOnesDo) {
+  RenderInput input = unit_sphere_scene();
+  input.track.frames = 3;
+  input.track.pieces.push_back({"part_000", {{-1.2, 0.3, 0}, {0, 0, 0}, {1.0, -0.4, 0}}, {about_z(-0.2), Quat{}, about_z(0.3)}});
+  for (int samples : {1, 4}) {
+    RenderSettings settings = with_vectors(samples);
+    settings.position = true;
+    settings.background = {0.2, 0.4, 0.6, 0.5};
+    RenderSettings other = settings;
+    other.background = {0.9, 0.1, 0.1, 1};
+    auto renderer = make_renderer(settings);
+    auto another = make_renderer(other);
+    ASSERT_TRUE(renderer && another);
+    ASSERT_TRUE(renderer->load(input, {}).ok() && another->load(input, {}).ok());
+    const Camera camera = camera_on_z(kDistance, kFov);
+    FrameImage reused;
+    ASSERT_TRUE(another->render_into(2, camera, reused).ok());
+    for (int frame : {0, 2, 1, 0, 2}) {
+      ASSERT_TRUE(renderer->render_into(frame, camera, reused).ok());
+      Result<FrameImage> fresh = renderer->render(frame, camera);
+      ASSERT_TRUE(fresh.ok());
+      EXPECT_EQ(reused.rgba, fresh->rgba) << samples << " samples, frame " << frame;
+      EXPECT_EQ(reused.normal, fresh->normal) << samples << " samples, frame " << frame;
+      EXPECT_EQ(reused.position, fresh->position) << samples << " samples, frame " << frame;
+      EXPECT_EQ(reused.motion, fresh->motion) << samples << " samples, frame " << frame;
+      EXPECT_EQ(reused.id, fresh->id) << samples << " samples, frame " << frame;
+      EXPECT_EQ(reused.depth, fresh->depth) << samples << " samples, frame " << frame;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace shardkit::render::test

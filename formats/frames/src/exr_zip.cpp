@@ -147,20 +147,22 @@ void deinterleave(int k, const std::uint32_t* row, int first, int end, int width
 constexpr std::size_t kScanChunk = 64;  // words compared by one memcmp, which runs at memory speed
 
 // How many pixels a row of `width` k-value pixels starts with that equal its first,
-// bit for bit (each word compared with the same word of the pixel before).
-int leading_copies(const std::uint32_t* row, int k, int width) {
+// bit for bit (each word compared with the same word of the pixel before), its first
+// `known` pixels being known to.
+int leading_copies(const std::uint32_t* row, int k, int width, int known = 1) {
   const std::size_t words = std::size_t(width) * std::size_t(k), step = std::size_t(k);
-  std::size_t j = step;
+  std::size_t j = std::size_t(std::max(known, 1)) * step;
   while (j + kScanChunk <= words && std::memcmp(row + j, row + j - step, kScanChunk * 4) == 0) j += kScanChunk;
   while (j < words && row[j] == row[j - step]) ++j;
   return int(j / step);
 }
 
 // How many pixels the row ends with that equal its last, among those after the first
-// `lead` (which the last is not one of).
-int trailing_copies(const std::uint32_t* row, int k, int width, int lead) {
+// `lead` (which the last is not one of), the pixels from `known` on being known to.
+int trailing_copies(const std::uint32_t* row, int k, int width, int lead, int known) {
   const std::size_t step = std::size_t(k), stop = std::size_t(lead) * step;
-  std::size_t i = std::size_t(width - 1) * step;  // words [i, end) are copies of the last pixel
+  // Words [i, end) are copies of the last pixel.
+  std::size_t i = std::max(stop, std::size_t(std::min(known, width - 1)) * step);
   while (i >= stop + kScanChunk && std::memcmp(row + i - kScanChunk, row + i - kScanChunk + step, kScanChunk * 4) == 0)
     i -= kScanChunk;
   while (i > stop && row[i - 1] == row[i - 1 + step]) --i;
@@ -190,6 +192,19 @@ struct LineParts {
   }
 };
 
+// What FrameImage::background tells of a line: its first `lead` pixels are copies of
+// its first, the pixels from `trail_from` on copies of its last (a whole line outside
+// the rectangle: lead = width).
+struct KnownCopies {
+  int lead = 1, trail_from = 0;
+};
+
+KnownCopies known_copies(const BackgroundOutside& b, int width, int y) {
+  if (!b.known) return {1, width - 1};
+  if (b.x0 >= b.x1 || y < b.y0 || y >= b.y1) return {width, width - 1};
+  return {std::max(b.x0, 1), std::min(b.x1, width - 1)};
+}
+
 // The channels' lines as a block packs them, each source's pixels split into planes
 // once a line (colour's four channels, P's three, the Vector pass's eight with Nuke's
 // layers) and each channel's file samples made from its plane. The pixels a source's
@@ -198,7 +213,8 @@ struct LineParts {
 // values goes through file_line.
 class LineSources {
  public:
-  LineSources(const std::vector<const ExrChannel*>& sorted, int width) : width_(width) {
+  LineSources(const std::vector<const ExrChannel*>& sorted, int width, const BackgroundOutside& background)
+      : width_(width), background_(background) {
     for (const ExrChannel* c : sorted) {
       const bool split = planar(*c);
       const std::uint8_t* pixels = c->first - 4 * c->component;
@@ -242,6 +258,7 @@ class LineSources {
     int lead = 0, trail = 0;              // its first and last pixels' copies at either end
   };
   int width_;
+  const BackgroundOutside& background_;  // where the lines are known to be copies
   std::vector<Source> sources_;
   std::vector<int> source_of_;  // per channel, index into sources_ or -1
   std::vector<std::uint8_t> line_;
@@ -250,8 +267,9 @@ class LineSources {
     if (s.line != y) {
       s.line = y;
       s.row = reinterpret_cast<const std::uint32_t*>(s.pixels) + std::size_t(y) * width_ * s.values;
-      s.lead = leading_copies(s.row, s.values, width_);
-      s.trail = s.lead < width_ ? trailing_copies(s.row, s.values, width_, s.lead) : 0;
+      const KnownCopies known = known_copies(background_, width_, y);
+      s.lead = leading_copies(s.row, s.values, width_, known.lead);
+      s.trail = s.lead < width_ ? trailing_copies(s.row, s.values, width_, s.lead, known.trail_from) : 0;
       if (s.values > 1) {
         s.planes.resize(std::size_t(s.values) * width_);
         deinterleave(s.values, s.row, s.lead, width_ - s.trail, width_, s.planes.data());
@@ -266,12 +284,13 @@ class LineSources {
 // pages mapped once, not for every block.
 class BlockEncoder {
  public:
-  std::vector<std::uint8_t> encode(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1) {
+  std::vector<std::uint8_t> encode(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1,
+                                   const BackgroundOutside& background) {
     std::size_t line = 0;
     for (const ExrChannel* c : sorted) line += sample_bytes(c->sample) * std::size_t(width);
     const std::size_t n = line * std::size_t(y1 - y0);
     if (predicted_.size() < n) predicted_.resize(n), deflated_.resize(n);
-    LineSources sources(sorted, width);
+    LineSources sources(sorted, width, background);
     PredictedHalves halves(predicted_.data(), n);
     for_each_line(sources, sorted, y0, y1, [&](const LineParts& p, std::size_t sample) {
       halves.add_run(p.head.data(), sample, std::size_t(p.lead));
@@ -306,9 +325,12 @@ class BlockEncoder {
 
 // Whether lines [y0, y1) of every channel's source are one pixel repeated (as a
 // frame's background above and below what is drawn is); if so, `key` gets each
-// source's pixel, which with the line count decides the block's bytes.
+// source's pixel, which with the line count decides the block's bytes. Lines that
+// `background` says are wholly background are not compared.
 bool uniform_block(const std::vector<const ExrChannel*>& sorted, int width, int y0, int y1,
-                   std::vector<std::uint32_t>& key) {
+                   const BackgroundOutside& background, std::vector<std::uint32_t>& key) {
+  bool known = true;
+  for (int y = y0; y < y1; ++y) known = known && known_copies(background, width, y).lead == width;
   key.clear();
   std::vector<const std::uint8_t*> seen;
   for (const ExrChannel* c : sorted) {
@@ -319,9 +341,11 @@ bool uniform_block(const std::vector<const ExrChannel*>& sorted, int width, int 
     const int k = int(c->pixel_stride / 4);
     const std::size_t line_words = std::size_t(width) * std::size_t(k);
     const auto* first = reinterpret_cast<const std::uint32_t*>(pixels) + std::size_t(y0) * line_words;
-    if (leading_copies(first, k, width) != width) return false;
-    for (int y = y0 + 1; y < y1; ++y)
-      if (std::memcmp(first + std::size_t(y - y0) * line_words, first, line_words * 4) != 0) return false;
+    if (!known) {
+      if (leading_copies(first, k, width) != width) return false;
+      for (int y = y0 + 1; y < y1; ++y)
+        if (std::memcmp(first + std::size_t(y - y0) * line_words, first, line_words * 4) != 0) return false;
+    }
     key.insert(key.end(), first, first + k);
   }
   key.push_back(std::uint32_t(y1 - y0));
@@ -400,12 +424,12 @@ std::vector<std::uint8_t> encode_zip_exr(const FrameImage& im, const ExrChannels
     std::vector<std::uint32_t> key;
     for (std::size_t b = begin; b < end; ++b) {
       const int y0 = int(b) * lines, y1 = std::min(im.height, y0 + lines);
-      const bool is_uniform = uniform_block(sorted, im.width, y0, y1, key);
+      const bool is_uniform = uniform_block(sorted, im.width, y0, y1, im.background, key);
       if (const std::vector<std::uint8_t>* same = is_uniform ? uniform.find(key) : nullptr) {
         encoded[b] = *same;
         continue;
       }
-      encoded[b] = encoder.encode(sorted, im.width, y0, y1);
+      encoded[b] = encoder.encode(sorted, im.width, y0, y1, im.background);
       if (is_uniform) uniform.add(key, encoded[b]);
     }
   });

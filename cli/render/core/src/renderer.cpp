@@ -152,10 +152,11 @@ struct Renderer::State {
   void particle_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera, const Mat4& view_projection);
   void particle_vector_pass(const std::vector<ParticleInstance>& sorted, const Camera& camera,
                             const Mat4& view_projection);
-  void set_motion(int frame, const std::vector<Mat4>& poses, const Camera& camera, const FrameView& view);
+  void set_motion(int frame, const std::vector<Mat4>& poses, const FrameView& view);
   void clear_gbuffer();
   PixelRect draw(double time, const Camera& camera, const FrameView& view, const LightSet& lights, bool vectors);
   void read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera, const ReadBack& what);
+  void fill_outside(FrameImage& image, const PixelRect& drawn, const ReadBack& what);
   void fill_positions(FrameImage& image, const PixelRect& drawn, const Camera& camera) const;
   void blur_beauty(int frame, const Camera& camera, const FrameView& view, const LightSet& lights, FrameImage& image);
   Status render(int frame, const Camera& camera, FrameImage& image, const CameraMotion* motion);
@@ -510,8 +511,7 @@ void Renderer::State::particle_vector_pass(const std::vector<ParticleInstance>& 
 }
 
 // The lighting's motion matrices for `frame`, whose poses are `poses`.
-void Renderer::State::set_motion(int frame, const std::vector<Mat4>& poses, const Camera& camera,
-                                 const FrameView& view) {
+void Renderer::State::set_motion(int frame, const std::vector<Mat4>& poses, const FrameView& view) {
   const std::vector<std::array<float, 16>> m =
       motion_matrices(poses_at(track, animation, frame - 1), poses, poses_at(track, animation, frame + 1),
                       view.before, view.after);
@@ -532,17 +532,22 @@ void Renderer::State::set_motion(int frame, const std::vector<Mat4>& poses, cons
 
 namespace {
 
-// Calls fill(begin, end) for the runs of pixel indices outside `r` in a w x h image.
+// Calls fill(begin, end) for the runs of pixel indices of rectangle `outer` that are
+// outside rectangle `inner`, in an image w pixels wide.
 template <class Fill>
-void for_each_outside(const PixelRect& r, int w, int h, Fill fill) {
+void for_each_outside(const PixelRect& inner, const PixelRect& outer, int w, Fill fill) {
   const std::size_t width = std::size_t(w);
-  if (r.empty()) return fill(std::size_t(0), width * std::size_t(h));
-  fill(std::size_t(0), std::size_t(r.y0) * width);
-  for (int y = r.y0; y < r.y1; ++y) {
-    fill(std::size_t(y) * width, std::size_t(y) * width + std::size_t(r.x0));
-    fill(std::size_t(y) * width + std::size_t(r.x1), std::size_t(y + 1) * width);
+  const auto run = [&](int y, int x0, int x1) {
+    if (x0 < x1) fill(std::size_t(y) * width + std::size_t(x0), std::size_t(y) * width + std::size_t(x1));
+  };
+  for (int y = outer.y0; y < outer.y1; ++y) {
+    if (inner.empty() || y < inner.y0 || y >= inner.y1) {
+      run(y, outer.x0, outer.x1);
+      continue;
+    }
+    run(y, outer.x0, std::min(outer.x1, inner.x0));
+    run(y, std::max(outer.x0, inner.x1), outer.x1);
   }
-  fill(std::size_t(r.y1) * width, std::size_t(h) * width);
 }
 
 // glReadPixels of rectangle r into an image-sized array of w-pixel rows.
@@ -572,13 +577,45 @@ void Renderer::State::fill_positions(FrameImage& image, const PixelRect& drawn, 
   }
 }
 
-// Into `image`'s own vectors: resizing them to the size they had keeps their
-// memory, and a 1080p frame that allocated anew would spend tens of milliseconds
-// on page faults alone. Only `drawn` is read back (every target has the format it
-// is read in, so that is a plain copy); the rest is background, filled here.
-void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera, const ReadBack& what) {
+namespace {
+
+// The background values of the arrays `what` names, at pixel indices [begin, end).
+void fill_background(FrameImage& image, const ReadBack& what, const std::array<float, 4>& background,
+                     std::size_t begin, std::size_t end) {
+  if (what.color) {
+    float* rgba = image.rgba.data() + begin * 4;  // a plain loop the compiler vectorises
+    for (std::size_t i = 0; i < (end - begin) * 4; ++i) rgba[i] = background[i % 4];
+  }
+  if (what.depth)
+    std::fill(image.depth.begin() + begin, image.depth.begin() + end, std::numeric_limits<float>::infinity());
+  if (what.normal) std::fill(image.normal.begin() + begin * 3, image.normal.begin() + end * 3, 0.0f);
+  if (what.position) std::fill(image.position.begin() + begin * 3, image.position.begin() + end * 3, 0.0f);
+  if (what.id) std::fill(image.id.begin() + begin, image.id.begin() + end, 0u);
+  if (what.vectors) std::fill(image.motion.begin() + begin * 4, image.motion.begin() + end * 4, 0.0f);
+}
+
+}  // namespace
+
+// The background outside `drawn`, into arrays sized for `what`. Where the image holds
+// it already (image.background, from this renderer's last frame into it, for arrays
+// that kept their size) only the pixels inside that frame's rectangle are written:
+// filling a 1080p frame's background afresh took 13-24 ms of every frame (the
+// benchmark's torus, one thread) on a rectangle that barely moves.
+void Renderer::State::fill_outside(FrameImage& image, const PixelRect& drawn, const ReadBack& what) {
   const int w = targets->width, h = targets->height;
   const std::size_t n = std::size_t(w) * std::size_t(h);
+  const auto& bg = settings.background;
+  const std::array<float, 4> background{float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]),
+                                        float(bg[3])};
+  const BackgroundOutside& known = image.background;
+  const bool marked = known.known && known.colour == background && image.width == w && image.height == h;
+  // Which arrays hold the background outside the mark, and which need it everywhere.
+  auto kept = [&](bool wanted, std::size_t size, std::size_t per_pixel) { return wanted && marked && size == n * per_pixel; };
+  const ReadBack held{kept(what.color, image.rgba.size(), 4),     kept(what.depth, image.depth.size(), 1),
+                      kept(what.normal, image.normal.size(), 3),  kept(what.position, image.position.size(), 3),
+                      kept(what.id, image.id.size(), 1),          kept(what.vectors, image.motion.size(), 4)};
+  const ReadBack fresh{what.color && !held.color,       what.depth && !held.depth, what.normal && !held.normal,
+                       what.position && !held.position, what.id && !held.id,       what.vectors && !held.vectors};
   image.width = w;
   image.height = h;
   image.rgba.resize(what.color ? n * 4 : 0);
@@ -587,23 +624,24 @@ void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn, const
   image.position.resize(what.position ? n * 3 : 0);
   image.id.resize(what.id ? n : 0);
   image.motion.resize(what.vectors ? n * 4 : 0);
+  const PixelRect frame{0, 0, w, h}, before{known.x0, known.y0, known.x1, known.y1};
+  for_each_outside(drawn, frame, w, [&](std::size_t b, std::size_t e) { fill_background(image, fresh, background, b, e); });
+  if (marked)
+    for_each_outside(drawn, before, w, [&](std::size_t b, std::size_t e) { fill_background(image, held, background, b, e); });
+  image.background = {true, drawn.x0, drawn.y0, drawn.x1, drawn.y1, background};
+}
+
+// Into `image`'s own vectors: resizing them to the size they had keeps their
+// memory, and a 1080p frame that allocated anew would spend tens of milliseconds
+// on page faults alone. Only `drawn` is read back (every target has the format it
+// is read in, so that is a plain copy); the rest is background (fill_outside).
+void Renderer::State::read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera, const ReadBack& what) {
+  const int w = targets->width;
+  const std::size_t n = std::size_t(w) * std::size_t(targets->height);
   // llvmpipe rasterises the frame's last passes once they are flushed, on its own
   // threads, while this one fills the background outside `drawn`.
   glFlush();
-  const auto& bg = settings.background;
-  const float background[4] = {float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3])};
-  for_each_outside(drawn, w, h, [&](std::size_t begin, std::size_t end) {
-    if (what.color) {
-      float* rgba = image.rgba.data() + begin * 4;  // a plain loop the compiler vectorises
-      for (std::size_t i = 0; i < (end - begin) * 4; ++i) rgba[i] = background[i % 4];
-    }
-    if (what.depth)
-      std::fill(image.depth.begin() + begin, image.depth.begin() + end, std::numeric_limits<float>::infinity());
-    if (what.normal) std::fill(image.normal.begin() + begin * 3, image.normal.begin() + end * 3, 0.0f);
-    if (what.position) std::fill(image.position.begin() + begin * 3, image.position.begin() + end * 3, 0.0f);
-    if (what.id) std::fill(image.id.begin() + begin, image.id.begin() + end, 0u);
-    if (what.vectors) std::fill(image.motion.begin() + begin * 4, image.motion.begin() + end * 4, 0.0f);
-  });
+  fill_outside(image, drawn, what);
   if (drawn.empty()) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, targets->frame_fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -679,7 +717,7 @@ PixelRect Renderer::State::draw(double time, const Camera& camera, const FrameVi
       sorted_particles(track, time, camera.eye, basis(camera).forward, vectors ? &motion : nullptr);
   // Where anything is drawn: particles can be anywhere.
   const PixelRect drawn = sorted.empty() ? cover.bounds : PixelRect{0, 0, settings.width, settings.height};
-  if (vectors) set_motion(int(time), poses, camera, view);
+  if (vectors) set_motion(int(time), poses, view);
   if (lit_as_drawn) {
     forward_pass(camera, view, lights, shadow_matrix, drawn);
   } else {
@@ -710,6 +748,7 @@ void Renderer::State::blur_beauty(int frame, const Camera& camera, const FrameVi
   }
   const float scale = 1.0f / float(n);
   for (std::size_t k = 0; k < sum.size(); ++k) image.rgba[k] = sum[k] * scale;
+  image.background.known = false;  // a mean of backgrounds need not be the background to the bit
 }
 
 Status Renderer::State::render(int frame, const Camera& camera, FrameImage& image, const CameraMotion* motion) {

@@ -13,6 +13,19 @@
 
 namespace shardkit {
 
+// Where an image's arrays are known to hold the background: every pixel outside
+// [x0, x1) x [y0, y1) has, in every non-empty array, the background value (`colour`
+// premultiplied, Z +inf, the rest 0). Set by the renderer that wrote the arrays: a
+// renderer reusing the image writes only the pixels that changed, and the EXR writer
+// does not compare those pixels to find its runs. Code that changes pixels of an
+// image sets `known` false.
+struct BackgroundOutside {
+  bool known = false;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  std::array<float, 4> colour{};
+  bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+};
+
 // Row 0 is the top of the image (EXR's and PNG's order). Arrays are width * height
 // (colour and motion: 4 per pixel, normal and position: 3 per pixel); an empty array
 // means the AOV is off.
@@ -27,6 +40,7 @@ struct FrameImage {
   // next; 0 for background.
   std::vector<float> motion;
   std::vector<std::uint32_t> id;    // id: the glTF node index of the part seen, 0 for background (written as uint)
+  BackgroundOutside background;     // a hint: where the arrays hold the background (see above)
   // Standard and custom EXR attributes.
   std::array<double, 16> world_to_camera{};  // row-major 4x4
   std::array<double, 16> world_to_ndc{};     // row-major 4x4
