@@ -9,7 +9,7 @@ CMAKE_FLAGS ?=
 # headers back with; slurm-wlm and munge run the job-array test on a local Slurm).
 DEBIAN_PACKAGES := build-essential cmake ninja-build pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
-  libdraco-dev libtinyobjloader-dev libopenexr-dev openexr libisal-dev libtbb-dev libbullet-dev libbullet-extras-dev libgtest-dev libgmock-dev \
+  libdraco-dev libtinyobjloader-dev libopenexr-dev openexr libisal-dev zlib1g-dev libtbb-dev libbullet-dev libbullet-extras-dev libgtest-dev libgmock-dev \
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri \
   blender python3-numpy python3-venv libosmesa6 slurm-wlm munge
 # Node runs the glTF-Validator. Debian's nodejs and npm are installed only when no

@@ -30,6 +30,8 @@ shardkit_test_binary(formats_tests formats shardkit_import shardkit_interchange 
 if(TARGET formats_tests)
   target_include_directories(formats_tests PRIVATE ${CMAKE_SOURCE_DIR}/formats/frames/src)  # half_floats.h
   target_link_libraries(formats_tests PRIVATE OpenEXR::OpenEXR)  # reads Nuke's motion channels directly
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(formats_tests PRIVATE ZLIB::ZLIB)  # inflates the ZIP writer's streams
 endif()
 shardkit_test_binary(fracture_tests fracture shardkit_fracture shardkit_parallel)
 if(TARGET fracture_tests)

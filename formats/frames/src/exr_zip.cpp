@@ -72,15 +72,50 @@ exr_attr_m44f_t core_matrix(const std::array<double, 16>& m) {
 // plus 128. Every sample is 2 or 4 bytes, so a line's byte 2k is even and 2k + 1 odd.
 // The first byte has nothing before it: a `before` of 128 stores it as it is. The
 // byte before the first odd one is the last even one, known once every line is in:
-// finish() predicts that one.
+// finish() predicts that one. The runs are kept as what they are (Span), so that
+// adler32() checksums them in closed form instead of reading them again: most of a
+// frame's bytes are its background's.
 class PredictedHalves {
   static void fill_pairs(std::uint8_t* out, std::uint8_t a, std::uint8_t b, std::size_t pairs) {
     for (std::size_t k = 0; k < pairs; ++k) out[2 * k] = a, out[2 * k + 1] = b;
   }
 
+  // A stretch of one half: bytes as they are, one byte repeated, or a pair repeated.
+  struct Span {
+    enum Kind : std::uint8_t { Bytes, Fill, Pairs } kind;
+    std::uint8_t a = 0, b = 0;
+    std::size_t length = 0;  // bytes
+  };
+
+  static void extend(std::vector<Span>& spans, Span s) {
+    if (s.length == 0) return;
+    if (!spans.empty()) {
+      Span& last = spans.back();
+      if (last.kind == s.kind && last.a == s.a && last.b == s.b) {
+        last.length += s.length;
+        return;
+      }
+    }
+    spans.push_back(s);
+  }
+
+  std::uint32_t checksum(std::uint32_t adler, const std::uint8_t* begin, const std::vector<Span>& spans) const {
+    for (const Span& s : spans) {
+      if (s.kind == Span::Bytes) adler = adler32_bytes(adler, begin, s.length);
+      else if (s.kind == Span::Fill) adler = adler32_fill(adler, s.a, s.length);
+      else adler = adler32_pairs(adler, s.a, s.b, s.length / 2);
+      begin += s.length;
+    }
+    return adler;
+  }
+
  public:
   // Into out[0, n), n the block's byte count.
-  PredictedHalves(std::uint8_t* out, std::size_t n) : even(out), odd(out + n / 2), first_odd(out + n / 2) {}
+  PredictedHalves(std::uint8_t* out, std::size_t n, std::vector<Span>& even_spans, std::vector<Span>& odd_spans)
+      : even(out), odd(out + n / 2), first_even(out), first_odd(out + n / 2), even_spans(even_spans),
+        odd_spans(odd_spans) {
+    even_spans.clear(), odd_spans.clear();
+  }
 
   // `bytes` packed bytes (an even number: a line, or a part of one), in a loop the
   // compiler vectorises.
@@ -96,6 +131,8 @@ class PredictedHalves {
     }
     even_before = line[bytes - 2], odd_before = line[bytes - 1];
     even += pairs, odd += pairs;
+    extend(even_spans, {Span::Bytes, 0, 0, pairs});
+    extend(odd_spans, {Span::Bytes, 0, 0, pairs});
   }
 
   // `count` copies of one sample of `bytes` (2 or 4) bytes: the first as add() takes
@@ -109,20 +146,35 @@ class PredictedHalves {
     if (bytes == 2) {
       std::memset(even, 128, rest);
       std::memset(odd, 128, rest);
+      extend(even_spans, {Span::Fill, 128, 0, rest});
+      extend(odd_spans, {Span::Fill, 128, 0, rest});
     } else {
-      fill_pairs(even, std::uint8_t(sample[0] - sample[2] + 128), std::uint8_t(sample[2] - sample[0] + 128), rest / 2);
-      fill_pairs(odd, std::uint8_t(sample[1] - sample[3] + 128), std::uint8_t(sample[3] - sample[1] + 128), rest / 2);
+      const std::uint8_t e0 = std::uint8_t(sample[0] - sample[2] + 128), e1 = std::uint8_t(sample[2] - sample[0] + 128);
+      const std::uint8_t o0 = std::uint8_t(sample[1] - sample[3] + 128), o1 = std::uint8_t(sample[3] - sample[1] + 128);
+      fill_pairs(even, e0, e1, rest / 2);
+      fill_pairs(odd, o0, o1, rest / 2);
+      extend(even_spans, e0 == e1 ? Span{Span::Fill, e0, 0, rest} : Span{Span::Pairs, e0, e1, rest});
+      extend(odd_spans, o0 == o1 ? Span{Span::Fill, o0, 0, rest} : Span{Span::Pairs, o0, o1, rest});
     }
     even += rest, odd += rest;
   }
 
   void finish() { *first_odd = static_cast<std::uint8_t>(first_odd_byte - even_before + 128); }
 
+  // The Adler-32 of the block's predicted bytes, after finish().
+  std::uint32_t adler32() const { return checksum(checksum(1, first_even, even_spans), first_odd, odd_spans); }
+
  private:
   std::uint8_t* even;
   std::uint8_t* odd;
+  std::uint8_t* const first_even;
   std::uint8_t* const first_odd;
   std::uint8_t even_before = 128, odd_before = 0, first_odd_byte = 0;
+  std::vector<Span>& even_spans;
+  std::vector<Span>& odd_spans;
+
+ public:
+  using Spans = std::vector<Span>;
 };
 
 // Pixels [first, end) of a row of k-value pixels (4-byte values) split into k planes
@@ -291,14 +343,14 @@ class BlockEncoder {
     const std::size_t n = line * std::size_t(y1 - y0);
     if (predicted_.size() < n) predicted_.resize(n), deflated_.resize(n);
     LineSources sources(sorted, width, background);
-    PredictedHalves halves(predicted_.data(), n);
+    PredictedHalves halves(predicted_.data(), n, even_spans_, odd_spans_);
     for_each_line(sources, sorted, y0, y1, [&](const LineParts& p, std::size_t sample) {
       halves.add_run(p.head.data(), sample, std::size_t(p.lead));
       halves.add(p.middle, std::size_t(p.count) * sample);
       halves.add_run(p.tail.data(), sample, std::size_t(p.trail));
     });
     halves.finish();
-    if (const std::size_t size = deflate(n); size > 0)
+    if (const std::size_t size = deflate(n, halves.adler32()); size > 0)
       return {deflated_.begin(), deflated_.begin() + std::ptrdiff_t(size)};
     std::vector<std::uint8_t> packed;  // would not shrink: stored packed
     packed.reserve(n);
@@ -309,6 +361,7 @@ class BlockEncoder {
 
  private:
   std::vector<std::uint8_t> predicted_, deflated_;
+  PredictedHalves::Spans even_spans_, odd_spans_;  // kept, as the buffers are
 
   // take(parts, sample bytes) for each channel's line of [y0, y1), in the file's order.
   template <class Take>
@@ -319,8 +372,11 @@ class BlockEncoder {
   }
   std::vector<std::uint8_t> scratch_ = zlib_level1_scratch();
 
-  // The zlib stream of predicted_[0, n) into deflated_ when it is shorter than n; else 0.
-  std::size_t deflate(std::size_t n) { return zlib_level1(predicted_.data(), n, deflated_.data(), n - 1, scratch_); }
+  // The zlib stream of predicted_[0, n), whose Adler-32 is `adler`, into deflated_ when
+  // it is shorter than n; else 0.
+  std::size_t deflate(std::size_t n, std::uint32_t adler) {
+    return zlib_level1(predicted_.data(), n, adler, deflated_.data(), n - 1, scratch_);
+  }
 };
 
 // Whether lines [y0, y1) of every channel's source are one pixel repeated (as a

@@ -16,5 +16,17 @@ namespace shardkit::io::detail {
 // The bytes depend on the input only, never on the scratch's or the stack's contents.
 [[nodiscard]] std::size_t zlib_level1(const std::uint8_t* in, std::size_t n, std::uint8_t* out, std::size_t capacity,
                                       std::vector<std::uint8_t>& scratch);
+// The same stream, given the Adler-32 of in[0, n) (a caller that made the bytes can
+// work it out for less than reading them again: see adler32_fill).
+[[nodiscard]] std::size_t zlib_level1(const std::uint8_t* in, std::size_t n, std::uint32_t adler, std::uint8_t* out,
+                                      std::size_t capacity, std::vector<std::uint8_t>& scratch);
+
+// Adler-32 (RFC 1950) continued from `adler` (1 to start) over n bytes at `in`, over
+// n copies of byte v, and over m copies of the byte pair (p, q). The copies in closed
+// form: each byte adds itself to the sum A and A to the sum B, so n copies of v add
+// n v to A and n A + v n (n + 1) / 2 to B.
+[[nodiscard]] std::uint32_t adler32_bytes(std::uint32_t adler, const std::uint8_t* in, std::size_t n);
+[[nodiscard]] std::uint32_t adler32_fill(std::uint32_t adler, std::uint8_t v, std::size_t n);
+[[nodiscard]] std::uint32_t adler32_pairs(std::uint32_t adler, std::uint8_t p, std::uint8_t q, std::size_t m);
 
 }  // namespace shardkit::io::detail
