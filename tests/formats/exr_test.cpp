@@ -267,7 +267,7 @@ TEST(Exr, ZipBytesAreTheSameWhereTheBackgroundIsKnown) {
 // build's Slurm and examples tests found it). Encoded on this thread over a stack
 // painted first with one pattern, then another, the bytes must be the same.
 [[gnu::noinline]] void paint_stack(std::uint16_t value) {
-  volatile std::uint16_t junk[128 * 1024];
+  [[maybe_unused]] volatile std::uint16_t junk[128 * 1024];
   for (std::size_t i = 0; i < 128 * 1024; ++i) junk[i] = value;
 }
 

@@ -170,7 +170,9 @@ TEST(RenderScenery, AutomaticCameraFramesThePartsNotTheFloor) {
   // sky above it stays background.
   EXPECT_GT(background, 0u);
   for (std::size_t i = 0; i < pixels; ++i)
-    if (f.image.id[i] == kFloorId) EXPECT_TRUE(std::isfinite(f.image.depth[i]));
+    if (f.image.id[i] == kFloorId) {
+      EXPECT_TRUE(std::isfinite(f.image.depth[i]));
+    }
   EXPECT_EQ(f.id({0, 2, 0}), kPartId);
 }
 

@@ -182,7 +182,9 @@ TEST(MotionBlur, MovingSquareMatchesItsAnalyticCoverage) {
     const std::size_t i = pixel(*b, x, y) * 4;
     EXPECT_NEAR(b->rgba[i + 3], coverage, 1.0 / 64 + 1e-6) << "x " << x << ", u " << u;
     partly += coverage > 0.05 && coverage < 0.95;
-    if (coverage == 1) EXPECT_NEAR(b->rgba[i], s->rgba[i], 1e-6) << "fully covered: the sharp colour";
+    if (coverage == 1) {
+      EXPECT_NEAR(b->rgba[i], s->rgba[i], 1e-6) << "fully covered: the sharp colour";
+    }
   }
   EXPECT_GT(partly, int(0.4 * k)) << "the blurred edges span half a unit each";
   Result<FrameImage> again = blurred->render(1, camera_on_z(kDistance, kFov));

@@ -218,10 +218,10 @@ TEST(Renderer, SceneSpotAndPointLights) {
   Part floor = make_part(cube_mesh({-4, -1.1, -4}, {4, -1, 4}), {0, -1.05, 0}, "part_000");
   floor.closed = true;
   RenderInput input = scene_of({floor});
-  SceneLight spot{.kind = SceneLight::Kind::Spot, .position = {0, 1, 0}, .direction = {0, -1, 0}, .intensity = 20};
+  SceneLight spot{.kind = SceneLight::Kind::Spot, .name = "", .position = {0, 1, 0}, .direction = {0, -1, 0}, .intensity = 20};
   spot.inner_cone = 0.2;
   spot.outer_cone = 0.3;  // a disc of radius 2 tan(0.3) = 0.62 on the floor
-  SceneLight point{.kind = SceneLight::Kind::Point, .position = {0, 0, 0}, .intensity = 5};
+  SceneLight point{.kind = SceneLight::Kind::Point, .name = "", .position = {0, 0, 0}, .intensity = 5};
   Camera camera;
   camera.eye = {0, 6, 0.001};
   camera.target = {0, -1, 0};
