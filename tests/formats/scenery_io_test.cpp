@@ -91,9 +91,12 @@ void expect_same_scenery(const std::vector<Scenery>& got, const std::vector<Scen
       for (int c = 0; c < 3; ++c) {
         EXPECT_EQ(g.mesh.positions[g.mesh.triangles[t][c]], w.mesh.positions[w.mesh.triangles[o][c]])
             << "triangle " << t << " corner " << c;
-        if (w.mesh.has_normals() && g.mesh.has_normals())
+        if (w.mesh.has_normals() && g.mesh.has_normals()) {
           EXPECT_EQ(g.mesh.corner_normals[3 * t + c], w.mesh.corner_normals[3 * o + c]);
-        if (w.mesh.has_uvs() && g.mesh.has_uvs()) EXPECT_EQ(g.mesh.corner_uvs[3 * t + c], w.mesh.corner_uvs[3 * o + c]);
+        }
+        if (w.mesh.has_uvs() && g.mesh.has_uvs()) {
+          EXPECT_EQ(g.mesh.corner_uvs[3 * t + c], w.mesh.corner_uvs[3 * o + c]);
+        }
       }
     }
   }

@@ -295,7 +295,9 @@ void expect_corners_match(const tinygltf::Model& m, const tinygltf::Primitive& p
     const Vec3 n = normalized(mesh.corner_normals[corner]);
     for (int k = 0; k < 3; ++k) {
       EXPECT_EQ(pos[3 * idx[i] + k], static_cast<float>(expected[k])) << "corner " << corner;
-      if (length(mesh.corner_normals[corner]) > 0) EXPECT_NEAR(nrm[3 * idx[i] + k], n[k], 1e-6);
+      if (length(mesh.corner_normals[corner]) > 0) {
+        EXPECT_NEAR(nrm[3 * idx[i] + k], n[k], 1e-6);
+      }
     }
   }
 }

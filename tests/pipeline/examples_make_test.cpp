@@ -66,7 +66,9 @@ TEST(MakeTerrain, SameSeedSameBytesAndBadRequestsExitTwo) {
   for (const auto& [args, message] : bad) {
     CliRun run = run_tool(exe, args);
     EXPECT_EQ(run.exit_code, 2) << run.err;
-    if (!message.empty()) EXPECT_EQ(run.err, message);
+    if (!message.empty()) {
+      EXPECT_EQ(run.err, message);
+    }
   }
   EXPECT_FALSE(file_exists(dir + "/x.glb"));
   EXPECT_EQ(run_tool(exe, {"--help"}).exit_code, 0);
@@ -98,7 +100,9 @@ TEST(LevelToShot, WritesTheShotsInputsOrOneLineAndExitTwo) {
   for (const auto& [args, message] : bad) {
     CliRun run = run_tool(exe, args);
     EXPECT_EQ(run.exit_code, 2) << run.err;
-    if (!message.empty()) EXPECT_EQ(run.err, message);
+    if (!message.empty()) {
+      EXPECT_EQ(run.err, message);
+    }
   }
   EXPECT_TRUE(fs::is_empty(dir + "/c")) << "nothing written after an error";
   EXPECT_EQ(run_tool(exe, {"--help"}).exit_code, 0);

@@ -163,7 +163,9 @@ TEST(RenderCli, AovChoosesTheChannels) {
   int seen = 0;
   for (std::size_t i = 0; i < c->id.size(); ++i) {
     const Vec3 p{c->position[i * 3], c->position[i * 3 + 1], c->position[i * 3 + 2]};
-    if (c->id[i] == 0) EXPECT_EQ(length(p), 0.0) << i;
+    if (c->id[i] == 0) {
+      EXPECT_EQ(length(p), 0.0) << i;
+    }
     else seen += length(p) > 0.1;
   }
   EXPECT_GT(seen, 20) << "the ring's pixels have their world positions";

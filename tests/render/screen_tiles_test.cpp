@@ -87,7 +87,9 @@ TEST(ScreenTiles, TheBoundsHoldEveryCoveredTile) {
       const std::size_t i = std::size_t(y) * w + x;
       const PixelRect& r = cover.bounds;
       EXPECT_EQ(in_rect[i], x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) << x << "," << y;
-      if (covered[i]) EXPECT_TRUE(in_rect[i]) << x << "," << y;
+      if (covered[i]) {
+        EXPECT_TRUE(in_rect[i]) << x << "," << y;
+      }
     }
   EXPECT_TRUE(rect_triangles(PixelRect{}, w, h).empty());
 }

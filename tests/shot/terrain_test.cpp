@@ -27,7 +27,9 @@ TEST(Terrain, GridOfTheSeedsSizeWithItsEdgesAtZero) {
     for (int i = 0; i < 65; ++i) {
       const double h = f->position(i, j).y;
       const bool edge = i == 0 || j == 0 || i == 64 || j == 64;
-      if (edge) EXPECT_EQ(h, 0.0) << i << ", " << j;
+      if (edge) {
+        EXPECT_EQ(h, 0.0) << i << ", " << j;
+      }
       EXPECT_GE(h, -2.0);
       EXPECT_LE(h, 2.0);
       moved += h != 0;

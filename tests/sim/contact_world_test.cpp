@@ -234,8 +234,9 @@ TEST(ContactWorld, EverySurfaceDomainIsAColliderToLandOn) {
     step_with_gravity(world, 240);
     const RigidState s = world.state(0);
     // On a round top the box may tip and slide off; it never goes through.
-    if (std::abs(s.position.x) < 0.2 && std::abs(s.position.z) < 0.2)
+    if (std::abs(s.position.x) < 0.2 && std::abs(s.position.z) < 0.2) {
       EXPECT_GT(s.position.y, c.top + 0.03) << c.name;
+    }
     EXPECT_GT(s.position.y, c.top - 0.6) << c.name << ": fell through";
   }
 }
@@ -458,7 +459,9 @@ TEST(ContactWorld, AStatueLandingOnItsBaseIsCrushedThereOnlyAboveItsCrushStrengt
   const std::size_t top = world.piece_count() - 1;
   EXPECT_LT(world.bonds_left(), crushed.bonds) << "the bottom row was crushed";
   for (std::size_t i = 0; i < world.piece_count(); ++i)
-    if (!world.same_cluster(i, top)) EXPECT_EQ(crushed.level[i], 0) << "piece " << i << " broke off above the bottom row";
+    if (!world.same_cluster(i, top)) {
+      EXPECT_EQ(crushed.level[i], 0) << "piece " << i << " broke off above the bottom row";
+    }
   for (const auto& [crush, drop] : {std::pair{1e9, 0.8}, std::pair{-1.0, 0.01}}) {
     Statue whole = dropped_statue(100, crush, drop, 0);
     step_with_gravity(*whole.world, 240);
