@@ -80,13 +80,17 @@ class PredictedHalves {
     for (std::size_t k = 0; k < pairs; ++k) out[2 * k] = a, out[2 * k + 1] = b;
   }
 
+
+ public:
   // A stretch of one half: bytes as they are, one byte repeated, or a pair repeated.
   struct Span {
     enum Kind : std::uint8_t { Bytes, Fill, Pairs } kind;
     std::uint8_t a = 0, b = 0;
     std::size_t length = 0;  // bytes
   };
+  using Spans = std::vector<Span>;
 
+ private:
   static void extend(std::vector<Span>& spans, Span s) {
     if (s.length == 0) return;
     if (!spans.empty()) {
@@ -99,7 +103,7 @@ class PredictedHalves {
     spans.push_back(s);
   }
 
-  std::uint32_t checksum(std::uint32_t adler, const std::uint8_t* begin, const std::vector<Span>& spans) const {
+  static std::uint32_t checksum(std::uint32_t adler, const std::uint8_t* begin, const std::vector<Span>& spans) {
     for (const Span& s : spans) {
       if (s.kind == Span::Bytes) adler = adler32_bytes(adler, begin, s.length);
       else if (s.kind == Span::Fill) adler = adler32_fill(adler, s.a, s.length);
@@ -172,9 +176,6 @@ class PredictedHalves {
   std::uint8_t even_before = 128, odd_before = 0, first_odd_byte = 0;
   std::vector<Span>& even_spans;
   std::vector<Span>& odd_spans;
-
- public:
-  using Spans = std::vector<Span>;
 };
 
 // Pixels [first, end) of a row of k-value pixels (4-byte values) split into k planes
@@ -368,7 +369,8 @@ class BlockEncoder {
   static void for_each_line(LineSources& sources, const std::vector<const ExrChannel*>& sorted, int y0, int y1,
                             Take take) {
     for (int y = y0; y < y1; ++y)
-      for (std::size_t i = 0; i < sorted.size(); ++i) take(sources.line(i, *sorted[i], y), sample_bytes(sorted[i]->sample));
+      for (std::size_t i = 0; i < sorted.size(); ++i)
+        take(sources.line(i, *sorted[i], y), sample_bytes(sorted[i]->sample));
   }
   std::vector<std::uint8_t> scratch_ = zlib_level1_scratch();
 

@@ -10,7 +10,9 @@ namespace {
 
 constexpr std::uint64_t kAdlerBase = 65521;  // the largest prime below 2^16
 
-std::uint32_t adler_of(std::uint64_t a, std::uint64_t b) { return std::uint32_t(((b % kAdlerBase) << 16) | (a % kAdlerBase)); }
+std::uint32_t adler_of(std::uint64_t a, std::uint64_t b) {
+  return std::uint32_t(((b % kAdlerBase) << 16) | (a % kAdlerBase));
+}
 
 }  // namespace
 

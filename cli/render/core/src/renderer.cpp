@@ -157,6 +157,7 @@ struct Renderer::State {
   PixelRect draw(double time, const Camera& camera, const FrameView& view, const LightSet& lights, bool vectors);
   void read_back(FrameImage& image, const PixelRect& drawn, const Camera& camera, const ReadBack& what);
   void fill_outside(FrameImage& image, const PixelRect& drawn, const ReadBack& what);
+  std::array<float, 4> premultiplied_background() const;
   void fill_positions(FrameImage& image, const PixelRect& drawn, const Camera& camera) const;
   void blur_beauty(int frame, const Camera& camera, const FrameView& view, const LightSet& lights, FrameImage& image);
   Status render(int frame, const Camera& camera, FrameImage& image, const CameraMotion* motion);
@@ -347,7 +348,9 @@ Status Renderer::State::use_lighting_program(const LightSet& lights) {
     slot = *program;
     return {};
   };
-  if (Status s = replace(programs->lighting, build_lighting_program(targets->samples_used, settings.vectors, kinds, shadow)); !s) return s;
+  const int samples = targets->samples_used;
+  if (Status s = replace(programs->lighting, build_lighting_program(samples, settings.vectors, kinds, shadow)); !s)
+    return s;
   if (forward()) {
     for (bool textured : {false, true}) {
       GLuint& slot = textured ? programs->forward_textured : programs->forward;
@@ -380,21 +383,19 @@ void Renderer::State::forward_pass(const Camera& camera, const FrameView& view, 
   draw_materials(programs->forward, programs->forward_textured);
 }
 
-// What both shading passes need to turn a sample's depth into a world position.
+// What the lighting pass needs to turn a sample's depth into a world position.
 void Renderer::State::set_view_uniforms(const Camera& camera) {
   const ViewRays rays = view_rays(camera, settings.width, settings.height);
   const std::array<double, 2> depth = depth_to_view(camera);
-  {
-    const GLuint p = programs->lighting;
-    const std::vector<int>& order = targets->sample_order;
-    glProgramUniform1iv(p, loc(p, "u_order"), GLsizei(order.size()), order.data());
-    glProgramUniform2fv(p, loc(p, "u_sample_position"), GLsizei(order.size()), targets->sample_positions.data());
-    glProgramUniform2f(p, loc(p, "u_viewport"), float(settings.width), float(settings.height));
-    set_vec3(p, "u_forward", rays.forward);
-    set_vec3(p, "u_ray_x", rays.x);
-    set_vec3(p, "u_ray_y", rays.y);
-    glProgramUniform2f(p, loc(p, "u_depth_to_view"), float(depth[0]), float(depth[1]));
-  }
+  const GLuint p = programs->lighting;
+  const std::vector<int>& order = targets->sample_order;
+  glProgramUniform1iv(p, loc(p, "u_order"), GLsizei(order.size()), order.data());
+  glProgramUniform2fv(p, loc(p, "u_sample_position"), GLsizei(order.size()), targets->sample_positions.data());
+  glProgramUniform2f(p, loc(p, "u_viewport"), float(settings.width), float(settings.height));
+  set_vec3(p, "u_forward", rays.forward);
+  set_vec3(p, "u_ray_x", rays.x);
+  set_vec3(p, "u_ray_y", rays.y);
+  glProgramUniform2f(p, loc(p, "u_depth_to_view"), float(depth[0]), float(depth[1]));
 }
 
 void Renderer::State::set_lighting_uniforms(GLuint p, const Camera& camera, const LightSet& lights,
@@ -413,11 +414,15 @@ void Renderer::State::set_lighting_uniforms(GLuint p, const Camera& camera, cons
   glProgramUniform1f(p, loc(p, "u_shadow_bias"), float(4.0 * bounds.radius / kShadowMapSize));
 }
 
+// The background colour premultiplied, as the targets and the image hold it.
+std::array<float, 4> Renderer::State::premultiplied_background() const {
+  const auto& bg = settings.background;
+  return {float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]), float(bg[3])};
+}
+
 // The premultiplied background colour, u_background.
 void Renderer::State::set_background(GLuint p) {
-  const auto& bg = settings.background;
-  glProgramUniform4f(p, loc(p, "u_background"), float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]),
-                     float(bg[3]));
+  glProgramUniform4fv(p, loc(p, "u_background"), 1, premultiplied_background().data());
 }
 
 // Background colour, normal 0 and Z +inf, id 0, depth 0 (far): what the forward pass
@@ -604,13 +609,13 @@ void fill_background(FrameImage& image, const ReadBack& what, const std::array<f
 void Renderer::State::fill_outside(FrameImage& image, const PixelRect& drawn, const ReadBack& what) {
   const int w = targets->width, h = targets->height;
   const std::size_t n = std::size_t(w) * std::size_t(h);
-  const auto& bg = settings.background;
-  const std::array<float, 4> background{float(bg[0] * bg[3]), float(bg[1] * bg[3]), float(bg[2] * bg[3]),
-                                        float(bg[3])};
+  const std::array<float, 4> background = premultiplied_background();
   const BackgroundOutside& known = image.background;
   const bool marked = known.known && known.colour == background && image.width == w && image.height == h;
   // Which arrays hold the background outside the mark, and which need it everywhere.
-  auto kept = [&](bool wanted, std::size_t size, std::size_t per_pixel) { return wanted && marked && size == n * per_pixel; };
+  auto kept = [&](bool wanted, std::size_t size, std::size_t per_pixel) {
+    return wanted && marked && size == n * per_pixel;
+  };
   const ReadBack held{kept(what.color, image.rgba.size(), 4),     kept(what.depth, image.depth.size(), 1),
                       kept(what.normal, image.normal.size(), 3),  kept(what.position, image.position.size(), 3),
                       kept(what.id, image.id.size(), 1),          kept(what.vectors, image.motion.size(), 4)};
@@ -625,9 +630,11 @@ void Renderer::State::fill_outside(FrameImage& image, const PixelRect& drawn, co
   image.id.resize(what.id ? n : 0);
   image.motion.resize(what.vectors ? n * 4 : 0);
   const PixelRect frame{0, 0, w, h}, before{known.x0, known.y0, known.x1, known.y1};
-  for_each_outside(drawn, frame, w, [&](std::size_t b, std::size_t e) { fill_background(image, fresh, background, b, e); });
-  if (marked)
-    for_each_outside(drawn, before, w, [&](std::size_t b, std::size_t e) { fill_background(image, held, background, b, e); });
+  const auto fill = [&](const ReadBack& arrays) {
+    return [&, arrays](std::size_t b, std::size_t e) { fill_background(image, arrays, background, b, e); };
+  };
+  for_each_outside(drawn, frame, w, fill(fresh));
+  if (marked) for_each_outside(drawn, before, w, fill(held));
   image.background = {true, drawn.x0, drawn.y0, drawn.x1, drawn.y1, background};
 }
 
