@@ -8,6 +8,7 @@
 
 #include "cli_runner.h"
 #include "gltf_validator.h"
+#include "shardkit/io/exr.h"
 #include "shardkit/io/read_model.h"
 
 namespace shardkit::test {
@@ -44,6 +45,19 @@ std::map<std::string, std::string> files_under(const std::string& dir) {
   for (const auto& e : fs::recursive_directory_iterator(dir))
     if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = read_text(e.path().string());
   return out;
+}
+
+// Why two files that should be the same bytes are not: for two EXRs whose pixels are
+// the same, that only their deflate streams differ. igzip has been seen to choose other
+// (valid) matches for the same block under heavy load (docs/design.md, determinism), and
+// this tells that case from a real difference in what was rendered.
+std::string why_they_differ(const std::string& name, const std::string& a, const std::string& b) {
+  if (!name.ends_with(".exr")) return "";
+  const Result<FrameImage> x = io::decode_exr({a.begin(), a.end()}, name), y = io::decode_exr({b.begin(), b.end()}, name);
+  if (!x.ok() || !y.ok()) return " (one of them does not decode)";
+  const bool same_pixels = x->rgba == y->rgba && x->depth == y->depth && x->normal == y->normal &&
+                           x->position == y->position && x->motion == y->motion && x->id == y->id;
+  return same_pixels ? " (the pixels are the same: only the deflate streams differ)" : " (the pixels differ)";
 }
 
 // make_terrain behaves as the tools do: the same seed gives the same bytes, a bad
@@ -236,7 +250,8 @@ TEST(ExamplesMake, BuildsTheShotRebuildsOnlyWhatIsStaleAndAnotherFolderGetsTheSa
   EXPECT_GT(a.size(), 100u);
   for (const auto& [name, bytes] : a) {
     ASSERT_TRUE(b.count(name)) << name;
-    EXPECT_TRUE(b.at(name) == bytes) << name << " differs between the two folders";
+    EXPECT_TRUE(b.at(name) == bytes) << name << " differs between the two folders"
+                                     << why_they_differ(name, bytes, b.at(name));
   }
 }
 
