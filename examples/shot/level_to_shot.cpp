@@ -115,7 +115,7 @@ int run(const LevelCommand& cmd) {
   io::OutputSet outputs;
   Result<std::vector<std::uint8_t>> glb = io::encode_parts_scene(fleet, io::GltfContainer::Glb);
   if (!glb) return fail(glb.error());
-  for (const std::string& file : {"fleet.glb", "seeds.txt", "shot.txt"})
+  for (const char* file : {"fleet.glb", "seeds.txt", "shot.txt"})
     if (Status s = io::check_output_path(dir + file); !s) return fail(s.error());
   Status s = outputs.stage(dir + "fleet.glb", *glb);
   if (s) s = outputs.stage(dir + "seeds.txt", shot::seeds_text(plan->seeds));
