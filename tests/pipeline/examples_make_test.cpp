@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 
 #include "cli_runner.h"
@@ -55,8 +56,12 @@ std::string why_they_differ(const std::string& name, const std::string& a, const
   if (!name.ends_with(".exr")) return "";
   const Result<FrameImage> x = io::decode_exr({a.begin(), a.end()}, name), y = io::decode_exr({b.begin(), b.end()}, name);
   if (!x.ok() || !y.ok()) return " (one of them does not decode)";
-  const bool same_pixels = x->rgba == y->rgba && x->depth == y->depth && x->normal == y->normal &&
-                           x->position == y->position && x->motion == y->motion && x->id == y->id;
+  bool same_pixels = x->id == y->id;  // the float arrays bit for bit (NaN, -0), from the one table
+  for (const FloatChannelGroup& g : kFloatChannelGroups) {
+    const std::vector<float>& u = x.value().*g.array;
+    const std::vector<float>& v = y.value().*g.array;
+    same_pixels = same_pixels && u.size() == v.size() && std::memcmp(u.data(), v.data(), u.size() * sizeof(float)) == 0;
+  }
   return same_pixels ? " (the pixels are the same: only the deflate streams differ)" : " (the pixels differ)";
 }
 
