@@ -55,6 +55,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenEXR 3.1 CONFIG REQUIRED)  # render's EXR frames (formats/frames/src/exr.cpp)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(TBB CONFIG REQUIRED)  # the parallel layer (formats/parallel)
+find_package(meshoptimizer CONFIG REQUIRED)  # render's shadow casters (cli/render/core/src/shadow_casters.cpp)
 # render: libOpenGL + libEGL through glvnd (software Mesa llvmpipe by default).
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

@@ -10,6 +10,7 @@ CMAKE_FLAGS ?=
 DEBIAN_PACKAGES := build-essential cmake ninja-build pkg-config \
   libcgal-dev libgmp-dev libmpfr-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
   libdraco-dev libtinyobjloader-dev libopenexr-dev openexr libisal-dev zlib1g-dev libtbb-dev libbullet-dev libbullet-extras-dev libgtest-dev libgmock-dev \
+  libmeshoptimizer-dev \
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri \
   blender python3-numpy python3-venv libosmesa6 slurm-wlm munge
 # Node runs the glTF-Validator. Debian's nodejs and npm are installed only when no

@@ -36,6 +36,7 @@ add_library(shardkit_render_core STATIC
   render/core/src/gl_context.cpp
   render/core/src/shaders.cpp
   render/core/src/scene_gpu.cpp
+  render/core/src/shadow_casters.cpp
   render/core/src/camera.cpp
   render/core/src/lights.cpp
   render/core/src/particles_gpu.cpp
@@ -44,4 +45,5 @@ add_library(shardkit_render_core STATIC
   render/core/src/screen_tiles.cpp
   render/core/src/renderer.cpp)
 target_include_directories(shardkit_render_core PUBLIC render/core/include PRIVATE render/core/src)
-target_link_libraries(shardkit_render_core PUBLIC shardkit_model PRIVATE OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})
+target_link_libraries(shardkit_render_core PUBLIC shardkit_model PRIVATE shardkit_parallel OpenGL::OpenGL OpenGL::EGL
+                      ${CMAKE_DL_LIBS} meshoptimizer::meshoptimizer)

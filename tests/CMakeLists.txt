@@ -79,8 +79,8 @@ target_link_libraries(particles_bench PRIVATE shardkit_sim shardkit_parallel)
 # render's GL core, on Mesa's software rasteriser (EGL surfaceless).
 shardkit_test_binary(render_core_tests render shardkit_render_core shardkit_image_compare)
 if(TARGET render_core_tests)
-  # Two unit tests reach the core's internals (screen_tiles.h, particles_gpu.h's
-  # sorted_particles); the rest include shardkit/render/ only.
+  # Some unit tests reach the core's internals (screen_tiles.h, particles_gpu.h's
+  # sorted_particles, scene_gpu.h, shadow_casters.h); the rest include shardkit/render/ only.
   target_include_directories(render_core_tests PRIVATE ${CMAKE_SOURCE_DIR}/cli/render/core/src)
 endif()
 add_executable(exr_bench EXCLUDE_FROM_ALL bench/exr_bench.cpp)

@@ -145,6 +145,7 @@ Result<cli::FrameJobs> plan(const cli::RenderCommand& cmd, const RenderInput& in
   const cli::JobPlan jobs = cli::plan_jobs(cmd.common.threads, cmd.jobs, work.frames.size());
   work.jobs = jobs.jobs;
   work.raster_threads = jobs.raster_threads;
+  work.settings.threads = jobs.raster_threads;  // a job's share, for loading its scene
   work.software = std::string("shardkit render ") + kVersion;
   return work;
 }

@@ -5,16 +5,19 @@
 // Usage: render_bench [--runs N] [--size WxH] [--samples N] [--device software|gpu]
 //                     [--aov rgba,z|every] [--shading auto|deferred|forward] [--write DIR]
 //                     [--scene torus|shards]   (one of them; both by default)
+//                     [--shadow-tolerance TEXELS]  (RenderSettings::shadow_tolerance_texels; 0 = exact)
 // Prints, per scene, the median of N frames of Renderer::render (draw, MSAA resolve,
 // read back of render's default AOVs; of colour and depth only with --aov rgba,z, as
 // pyrender reads; of every AOV, P and vectors too, with --aov every), of render + EXR
 // encode and atomic write one after the other, and the mean cost of a frame when its
-// EXR is written while the next renders, as render's jobs do. --write DIR
+// EXR is written while the next renders, as render's jobs do (and the process's CPU
+// time a frame there). --write DIR
 // also writes each scene as DIR/NAME.glb and its camera as DIR/NAME.camera (eye,
 // target, up, yfov, znear, zfar, one line) for the pyrender peer (pyrender_frame.py).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -79,6 +82,14 @@ Result<PartsScene> fractured(const Model& model, std::vector<fracture::Plane> pl
   return std::move(out->scene);
 }
 
+// CPU time of every thread of the process: the work a frame is, on both cores
+// (oneTBB's and llvmpipe's waiting spins included).
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -94,6 +105,7 @@ struct Options {
   render::Shading shading = render::Shading::Automatic;
   std::string write_dir, scene;  // scene: "" for both
   Aovs aovs = Aovs::Default;
+  double shadow_tolerance = render::RenderSettings{}.shadow_tolerance_texels;
 };
 
 const char* aov_names(Aovs a) {
@@ -122,6 +134,7 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
   render::RenderSettings settings;
   settings.width = o.width, settings.height = o.height, settings.samples = o.samples, settings.device = o.device;
   settings.shading = o.shading;
+  settings.shadow_tolerance_texels = o.shadow_tolerance;
   settings.normal = settings.id = o.aovs != Aovs::RgbaZ;
   settings.position = settings.vectors = o.aovs == Aovs::Every;
   Result<std::unique_ptr<render::Renderer>> renderer = render::Renderer::create(settings);
@@ -142,6 +155,7 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
   // As render runs a job: frame N's EXR written on another thread while N + 1 renders.
   FrameImage images[2];
   std::future<Status> writing;
+  const double cpu_start = process_cpu_ms();
   const SteadyTime start = now();
   for (int r = 0; r < o.runs; ++r) {
     FrameImage& im = images[r % 2];
@@ -152,6 +166,7 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
   }
   if (Status s = writing.get(); !s) return s;
   const double overlapped = ms_since(start) / o.runs;
+  const double cpu = (process_cpu_ms() - cpu_start) / o.runs;
   const char* shading = (*renderer)->shading() == render::Shading::Forward ? "forward" : "deferred";
   std::printf("%s: %zu parts, %zu triangles, %dx%d, %d samples, %s (%s)\n", name.c_str(), input.scene.parts.size(),
               triangles, o.width, o.height, (*renderer)->samples(), shading, (*renderer)->device_description().c_str());
@@ -160,6 +175,7 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
   std::printf("  render frame + EXR written, one after the other       median of %d: %.1f ms\n", o.runs,
               median(with_exr_ms));
   std::printf("  a frame with its EXR written while the next renders   mean of %d: %.1f ms\n", o.runs, overlapped);
+  std::printf("    the process's CPU time a frame there (all threads)  mean of %d: %.1f ms\n", o.runs, cpu);
   return {};
 }
 
@@ -176,6 +192,7 @@ int main(int argc, char** argv) {
     else if (a == "--device" && i + 1 < argc) o.device = std::string(argv[++i]) == "gpu" ? render::Device::Gpu : render::Device::Software;
     else if (a == "--write" && i + 1 < argc) o.write_dir = argv[++i];
     else if (a == "--scene" && i + 1 < argc) o.scene = argv[++i];
+    else if (a == "--shadow-tolerance" && i + 1 < argc) o.shadow_tolerance = std::atof(argv[++i]);
     else if (a == "--aov" && i + 1 < argc) {
       const std::string v = argv[++i];
       o.aovs = v == "rgba,z" ? Aovs::RgbaZ : v == "every" ? Aovs::Every : Aovs::Default;

@@ -488,6 +488,59 @@ TEST(Renderer, DefaultKeyLightCastsAShadowFromClosedAndOpenParts) {
   EXPECT_GT(pixels_in_its_shadow(make_part(quad, {}, "part_001")), 200) << "open quad";
 }
 
+// The beauty of a dense torus (40,000 triangles) above a floor, lit by the default
+// key light, its shadow map drawn from casters simplified within `texels`.
+Result<FrameImage> torus_over_floor(double texels) {
+  Part floor = make_part(cube_mesh({-3, -1.1, -3}, {3, -1, 3}), {0, -1.05, 0}, "part_000");
+  floor.closed = true;
+  Part torus = make_part(shardkit::test::torus_mesh(1, 0.35, 200, 100), {0, 0.2, 0}, "part_001");
+  torus.closed = true;
+  RenderSettings settings = square(256, 1);
+  settings.shadow_tolerance_texels = texels;
+  auto renderer = make_renderer(settings);
+  if (!renderer) return internal_error("no renderer");
+  if (Status s = renderer->load(scene_of({floor, torus}), {}); !s) return s.error();
+  Camera camera;
+  camera.eye = {0, 3, 6};
+  camera.target = {0, -0.5, 0};
+  return renderer->render(0, camera);
+}
+
+// Pixels whose colour differs by more than `by` in some channel.
+std::size_t pixels_apart(const FrameImage& a, const FrameImage& b, float by) {
+  std::size_t apart = 0;
+  for (std::size_t i = 0; i < a.id.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(a.rgba[i * 4 + c] - b.rgba[i * 4 + c]) > by) {
+        ++apart;
+        break;
+      }
+  return apart;
+}
+
+// The default quarter texel leaves the torus's shadow on the floor and on itself as
+// it was with every triangle cast: pixels on its edges move a little (measured: 69 of
+// 65,536 by more than 2/255 in linear colour, 15 by more than 0.1). 16 texels moves
+// the edges by more (568 and 432): the setting reaches the shadow pass.
+TEST(Renderer, SimplifiedShadowCastersLeaveTheShadowAsItWas) {
+  Result<FrameImage> exact = torus_over_floor(0), simplified = torus_over_floor(0.25),
+                     coarse = torus_over_floor(16);
+  ASSERT_TRUE(exact.ok() && simplified.ok() && coarse.ok());
+  const std::size_t pixels = exact->id.size();
+  EXPECT_LE(pixels_apart(*exact, *simplified, 2.0f / 255), pixels / 500);
+  EXPECT_LE(pixels_apart(*exact, *simplified, 0.1f), 20u);
+  EXPECT_GT(pixels_apart(*exact, *coarse, 0.1f), 200u);
+  EXPECT_EQ(exact->id, simplified->id) << "the shadow casters change nothing but the shadow";
+}
+
+TEST(Renderer, RefusesANegativeShadowTolerance) {
+  RenderSettings settings = square(16, 1);
+  settings.shadow_tolerance_texels = -1;
+  Result<std::unique_ptr<Renderer>> refused = Renderer::create(settings);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().message, "the shadow casters' tolerance must be 0..64 shadow-map texels");
+}
+
 // render's parser offers the software device 1, 2 and 4 samples and refuses 8 and
 // 16 (cli/render/settings.cpp): this is the limit of llvmpipe it relies on.
 TEST(Renderer, LlvmpipeMultisamplesAtFourOnly) {

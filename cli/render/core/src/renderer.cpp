@@ -169,6 +169,8 @@ Status check_settings(const RenderSettings& s) {
   if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
     return input_error("image size must be 1..16384 pixels a side");
   if (s.samples < 1) return input_error("samples must be at least 1");
+  if (!(s.shadow_tolerance_texels >= 0 && s.shadow_tolerance_texels <= 64))
+    return input_error("the shadow casters' tolerance must be 0..64 shadow-map texels");
   return {};
 }
 
@@ -813,7 +815,11 @@ Status Renderer::load(const RenderInput& input, const std::vector<DecodedImage>&
     State& s = *state_;
     if (Status c = s.context->make_current(); !c) return c;
     s.loaded = false;
-    if (Status u = s.scene->upload(input.scene, textures); !u) return u;
+    // The shadow map spans the animation's bounding sphere (shadow_pass).
+    s.bounds = animation_bounds(input);
+    const double shadow_texel = 2 * s.bounds.radius / kShadowMapSize;
+    const float shadow_tolerance = float(s.settings.shadow_tolerance_texels * shadow_texel);
+    if (Status u = s.scene->upload(input.scene, textures, {shadow_tolerance, s.settings.threads}); !u) return u;
     PartAnimation& a = s.animation;
     a.piece_of_part.assign(input.scene.parts.size(), -1);
     a.rest_translation.clear();
@@ -841,7 +847,6 @@ Status Renderer::load(const RenderInput& input, const std::vector<DecodedImage>&
         s.scenery_corners.push_back({c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z});
     s.track = input.track;
     s.lights = input.lights;
-    s.bounds = animation_bounds(input);
     s.loaded = true;
     return {};
   });

@@ -1,5 +1,8 @@
 #include "scene_gpu.h"
 
+#include "shadow_casters.h"
+#include "shardkit/parallel.h"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/glcorearb.h>
 
@@ -46,6 +49,7 @@ Vec3 face_normal(const Mesh& mesh, const std::array<std::uint32_t, 3>& t) {
 
 struct Geometry {
   std::vector<Vertex> vertices;
+  std::vector<std::size_t> first_vertex;  // of each part (then scenery), and the end
   std::vector<std::vector<std::uint32_t>> indices_by_material;
   std::size_t skipped = 0;  // triangles with an index out of range
 };
@@ -58,6 +62,7 @@ bool valid_triangle(const Mesh& mesh, const std::array<std::uint32_t, 3>& t) {
 // The mesh's triangle_material indexes `materials` materials from `first_material`
 // of the combined list (the parts', then each scenery's); out of range is the first.
 void add_part(const Mesh& mesh, std::uint32_t part, std::size_t first_material, std::size_t materials, Geometry& g) {
+  g.first_vertex.push_back(g.vertices.size());
   std::unordered_map<CornerKey, std::uint32_t, CornerHash> seen;
   seen.reserve(mesh.triangles.size() * 2);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -83,6 +88,47 @@ void add_part(const Mesh& mesh, std::uint32_t part, std::size_t first_material, 
       g.indices_by_material[m].push_back(it->second);
     }
   }
+}
+
+// The shadow casters, part by part: first the triangles whose faces away from the
+// light may be culled (closed parts, single-sided materials), then the rest, each
+// list simplified as `settings` says (see shadow_casters.h).
+struct ShadowCasters {
+  std::vector<std::uint32_t> cullable, open;
+};
+
+ShadowCasters shadow_casters(const Geometry& g, const std::vector<Material>& materials, const PartsScene& scene,
+                             ShadowCasterSettings settings) {
+  const std::size_t parts = g.first_vertex.size() - 1;
+  // Lists 2p and 2p + 1: part p's cullable and open triangles.
+  std::vector<std::vector<std::uint32_t>> lists(2 * parts);
+  for (std::size_t m = 0; m < materials.size(); ++m)
+    for (std::size_t i = 0; i + 2 < g.indices_by_material[m].size(); i += 3) {
+      const std::uint32_t* t = &g.indices_by_material[m][i];
+      // Scenery is open geometry (a floor quad): it casts from both sides.
+      const std::uint32_t part = g.vertices[t[0]].part;
+      const bool closed = !materials[m].double_sided && part < scene.parts.size() && scene.parts[part].closed;
+      std::vector<std::uint32_t>& list = lists[2 * part + (closed ? 0 : 1)];
+      list.insert(list.end(), t, t + 3);
+    }
+  // Each list simplified in its part's own vertices, in place.
+  Parallel(settings.threads).for_each(lists.size(), [&](std::size_t k) {
+    if (lists[k].empty()) return;
+    const std::size_t first = g.first_vertex[k / 2], end = g.first_vertex[k / 2 + 1];
+    std::vector<float> positions;
+    positions.reserve((end - first) * 3);
+    for (std::size_t v = first; v < end; ++v)
+      positions.insert(positions.end(), g.vertices[v].position, g.vertices[v].position + 3);
+    for (std::uint32_t& i : lists[k]) i -= std::uint32_t(first);
+    lists[k] = simplified_casters(positions, lists[k], settings.tolerance);
+    for (std::uint32_t& i : lists[k]) i += std::uint32_t(first);
+  });
+  ShadowCasters casters;
+  for (std::size_t k = 0; k < lists.size(); ++k) {
+    std::vector<std::uint32_t>& out = k % 2 == 0 ? casters.cullable : casters.open;
+    out.insert(out.end(), lists[k].begin(), lists[k].end());
+  }
+  return casters;
 }
 
 ScreenGeometry cpu_copy(const std::vector<Vertex>& vertices, std::vector<std::uint32_t> indices) {
@@ -164,7 +210,8 @@ unsigned SceneGpu::texture_for(int image, const std::vector<DecodedImage>& textu
   return tex;
 }
 
-Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>& textures) {
+Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>& textures,
+                        ShadowCasterSettings caster_settings) {
   release();
   Geometry g;
   // The parts' materials, then each scenery's, its images numbered after the
@@ -204,22 +251,14 @@ Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>
     materials_.push_back(gm);
   }
   index_count_ = all.size();
-  // The shadow casters again: first the triangles whose faces away from the light
-  // may be culled (closed parts, single-sided materials), then the rest.
-  const std::size_t drawn_indices = all.size();
-  std::vector<std::uint32_t> open;
-  for (std::size_t m = 0; m < materials.size(); ++m)
-    for (std::size_t i = 0; i + 2 < g.indices_by_material[m].size(); i += 3) {
-      const std::uint32_t* t = &g.indices_by_material[m][i];
-      // Scenery is open geometry (a floor quad): it casts from both sides.
-      const std::uint32_t part = g.vertices[t[0]].part;
-      const bool cullable = !materials[m].double_sided && part < scene.parts.size() && scene.parts[part].closed;
-      (cullable ? all : open).insert((cullable ? all : open).end(), t, t + 3);
-    }
-  shadow_culled_ = {drawn_indices, all.size() - drawn_indices};
-  shadow_open_ = {all.size(), open.size()};
-  all.insert(all.end(), open.begin(), open.end());
   part_count_ = scene.parts.size() + scene.scenery.size();
+  g.first_vertex.push_back(g.vertices.size());
+  const std::size_t drawn_indices = all.size();
+  const ShadowCasters casters = shadow_casters(g, materials, scene, caster_settings);
+  shadow_culled_ = {all.size(), casters.cullable.size()};
+  all.insert(all.end(), casters.cullable.begin(), casters.cullable.end());
+  shadow_open_ = {all.size(), casters.open.size()};
+  all.insert(all.end(), casters.open.begin(), casters.open.end());
   screen_geometry_ = cpu_copy(g.vertices, std::vector<std::uint32_t>(all.begin(), all.begin() + drawn_indices));
 
   glCreateVertexArrays(1, &vao_);

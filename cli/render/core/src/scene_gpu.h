@@ -1,7 +1,7 @@
 // The parts on the GPU, uploaded once: one vertex buffer and one index buffer for
 // all parts, indices grouped by material so that a frame is one draw per material.
-// Each vertex carries its part index; the parts' model matrices live in a storage
-// buffer (binding 0), the only thing that changes from frame to frame. Scenery k
+// Each vertex carries its part index; the parts' model matrices live in a buffer
+// texture (unit 7), the only thing that changes from frame to frame. Scenery k
 // is drawn as part parts.size() + k, whose model matrix is the identity.
 #pragma once
 
@@ -41,6 +41,14 @@ struct GpuMaterial {
   std::size_t first_index = 0, index_count = 0;  // into the index buffer
 };
 
+// The shadow casters: each part simplified within `tolerance` (world units; 0 = every
+// triangle as drawn, see shadow_casters.h), the parts on `threads` threads (0 = every
+// core), with the same result for any.
+struct ShadowCasterSettings {
+  float tolerance = 0;
+  unsigned threads = 0;
+};
+
 class SceneGpu {
  public:
   SceneGpu() = default;
@@ -50,15 +58,17 @@ class SceneGpu {
 
   // textures[i] is scene.images[i] decoded, then each scenery's images in turn; a
   // missing or empty one leaves its materials untextured and adds a warning. Needs
-  // a current GL context.
-  Status upload(const PartsScene& scene, const std::vector<DecodedImage>& textures);
+  // a current GL context. The shadow casters are each part simplified as `casters`
+  // says.
+  Status upload(const PartsScene& scene, const std::vector<DecodedImage>& textures,
+                ShadowCasterSettings casters = {});
   // Column-major float matrices, one per part, in part order, then one per scenery.
   void set_models(const std::vector<std::array<float, 16>>& models);
   void bind() const;  // the VAO and the model buffer
   void draw(const GpuMaterial& material) const;
-  // Every triangle once, for the shadow map: cullable = of closed parts with
-  // single-sided materials (faces away from the light are hidden behind the others
-  // there), or the rest, which must cast from both sides.
+  // The shadow map's casters, every part once (simplified, see upload): cullable =
+  // of closed parts with single-sided materials (faces away from the light are
+  // hidden behind the others there), or the rest, which must cast from both sides.
   void draw_shadow_casters(bool cullable) const;
 
   const std::vector<GpuMaterial>& materials() const { return materials_; }

@@ -66,6 +66,12 @@ struct RenderSettings {
   double motion_blur = 0;   // the open shutter, in frames (0..1); 0 = no motion blur
   int motion_samples = 8;   // sub-frame renders averaged into the beauty
   Shading shading = Shading::Automatic;  // Forward with samples > 1 is deferred
+  // The shadow map is drawn from each part simplified within this error, in shadow-map
+  // texels (shadow_casters.h: the surface moves by up to about 2.6 times it); 0 draws
+  // every triangle. A quarter texel changes a few pixels on shadow edges and cuts the
+  // benchmark torus's shadow pass to a third (docs/render.md, docs/performance.md).
+  double shadow_tolerance_texels = 0.25;
+  unsigned threads = 0;  // for load's simplification (0 = every core); llvmpipe's own: LP_NUM_THREADS
 };
 
 // Where a moving camera was at the previous frame and will be at the next, for the
