@@ -153,7 +153,15 @@ Status bench(const std::string& name, PartsScene scene, const Options& o) {
     with_exr_ms.push_back(ms_since(start));
   }
   // As render runs a job: frame N's EXR written on another thread while N + 1 renders.
+  // A job's first frame into each of its two images pays for their fresh pages and
+  // the full background fill (about 60 ms each for the torus at one sample, one
+  // thread): warmed up first, as the frames above are and as pyrender_frame.py's are,
+  // so that the mean is what every later frame of a job costs.
   FrameImage images[2];
+  for (FrameImage& im : images) {
+    if (Status s = (*renderer)->render_into(0, camera, im); !s) return s;
+    if (Status s = io::write_exr(im, exr); !s) return s;
+  }
   std::future<Status> writing;
   const double cpu_start = process_cpu_ms();
   const SteadyTime start = now();
