@@ -196,6 +196,48 @@ TEST(Renderer, EdgeBetweenTwoColouredPartsIsAntialiased) {
   }
 }
 
+// An untextured scene's G-buffer texel is 8 bytes (RG32UI: the material's index and
+// the id, the normal), and the shading looks the material up; the 16-byte texel packs
+// the material itself. Both must give the same pictures, to the bit, in every AOV:
+// three materials of other colours, roughness and metallic, at one sample and four.
+TEST(Renderer, CompactGBufferGivesTheWideOnesPicturesToTheBit) {
+  RenderInput input = scene_of({make_part(cube_mesh({-1, -1, -0.5}, {0, 1, 0.5}), {-0.5, 0, 0}, "part_000"),
+                                make_part(with_sphere_normals(shardkit::test::uv_sphere_mesh({}, 0.6, 24, 48)),
+                                          {0.6, 0.2, 0.3}, "part_001")});
+  input.scene.materials = {
+      Material{.name = "red", .base_color = {0.9, 0.1, 0.05, 1}, .metallic = 0.2, .roughness = 0.7},
+      Material{.name = "gold", .base_color = {1, 0.8, 0.3, 1}, .metallic = 1, .roughness = 0.25},
+      Material{.name = "matte", .base_color = {0.1, 0.3, 0.8, 1}, .metallic = 0, .roughness = 1}};
+  Mesh& sphere = input.scene.parts[1].mesh;
+  sphere.triangle_material.resize(sphere.triangles.size());
+  for (std::size_t t = 0; t < sphere.triangles.size(); ++t) sphere.triangle_material[t] = 1 + t % 2;
+  const auto same_bits = [](const auto& a, const auto& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
+  };
+  for (int samples : {1, 4}) {
+    std::vector<FrameImage> frames(2);  // wide, compact
+    for (bool compact : {false, true}) {
+      RenderSettings settings = square(96, samples);
+      settings.vectors = true;
+      settings.compact_gbuffer = compact;
+      auto renderer = make_renderer(settings);
+      ASSERT_TRUE(renderer);
+      ASSERT_TRUE(renderer->load(input, {}).ok());
+      Result<FrameImage> frame = renderer->render(0, camera_on_z(4, 0.8));
+      ASSERT_TRUE(frame.ok()) << frame.error().message;
+      frames[compact] = std::move(*frame);
+    }
+    const FrameImage &compact = frames[1], &wide = frames[0];
+    EXPECT_GT(count_ids(compact, 2), 500u) << "the sphere is in view";
+    EXPECT_TRUE(same_bits(compact.rgba, wide.rgba)) << samples;
+    EXPECT_TRUE(same_bits(compact.depth, wide.depth)) << samples;
+    EXPECT_TRUE(same_bits(compact.normal, wide.normal)) << samples;
+    EXPECT_TRUE(same_bits(compact.position, wide.position)) << samples;
+    EXPECT_TRUE(same_bits(compact.motion, wide.motion)) << samples;
+    EXPECT_EQ(compact.id, wide.id) << samples;
+  }
+}
+
 // Reversed float depth: Z stays accurate far from a near plane 10,000 times nearer.
 TEST(Renderer, DepthIsAccurateFarBeyondTheNearPlane) {
   auto renderer = make_renderer(square(64, 4));

@@ -1,9 +1,12 @@
-// The sizes SceneGpu::upload hands glNamedBufferStorage. GL copies that many bytes
+// The sizes SceneGpu::upload hands glNamedBufferStorage: GL copies that many bytes
 // from the pointer, so a size larger than the vector reads past its end; ASan saw
-// that for a 2-triangle OFF (6 indices = 24 bytes, given as 64).
+// that for a 2-triangle OFF (6 indices = 24 bytes, given as 64). And which G-buffer a
+// scene fits.
 #include "scene_gpu.h"
 
 #include <gtest/gtest.h>
+
+#include "render_test_util.h"
 
 #include <cstdint>
 #include <vector>
@@ -29,6 +32,39 @@ TEST(SceneGpuBuffers, AnEmptyVectorGetsStorageButNoData) {
   const BufferData d = buffer_data(std::vector<std::uint32_t>{});
   EXPECT_EQ(d.data, nullptr);
   EXPECT_EQ(d.bytes, kEmptyBufferBytes);
+}
+
+}  // namespace
+}  // namespace shardkit::render
+
+// The compact G-buffer holds a material index of 8 bits and no texture colour: a scene
+// with a textured material or more than 256 materials takes the wide one.
+namespace shardkit::render {
+namespace {
+
+PartsScene scene_with_materials(std::size_t count) {
+  PartsScene scene;
+  Part part;
+  part.mesh = shardkit::test::cube_mesh({0, 0, 0}, {1, 1, 1});
+  scene.parts.push_back(part);
+  scene.materials.assign(count, Material{});
+  return scene;
+}
+
+TEST(SceneGpuLayout, TexturesAndMoreThan256MaterialsNeedTheWideGBuffer) {
+  auto renderer = test::make_renderer(test::square(16, 1));  // a current GL context
+  ASSERT_TRUE(renderer);
+  SceneGpu scene;
+  ASSERT_TRUE(scene.upload(scene_with_materials(256), {}).ok());
+  EXPECT_TRUE(scene.fits_compact_gbuffer());
+  ASSERT_TRUE(scene.upload(scene_with_materials(257), {}).ok());
+  EXPECT_FALSE(scene.fits_compact_gbuffer());
+  PartsScene textured = scene_with_materials(1);
+  textured.materials[0].base_color_image = 0;
+  textured.images.push_back({});
+  const DecodedImage texel{.width = 1, .height = 1, .rgba = {255, 255, 255, 255}};
+  ASSERT_TRUE(scene.upload(textured, {texel}).ok());
+  EXPECT_FALSE(scene.fits_compact_gbuffer());
 }
 
 }  // namespace

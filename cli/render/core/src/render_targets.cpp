@@ -83,7 +83,7 @@ Status RenderTargets::create_frame(bool gbuffer_depth) {
 
 Status RenderTargets::create_gbuffer(int samples) {
   glCreateFramebuffers(1, &gbuffer_fbo);
-  const GLenum formats[] = {GL_RGBA32UI, GL_DEPTH_COMPONENT32F};
+  const GLenum formats[] = {compact_gbuffer ? GLenum(GL_RG32UI) : GLenum(GL_RGBA32UI), GL_DEPTH_COMPONENT32F};
   for (int i = 0; i < 2; ++i) {
     GLuint t = new_texture(samples > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D);
     if (samples > 1) glTextureStorage2DMultisample(t, samples, formats[i], width, height, GL_TRUE);
@@ -128,10 +128,11 @@ Status RenderTargets::create_shadow() {
   return check_complete(shadow_fbo, "shadow");
 }
 
-Status RenderTargets::create(int w, int h, int samples, bool with_vectors) {
+Status RenderTargets::create(int w, int h, int samples, bool with_vectors, bool compact) {
   width = w;
   height = h;
   vectors = with_vectors;
+  compact_gbuffer = compact;
   if (Status s = create_gbuffer(samples); !s) return s;
   frame_shares_depth = samples <= 1;
   if (Status s = create_frame(frame_shares_depth); !s) return s;

@@ -1,9 +1,11 @@
 // The framebuffers of one Renderer.
 //
 // The parts are drawn into the G-buffer (multisampled when samples > 1), with no
-// lighting, 16 bytes a sample (what the geometry pass costs grows with them):
+// lighting, 16 bytes a sample (what the geometry pass costs grows with them), or 8
+// where no material is textured (compact_gbuffer):
 //   attachment 0: the surface packed in RGBA32UI (sqrt(base colour), octahedral
-//          normal, roughness and metallic, id = part index + 1; see kGeometryFragment)
+//          normal, roughness and metallic, id = part index + 1; see kGeometryFragment),
+//          or in RG32UI (octahedral normal; material index and id)
 //   depth: DEPTH_COMPONENT32F, reversed (1 at the near plane, 0 at the far one), which
 //          gives float depth a relative precision of 1e-7 at every distance: the
 //          shading passes compute Z and world positions from it.
@@ -37,15 +39,16 @@ struct RenderTargets {
   RenderTargets& operator=(const RenderTargets&) = delete;
 
   // Needs a current context; samples is what was asked, samples_used what GL gave.
-  Status create(int width, int height, int samples, bool vectors);
+  Status create(int width, int height, int samples, bool vectors, bool compact_gbuffer);
 
   int width = 0, height = 0, samples_used = 1;
   bool vectors = false;                   // the frame has attachment 3
+  bool compact_gbuffer = false;           // the G-buffer's surface is RG32UI (see above)
   bool frame_shares_depth = false;        // one sample: the frame's depth is gbuffer[1] (see above)
   std::vector<int> sample_order;          // sample indices, nearest the pixel centre first (vote ties)
   std::vector<float> sample_positions;    // x, y in the pixel per sample index
   unsigned gbuffer_fbo = 0, frame_fbo = 0;
-  unsigned gbuffer[2] = {};               // the packed surface (RGBA32UI, see kGeometryFragment), depth
+  unsigned gbuffer[2] = {};               // the packed surface (see kGeometryFragment), depth
   unsigned shadow_fbo = 0, shadow_map = 0;
 
  private:

@@ -140,6 +140,7 @@ struct Renderer::State {
   void draw_background(std::size_t list);
   void set_background(GLuint program);
   Status use_lighting_program(const LightSet& lights);
+  Status use_gbuffer_layout(bool compact);
   void set_view_uniforms(const Camera& camera);
   void set_lighting_uniforms(GLuint program, const Camera& camera, const LightSet& lights, const Mat4& shadow_matrix);
   bool forward() const;
@@ -184,6 +185,25 @@ int max_samples() {
 
 }  // namespace
 
+// The frame's targets and the programs that write and read the G-buffer, for the
+// compact layout or the wide one (see kGeometryFragment); remade only on a change.
+Status Renderer::State::use_gbuffer_layout(bool compact) {
+  if (targets && targets->compact_gbuffer == compact) return {};
+  targets = std::make_unique<RenderTargets>();
+  if (Status s = targets->create(settings.width, settings.height, settings.samples, settings.vectors, compact); !s)
+    return s;
+  for (bool textured : {false, true}) {
+    GLuint& slot = textured ? programs->geometry_textured : programs->geometry;
+    Result<GLuint> p = build_geometry_program(textured, compact);
+    if (!p) return p.error();
+    if (slot != 0) glDeleteProgram(slot);
+    slot = *p;
+  }
+  if (programs->lighting != 0) glDeleteProgram(programs->lighting);
+  programs->lighting = 0;  // use_lighting_program makes it for the new layout
+  return {};
+}
+
 Status Renderer::State::init() {
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
@@ -194,11 +214,6 @@ Status Renderer::State::init() {
                        std::to_string(max_samples()) + ")");
   programs = std::make_unique<Programs>();
   struct Spec { GLuint* out; const char* vs; const char* fs; const char* name; };
-  for (bool textured : {false, true}) {
-    Result<GLuint> p = build_geometry_program(textured);
-    if (!p) return p.error();
-    (textured ? programs->geometry_textured : programs->geometry) = *p;
-  }
   const Spec specs[] = {{&programs->shadow, kShadowVertex, kShadowFragment, "shadow"},
                         {&programs->particles, kParticleVertex, kParticleFragment, "particles"},
                         {&programs->particle_vectors, kParticleVertex, kParticleVectorFragment, "particle vectors"}};
@@ -211,8 +226,7 @@ Status Renderer::State::init() {
   glEnableVertexArrayAttrib(programs->tile_vao, 0);
   glVertexArrayAttribFormat(programs->tile_vao, 0, 2, GL_FLOAT, GL_FALSE, 0);
   glVertexArrayAttribBinding(programs->tile_vao, 0, 0);
-  targets = std::make_unique<RenderTargets>();
-  if (Status s = targets->create(settings.width, settings.height, settings.samples, settings.vectors); !s) return s;
+  if (Status s = use_gbuffer_layout(false); !s) return s;
   Result<GLuint> background = build_background_program(settings.vectors);
   if (!background) return background.error();
   programs->background = *background;
@@ -279,10 +293,13 @@ void Renderer::State::geometry_pass(const Mat4& view_projection) {
 // `textured`, its factors set and its faces culled unless double-sided.
 void Renderer::State::draw_materials(GLuint plain, GLuint textured) {
   glFrontFace(GL_CW);  // see top_row_first
-  for (const GpuMaterial& m : scene->materials()) {
+  const std::vector<GpuMaterial>& materials = scene->materials();
+  for (std::size_t index = 0; index < materials.size(); ++index) {
+    const GpuMaterial& m = materials[index];
     if (m.index_count == 0) continue;
     const GLuint p = m.texture != 0 ? textured : plain;
     glUseProgram(p);
+    glProgramUniform1ui(p, loc(p, "u_material"), GLuint(index));  // the compact G-buffer's (kGeometryFragment)
     if (m.double_sided) glDisable(GL_CULL_FACE); else glEnable(GL_CULL_FACE);
     glProgramUniform4fv(p, loc(p, "u_base_color"), 1, m.base_color.data());
     glProgramUniform1f(p, loc(p, "u_metallic"), m.metallic);
@@ -317,6 +334,7 @@ void Renderer::State::shading_pass(const Camera& camera, const LightSet& lights,
     set_view_uniforms(camera);
     set_lighting_uniforms(programs->lighting, camera, lights, shadow_matrix);
     for (int i = 0; i < 2; ++i) glBindTextureUnit(GLuint(2 + i), targets->gbuffer[i]);
+    scene->bind_material_table(5);
     glBindTextureUnit(1, targets->shadow_map);
     glUseProgram(programs->lighting);
     draw_tiles(1);
@@ -351,7 +369,9 @@ Status Renderer::State::use_lighting_program(const LightSet& lights) {
     return {};
   };
   const int samples = targets->samples_used;
-  if (Status s = replace(programs->lighting, build_lighting_program(samples, settings.vectors, kinds, shadow)); !s)
+  if (Status s = replace(programs->lighting, build_lighting_program(samples, targets->compact_gbuffer,
+                                                                     settings.vectors, kinds, shadow));
+      !s)
     return s;
   if (forward()) {
     for (bool textured : {false, true}) {
@@ -820,6 +840,7 @@ Status Renderer::load(const RenderInput& input, const std::vector<DecodedImage>&
     const double shadow_texel = 2 * s.bounds.radius / kShadowMapSize;
     const float shadow_tolerance = float(s.settings.shadow_tolerance_texels * shadow_texel);
     if (Status u = s.scene->upload(input.scene, textures, {shadow_tolerance, s.settings.threads}); !u) return u;
+    if (Status g = s.use_gbuffer_layout(s.settings.compact_gbuffer && s.scene->fits_compact_gbuffer()); !g) return g;
     PartAnimation& a = s.animation;
     a.piece_of_part.assign(input.scene.parts.size(), -1);
     a.rest_translation.clear();

@@ -166,11 +166,12 @@ void SceneGpu::release() {
   for (unsigned t : textures_)
     if (t != 0) glDeleteTextures(1, &t);
   textures_.clear();
-  const GLuint buffers[] = {vertices_, indices_, models_};
-  glDeleteBuffers(3, buffers);
+  const GLuint buffers[] = {vertices_, indices_, models_, material_table_};
+  glDeleteBuffers(4, buffers);
   if (vao_ != 0) glDeleteVertexArrays(1, &vao_);
-  if (models_texture_ != 0) glDeleteTextures(1, &models_texture_);
-  vao_ = vertices_ = indices_ = models_ = models_texture_ = 0;
+  for (unsigned t : {models_texture_, material_table_texture_})
+    if (t != 0) glDeleteTextures(1, &t);
+  vao_ = vertices_ = indices_ = models_ = models_texture_ = material_table_ = material_table_texture_ = 0;
   materials_.clear();
   screen_geometry_ = {};
   warnings_.clear();
@@ -273,6 +274,7 @@ Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>
                        GL_DYNAMIC_STORAGE_BIT);
   glCreateTextures(GL_TEXTURE_BUFFER, 1, &models_texture_);
   glTextureBuffer(models_texture_, GL_RGBA32F, models_);
+  upload_material_table();
   glVertexArrayVertexBuffer(vao_, 0, vertices_, 0, sizeof(Vertex));
   glVertexArrayElementBuffer(vao_, indices_);
   set_attribute(vao_, 0, 3, offsetof(Vertex, position));
@@ -284,6 +286,27 @@ Status SceneGpu::upload(const PartsScene& scene, const std::vector<DecodedImage>
   if (glGetError() != GL_NO_ERROR) return internal_error("OpenGL: uploading the parts failed (out of memory?)");
   return {};
 }
+
+// Two texels a material, in materials_'s order: base colour; roughness, metallic, 0, 0.
+void SceneGpu::upload_material_table() {
+  std::vector<float> table;
+  for (const GpuMaterial& m : materials_) {
+    table.insert(table.end(), m.base_color.begin(), m.base_color.end());
+    table.insert(table.end(), {m.roughness, m.metallic, 0.0f, 0.0f});
+  }
+  glCreateBuffers(1, &material_table_);
+  const BufferData data = buffer_data(table);
+  glNamedBufferStorage(material_table_, data.bytes, data.data, 0);
+  glCreateTextures(GL_TEXTURE_BUFFER, 1, &material_table_texture_);
+  glTextureBuffer(material_table_texture_, GL_RGBA32F, material_table_);
+}
+
+bool SceneGpu::fits_compact_gbuffer() const {
+  if (materials_.size() > kCompactMaterials || part_count_ + 1 >= kCompactIds) return false;
+  return std::none_of(materials_.begin(), materials_.end(), [](const GpuMaterial& m) { return m.texture != 0; });
+}
+
+void SceneGpu::bind_material_table(unsigned unit) const { glBindTextureUnit(unit, material_table_texture_); }
 
 void SceneGpu::set_models(const std::vector<std::array<float, 16>>& models) {
   if (models.empty() || models_ == 0) return;

@@ -72,6 +72,14 @@ class SceneGpu {
   void draw_shadow_casters(bool cullable) const;
 
   const std::vector<GpuMaterial>& materials() const { return materials_; }
+  // Whether the compact G-buffer (RG32UI: a material index of 8 bits, an id of 24;
+  // see kGeometryFragment) can hold this scene: no textured material, at most 256
+  // materials, fewer than 2^24 - 1 parts and sceneries.
+  bool fits_compact_gbuffer() const;
+  static constexpr std::size_t kCompactMaterials = 256, kCompactIds = std::size_t(1) << 24;
+  // Binds the materials' table (a buffer texture, two texels a material: base colour;
+  // roughness, metallic) to texture unit `unit`, for the compact G-buffer's shading.
+  void bind_material_table(unsigned unit) const;
   const std::vector<std::string>& warnings() const { return warnings_; }
   const ScreenGeometry& screen_geometry() const { return screen_geometry_; }  // a CPU copy
   std::size_t triangle_count() const { return index_count_ / 3; }
@@ -83,6 +91,8 @@ class SceneGpu {
 
   unsigned vao_ = 0, vertices_ = 0, indices_ = 0, models_ = 0;
   unsigned models_texture_ = 0;  // models_ as a buffer texture, a matrix column a texel (unit 7)
+  unsigned material_table_ = 0, material_table_texture_ = 0;  // see bind_material_table
+  void upload_material_table();
   std::vector<unsigned> textures_;  // by image index, 0 = not uploaded
   std::vector<GpuMaterial> materials_;
   ScreenGeometry screen_geometry_;

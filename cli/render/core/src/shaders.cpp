@@ -90,9 +90,17 @@ vec4 surface_base() {
 // unorm8 RGBA, y the octahedral normal as two unorm16, z roughness and metallic as
 // two unorm16, w the id (part index + 1). The same bits as the three attachments it
 // replaced (RGBA8, RGBA16, R32UI), in one: llvmpipe's cost at 4x MSAA goes with the
-// number of attachments a fragment writes and a sample read fetches.
+// number of attachments a fragment writes and a sample read fetches, and with their
+// bytes. So where no material is textured (COMPACT_GBUFFER, #defined 0 or 1 in
+// front) it is one RG32UI texel: x the normal, y the material's index (8 bits) over
+// the id (24 bits), and the shading passes look the material up (surface_material).
 const char* const kGeometryFragment = R"(
+#if COMPACT_GBUFFER
+layout(location = 0) out uvec2 o_surface;
+uniform uint u_material;  // its index in the scene's materials
+#else
 layout(location = 0) out uvec4 o_surface;
+#endif
 
 // Octahedral unit-vector encoding (Cigolle et al., "A Survey of Efficient
 // Representations for Independent Unit Vectors", JCGT 2014).
@@ -104,6 +112,9 @@ vec2 octahedral(vec3 n) {
 
 void main() {
   vec3 n = surface_normal();
+#if COMPACT_GBUFFER
+  o_surface = uvec2(packUnorm2x16(octahedral(n)), (u_material << 24u) | v_id);
+#else
   vec4 base = surface_base();
   // 8 bits of sqrt(colour) keep dark colours about as well as sRGB's 8 bits do
   // (steps of 1.7% at 0.2), at a fraction of what GL's sRGB encoding costs per
@@ -112,6 +123,7 @@ void main() {
   o_surface.y = packUnorm2x16(octahedral(n));
   o_surface.z = packUnorm2x16(vec2(clamp(u_roughness, 0.0, 1.0), clamp(u_metallic, 0.0, 1.0)));
   o_surface.w = v_id;
+#endif
 }
 )";
 
@@ -215,6 +227,29 @@ const char* const kShadingCommon = R"(
 #endif
 layout(binding = 2) uniform UGBUFFER g_surface;  // packed by kGeometryFragment
 layout(binding = 3) uniform GBUFFER g_depth;
+#if COMPACT_GBUFFER
+#define SURFACE uvec2
+layout(binding = 5) uniform samplerBuffer u_materials;  // per material: base colour; roughness, metallic
+uint surface_id(SURFACE s) { return s.y & 0xffffffu; }
+vec2 encoded_normal(SURFACE s) { return unpackUnorm2x16(s.x); }  // the octahedral normal, in [0,1]^2
+// The material's sqrt(base colour), roughness and metallic, quantised as the wide
+// G-buffer stores them (kGeometryFragment), so that both layouts give the same bits.
+void surface_material(SURFACE s, out vec3 sqrt_base, out vec2 roughness_metallic) {
+  int m = int(s.y >> 24u);
+  vec4 base = texelFetch(u_materials, 2 * m);
+  vec4 factors = texelFetch(u_materials, 2 * m + 1);
+  sqrt_base = unpackUnorm4x8(packUnorm4x8(vec4(sqrt(max(base.rgb, 0.0)), 1.0))).rgb;
+  roughness_metallic = unpackUnorm2x16(packUnorm2x16(vec2(clamp(factors.x, 0.0, 1.0), clamp(factors.y, 0.0, 1.0))));
+}
+#else
+#define SURFACE uvec4
+uint surface_id(SURFACE s) { return s.w; }
+vec2 encoded_normal(SURFACE s) { return unpackUnorm2x16(s.y); }
+void surface_material(SURFACE s, out vec3 sqrt_base, out vec2 roughness_metallic) {
+  sqrt_base = unpackUnorm4x8(s.x).rgb;
+  roughness_metallic = unpackUnorm2x16(s.z);
+}
+#endif
 uniform int u_order[SAMPLES];
 uniform vec2 u_sample_position[SAMPLES];  // in the pixel, window coordinates
 uniform vec2 u_viewport;
@@ -228,7 +263,7 @@ ivec2 g_pixel;
 // Each sample's G-buffer texel and reversed depth, fetched once, and its id, in
 // u_order. Later reads pick from these by a constant index in an unrolled loop
 // (`if (k == best) ...`), never by a varying one, which llvmpipe would do lane by lane.
-uvec4 g_surfaces[SAMPLES];
+SURFACE g_surfaces[SAMPLES];
 float g_depths[SAMPLES];
 uint g_ids[SAMPLES];
 bool g_any_part;
@@ -236,7 +271,7 @@ bool g_any_part;
 // One sample of the pixel: its index in the pattern, packed texel and reversed depth.
 struct Sample {
   int index;
-  uvec4 surface;
+  SURFACE surface;
   float depth;
 };
 
@@ -245,10 +280,10 @@ void fetch_ids() {
   g_any_part = false;
   for (int k = 0; k < SAMPLES; ++k) {
     g_depths[k] = FETCH(g_depth, u_order[k]).r;
-    g_surfaces[k] = FETCH(g_surface, u_order[k]);
+    g_surfaces[k] = SURFACE(FETCH(g_surface, u_order[k]));
     // Depth 0 (far, reversed) is where no part was drawn: the depth test (GREATER)
     // keeps nothing at 0, and the surface texel there is left from an earlier frame.
-    g_ids[k] = g_depths[k] > 0.0 ? g_surfaces[k].w : 0u;
+    g_ids[k] = g_depths[k] > 0.0 ? surface_id(g_surfaces[k]) : 0u;
     g_any_part = g_any_part || g_ids[k] != 0u;
   }
 }
@@ -278,9 +313,6 @@ vec3 view_ray(int s) {
 
 // A sample's view depth, from its reversed depth (see reversed_depth_projection).
 float view_depth(Sample s) { return u_depth_to_view.y / (s.depth - u_depth_to_view.x); }
-
-// A packed texel's octahedral normal, in [0,1]^2.
-vec2 encoded_normal(uvec4 surface) { return unpackUnorm2x16(surface.y); }
 
 // The inverse of the geometry pass's octahedral().
 vec3 normal_of(Sample s) {
@@ -423,8 +455,9 @@ layout(location = 1) out vec4 o_normal_z;
 layout(location = 2) out uint o_id;
 
 vec3 shade(Sample s) {
-  vec3 base = unpackUnorm4x8(s.surface.x).rgb;
-  vec2 material = unpackUnorm2x16(s.surface.z);  // roughness, metallic
+  vec3 base;
+  vec2 material;  // roughness, metallic
+  surface_material(s.surface, base, material);
   vec3 ray = view_ray(s.index);
   return shade_surface(base * base, max(material.x, 0.03), material.y, u_eye + ray * view_depth(s), normal_of(s),
                        ray);
@@ -592,17 +625,19 @@ Result<unsigned> build_program(const char* vertex, const char* fragment, const s
   return internal_error("OpenGL: program " + name + " does not link: " + text.substr(0, text.find('\n')));
 }
 
-Result<unsigned> build_geometry_program(bool textured) {
+Result<unsigned> build_geometry_program(bool textured, bool compact) {
   const std::string source = std::string("#version 450 core\n") + (textured ? "#define TEXTURED 1\n" : "") +
-                             kSurfaceMaterial + kGeometryFragment;
+                             "#define COMPACT_GBUFFER " + (compact ? "1" : "0") + "\n" + kSurfaceMaterial +
+                             kGeometryFragment;
   const std::string vertex = std::string("#version 450 core\n#define FORWARD 0\n") + kSurfaceVertex;
   return build_program(vertex.c_str(), source.c_str(), textured ? "geometry (textured)" : "geometry");
 }
 
 namespace {
 
-std::string shading_head(int samples) {
-  return "#version 450 core\n#define SAMPLES " + std::to_string(samples) + "\n" + kShadingCommon;
+std::string shading_head(int samples, bool compact) {
+  return "#version 450 core\n#define SAMPLES " + std::to_string(samples) + "\n#define COMPACT_GBUFFER " +
+         (compact ? "1" : "0") + "\n" + kShadingCommon;
 }
 
 }  // namespace
@@ -624,9 +659,9 @@ std::string light_defines(const std::vector<int>& light_kinds, int shadow_light)
 
 }  // namespace
 
-Result<unsigned> build_lighting_program(int samples, bool vectors, const std::vector<int>& light_kinds,
+Result<unsigned> build_lighting_program(int samples, bool compact, bool vectors, const std::vector<int>& light_kinds,
                                         int shadow_light) {
-  const std::string source = shading_head(samples) + "#define VECTORS " + (vectors ? "1" : "0") + "\n" +
+  const std::string source = shading_head(samples, compact) + "#define VECTORS " + (vectors ? "1" : "0") + "\n" +
                              kMotionVectors + light_defines(light_kinds, shadow_light) + kLightingCommon +
                              kLightingFragment;
   return build_program(kTileVertex, source.c_str(), "lighting");

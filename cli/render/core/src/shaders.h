@@ -28,17 +28,19 @@ extern const char* const kMotionVectors;     // the Vector AOV's arithmetic (wit
 
 // A linked program's GL name, or an Internal error with the first line of the log.
 Result<unsigned> build_program(const char* vertex, const char* fragment, const std::string& name);
-// The geometry pass's program, with or without the base colour texture.
-Result<unsigned> build_geometry_program(bool textured);
+// The geometry pass's program, with or without the base colour texture, into the
+// compact (RG32UI) or the wide (RGBA32UI) G-buffer (see kGeometryFragment).
+Result<unsigned> build_geometry_program(bool textured, bool compact);
 
 // The frame targets' background, for the rectangle the forward pass or the shading
 // passes draw in (vectors: attachment 3 too).
 Result<unsigned> build_background_program(bool vectors);
-// The shading pass's program for a G-buffer of `samples` samples per pixel, made for
+// The shading pass's program for a G-buffer of `samples` samples per pixel (compact or
+// wide, as build_geometry_program's), made for
 // one set of lights: their kinds (0 directional, 1 point, 2 spot) in order, and the
 // index of the one with the shadow map (-1 for none). vectors: it also writes the
 // Vector AOV (frame attachment 3).
-Result<unsigned> build_lighting_program(int samples, bool vectors, const std::vector<int>& light_kinds,
+Result<unsigned> build_lighting_program(int samples, bool compact, bool vectors, const std::vector<int>& light_kinds,
                                         int shadow_light);
 // The forward pass's program (one sample a pixel), for the same lights; vectors as
 // build_lighting_program's.

@@ -72,6 +72,9 @@ struct RenderSettings {
   // benchmark torus's shadow pass to a third (docs/render.md, docs/performance.md).
   double shadow_tolerance_texels = 0.25;
   unsigned threads = 0;  // for load's simplification (0 = every core); llvmpipe's own: LP_NUM_THREADS
+  // An 8-byte G-buffer texel where the scene allows (no textured material), else 16;
+  // false always takes 16 (the same pictures, to the bit: tests compare the two).
+  bool compact_gbuffer = true;
 };
 
 // Where a moving camera was at the previous frame and will be at the next, for the
