@@ -531,14 +531,16 @@ TEST(Renderer, DefaultKeyLightCastsAShadowFromClosedAndOpenParts) {
 }
 
 // The beauty of a dense torus (40,000 triangles) above a floor, lit by the default
-// key light, its shadow map drawn from casters simplified within `texels`.
-Result<FrameImage> torus_over_floor(double texels) {
+// key light, its shadow map drawn from casters simplified within `texels` on
+// `threads` threads.
+Result<FrameImage> torus_over_floor(double texels, unsigned threads = 0) {
   Part floor = make_part(cube_mesh({-3, -1.1, -3}, {3, -1, 3}), {0, -1.05, 0}, "part_000");
   floor.closed = true;
   Part torus = make_part(shardkit::test::torus_mesh(1, 0.35, 200, 100), {0, 0.2, 0}, "part_001");
   torus.closed = true;
   RenderSettings settings = square(256, 1);
   settings.shadow_tolerance_texels = texels;
+  settings.threads = threads;
   auto renderer = make_renderer(settings);
   if (!renderer) return internal_error("no renderer");
   if (Status s = renderer->load(scene_of({floor, torus}), {}); !s) return s.error();
@@ -573,6 +575,15 @@ TEST(Renderer, SimplifiedShadowCastersLeaveTheShadowAsItWas) {
   EXPECT_LE(pixels_apart(*exact, *simplified, 0.1f), 20u);
   EXPECT_GT(pixels_apart(*exact, *coarse, 0.1f), 200u);
   EXPECT_EQ(exact->id, simplified->id) << "the shadow casters change nothing but the shadow";
+}
+
+// The parts are simplified in parallel, each on its own: the same casters, so the
+// same bits, for any thread count.
+TEST(Renderer, SimplifiedShadowCastersAreTheSameOnAnyThreadCount) {
+  Result<FrameImage> one = torus_over_floor(0.25, 1), four = torus_over_floor(0.25, 4);
+  ASSERT_TRUE(one.ok() && four.ok());
+  ASSERT_EQ(one->rgba.size(), four->rgba.size());
+  EXPECT_EQ(std::memcmp(one->rgba.data(), four->rgba.data(), one->rgba.size() * sizeof(float)), 0);
 }
 
 TEST(Renderer, RefusesANegativeShadowTolerance) {
