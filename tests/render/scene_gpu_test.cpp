@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "render_test_util.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "render_test_util.h"
 
 namespace shardkit::render {
 namespace {
@@ -34,14 +34,8 @@ TEST(SceneGpuBuffers, AnEmptyVectorGetsStorageButNoData) {
   EXPECT_EQ(d.bytes, kEmptyBufferBytes);
 }
 
-}  // namespace
-}  // namespace shardkit::render
-
 // The compact G-buffer holds a material index of 8 bits and no texture colour: a scene
 // with a textured material or more than 256 materials takes the wide one.
-namespace shardkit::render {
-namespace {
-
 PartsScene scene_with_materials(std::size_t count) {
   PartsScene scene;
   Part part;
